@@ -1,0 +1,27 @@
+# Two entry points (see README): `make demo` grows the default ear, `make test` runs every test.
+# Both create a local virtual environment in .venv with everything spica needs.
+PYTHON ?= python3
+VENV := .venv
+BIN := $(VENV)/bin
+STAMP := $(VENV)/.installed
+
+.PHONY: demo test bench clean
+
+$(STAMP): pyproject.toml
+	$(PYTHON) -m venv $(VENV)
+	$(BIN)/pip install --quiet --upgrade pip
+	$(BIN)/pip install --quiet -e '.[test]'
+	touch $(STAMP)
+
+demo: $(STAMP)
+	$(BIN)/spica grow
+
+test: $(STAMP)
+	bash tools/setup-test-tools.sh
+	VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow NUMBA_CACHE_DIR=$(VENV)/numba-cache $(BIN)/python -m pytest -q
+
+bench: $(STAMP)
+	VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow NUMBA_CACHE_DIR=$(VENV)/numba-cache $(BIN)/python -m benchmarks
+
+clean:
+	rm -rf $(VENV) spica-out

@@ -1,0 +1,3 @@
+from spica.cli import main
+
+raise SystemExit(main())
