@@ -1,0 +1,1 @@
+"""Organ geometry: Bezier patches, L-Studio files, generalized cylinders, built-in templates."""
