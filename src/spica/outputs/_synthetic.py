@@ -1,0 +1,227 @@
+"""A small synthetic :class:`~spica.run.EarRun` for tests and benchmarks of the writers.
+
+The ear is built from closed ellipsoids and cylinders with numpy only, so the output writers
+can be exercised without the growth pipeline: a peduncle and a rachis that lengthens, and
+distichous spikelets (alternating 180 degrees) of two glumes, two florets and two awns each,
+which swell bottom to top. The top spikelet and the upper awns emerge late, so emergence is
+covered too. It is not a model of wheat; the pipeline (``spica.grow``) is.
+"""
+
+from __future__ import annotations
+
+import numpy as np
+
+from spica.run import STAGES, TRAIT_COLUMNS, EarRun
+
+__all__ = ["synthetic_ear_run", "ellipsoid_mesh", "cylinder_mesh"]
+
+GREEN = np.array([0.27, 0.31, 0.13])
+GOLD = np.array([0.78, 0.64, 0.36])
+
+
+def ellipsoid_mesh(n_around: int = 10, n_along: int = 7) -> tuple[np.ndarray, np.ndarray]:
+    """Closed unit sphere with poles on +-z, outward-facing triangles.
+
+    Returns
+    -------
+    vertices : (2 + n_around * (n_along - 1), 3) float64
+    faces : (2 * n_around * (n_along - 1), 3) int32
+    """
+    polar = np.linspace(0.0, np.pi, n_along + 1)[1:-1]
+    azimuth = np.linspace(0.0, 2.0 * np.pi, n_around, endpoint=False)
+    p, a = np.meshgrid(polar, azimuth, indexing="ij")
+    ring = np.stack([np.sin(p) * np.cos(a), np.sin(p) * np.sin(a), np.cos(p)], axis=-1).reshape(-1, 3)
+    vertices = np.vstack([[0.0, 0.0, 1.0], ring, [0.0, 0.0, -1.0]])
+    return vertices, _tube_faces(n_around, n_along - 1, closed_caps=True)
+
+
+def cylinder_mesh(n_around: int = 12, n_rows: int = 6) -> tuple[np.ndarray, np.ndarray]:
+    """Closed cylinder of radius 1 from z = 0 to z = 1 with one centre vertex per cap.
+
+    Returns
+    -------
+    vertices : (2 + n_around * n_rows, 3) float64
+    faces : (2 * n_around * n_rows, 3) int32
+    """
+    z = np.linspace(1.0, 0.0, n_rows)
+    azimuth = np.linspace(0.0, 2.0 * np.pi, n_around, endpoint=False)
+    zz, a = np.meshgrid(z, azimuth, indexing="ij")
+    ring = np.stack([np.cos(a), np.sin(a), zz], axis=-1).reshape(-1, 3)
+    vertices = np.vstack([[0.0, 0.0, 1.0], ring, [0.0, 0.0, 0.0]])
+    return vertices, _tube_faces(n_around, n_rows, closed_caps=True)
+
+
+def _tube_faces(n_around: int, n_rings: int, *, closed_caps: bool) -> np.ndarray:
+    # vertex 0 is the top pole, rings run top to bottom, the last vertex is the bottom pole
+    ring = lambda r, j: 1 + r * n_around + (j % n_around)  # noqa: E731
+    faces = []
+    last = 1 + n_rings * n_around
+    for j in range(n_around):
+        faces.append((0, ring(0, j), ring(0, j + 1)))
+        faces.append((last, ring(n_rings - 1, j + 1), ring(n_rings - 1, j)))
+        for r in range(n_rings - 1):
+            faces.append((ring(r, j), ring(r + 1, j), ring(r + 1, j + 1)))
+            faces.append((ring(r, j), ring(r + 1, j + 1), ring(r, j + 1)))
+    return np.asarray(faces, dtype=np.int32)
+
+
+def _rotation(axis: np.ndarray, angle: float) -> np.ndarray:
+    axis = axis / np.linalg.norm(axis)
+    x, y, z = axis
+    c, s = np.cos(angle), np.sin(angle)
+    return np.array([
+        [c + x * x * (1 - c), x * y * (1 - c) - z * s, x * z * (1 - c) + y * s],
+        [y * x * (1 - c) + z * s, c + y * y * (1 - c), y * z * (1 - c) - x * s],
+        [z * x * (1 - c) - y * s, z * y * (1 - c) + x * s, c + z * z * (1 - c)],
+    ])
+
+
+def _stage_name(zadoks: float) -> str:
+    reached = [name for name, code in STAGES.items() if zadoks >= code]
+    return reached[-1] if reached else "heading"
+
+
+def synthetic_ear_run(n_frames: int = 12, n_spikelets: int = 6, *, seed: int = 0,
+                      resolution: int = 1) -> EarRun:
+    """Build a small growing ear.
+
+    Parameters
+    ----------
+    n_frames : int
+        Number of frames T (at least 2).
+    n_spikelets : int
+        Spikelets along the rachis; every spikelet has 6 organs.
+    seed : int
+        Seeds small random tilts, so different seeds give different ears.
+    resolution : int
+        Multiplies the number of vertices around and along every organ.
+
+    Returns
+    -------
+    EarRun
+        ``2 + 6 * n_spikelets`` organs; ``metadata`` has every key the manifest needs and
+        ``stage_frames``.
+    """
+    rng = np.random.default_rng(seed)
+    T = n_frames
+    growth = np.linspace(0.0, 1.0, T)
+    thermal_time = 800.0 * growth
+    zadoks = 55.0 + 37.0 * growth
+    sphere_vertices, sphere_faces = ellipsoid_mesh(10 * resolution, 7 * resolution)
+    cylinder_vertices, cylinder_faces = cylinder_mesh(12 * resolution, 6 * resolution)
+    rachis_length = 45.0 + 35.0 * growth  # (T,)
+
+    organs = []  # (type, parent, local vertices, faces, (T, n, 3) builder result, emergence frame, colour lead)
+
+    def add(organ_type, parent, local, faces, positions, emerge=0, lead=0.0, extras=None):
+        organs.append((organ_type, parent, faces, positions, emerge, lead, extras or {}))
+        return len(organs) - 1
+
+    # peduncle below, rachis above z = 0
+    peduncle = cylinder_vertices * [1.6, 1.6, 30.0] - [0.0, 0.0, 30.0]
+    add("peduncle", -1, None, cylinder_faces, np.broadcast_to(peduncle, (T,) + peduncle.shape))
+    rachis = cylinder_vertices[None] * np.stack(
+        [np.full(T, 1.2), np.full(T, 1.2), rachis_length], axis=-1)[:, None, :]
+    rachis_index = add("rachis", 0, None, cylinder_faces, rachis)
+    for s in range(n_spikelets):
+        height = (s + 0.5) / n_spikelets  # fraction along the rachis
+        side = 1.0 if s % 2 == 0 else -1.0
+        base = np.stack([np.zeros(T), np.zeros(T), rachis_length * height], axis=-1)  # (T, 3)
+        # swelling starts at the base and spreads upward
+        swell = np.clip((growth - 0.3 * height) / 0.7, 0.05, 1.0)
+        emerge = T // 3 if s == n_spikelets - 1 else 0
+        tilt = np.radians(30.0 + 4.0 * rng.standard_normal())
+        for part, (organ_type, length, width, depth, offset, angle, emerge_part, lead) in enumerate([
+            ("glume", 7.0, 2.0, 1.2, -1.2, 0.15, emerge, 50.0),
+            ("glume", 7.0, 2.0, 1.2, 1.2, -0.15, emerge, 50.0),
+            ("floret", 9.0, 3.0, 2.6, -1.6, 0.35, emerge, 0.0),
+            ("floret", 9.0, 3.0, 2.6, 1.6, -0.35, emerge, 0.0),
+        ]):
+            rotation = _rotation(np.array([0.0, 1.0, 0.0]), -side * (tilt + angle))
+            local = sphere_vertices * [width, depth, length / 2.0] + [0.0, 0.0, length / 2.0]
+            scaled = local[None] * np.stack([swell, swell, 0.4 + 0.6 * swell], -1)[:, None, :]
+            shift = np.array([side * 1.5, offset, 0.0])
+            positions = scaled @ rotation.T + (base + shift)[:, None, :]
+            index = add(organ_type, rachis_index, None, sphere_faces, positions, emerge_part, lead,
+                        {"spikelet": s, "floret": part - 2 if organ_type == "floret" else -1,
+                         "position": part})
+            if organ_type == "floret":
+                awn_length = 25.0 + 20.0 * height
+                awn_rotation = rotation @ _rotation(np.array([0.0, 1.0, 0.0]), -side * 0.25)
+                awn_local = cylinder_vertices * [0.25, 0.25, awn_length]
+                tip = (rotation @ [0.0, 0.0, length])[None, :] * (0.4 + 0.6 * swell)[:, None]
+                awn_scale = np.clip((growth - 0.2 * height) / 0.5, 0.02, 1.0)
+                awn = awn_local[None] * np.stack(
+                    [np.ones(T), np.ones(T), awn_scale], -1)[:, None, :] @ awn_rotation.T
+                awn = awn + (base + shift + tip)[:, None, :]
+                add("awn", index, None, cylinder_faces, awn,
+                    emerge + (2 if height > 0.5 else 0), 80.0,
+                    {"spikelet": s, "floret": part - 2, "position": part})
+
+    k = len(organs)
+    vertex_blocks, face_blocks, vertex_organ = [], [], []
+    offset = 0
+    present = np.zeros((T, k), dtype=bool)
+    organ_colour = np.zeros((T, k, 3), dtype=np.float32)
+    for index, (organ_type, parent, faces, positions, emerge, lead, _) in enumerate(organs):
+        vertex_blocks.append(np.asarray(positions, dtype=np.float64))
+        face_blocks.append(faces + offset)
+        vertex_organ.append(np.full(positions.shape[1], index, dtype=np.int32))
+        offset += positions.shape[1]
+        present[emerge:, index] = True
+        senescence = 1.0 / (1.0 + np.exp(-(thermal_time + lead - 0.85 * 800.0) / 40.0))
+        organ_colour[:, index] = GREEN + (GOLD - GREEN) * senescence[:, None]
+    vertices = np.concatenate(vertex_blocks, axis=1)
+    counts: dict[str, int] = {}
+    names = []
+    for organ_type, *_ in organs:
+        names.append(f"{organ_type}.{counts.get(organ_type, 0)}")
+        counts[organ_type] = counts.get(organ_type, 0) + 1
+
+    floret_columns = [i for i, organ in enumerate(organs) if organ[0] == "floret"]
+    n_florets = present[:, floret_columns].sum(axis=1)
+    grain_fill = np.clip((growth - 0.2) / 0.6, 0.0, 1.0)
+    grain_length = 6.5 * grain_fill
+    grain_width = 3.3 * grain_fill
+    traits = {
+        "frame": np.arange(T),
+        "thermal_time": thermal_time,
+        "zadoks": zadoks,
+        "stage": np.array([_stage_name(z) for z in zadoks]),
+        "spike_length_mm": rachis_length,
+        "n_spikelets": np.full(T, n_spikelets),
+        "n_florets": n_florets,
+        "n_grains": np.where(grain_fill > 0, n_florets - 1, 0),
+        "grain_length_mm": np.where(grain_fill > 0, grain_length, np.nan),
+        "grain_width_mm": np.where(grain_fill > 0, grain_width, np.nan),
+        "grain_volume_mm3": np.where(grain_fill > 0,
+                                     np.pi / 6.0 * grain_length * grain_width * grain_width * 0.9,
+                                     np.nan),
+        "collisions_resolved": np.minimum(np.arange(T), 3),
+    }
+    assert tuple(traits) == TRAIT_COLUMNS
+    stage_frames = {name: int(np.argmax(zadoks >= code - 1e-9)) for name, code in STAGES.items()}
+    metadata = {
+        "seed": seed,
+        "config": {"cultivar": {"name": "synthetic", "spikelets": n_spikelets},
+                   "frames": T, "quality": "draft"},
+        "lsystem_sha256": "0" * 64,
+        "collisions": {"candidates": 120, "contacts": 7, "resolved": 3, "held": 0},
+        "timings": {"phenology": 0.01, "architecture": 0.02, "growth": 0.1, "collisions": 0.2},
+        "stage_frames": stage_frames,
+    }
+    return EarRun(
+        vertices=vertices.astype(np.float32),
+        faces=np.concatenate(face_blocks),
+        vertex_organ=np.concatenate(vertex_organ),
+        organ_type=np.array([organ[0] for organ in organs]),
+        organ_name=np.array(names),
+        organ_parent=np.array([organ[1] for organ in organs], dtype=np.int32),
+        thermal_time=thermal_time,
+        zadoks=zadoks,
+        present=present,
+        organ_colour=organ_colour,
+        organ_extras=tuple(organ[6] for organ in organs),
+        traits=traits,
+        metadata=metadata,
+    )
