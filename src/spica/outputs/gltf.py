@@ -1,0 +1,387 @@
+"""``ear.glb``: the growing ear as an animated glTF 2.0 binary.
+
+Encoding (chosen to be exact at keyframes, small, and playable in Blender and three.js):
+
+- one node per organ, named ``<type>.<id>``, with the organ type, index, parent and the
+  pipeline's per-organ attributes in ``extras``; all organ nodes are children of one root
+  node ``ear`` whose ``extras`` map animation time to frame, thermal time and Zadoks code;
+- one mesh per organ whose base shape is the first keyframe and whose K - 1 morph targets
+  hold the POSITION and NORMAL deltas of the other keyframes; a single ``weights``
+  animation with LINEAR interpolation between one-hot weight rows, which reproduces every
+  keyframe exactly and blends linearly between them;
+- emergence as a STEP ``scale`` track (1e-6 while absent, 1 once present), the portable
+  choice (three.js does not implement ``KHR_node_visibility``);
+- colour by stage: one material per distinct colour trajectory whose ``baseColorFactor`` is
+  animated through ``KHR_animation_pointer`` (used, not required) at the keyframes. Colours
+  are uniform over an organ, so a material colour carries exactly the pipeline's data, where
+  per-vertex ``COLOR_0`` would repeat it on every vertex and cannot be morphed in core glTF.
+  Viewers without the extension show each organ's colour at the first frame it is present.
+
+Keyframes are K frames spread evenly over the run plus every stage frame, so the stage
+shapes are exact. Colours are linear RGB, as glTF expects.
+"""
+
+from __future__ import annotations
+
+from os import PathLike
+from pathlib import Path
+from typing import Iterable
+
+import numpy as np
+import pygltflib as gltf
+from scipy import sparse
+
+from spica._version import __version__
+from spica.run import EarRun
+
+__all__ = ["write_gltf", "build_glb", "keyframe_indices", "vertex_normals", "organ_layout",
+           "HIDDEN_SCALE", "DEFAULT_KEYFRAMES", "FRAMES_PER_SECOND"]
+
+#: node scale of an organ that has not emerged (three.js and Blender skip a zero scale badly)
+HIDDEN_SCALE = 1e-6
+DEFAULT_KEYFRAMES = 11
+FRAMES_PER_SECOND = 24.0
+_POINTER = "KHR_animation_pointer"
+
+
+def keyframe_indices(n_frames: int, n_keyframes: int | None = DEFAULT_KEYFRAMES,
+                     required: Iterable[int] = ()) -> np.ndarray:
+    """Frames that become morph-target keyframes.
+
+    Parameters
+    ----------
+    n_frames : int
+        Frames T of the run.
+    n_keyframes : int or None
+        Evenly spread keyframes, first and last frame included; None (or >= T) keeps every frame.
+    required : iterable of int
+        Frames that must be keyframes (the stage frames).
+
+    Returns
+    -------
+    (K,) int64
+        Sorted, unique frame indices starting at 0 and ending at T - 1.
+    """
+    if n_frames < 1:
+        raise ValueError("a run needs at least one frame")
+    if n_keyframes is None or n_keyframes >= n_frames:
+        return np.arange(n_frames, dtype=np.int64)
+    if n_keyframes < 2:
+        raise ValueError(f"n_keyframes must be at least 2 (or None for every frame), got {n_keyframes}")
+    even = np.round(np.linspace(0, n_frames - 1, n_keyframes)).astype(np.int64)
+    extra = np.asarray([frame for frame in required if 0 <= frame < n_frames], dtype=np.int64)
+    return np.unique(np.concatenate([even, extra]))
+
+
+def vertex_normals(vertices: np.ndarray, faces: np.ndarray,
+                   fallback: np.ndarray | None = None) -> np.ndarray:
+    """Area-weighted unit vertex normals for one or many frames.
+
+    Parameters
+    ----------
+    vertices : (..., n, 3) float
+        Positions; leading axes are frames.
+    faces : (m, 3) int
+        Triangles, counter-clockwise seen from outside.
+    fallback : (n, 3) float, optional
+        Unit normals used where a vertex has no usable normal (isolated or on collapsed
+        triangles only); +z if not given.
+
+    Returns
+    -------
+    (..., n, 3) float32
+        Unit vectors.
+    """
+    vertices = np.asarray(vertices, dtype=np.float64)
+    n = vertices.shape[-2]
+    lead = vertices.shape[:-2]
+    flat = vertices.reshape((-1, n, 3))
+    corners = flat[:, faces]  # (F, m, 3, 3)
+    face_normals = np.cross(corners[:, :, 1] - corners[:, :, 0], corners[:, :, 2] - corners[:, :, 0])
+    m = faces.shape[0]
+    incidence = sparse.csr_matrix(
+        (np.ones(3 * m), (faces.reshape(-1), np.repeat(np.arange(m), 3))), shape=(n, m))
+    summed = incidence @ face_normals.transpose(1, 0, 2).reshape(m, -1)  # (n, F * 3)
+    summed = summed.reshape(n, -1, 3).transpose(1, 0, 2)
+    length = np.linalg.norm(summed, axis=-1, keepdims=True)
+    scale = np.abs(flat).max(axis=(1, 2), keepdims=True) + 1.0
+    usable = length > 1e-12 * scale * scale
+    if fallback is None:
+        fallback = np.broadcast_to([0.0, 0.0, 1.0], (n, 3))
+    normals = np.where(usable, summed / np.where(usable, length, 1.0), fallback[None])
+    return normals.reshape(lead + (n, 3)).astype(np.float32)
+
+
+def organ_layout(run: EarRun) -> tuple[np.ndarray, np.ndarray, np.ndarray, np.ndarray]:
+    """Vertices and faces regrouped so every organ is one contiguous block.
+
+    Returns
+    -------
+    order : (n,) int64
+        Vertex permutation: organ blocks in organ order, original order inside each.
+    vertex_start : (k + 1,) int64
+        Organ i owns permuted vertices ``vertex_start[i]:vertex_start[i + 1]``.
+    faces : (m, 3) int64
+        Faces in permuted vertex numbering, grouped by organ (original order inside).
+    face_start : (k + 1,) int64
+        Organ i owns ``faces[face_start[i]:face_start[i + 1]]``.
+
+    Raises
+    ------
+    ValueError
+        A face joins vertices of different organs.
+    """
+    k = run.n_organs
+    order = np.argsort(run.vertex_organ, kind="stable")
+    inverse = np.empty_like(order)
+    inverse[order] = np.arange(order.size)
+    vertex_start = np.concatenate([[0], np.cumsum(np.bincount(run.vertex_organ, minlength=k))])
+    face_organs = run.vertex_organ[run.faces]
+    if not (face_organs == face_organs[:, :1]).all():
+        raise ValueError("a face joins vertices of different organs")
+    face_organ = face_organs[:, 0]
+    face_order = np.argsort(face_organ, kind="stable")
+    faces = inverse[run.faces[face_order]]
+    face_start = np.concatenate([[0], np.cumsum(np.bincount(face_organ, minlength=k))])
+    return order, vertex_start.astype(np.int64), faces.astype(np.int64), face_start.astype(np.int64)
+
+
+class _Blob:
+    """The binary chunk: 4-byte aligned buffer views appended in order."""
+
+    def __init__(self) -> None:
+        self.parts: list[bytes] = []
+        self.size = 0
+        self.views: list[gltf.BufferView] = []
+
+    def view(self, data: np.ndarray, *, stride: int | None = None, target: int | None = None) -> int:
+        raw = np.ascontiguousarray(data).astype(data.dtype.newbyteorder("<"), copy=False).tobytes()
+        self.views.append(gltf.BufferView(buffer=0, byteOffset=self.size, byteLength=len(raw),
+                                          byteStride=stride, target=target))
+        padding = (-len(raw)) % 4
+        self.parts.append(raw + b"\0" * padding)
+        self.size += len(raw) + padding
+        return len(self.views) - 1
+
+    def bytes(self) -> bytes:
+        return b"".join(self.parts)
+
+
+def _floats(values: np.ndarray) -> list[float]:
+    # float32 bounds written as the nearest double, so readers compare them exactly
+    return [float(value) for value in np.asarray(values, dtype=np.float32)]
+
+
+def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
+              frames_per_second: float = FRAMES_PER_SECOND) -> bytes:
+    """The bytes of ``ear.glb`` (see the module docstring for the encoding).
+
+    Parameters
+    ----------
+    run : EarRun
+        The grown ear. ``metadata["stage_frames"]`` (stage -> frame), if present, adds
+        keyframes.
+    n_keyframes : int or None, default: 11
+        Evenly spread keyframes; None for one keyframe per frame (large files).
+    frames_per_second : float, default: 24
+        Animation time of frame f is ``f / frames_per_second`` seconds.
+
+    Returns
+    -------
+    bytes
+        A GLB; the same run and options give the same bytes.
+    """
+    T, k = run.n_frames, run.n_organs
+    stage_frames = dict(run.metadata.get("stage_frames", {}))
+    keyframes = keyframe_indices(T, n_keyframes, stage_frames.values())
+    K = len(keyframes)
+    order, vertex_start, faces, face_start = organ_layout(run)
+    positions = run.vertices[keyframes][:, order]  # (K, n, 3) float32
+    # a vertex without a normal at a keyframe (collapsed triangles) borrows its first usable
+    # one, so the base normals stay unit length (the validator checks) and deltas stay exact
+    normals = vertex_normals(positions, faces, fallback=np.full((positions.shape[1], 3), np.nan))
+    usable = ~np.isnan(normals[..., 0])  # (K, n)
+    first = usable.argmax(axis=0)
+    base_normals = normals[first, np.arange(positions.shape[1])]
+    base_normals[~usable.any(axis=0)] = (0.0, 0.0, 1.0)
+    normals = np.where(usable[..., None], normals, base_normals[None])
+    position_deltas = (positions[1:] - positions[:1]).astype(np.float32)
+    normal_deltas = (normals[1:] - base_normals[None]).astype(np.float32)
+    n = positions.shape[1]
+
+    blob = _Blob()
+    accessors: list[gltf.Accessor] = []
+
+    def accessor(view: int, offset: int, count: int, component: int, kind: str,
+                 bounds: np.ndarray | None = None) -> int:
+        extra = {} if bounds is None else {"min": _floats(bounds.min(axis=0)),
+                                           "max": _floats(bounds.max(axis=0))}
+        accessors.append(gltf.Accessor(bufferView=view, byteOffset=offset, componentType=component,
+                                       count=count, type=kind, **extra))
+        return len(accessors) - 1
+
+    base_view = blob.view(positions[0], stride=12, target=gltf.ARRAY_BUFFER)
+    normal_view = blob.view(base_normals, stride=12, target=gltf.ARRAY_BUFFER)
+    delta_view = blob.view(position_deltas, stride=12, target=gltf.ARRAY_BUFFER) if K > 1 else None
+    normal_delta_view = blob.view(normal_deltas, stride=12, target=gltf.ARRAY_BUFFER) if K > 1 else None
+    local = faces - np.repeat(vertex_start[:-1], np.diff(face_start))[:, None]
+    largest = int(np.diff(vertex_start).max(initial=0))
+    index_type, index_component = ((np.uint16, gltf.UNSIGNED_SHORT) if largest <= 65535
+                                   else (np.uint32, gltf.UNSIGNED_INT))
+    index_view = blob.view(local.astype(index_type), target=gltf.ELEMENT_ARRAY_BUFFER)
+    index_size = np.dtype(index_type).itemsize
+
+    # animation data: key times, one-hot weight rows, emergence tracks, colour tracks
+    key_times = (keyframes / frames_per_second).astype(np.float32)
+    frame_times = (np.arange(T) / frames_per_second).astype(np.float32)
+    animation_arrays: list[np.ndarray] = []
+    animation_accessors: list[tuple[int, int, str, np.ndarray | None]] = []  # (array, count, type, bounds)
+
+    def animation_accessor(values: np.ndarray, kind: str, *, bounds: bool = False) -> int:
+        animation_arrays.append(np.asarray(values, dtype=np.float32).reshape(-1))
+        count = animation_arrays[-1].size // {"SCALAR": 1, "VEC3": 3, "VEC4": 4}[kind]
+        animation_accessors.append((len(animation_arrays) - 1, count, kind,
+                                    values.reshape(count, -1) if bounds else None))
+        return len(animation_accessors) - 1
+
+    key_input = animation_accessor(key_times, "SCALAR", bounds=True)
+    one_hot = np.vstack([np.zeros((1, K - 1)), np.eye(K - 1)]) if K > 1 else None
+    weights_output = animation_accessor(one_hot, "SCALAR") if K > 1 else None
+    emergence: dict[bytes, tuple[int, int]] = {}
+    organ_emergence: list[tuple[int, int] | None] = []
+    for organ in range(k):
+        present = run.present[:, organ]
+        if present.all():
+            organ_emergence.append(None)
+            continue
+        key = present.tobytes()
+        if key not in emergence:
+            changes = np.concatenate([[0], np.flatnonzero(present[1:] != present[:-1]) + 1])
+            scales = np.where(present[changes], 1.0, HIDDEN_SCALE)
+            emergence[key] = (animation_accessor(frame_times[changes], "SCALAR", bounds=True),
+                              animation_accessor(np.repeat(scales, 3), "VEC3"))
+        organ_emergence.append(emergence[key])
+    # materials: one per distinct colour trajectory (at the keyframes)
+    colours = np.clip(run.organ_colour[keyframes], 0.0, 1.0)  # (K, k, 3)
+    rgba = np.concatenate([colours, np.ones(colours.shape[:2] + (1,), np.float32)], axis=-1)
+    first_present = np.where(run.present.any(axis=0), run.present.argmax(axis=0), 0)
+    material_of: dict[bytes, int] = {}
+    organ_material = np.empty(k, dtype=np.int64)
+    materials: list[gltf.Material] = []
+    material_tracks: list[int] = []
+    animate_colour = K > 1
+    for organ in range(k):
+        trajectory = rgba[:, organ]
+        static = np.clip(run.organ_colour[first_present[organ], organ], 0.0, 1.0)
+        key = trajectory.tobytes() + static.tobytes()
+        if key not in material_of:
+            material_of[key] = len(materials)
+            materials.append(gltf.Material(
+                name=f"colour.{len(materials)}",
+                pbrMetallicRoughness=gltf.PbrMetallicRoughness(
+                    baseColorFactor=_floats(np.append(static, 1.0)), metallicFactor=0.0,
+                    roughnessFactor=0.65),
+                doubleSided=True))
+            constant = bool(np.all(trajectory == trajectory[:1]))
+            if animate_colour and not constant:
+                material_tracks.append(len(materials) - 1)
+                material_tracks.append(animation_accessor(trajectory, "VEC4"))
+        organ_material[organ] = material_of[key]
+
+    animation_data = np.concatenate(animation_arrays) if animation_arrays else np.zeros(0, np.float32)
+    animation_view = blob.view(animation_data.astype(np.float32))
+    offsets = np.concatenate([[0], np.cumsum([array.size for array in animation_arrays])]) * 4
+    animation_index = {}
+    for position, (array, count, kind, bounds) in enumerate(animation_accessors):
+        animation_index[position] = accessor(animation_view, int(offsets[array]), count, gltf.FLOAT,
+                                             kind, bounds)
+
+    nodes: list[gltf.Node] = [gltf.Node(name="ear", children=list(range(1, k + 1)), extras={
+        "generator": f"spica {__version__}", "frames": T, "frames_per_second": frames_per_second,
+        "keyframes": keyframes.tolist(), "thermal_time": run.thermal_time.tolist(),
+        "zadoks": run.zadoks.tolist(), "stage_frames": {str(s): int(f) for s, f in stage_frames.items()},
+    })]
+    meshes: list[gltf.Mesh] = []
+    channels: list[gltf.AnimationChannel] = []
+    samplers: list[gltf.AnimationSampler] = []
+    target_names = [f"frame {int(frame)}" for frame in keyframes[1:]]
+    extras = run.organ_extras if len(run.organ_extras) == k else tuple({} for _ in range(k))
+    from spica.outputs.manifest import _plain
+
+    for organ in range(k):
+        name = str(run.organ_name[organ])
+        parent = int(run.organ_parent[organ])
+        node = gltf.Node(name=name, extras=_plain({
+            "organ_type": str(run.organ_type[organ]), "organ_index": organ,
+            "parent": str(run.organ_name[parent]) if parent >= 0 else None, "parent_index": parent,
+            "first_frame": int(first_present[organ]) if run.present[:, organ].any() else None,
+            **dict(extras[organ]),
+        }))
+        if not run.present[0, organ]:
+            node.scale = [HIDDEN_SCALE] * 3
+        start, stop = int(vertex_start[organ]), int(vertex_start[organ + 1])
+        face_lo, face_hi = int(face_start[organ]), int(face_start[organ + 1])
+        node_index = len(nodes)
+        nodes.append(node)
+        if stop > start and face_hi > face_lo:
+            count = stop - start
+            attributes = gltf.Attributes(
+                POSITION=accessor(base_view, start * 12, count, gltf.FLOAT, gltf.VEC3,
+                                  positions[0, start:stop]),
+                NORMAL=accessor(normal_view, start * 12, count, gltf.FLOAT, gltf.VEC3))
+            targets = []
+            for target in range(K - 1):
+                offset = (target * n + start) * 12
+                targets.append(gltf.Attributes(
+                    POSITION=accessor(delta_view, offset, count, gltf.FLOAT, gltf.VEC3,
+                                      position_deltas[target, start:stop]),
+                    NORMAL=accessor(normal_delta_view, offset, count, gltf.FLOAT, gltf.VEC3)))
+            indices = accessor(index_view, face_lo * 3 * index_size, (face_hi - face_lo) * 3,
+                               index_component, gltf.SCALAR)
+            primitive = gltf.Primitive(attributes=attributes, indices=indices, targets=targets,
+                                       material=int(organ_material[organ]))
+            node.mesh = len(meshes)
+            meshes.append(gltf.Mesh(name=name, primitives=[primitive],
+                                    weights=[0.0] * (K - 1) if K > 1 else None,
+                                    extras={"targetNames": target_names} if K > 1 else {}))
+            if K > 1:
+                samplers.append(gltf.AnimationSampler(input=animation_index[key_input],
+                                                      output=animation_index[weights_output],
+                                                      interpolation="LINEAR"))
+                channels.append(gltf.AnimationChannel(
+                    sampler=len(samplers) - 1,
+                    target=gltf.AnimationChannelTarget(node=node_index, path="weights")))
+        if organ_emergence[organ] is not None:
+            times, scales = organ_emergence[organ]
+            samplers.append(gltf.AnimationSampler(input=animation_index[times],
+                                                  output=animation_index[scales],
+                                                  interpolation="STEP"))
+            channels.append(gltf.AnimationChannel(
+                sampler=len(samplers) - 1,
+                target=gltf.AnimationChannelTarget(node=node_index, path="scale")))
+    for material, track in zip(material_tracks[::2], material_tracks[1::2]):
+        samplers.append(gltf.AnimationSampler(input=animation_index[key_input],
+                                              output=animation_index[track], interpolation="LINEAR"))
+        channels.append(gltf.AnimationChannel(
+            sampler=len(samplers) - 1,
+            target=gltf.AnimationChannelTarget(path="pointer", extensions={_POINTER: {
+                "pointer": f"/materials/{material}/pbrMetallicRoughness/baseColorFactor"}})))
+
+    document = gltf.GLTF2(
+        asset=gltf.Asset(version="2.0", generator=f"spica {__version__}"),
+        scene=0, scenes=[gltf.Scene(name="ear", nodes=[0])], nodes=nodes, meshes=meshes,
+        materials=materials, accessors=accessors, bufferViews=blob.views,
+        animations=[gltf.Animation(name="growth", channels=channels, samplers=samplers)] if channels else [],
+        extensionsUsed=[_POINTER] if material_tracks else [],
+    )
+    binary = blob.bytes()
+    document.buffers = [gltf.Buffer(byteLength=len(binary))]
+    document.set_binary_blob(binary)
+    return b"".join(document.save_to_bytes())
+
+
+def write_gltf(run: EarRun, path: str | PathLike, **options) -> Path:
+    """Write ``ear.glb`` (:func:`build_glb` with ``options``); returns ``path``."""
+    path = Path(path)
+    path.write_bytes(build_glb(run, **options))
+    return path

@@ -1,0 +1,292 @@
+"""ear.glb: Khronos validator, trimesh as an independent loader, and the animation decoded by hand.
+
+The GLB is decoded here from the glTF 2.0 specification (chunks, buffer views, accessors,
+samplers), not with the writer's helpers, and compared with the run it came from.
+"""
+
+import json
+import shutil
+import struct
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+from hypothesis import given
+from hypothesis import strategies as st
+
+from spica.outputs._synthetic import synthetic_ear_run
+from spica.outputs.gltf import HIDDEN_SCALE, build_glb, keyframe_indices, write_gltf
+
+TOOLS = Path(__file__).resolve().parents[1] / "tools"
+COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32,
+              5126: np.float32}
+WIDTH = {"SCALAR": 1, "VEC2": 2, "VEC3": 3, "VEC4": 4}
+
+
+def validate(path: Path) -> dict:
+    """The Khronos validator's report; fails (never skips) when the Node tooling is missing."""
+    node = shutil.which("node")
+    if node is None or not (TOOLS / "node_modules" / "gltf-validator").is_dir():
+        pytest.fail("glTF validator not installed: run `bash tools/setup-test-tools.sh` (needs node + npm)")
+    result = subprocess.run([node, str(TOOLS / "validate_gltf.mjs"), str(path)],
+                            capture_output=True, text=True, timeout=120)
+    assert result.returncode in (0, 1), result.stderr
+    return json.loads(result.stdout)
+
+
+class Glb:
+    """A GLB decoded from the spec: ``json`` and ``accessor(i)`` as numpy arrays."""
+
+    def __init__(self, data: bytes):
+        magic, version, length = struct.unpack_from("<4sII", data, 0)
+        assert magic == b"glTF" and version == 2 and length == len(data)
+        json_length, json_type = struct.unpack_from("<I4s", data, 12)
+        assert json_type == b"JSON"
+        self.json = json.loads(data[20:20 + json_length])
+        bin_offset = 20 + json_length
+        bin_length, bin_type = struct.unpack_from("<I4s", data, bin_offset)
+        assert bin_type == b"BIN\0"
+        self.binary = data[bin_offset + 8:bin_offset + 8 + bin_length]
+
+    def accessor(self, index: int) -> np.ndarray:
+        accessor = self.json["accessors"][index]
+        view = self.json["bufferViews"][accessor["bufferView"]]
+        dtype = np.dtype(COMPONENTS[accessor["componentType"]]).newbyteorder("<")
+        width = WIDTH[accessor["type"]]
+        element = dtype.itemsize * width
+        stride = view.get("byteStride", element)
+        start = view.get("byteOffset", 0) + accessor.get("byteOffset", 0)
+        count = accessor["count"]
+        raw = np.frombuffer(self.binary, dtype=np.uint8, count=(count - 1) * stride + element,
+                            offset=start)
+        rows = np.lib.stride_tricks.as_strided(raw, shape=(count, element), strides=(stride, 1))
+        return np.ascontiguousarray(rows).view(dtype).reshape(count, width)
+
+    def node(self, name: str) -> dict:
+        return next(node for node in self.json["nodes"] if node.get("name") == name)
+
+
+def sample(times: np.ndarray, values: np.ndarray, t: float, interpolation: str) -> np.ndarray:
+    """Evaluate an animation sampler at time t (glTF 2.0 section 3.11)."""
+    if t <= times[0]:
+        return values[0]
+    if t >= times[-1]:
+        return values[-1]
+    i = int(np.searchsorted(times, t, side="right")) - 1
+    if interpolation == "STEP":
+        return values[i]
+    weight = (t - times[i]) / (times[i + 1] - times[i])
+    return (1 - weight) * values[i] + weight * values[i + 1]
+
+
+@pytest.fixture(scope="module")
+def run():
+    return synthetic_ear_run(n_frames=12, n_spikelets=5)
+
+
+@pytest.fixture(scope="module")
+def glb_path(run, tmp_path_factory):
+    return write_gltf(run, tmp_path_factory.mktemp("gltf") / "ear.glb", n_keyframes=5)
+
+
+@pytest.fixture(scope="module")
+def glb(glb_path):
+    return Glb(glb_path.read_bytes())
+
+
+def channels_of(glb: Glb, node_index: int) -> dict[str, dict]:
+    animation = glb.json["animations"][0]
+    found = {}
+    for channel in animation["channels"]:
+        if channel["target"].get("node") == node_index:
+            found[channel["target"]["path"]] = animation["samplers"][channel["sampler"]]
+    return found
+
+
+def test_validator_reports_no_errors_or_warnings(glb_path):
+    report = validate(glb_path)
+    assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
+    assert report["issues"]["numWarnings"] == 0, report["issues"]["messages"]
+    assert report["info"]["hasMorphTargets"] is True
+    assert report["info"]["animationCount"] == 1
+
+
+def test_validator_reports_every_frame_file_valid(run, tmp_path):
+    report = validate(write_gltf(run, tmp_path / "all.glb", n_keyframes=None))
+    assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
+
+
+def test_validator_catches_a_broken_file(glb_path, tmp_path):
+    # the oracle can fail: corrupt one POSITION bound
+    glb = Glb(glb_path.read_bytes())
+    glb.json["accessors"][glb.json["meshes"][0]["primitives"][0]["attributes"]["POSITION"]]["max"] = [0.0, 0.0, 0.0]
+    text = json.dumps(glb.json).encode()
+    text += b" " * (-len(text) % 4)
+    body = struct.pack("<I4s", len(text), b"JSON") + text + struct.pack("<I4s", len(glb.binary), b"BIN\0") + glb.binary
+    broken = tmp_path / "broken.glb"
+    broken.write_bytes(struct.pack("<4sII", b"glTF", 2, 12 + len(body)) + body)
+    assert validate(broken)["issues"]["numErrors"] > 0
+
+
+def test_trimesh_loads_one_named_geometry_per_organ(run, glb_path):
+    scene = trimesh.load(glb_path, force="scene")
+    assert sorted(scene.geometry) == sorted(run.organ_name.tolist())
+    for organ, name in enumerate(run.organ_name):
+        geometry = scene.geometry[name]
+        assert len(geometry.vertices) == int(np.sum(run.vertex_organ == organ))
+        assert len(geometry.faces) == len(run.organ_faces(organ))
+        # trimesh's copy of the base shape is frame 0 of the run
+        assert np.allclose(geometry.vertices, run.vertices[0, run.vertex_organ == organ])
+    assert set(run.organ_name.tolist()) <= set(scene.graph.nodes_geometry)
+
+
+def test_nodes_carry_organ_type_and_indices(run, glb):
+    root = glb.node("ear")
+    assert len(root["children"]) == run.n_organs
+    for organ, name in enumerate(run.organ_name):
+        extras = glb.node(str(name))["extras"]
+        assert extras["organ_type"] == run.organ_type[organ]
+        assert extras["organ_index"] == organ
+        assert extras["parent_index"] == run.organ_parent[organ]
+        for key, value in run.organ_extras[organ].items():
+            assert extras[key] == value
+    assert root["extras"]["thermal_time"] == run.thermal_time.tolist()
+
+
+def test_morph_targets_reproduce_keyframes_and_faces(run, glb):
+    keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
+    assert keyframes[0] == 0 and keyframes[-1] == run.n_frames - 1
+    assert set(run.metadata["stage_frames"].values()) <= set(keyframes.tolist())
+    for organ, name in enumerate(run.organ_name):
+        node = glb.node(str(name))
+        primitive = glb.json["meshes"][node["mesh"]]["primitives"][0]
+        mine = np.flatnonzero(run.vertex_organ == organ)
+        base = glb.accessor(primitive["attributes"]["POSITION"])
+        assert len(primitive["targets"]) == len(keyframes) - 1
+        for target, frame in enumerate(keyframes):
+            shape = base if target == 0 else base + glb.accessor(primitive["targets"][target - 1]["POSITION"])
+            scale = np.abs(run.vertices[frame, mine]).max()
+            assert np.allclose(shape, run.vertices[frame, mine], rtol=0, atol=4e-7 * scale), (name, frame)
+        # triangles are the organ's own, in local numbering
+        local = glb.accessor(primitive["indices"]).reshape(-1, 3)
+        assert np.array_equal(mine[local], run.organ_faces(organ))
+
+
+def test_normals_are_unit_and_match_an_independent_oracle(run, glb):
+    keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
+    dots = []
+    for organ, name in enumerate(run.organ_name):
+        primitive = glb.json["meshes"][glb.node(str(name))["mesh"]]["primitives"][0]
+        base = glb.accessor(primitive["attributes"]["NORMAL"])
+        assert np.allclose(np.linalg.norm(base, axis=1), 1.0, atol=1e-5)
+        mine = np.flatnonzero(run.vertex_organ == organ)
+        local_faces = np.searchsorted(mine, run.organ_faces(organ))
+        for target, frame in enumerate(keyframes):
+            normal = base if target == 0 else base + glb.accessor(primitive["targets"][target - 1]["NORMAL"])
+            # area-weighted vertex normals built from trimesh's face normals and areas
+            mesh = trimesh.Trimesh(run.vertices[frame, mine].astype(np.float64), local_faces, process=False)
+            summed = trimesh.geometry.index_sparse(len(mine), local_faces) @ (
+                mesh.face_normals * mesh.area_faces[:, None])
+            oracle = summed / np.linalg.norm(summed, axis=1, keepdims=True)
+            normal = normal / np.linalg.norm(normal, axis=1, keepdims=True)
+            dots.append(np.sum(normal * oracle, axis=1))
+    dots = np.concatenate(dots)
+    assert dots.min() > 1 - 1e-5
+
+
+def test_weights_animation_steps_through_keyframes_linearly(run, glb):
+    keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
+    fps = glb.node("ear")["extras"]["frames_per_second"]
+    name = str(run.organ_name[3])
+    index = glb.json["nodes"].index(glb.node(name))
+    sampler = channels_of(glb, index)["weights"]
+    assert sampler["interpolation"] == "LINEAR"
+    times = glb.accessor(sampler["input"])[:, 0]
+    assert np.allclose(times, keyframes / fps)
+    K = len(keyframes)
+    weights = glb.accessor(sampler["output"]).reshape(K, K - 1)
+    for j in range(K):
+        expected = np.zeros(K - 1)
+        if j:
+            expected[j - 1] = 1.0
+        assert np.array_equal(sample(times, weights, times[j], "LINEAR"), expected)
+    # halfway between keyframes 1 and 2 the shape is the mean of the two (linear blending)
+    halfway = sample(times, weights, 0.5 * (times[1] + times[2]), "LINEAR")
+    assert np.allclose(halfway[:2], [0.5, 0.5])
+
+
+def test_emergence_is_a_step_scale_track_matching_present(run, glb):
+    fps = glb.node("ear")["extras"]["frames_per_second"]
+    late = np.flatnonzero(~run.present.all(axis=0))
+    assert late.size, "the synthetic ear must have organs that emerge late"
+    for organ, name in enumerate(run.organ_name):
+        index = glb.json["nodes"].index(glb.node(str(name)))
+        tracks = channels_of(glb, index)
+        node = glb.json["nodes"][index]
+        assert node.get("scale", [1.0] * 3) == ([1.0] * 3 if run.present[0, organ] else [HIDDEN_SCALE] * 3)
+        if organ not in late:
+            assert "scale" not in tracks
+            continue
+        sampler = tracks["scale"]
+        assert sampler["interpolation"] == "STEP"
+        times = glb.accessor(sampler["input"])[:, 0]
+        scales = glb.accessor(sampler["output"])
+        for frame in range(run.n_frames):
+            value = sample(times, scales, frame / fps, "STEP")
+            expected = 1.0 if run.present[frame, organ] else HIDDEN_SCALE
+            assert np.allclose(value, expected, rtol=1e-6), (name, frame)
+
+
+def test_colours_follow_the_run_through_animated_materials(run, glb):
+    assert "KHR_animation_pointer" in glb.json["extensionsUsed"]
+    assert "KHR_animation_pointer" not in glb.json.get("extensionsRequired", [])
+    keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
+    fps = glb.node("ear")["extras"]["frames_per_second"]
+    animation = glb.json["animations"][0]
+    pointer_tracks = {}
+    for channel in animation["channels"]:
+        extension = channel["target"].get("extensions", {}).get("KHR_animation_pointer")
+        if extension:
+            assert channel["target"]["path"] == "pointer" and "node" not in channel["target"]
+            pointer_tracks[extension["pointer"]] = animation["samplers"][channel["sampler"]]
+    assert pointer_tracks
+    for organ, name in enumerate(run.organ_name):
+        material_index = glb.json["meshes"][glb.node(str(name))["mesh"]]["primitives"][0]["material"]
+        material = glb.json["materials"][material_index]
+        first = int(np.argmax(run.present[:, organ]))
+        static = material["pbrMetallicRoughness"]["baseColorFactor"]
+        assert np.allclose(static[:3], run.organ_colour[first, organ]) and static[3] == 1.0
+        sampler = pointer_tracks[f"/materials/{material_index}/pbrMetallicRoughness/baseColorFactor"]
+        times = glb.accessor(sampler["input"])[:, 0]
+        colours = glb.accessor(sampler["output"])
+        for frame in keyframes:
+            value = sample(times, colours, frame / fps, sampler.get("interpolation", "LINEAR"))
+            assert np.allclose(value[:3], run.organ_colour[frame, organ], atol=1e-6)
+    # colours are shared: fewer materials than organs when organs age alike
+    assert len(glb.json["materials"]) < run.n_organs
+
+
+def test_same_run_same_bytes(run):
+    assert build_glb(run, n_keyframes=5) == build_glb(synthetic_ear_run(n_frames=12, n_spikelets=5),
+                                                     n_keyframes=5)
+
+
+def test_single_frame_run_has_no_morphs_and_validates(tmp_path):
+    single = synthetic_ear_run(n_frames=1, n_spikelets=2)
+    path = write_gltf(single, tmp_path / "one.glb")
+    report = validate(path)
+    assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
+    glb = Glb(path.read_bytes())
+    assert all(not mesh["primitives"][0].get("targets") for mesh in glb.json["meshes"])
+
+
+@given(st.integers(1, 200), st.integers(2, 30), st.lists(st.integers(-5, 220), max_size=6))
+def test_keyframe_indices_property(n_frames, n_keyframes, required):
+    keyframes = keyframe_indices(n_frames, n_keyframes, required)
+    assert keyframes[0] == 0 and keyframes[-1] == n_frames - 1
+    assert np.all(np.diff(keyframes) > 0)
+    assert {frame for frame in required if 0 <= frame < n_frames} <= set(keyframes.tolist())
+    assert len(keyframes) <= min(n_frames, n_keyframes + len(required))
+    assert np.array_equal(keyframe_indices(n_frames, None), np.arange(n_frames))
