@@ -1,0 +1,520 @@
+"""Conservative narrow phase: vertex-face and edge-edge continuous collision detection.
+
+Every point moves linearly over the step, ``x(t) = (1 - t) x_t0 + t x_t1``, t in [0, 1].
+A vertex-face query asks whether the moving point comes within ``min_distance`` of the
+moving triangle at some t; an edge-edge query asks the same of two moving segments. The
+answer is *conservative*: a true contact is never reported as a miss, and the reported
+time of impact is never later than the true earliest one. False positives are possible
+(near misses closer than the solver's resolution) and are counted by the tests.
+
+Method
+------
+Provot's test says a contact needs the four points to be coplanar, ``F(t) = 0`` with the
+cubic ``F(t) = ((b - a) x (c - a)) . (p - a)`` (vertex-face) or
+``((a1 - a0) x (b1 - b0)) . (b0 - a0)`` (edge-edge). Plain solvers find the roots of F in
+floating point and then test "inside" at each root; both steps fail in degenerate cases
+(F identically zero for coplanar motion, double roots at grazing contact, parallel edges).
+
+Here the roots are never computed. The time interval is bisected depth first, earliest
+half first, and on each interval T = [t_lo, t_hi] a set of *necessary* conditions for a
+contact at some t in T is evaluated with interval arithmetic; T is discarded only when one
+condition provably fails for every t in T. The first interval that survives to the depth
+limit (width 2**-MAX_DEPTH) gives ``toi = t_lo``; all earlier ones were proved free, so
+``toi`` is a lower bound of the true earliest contact. Conditions, all written in vectors
+relative to one moving point so that a common translation cancels (with w = p - a,
+e1 = b - a, e2 = c - a, n = e1 x e2, wb = p - b, e3 = c - b; and for edges
+A = a1 - a0, B = b1 - b0, w0 = b0 - a0, w1 = b1 - a0, m = A x B; r is the contact offset,
+|r| <= d = min_distance):
+
+- boxes: ``w`` lies in the box of {0, e1, e2} (edges: box of {0, A} meets box of {w0, w1}),
+  both enlarged by d;
+- coplanarity: ``|F| <= d |n|`` (Provot's cubic, enlarged by the thickness);
+- barycentric signs as vectors: a contact ``p = a + alpha e1 + beta e2 + r`` gives
+  ``w x e2 = alpha n + r x e2``, ``w x e1 = -beta n + r x e1`` and
+  ``wb x e3 = -gamma n + r x e3`` with alpha, beta, gamma in [0, 1]; so every component
+  of ``w x e2`` lies in ``[0, 1] n_j +- d |e2|`` and so on. For edges,
+  ``A x w0 = -u m - A x r`` and ``B x w0 = -s m - B x r`` with s, u in [0, 1].
+
+For d = 0 and a single instant these conditions are exact, including the degenerate
+cases: a zero-area triangle (n = 0) forces ``w x e`` = 0, i.e. p on the segment's line,
+and the box condition then places it on the segment; parallel edges (m = 0) need
+``A x w0 = 0`` (collinear lines) and the boxes then decide the overlap. So intervals
+around a true miss are eventually discarded and the only false positives are misses
+closer than what the depth limit and rounding can resolve.
+
+Error bounds
+------------
+Inputs are float64 and exact. Every interval endpoint is the rounded result of a single
+operation (``+``, ``-``, ``*``) on exact floats, so it is within half an ulp,
+``|x| 2**-53``, plus ``2**-1075`` on underflow, of the exact value. After each operation
+the lower endpoint is moved down and the upper one up by ``|x| 2**-50 + 2**-1020``,
+which is more than those errors including the rounding of the widening itself; by
+induction each computed interval contains the exact value of its quantity for every t in
+T (outward-rounded interval arithmetic, emulated with round-to-nearest). The interpolated
+vectors ``v(t) = (1 - t) v_t0 + t v_t1`` use three roundings and are widened by
+``(|v_t0| + |v_t1|) 2**-50 + 2**-1020``; the bisection points t are dyadic, so t and 1 - t
+are exact. Norms are bounded above by the L1 norm. All rejection tests are written as
+``if lower > upper: reject`` so that a NaN (overflow) never rejects. The guarantee holds
+for finite inputs whose degree-3 products do not overflow (|coordinates| < 1e100).
+
+Cost is bounded: at most ``MAX_EVALUATIONS`` interval evaluations a query; a query that
+reaches the budget is reported as a hit at the start of the interval being examined
+(still conservative). Kernels are numba-compiled with ``cache=True``, one signature each.
+"""
+
+from __future__ import annotations
+
+import numba
+import numpy as np
+
+from spica.errors import InputError
+
+__all__ = ["vertex_face_ccd", "edge_edge_ccd", "query_points", "pairs_ccd", "MAX_DEPTH", "MAX_EVALUATIONS"]
+
+#: bisection depth: intervals of width 2**-MAX_DEPTH are reported as contacts
+MAX_DEPTH = 24
+#: interval evaluations allowed per query before it is reported as a (conservative) hit
+MAX_EVALUATIONS = 2048
+
+_REL = 2.0**-50
+_TINY = 2.0**-1020
+
+_jit = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
+_inline = numba.njit(fastmath=False, error_model="numpy")
+
+
+@_inline
+def _down(x):
+    return x - (abs(x) * _REL + _TINY)
+
+
+@_inline
+def _up(x):
+    return x + (abs(x) * _REL + _TINY)
+
+
+@_inline
+def _mul(alo, ahi, blo, bhi):
+    p1 = alo * blo
+    p2 = alo * bhi
+    p3 = ahi * blo
+    p4 = ahi * bhi
+    return _down(min(min(p1, p2), min(p3, p4))), _up(max(max(p1, p2), max(p3, p4)))
+
+
+@_inline
+def _sub(alo, ahi, blo, bhi):
+    return _down(alo - bhi), _up(ahi - blo)
+
+
+@_inline
+def _add(alo, ahi, blo, bhi):
+    return _down(alo + blo), _up(ahi + bhi)
+
+
+@_inline
+def _scale(c, lo, hi):
+    # c >= 0 exact
+    return _down(c * lo), _up(c * hi)
+
+
+@_inline
+def _range(coef, k, degree, c, h, h2, h3):
+    """Enclosure of polynomial k over [c - h, c + h], by its Taylor form at c.
+
+    ``coef[k, i]`` is the interval [lo, hi] of the coefficient of t**i; c, h are dyadic.
+    q(c + s) = q(c) + q'(c) s + q''(c)/2 s**2 + q'''/6 s**3 with s in [-h, h]: the linear
+    and cubic terms range over +-|.| h**k, the quadratic one over [0, h**2] times its
+    coefficient. Near a double root (grazing) this is tight to O(h**2).
+    """
+    q0l, q0h = coef[k, 0, 0], coef[k, 0, 1]
+    q1l, q1h = coef[k, 1, 0], coef[k, 1, 1]
+    if degree == 1:
+        vl, vh = _scale(c, q1l, q1h)
+        vl, vh = _add(vl, vh, q0l, q0h)
+        r = _up(max(abs(q1l), abs(q1h)) * h)
+        return _down(vl - r), _up(vh + r)
+    q2l, q2h = coef[k, 2, 0], coef[k, 2, 1]
+    if degree == 2:
+        # value ((q2 c) + q1) c + q0, slope 2 c q2 + q1, curvature q2
+        al, ah = _scale(c, q2l, q2h)
+        dl, dh = _add(al, ah, al, ah)
+        dl, dh = _add(dl, dh, q1l, q1h)
+        al, ah = _add(al, ah, q1l, q1h)
+        vl, vh = _scale(c, al, ah)
+        vl, vh = _add(vl, vh, q0l, q0h)
+        r = _up(max(abs(dl), abs(dh)) * h)
+        cl, ch = _scale(h2, q2l, q2h)
+        return _down(_down(vl - r) + min(0.0, cl)), _up(_up(vh + r) + max(0.0, ch))
+    q3l, q3h = coef[k, 3, 0], coef[k, 3, 1]
+    # cubic: value Horner; slope (3 q3 c + 2 q2) c + q1; curvature 3 q3 c + q2; q3
+    t3l, t3h = _scale(c, q3l, q3h)
+    u3l, u3h = _add(t3l, t3h, t3l, t3h)
+    u3l, u3h = _add(u3l, u3h, t3l, t3h)
+    kl, kh = _add(u3l, u3h, q2l, q2h)          # 3 q3 c + q2
+    sl, sh = _add(kl, kh, q2l, q2h)            # 3 q3 c + 2 q2
+    sl, sh = _scale(c, sl, sh)
+    sl, sh = _add(sl, sh, q1l, q1h)            # slope
+    vl, vh = _add(t3l, t3h, q2l, q2h)
+    vl, vh = _scale(c, vl, vh)
+    vl, vh = _add(vl, vh, q1l, q1h)
+    vl, vh = _scale(c, vl, vh)
+    vl, vh = _add(vl, vh, q0l, q0h)            # value
+    r = _up(_up(max(abs(sl), abs(sh)) * h) + _up(max(abs(q3l), abs(q3h)) * h3))
+    cl, ch = _scale(h2, kl, kh)
+    return _down(_down(vl - r) + min(0.0, cl)), _up(_up(vh + r) + max(0.0, ch))
+
+
+@_inline
+def _set_linear(coef, k, x0, y0, x1, y1, j):
+    """Polynomial k := component j of (x - y)(t), from exact float end points."""
+    v0 = x0[j] - y0[j]
+    v1 = x1[j] - y1[j]
+    v0l, v0h = _down(v0), _up(v0)
+    sl, sh = _sub(_down(v1), _up(v1), v0l, v0h)
+    coef[k, 0, 0] = v0l
+    coef[k, 0, 1] = v0h
+    coef[k, 1, 0] = sl
+    coef[k, 1, 1] = sh
+    for i in range(2, 4):
+        coef[k, i, 0] = 0.0
+        coef[k, i, 1] = 0.0
+
+
+@_inline
+def _product_into(coef, out, a, b, sign):
+    """Add sign * (poly a) * (poly b), degree-1 factors, into the coefficients of poly out."""
+    for p in range(2):
+        for q in range(2):
+            lo, hi = _mul(coef[a, p, 0], coef[a, p, 1], coef[b, q, 0], coef[b, q, 1])
+            if sign < 0:
+                lo, hi = -hi, -lo
+            lo, hi = _add(coef[out, p + q, 0], coef[out, p + q, 1], lo, hi)
+            coef[out, p + q, 0] = lo
+            coef[out, p + q, 1] = hi
+
+
+@_inline
+def _set_cross(coef, out, a, b, extra, extra_sign):
+    """Polys out..out+2 := (vector a) x (vector b) + extra_sign * (vector extra).
+
+    a, b are the first of 3 consecutive degree-1 polys; extra (if >= 0) the first of 3
+    degree-2 polys.
+    """
+    for j in range(3):
+        k = (j + 1) % 3
+        m = (j + 2) % 3
+        o = out + j
+        for i in range(4):
+            coef[o, i, 0] = 0.0
+            coef[o, i, 1] = 0.0
+        _product_into(coef, o, a + k, b + m, 1.0)
+        _product_into(coef, o, a + m, b + k, -1.0)
+        if extra >= 0:
+            for i in range(3):
+                lo, hi = coef[extra + j, i, 0], coef[extra + j, i, 1]
+                if extra_sign < 0:
+                    lo, hi = -hi, -lo
+                lo, hi = _add(coef[o, i, 0], coef[o, i, 1], lo, hi)
+                coef[o, i, 0] = lo
+                coef[o, i, 1] = hi
+
+
+@_inline
+def _set_dot(coef, out, n, w):
+    """Poly out := (degree-2 vector n) . (degree-1 vector w), a cubic."""
+    for i in range(4):
+        coef[out, i, 0] = 0.0
+        coef[out, i, 1] = 0.0
+    for j in range(3):
+        for p in range(3):
+            for q in range(2):
+                lo, hi = _mul(coef[n + j, p, 0], coef[n + j, p, 1], coef[w + j, q, 0], coef[w + j, q, 1])
+                lo, hi = _add(coef[out, p + q, 0], coef[out, p + q, 1], lo, hi)
+                coef[out, p + q, 0] = lo
+                coef[out, p + q, 1] = hi
+
+
+# polynomial slots (both kinds): box vectors from 0; norm vectors from 3 * n_box;
+# the normal n (or m) at 18-20; Provot's cubic F at 21; conditions (P, Q) from 22
+_NORMAL = 18
+_CUBIC = 21
+_CONDITIONS = 22
+_SLOTS = 40
+
+
+@_inline
+def _setup_vertex_face(coef, p0, a0, b0, c0, p1, a1, b1, c1):
+    for j in range(3):
+        _set_linear(coef, 0 + j, p0, a0, p1, a1, j)    # w = p - a
+        _set_linear(coef, 3 + j, p0, b0, p1, b1, j)    # wb = p - b
+        _set_linear(coef, 6 + j, p0, c0, p1, c1, j)    # wc = p - c
+        _set_linear(coef, 9 + j, c0, a0, c1, a1, j)    # e2 = c - a
+        _set_linear(coef, 12 + j, b0, a0, b1, a1, j)   # e1 = b - a
+        _set_linear(coef, 15 + j, c0, b0, c1, b1, j)   # e3 = c - b
+    _set_cross(coef, _NORMAL, 12, 9, -1, 1.0)                    # n = e1 x e2
+    _set_dot(coef, _CUBIC, _NORMAL, 0)                           # F = n . w
+    # P = (w x e2)_j, (w x e1)_j, (wb x e3)_j; Q = P - n_j, P + n_j, P + n_j
+    _set_cross(coef, _CONDITIONS + 0, 0, 9, -1, 1.0)
+    _set_cross(coef, _CONDITIONS + 3, 0, 9, _NORMAL, -1.0)
+    _set_cross(coef, _CONDITIONS + 6, 0, 12, -1, 1.0)
+    _set_cross(coef, _CONDITIONS + 9, 0, 12, _NORMAL, 1.0)
+    _set_cross(coef, _CONDITIONS + 12, 3, 15, -1, 1.0)
+    _set_cross(coef, _CONDITIONS + 15, 3, 15, _NORMAL, 1.0)
+
+
+@_inline
+def _setup_edge_edge(coef, a0_t0, a1_t0, b0_t0, b1_t0, a0_t1, a1_t1, b0_t1, b1_t1):
+    for j in range(3):
+        _set_linear(coef, 0 + j, b0_t0, a0_t0, b0_t1, a0_t1, j)   # w0 = b0 - a0
+        _set_linear(coef, 3 + j, b1_t0, a0_t0, b1_t1, a0_t1, j)   # w1 = b1 - a0
+        _set_linear(coef, 6 + j, b0_t0, a1_t0, b0_t1, a1_t1, j)   # w2 = b0 - a1
+        _set_linear(coef, 9 + j, b1_t0, a1_t0, b1_t1, a1_t1, j)   # w3 = b1 - a1
+        _set_linear(coef, 12 + j, a1_t0, a0_t0, a1_t1, a0_t1, j)  # A = a1 - a0
+        _set_linear(coef, 15 + j, b1_t0, b0_t0, b1_t1, b0_t1, j)  # B = b1 - b0
+    _set_cross(coef, _NORMAL, 12, 15, -1, 1.0)                    # m = A x B
+    _set_dot(coef, _CUBIC, _NORMAL, 0)                            # F = m . w0
+    # P = (A x w0)_j, Q = P + m_j; then the same for B x w0
+    _set_cross(coef, _CONDITIONS + 0, 12, 0, -1, 1.0)
+    _set_cross(coef, _CONDITIONS + 3, 12, 0, _NORMAL, 1.0)
+    _set_cross(coef, _CONDITIONS + 6, 15, 0, -1, 1.0)
+    _set_cross(coef, _CONDITIONS + 9, 15, 0, _NORMAL, 1.0)
+
+
+@_inline
+def _norm_slack(coef, first, degree, d, c, h, h2, h3):
+    """Upper bound of d * |v(t)| over the interval, v = polys first..first+2 (L1 norm)."""
+    if d == 0.0:
+        return 0.0
+    total = 0.0
+    for j in range(3):
+        lo, hi = _range(coef, first + j, degree, c, h, h2, h3)
+        total = _up(total + max(abs(lo), abs(hi)))
+    return _up(d * total)
+
+
+@_inline
+def _maybe(coef, n_box, n_conditions, d, c, h):
+    """False when the conditions prove there is no contact for t in [c - h, c + h]."""
+    h2 = h * h
+    h3 = h2 * h
+    # boxes: some coordinate with every (point - corner) difference beyond +-d
+    for j in range(3):
+        above = True
+        below = True
+        for q in range(n_box):
+            lo, hi = _range(coef, 3 * q + j, 1, c, h, h2, h3)
+            if not lo > d:
+                above = False
+            if not hi < -d:
+                below = False
+            if not (above or below):
+                break
+        if above or below:
+            return False
+    # Provot's coplanarity cubic, enlarged by the thickness
+    slack = _norm_slack(coef, _NORMAL, 2, d, c, h, h2, h3)
+    lo, hi = _range(coef, _CUBIC, 3, c, h, h2, h3)
+    if lo > slack or hi < -slack:
+        return False
+    # barycentric (or segment-parameter) sign conditions, component by component
+    for i in range(n_conditions):
+        slack = _norm_slack(coef, 3 * n_box + 3 * i, 1, d, c, h, h2, h3)
+        base = _CONDITIONS + 6 * i
+        for j in range(3):
+            lo, hi = _range(coef, base + j, 2, c, h, h2, h3)
+            if lo > slack:
+                lo_q, hi_q = _range(coef, base + 3 + j, 2, c, h, h2, h3)
+                if lo_q > slack:
+                    return False
+            elif hi < -slack:
+                lo_q, hi_q = _range(coef, base + 3 + j, 2, c, h, h2, h3)
+                if hi_q < -slack:
+                    return False
+    return True
+
+
+@_inline
+def _search(coef, n_box, n_conditions, d):
+    """Depth-first bisection of [0, 1], earliest half first; returns (toi or inf, evaluations).
+
+    Stackless: the current interval is [index, index + 1] * 2**-level.
+    """
+    level = 0
+    index = 0
+    evaluations = 0
+    while True:
+        h = 2.0 ** (-level - 1)
+        c = (2 * index + 1) * h
+        evaluations += 1
+        if _maybe(coef, n_box, n_conditions, d, c, h):
+            if level >= MAX_DEPTH or evaluations >= MAX_EVALUATIONS:
+                return c - h, evaluations
+            level += 1
+            index *= 2
+            continue
+        while index & 1:
+            index >>= 1
+            level -= 1
+        if level == 0:
+            return np.inf, evaluations
+        index += 1
+
+
+@_jit
+def _query_kernel(kind, points, d, toi, evaluations):
+    """Run queries given as (8, N, 3) points: the row order of the public functions."""
+    coef = np.empty((_SLOTS, 4, 2))
+    for i in range(points.shape[1]):
+        if kind == 0:
+            _setup_vertex_face(coef, points[0, i], points[1, i], points[2, i], points[3, i],
+                               points[4, i], points[5, i], points[6, i], points[7, i])
+            toi[i], evaluations[i] = _search(coef, 3, 3, d)
+        else:
+            _setup_edge_edge(coef, points[0, i], points[1, i], points[2, i], points[3, i],
+                             points[4, i], points[5, i], points[6, i], points[7, i])
+            toi[i], evaluations[i] = _search(coef, 4, 2, d)
+
+
+@_jit
+def _pairs_kernel(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations):
+    """Run queries on mesh pairs: rows of 4 vertex indices (p, a, b, c) or (a0, a1, b0, b1)."""
+    coef = np.empty((_SLOTS, 4, 2))
+    for i in range(pairs.shape[0]):
+        i0 = pairs[i, 0]
+        i1 = pairs[i, 1]
+        i2 = pairs[i, 2]
+        i3 = pairs[i, 3]
+        if kind == 0:
+            _setup_vertex_face(coef, vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3],
+                               vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3])
+            toi[i], evaluations[i] = _search(coef, 3, 3, d)
+        else:
+            _setup_edge_edge(coef, vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3],
+                             vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3])
+            toi[i], evaluations[i] = _search(coef, 4, 2, d)
+
+
+def _stack_points(arguments, names):
+    arrays = [np.asarray(a, dtype=np.float64) for a in arguments]
+    shape = arrays[0].shape
+    for name, array in zip(names, arrays):
+        if array.shape != shape or array.ndim not in (1, 2) or array.shape[-1] != 3:
+            raise InputError(f"expected (N, 3) or (3,) float64 like {names[0]} "
+                             f"with shape {shape}, got shape {array.shape}", parameter=name)
+    points = np.ascontiguousarray(np.stack([a.reshape(-1, 3) for a in arrays]))
+    if not np.isfinite(points).all():
+        bad = names[int(np.nonzero(~np.isfinite(points).reshape(8, -1).all(axis=1))[0][0])]
+        raise InputError("coordinates must be finite", parameter=bad)
+    return points
+
+
+def _check_distance(min_distance):
+    d = float(min_distance)
+    if not (np.isfinite(d) and d >= 0.0):
+        raise InputError(f"expected a finite number >= 0, got {min_distance!r}",
+                         parameter="min_distance")
+    return d
+
+
+def _run(kind, arguments, names, min_distance):
+    d = _check_distance(min_distance)
+    points = _stack_points(arguments, names)
+    toi, _ = query_points("vf" if kind == 0 else "ee", points, d)
+    return np.isfinite(toi), toi
+
+
+def query_points(kind: str, points: np.ndarray, min_distance: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+    """Narrow phase on stacked, already validated queries.
+
+    Parameters
+    ----------
+    kind : {"vf", "ee"}
+    points : (8, N, 3) float64
+        The 8 arguments of :func:`vertex_face_ccd` or :func:`edge_edge_ccd`, stacked.
+    min_distance : float
+
+    Returns
+    -------
+    toi : (N,) float64
+        Conservative earliest contact time, inf where there is none.
+    evaluations : (N,) int64
+        Interval evaluations spent on each query (a cost measure for benchmarks).
+    """
+    points = np.ascontiguousarray(points, dtype=np.float64)
+    toi = np.empty(points.shape[1])
+    evaluations = np.empty(points.shape[1], dtype=np.int64)
+    _query_kernel(0 if kind == "vf" else 1, points, float(min_distance), toi, evaluations)
+    return toi, evaluations
+
+
+_VF_NAMES = ("p_t0", "a_t0", "b_t0", "c_t0", "p_t1", "a_t1", "b_t1", "c_t1")
+_EE_NAMES = ("ea0_t0", "ea1_t0", "eb0_t0", "eb1_t0", "ea0_t1", "ea1_t1", "eb0_t1", "eb1_t1")
+
+
+def vertex_face_ccd(p_t0, a_t0, b_t0, c_t0, p_t1, a_t1, b_t1, c_t1, *, min_distance=0.0):
+    """Conservative continuous collision test of moving points against moving triangles.
+
+    Parameters
+    ----------
+    p_t0, a_t0, b_t0, c_t0 : (N, 3) or (3,) float64
+        The point and the triangle's corners at t = 0.
+    p_t1, a_t1, b_t1, c_t1 : (N, 3) or (3,) float64
+        The same at t = 1; every point moves linearly in between.
+    min_distance : float, default 0.0
+        Contact thickness: a distance at or below it counts as a contact.
+
+    Returns
+    -------
+    hit : (N,) bool
+        True where a contact is possible (never False for a true contact).
+    toi : (N,) float64
+        A lower bound of the earliest contact time in [0, 1]; inf where ``hit`` is False.
+    """
+    return _run(0, (p_t0, a_t0, b_t0, c_t0, p_t1, a_t1, b_t1, c_t1), _VF_NAMES, min_distance)
+
+
+def edge_edge_ccd(ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1, *, min_distance=0.0):
+    """Conservative continuous collision test of moving segments against moving segments.
+
+    Parameters
+    ----------
+    ea0_t0, ea1_t0, eb0_t0, eb1_t0 : (N, 3) or (3,) float64
+        End points of edge a and edge b at t = 0.
+    ea0_t1, ea1_t1, eb0_t1, eb1_t1 : (N, 3) or (3,) float64
+        The same at t = 1; every point moves linearly in between.
+    min_distance : float, default 0.0
+        Contact thickness: a distance at or below it counts as a contact.
+
+    Returns
+    -------
+    hit : (N,) bool
+        True where a contact is possible (never False for a true contact).
+    toi : (N,) float64
+        A lower bound of the earliest contact time in [0, 1]; inf where ``hit`` is False.
+    """
+    return _run(1, (ea0_t0, ea1_t0, eb0_t0, eb1_t0, ea0_t1, ea1_t1, eb0_t1, eb1_t1), _EE_NAMES, min_distance)
+
+
+def pairs_ccd(kind: str, vertices_t0, vertices_t1, pairs, min_distance=0.0) -> np.ndarray:
+    """Narrow phase on index rows of one mesh (used by :mod:`spica.ccd.detection`).
+
+    Parameters
+    ----------
+    kind : {"vf", "ee"}
+    vertices_t0, vertices_t1 : (n, 3) float64, C-contiguous
+    pairs : (P, 4) int64
+        ``(vertex, a, b, c)`` rows for "vf", ``(a0, a1, b0, b1)`` rows for "ee".
+    min_distance : float
+
+    Returns
+    -------
+    toi : (P,) float64
+        Conservative earliest contact time, inf where there is none.
+    """
+    toi = np.empty(len(pairs))
+    evaluations = np.empty(len(pairs), dtype=np.int64)
+    if len(pairs):
+        _pairs_kernel(0 if kind == "vf" else 1, vertices_t0, vertices_t1,
+                      np.ascontiguousarray(pairs, dtype=np.int64), float(min_distance), toi, evaluations)
+    return toi
