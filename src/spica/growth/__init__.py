@@ -1,0 +1,8 @@
+"""Growth: key poses of organ templates and their rotation-minimizing interpolation."""
+
+from spica.growth.interpolate import (DEFAULT_MAX_TURN_DEGREES, Interpolator, interpolate_control_net,
+                                      interpolate_patches)
+from spica.growth.tree import ControlTree, patch_tree, polyline_tree
+
+__all__ = ["interpolate_control_net", "interpolate_patches", "Interpolator", "ControlTree", "polyline_tree",
+           "patch_tree", "DEFAULT_MAX_TURN_DEGREES"]
