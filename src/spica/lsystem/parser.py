@@ -1,0 +1,594 @@
+"""The L-system model language: statements, module lists, productions.
+
+A model is plain text (see the package documentation for the full syntax)::
+
+    # comment                              everything after '#' on a line
+    define LENGTH = 4.5                    a constant
+    extern N = 20                          a parameter: a constant the caller may override
+    functions: growth.fset                 graphically defined functions, for func(NAME, x)
+    ignore: + - /                          modules skipped by context matching
+    angle: 25.7                            default angle of + - & ^ / \\ (degrees)
+    Axiom: B(2) A(4, 4)
+    derivation length: 5
+    production:                            (optional: productions come first by default)
+    A(x, y) : y <= 3 --> A(x * 2, x + y)
+    b < a --> b                            context: left < predecessor > right
+    F --> F[+F]F[-F]F : 0.33               stochastic: a probability in (0, 1]
+    decomposition:
+    maximum depth: 4
+    ...
+    homomorphism:                          (or interpretation:)
+    ...
+    endlsystem                             anything after it is ignored
+
+Statements start at the beginning of a line (or at the indentation of the block); a line
+indented deeper continues the statement above it.
+"""
+
+from __future__ import annotations
+
+import math
+import numbers
+import re
+from dataclasses import dataclass
+from pathlib import Path
+from typing import Callable, Mapping
+
+from spica.lsystem.expressions import Evaluator, Scope, parse_expression
+from spica.lsystem.modules import Module, turtle_arity
+from spica.lsystem.source import LSystemError, Scanner, Source, Statement, did_you_mean, split_statements
+
+__all__ = ["Model", "Production", "PatternModule", "SuccessorModule", "parse_model",
+           "load_function_file", "MAX_DERIVATION_LENGTH"]
+
+#: the largest derivation length a model may ask for
+MAX_DERIVATION_LENGTH = 100_000
+
+_SYMBOLS = "+-&^/\\|[]!;%"
+
+
+@dataclass(frozen=True, eq=False)
+class PatternModule:
+    """A module of a predecessor or context: its name and number of formal parameters."""
+
+    name: str
+    arity: int
+
+
+@dataclass(frozen=True, eq=False)
+class SuccessorModule:
+    """A module of a successor or of the axiom.
+
+    Attributes
+    ----------
+    name : str
+        Module name.
+    arguments : tuple of callable
+        One evaluator per parameter, ``evaluate(environment) -> float``.
+    fixed : Module or None
+        The module itself when every parameter is constant.
+    line, column : int
+        Where it was written.
+    """
+
+    name: str
+    arguments: tuple[Evaluator, ...]
+    fixed: Module | None
+    line: int
+    column: int
+
+
+@dataclass(frozen=True, eq=False)
+class Production:
+    """One rule ``left < predecessor > right : condition --> successor : probability``.
+
+    Attributes
+    ----------
+    section : str
+        ``"production"``, ``"decomposition"`` or ``"homomorphism"``.
+    predecessor : str
+        Name of the module rewritten.
+    arity : int
+        Its number of parameters.
+    left, right : tuple of PatternModule
+        Context (brackets may appear in ``right``).
+    condition : callable or None
+        ``condition(environment) -> float``, true when non-zero; None means always.
+    successor : tuple of SuccessorModule
+        The modules produced.
+    fixed_successor : tuple of Module or None
+        The successor when it is entirely constant.
+    probability : callable or None
+        Weight of this production among the stochastic productions of its predecessor.
+    inherit : int
+        Index in the successor of the module that keeps the predecessor's id (the first one
+        with the predecessor's name), -1 for none.
+    statement : Statement
+        The source text, for error messages.
+    probability_offset : int
+        Offset of the probability in the statement.
+    """
+
+    section: str
+    predecessor: str
+    arity: int
+    left: tuple[PatternModule, ...]
+    right: tuple[PatternModule, ...]
+    condition: Evaluator | None
+    successor: tuple[SuccessorModule, ...]
+    fixed_successor: tuple[Module, ...] | None
+    probability: Evaluator | None
+    inherit: int
+    statement: Statement
+    probability_offset: int
+
+    @property
+    def line(self) -> int:
+        """Line of the production in its file."""
+        return self.statement.lines[0]
+
+    def error(self, message: str, offset: int = 0) -> LSystemError:
+        """An :class:`LSystemError` pointing into this production."""
+        return self.statement.error(message, offset)
+
+
+@dataclass(frozen=True, eq=False)
+class Model:
+    """A parsed model file.
+
+    Attributes
+    ----------
+    source : Source
+        The text.
+    axiom : tuple of SuccessorModule
+        The initial string.
+    derivation_length : int
+        Default number of derivation steps.
+    productions, decompositions, homomorphisms : tuple of Production
+        The rules of each section, in file order.
+    decomposition_depth, homomorphism_depth : int
+        ``maximum depth`` of the recursive sections.
+    ignore : frozenset of str or None
+        Modules that context matching skips.
+    consider : frozenset of str or None
+        If given, the only modules context matching sees (brackets always count).
+    angle : float
+        Default turning angle in degrees.
+    constants : dict
+        Every ``define`` and ``extern`` value, by name.
+    parameters : dict
+        The ``extern`` parameters and their values (after overrides), by name.
+    functions : dict
+        Graphically defined functions by name.
+    """
+
+    source: Source
+    axiom: tuple[SuccessorModule, ...]
+    derivation_length: int
+    productions: tuple[Production, ...]
+    decompositions: tuple[Production, ...]
+    homomorphisms: tuple[Production, ...]
+    decomposition_depth: int
+    homomorphism_depth: int
+    ignore: frozenset[str] | None
+    consider: frozenset[str] | None
+    angle: float
+    constants: dict[str, float]
+    parameters: dict[str, float]
+    functions: dict[str, Callable[[float], float]]
+
+
+def load_function_file(path: Path) -> dict[str, Callable[[float], float]]:
+    """Load a ``.func`` or ``.fset`` file through :func:`spica.surfaces.functions.load_functions`."""
+    from spica.surfaces.functions import load_functions
+
+    return dict(load_functions(path))
+
+
+_DIRECTIVE = re.compile(r"\s*([A-Za-z][A-Za-z ]*?)\s*:", re.ASCII)
+_DEFINITION = re.compile(r"\s*(define|extern)\b", re.ASCII)
+_SECTIONS = {"production": "production", "productions": "production",
+             "decomposition": "decomposition", "homomorphism": "homomorphism",
+             "interpretation": "homomorphism"}
+
+
+def _check_parameter_value(name: str, value: object, source: Source) -> float:
+    if isinstance(value, bool) or not isinstance(value, numbers.Real):
+        raise LSystemError(f"expected a real number, got {value!r}", path=source.path, parameter=name)
+    value = float(value)
+    if not math.isfinite(value):
+        raise LSystemError(f"expected a finite number, got {value!r}", path=source.path, parameter=name)
+    return value
+
+
+class _ModelParser:
+    def __init__(self, source: Source, parameters: Mapping[str, object],
+                 functions: Mapping[str, Callable[[float], float]], base_directory: Path) -> None:
+        self.source = source
+        self.overrides = {name: _check_parameter_value(name, value, source)
+                          for name, value in parameters.items()}
+        self.given_functions = dict(functions)
+        self.functions: dict[str, Callable[[float], float]] = dict(functions)
+        self.base_directory = base_directory
+        self.constants: dict[str, float] = {}
+        self.parameters: dict[str, float] = {}
+        self.axiom: tuple[SuccessorModule, ...] | None = None
+        self.derivation_length: int | None = None
+        self.rules: dict[str, list[Production]] = {name: [] for name in ("production", "decomposition",
+                                                                          "homomorphism")}
+        self.depth = {"decomposition": 1, "homomorphism": 1}
+        self.ignore: frozenset[str] | None = None
+        self.consider: frozenset[str] | None = None
+        self.angle = 90.0
+        self.section = "production"
+        self.uses: list[tuple[SuccessorModule, Statement]] = []
+
+    # -- top level ----------------------------------------------------------------------------
+    def parse(self) -> Model:
+        for statement in split_statements(self.source):
+            if self.statement(statement) == "end":
+                break
+        unknown = sorted(set(self.overrides) - set(self.parameters))
+        if unknown:
+            name = unknown[0]
+            declared = ", ".join(sorted(self.parameters)) or "none"
+            raise LSystemError(f"unknown parameter{did_you_mean(name, self.parameters)} "
+                               f"(the model declares: {declared})", path=self.source.path, parameter=name)
+        if self.axiom is None:
+            raise self.source.error("the model has no 'Axiom:'; expected a line such as 'Axiom: A'",
+                                    len(self.source.lines) or None, 1 if self.source.lines else None)
+        self._check_arities()
+        return Model(
+            source=self.source, axiom=self.axiom,
+            derivation_length=0 if self.derivation_length is None else self.derivation_length,
+            productions=tuple(self.rules["production"]), decompositions=tuple(self.rules["decomposition"]),
+            homomorphisms=tuple(self.rules["homomorphism"]),
+            decomposition_depth=self.depth["decomposition"], homomorphism_depth=self.depth["homomorphism"],
+            ignore=self.ignore, consider=self.consider, angle=self.angle, constants=dict(self.constants),
+            parameters=dict(self.parameters), functions=dict(self.functions))
+
+    def statement(self, statement: Statement) -> str | None:
+        text = statement.text
+        if "-->" in text:
+            self.production(statement)
+            return None
+        definition = _DEFINITION.match(text)
+        if definition:
+            self.definition(statement, definition.group(1), definition.end())
+            return None
+        stripped = text.strip().lower()
+        if stripped == "endlsystem":
+            return "end"
+        header = stripped.rstrip(":").strip()
+        if header in _SECTIONS:
+            self.section = _SECTIONS[header]
+            return None
+        directive = _DIRECTIVE.match(text)
+        if directive is None:
+            scanner = Scanner(statement)
+            raise scanner.error("expected a production 'predecessor --> successor' or a directive "
+                                "such as 'Axiom:', found no '-->'")
+        self.directive(statement, " ".join(directive.group(1).lower().split()), directive.end())
+        return None
+
+    def directive(self, statement: Statement, keyword: str, offset: int) -> None:
+        scanner = Scanner(statement, offset)
+        if keyword == "axiom":
+            if self.axiom is not None:
+                raise scanner.error("a second 'Axiom:'; a model has one axiom", 0)
+            modules = self.modules(scanner, Scope({}, self.constants, self.functions), successor=True)
+            self._end(scanner, "the end of the axiom")
+            self.axiom = modules
+        elif keyword == "derivation length":
+            value = self.constant(scanner, "the derivation length")
+            if not (value == math.floor(value) and 0 <= value <= MAX_DERIVATION_LENGTH):
+                raise scanner.error(f"expected a whole number of steps from 0 to {MAX_DERIVATION_LENGTH}, "
+                                    f"got {value:g}", offset)
+            self.derivation_length = int(value)
+        elif keyword == "angle":
+            self.angle = self.constant(scanner, "the angle")
+        elif keyword == "maximum depth":
+            if self.section == "production":
+                raise scanner.error("'maximum depth' belongs in a decomposition or homomorphism section", 0)
+            value = self.constant(scanner, "the maximum depth")
+            if not (value == math.floor(value) and 1 <= value <= 10_000):
+                raise scanner.error(f"expected a whole number from 1 to 10000, got {value:g}", offset)
+            self.depth[self.section] = int(value)
+        elif keyword in ("ignore", "consider"):
+            names = self.name_list(scanner)
+            if keyword == "ignore":
+                self.ignore = frozenset(names) | (self.ignore or frozenset())
+            else:
+                self.consider = frozenset(names) | (self.consider or frozenset())
+        elif keyword in ("functions", "function", "function set"):
+            self.function_file(statement, offset)
+        elif keyword == "lsystem":
+            pass
+        else:
+            known = ["Axiom", "derivation length", "angle", "maximum depth", "ignore", "consider",
+                     "functions", "Lsystem"]
+            raise scanner.error(f"unknown directive {keyword!r}{did_you_mean(keyword, [k.lower() for k in known])}"
+                                f"; expected one of: {', '.join(known)}", 0)
+
+    def _end(self, scanner: Scanner, what: str) -> None:
+        if not scanner.at_end():
+            raise scanner.error(f"expected {what}, found {scanner.describe()}")
+
+    def constant(self, scanner: Scanner, what: str) -> float:
+        scope = Scope({}, self.constants, self.functions, allow_random=False)
+        expression = parse_expression(scanner, scope)
+        self._end(scanner, f"the end of {what}")
+        assert expression.constant is not None  # no variables and no random draws in this scope
+        return expression.constant
+
+    def definition(self, statement: Statement, kind: str, offset: int) -> None:
+        scanner = Scanner(statement, offset)
+        name_offset = (scanner.skip_space(), scanner.offset)[1]
+        name = scanner.identifier()
+        if name is None:
+            raise scanner.error(f"expected a name after '{kind}': {kind} NAME = value")
+        if name in self.constants:
+            raise scanner.error(f"{name!r} is already defined", name_offset)
+        scanner.expect("=", f"'=' after the name: {kind} {name} = value")
+        value = self.constant(scanner, f"the value of {name}")
+        if kind == "extern":
+            value = self.overrides.get(name, value)
+            self.parameters[name] = value
+        self.constants[name] = value
+
+    def name_list(self, scanner: Scanner) -> list[str]:
+        names = []
+        while not scanner.at_end():
+            offset = scanner.offset
+            name = self.module_name(scanner)
+            if name in ("[", "]"):
+                raise scanner.error("brackets always delimit branches; they cannot be ignored", offset)
+            names.append(name)
+        return names
+
+    def function_file(self, statement: Statement, offset: int) -> None:
+        text = statement.text[offset:].strip()
+        if not text:
+            raise statement.error("expected a file name: functions: NAME.fset", offset)
+        path = Path(text)
+        if not path.is_absolute():
+            path = self.base_directory / path
+        position = statement.text.index(text, offset)
+        if not path.is_file():
+            raise statement.error(f"function file not found: {path}", position)
+        try:
+            loaded = load_function_file(path)
+        except LSystemError:
+            raise
+        except ImportError as error:
+            raise statement.error(f"cannot load function files ({error})", position) from None
+        except (ValueError, OSError) as error:
+            raise statement.error(f"cannot read function file {path}: {error}", position) from None
+        for name, function in loaded.items():
+            if name not in self.given_functions:  # functions given from Python take precedence
+                self.functions[name] = function
+
+    # -- modules ----------------------------------------------------------------------------------
+    def module_name(self, scanner: Scanner) -> str:
+        scanner.skip_space()
+        offset = scanner.offset
+        character = scanner.text[offset:offset + 1]
+        if character in ("~", "@"):
+            scanner.offset += 1
+            if scanner.text[scanner.offset:scanner.offset + 1].isspace():
+                raise scanner.error(f"expected a name right after {character!r}", offset + 1)
+            name = scanner.identifier()
+            if name is None:
+                raise scanner.error(f"expected a name after {character!r}: "
+                                    + ("~name(scale)" if character == "~" else "@Gs, @Ts(e), ..."), offset + 1)
+            return character + name
+        if character and character in _SYMBOLS:
+            scanner.offset += 1
+            return character
+        name = scanner.identifier()
+        if name is None:
+            raise scanner.error(f"expected a module (a name or a turtle symbol), found {scanner.describe()}")
+        return name
+
+    def modules(self, scanner: Scanner, scope: Scope, *, successor: bool,
+                stop: str = ":") -> tuple[SuccessorModule, ...]:
+        """Parse a successor or axiom up to ``stop`` (or the end)."""
+        result: list[SuccessorModule] = []
+        if scanner.peek(1) == "*":
+            star = scanner.offset
+            scanner.take("*")
+            if not (scanner.at_end() or scanner.peek(1) in stop):
+                raise scanner.error("'*' (the empty successor) must stand alone", star)
+            return ()
+        while not scanner.at_end() and scanner.peek(1) not in stop:
+            offset = scanner.offset
+            name = self.module_name(scanner)
+            arguments: list = []
+            if scanner.peek(1) == "(":
+                if name in ("[", "]"):
+                    raise scanner.error("brackets take no parameters")
+                scanner.take("(")
+                if not scanner.take(")"):
+                    while True:
+                        arguments.append(parse_expression(scanner, scope))
+                        if scanner.take(")"):
+                            break
+                        scanner.expect(",", "',' or ')' in the parameter list")
+            self._check_turtle(scanner, name, len(arguments), offset)
+            line, column = scanner.statement.position(offset)
+            fixed = None
+            if all(argument.constant is not None for argument in arguments):
+                fixed = Module(name, tuple(argument.constant for argument in arguments))
+            module = SuccessorModule(name, tuple(argument.evaluate for argument in arguments), fixed,
+                                     line, column)
+            self.uses.append((module, scanner.statement))
+            result.append(module)
+        return tuple(result)
+
+    def _check_turtle(self, scanner: Scanner, name: str, count: int, offset: int) -> None:
+        try:
+            accepted = turtle_arity(name)
+        except KeyError:
+            from spica.lsystem.modules import TURTLE_MODULES
+            known = [known_name for known_name in TURTLE_MODULES if known_name.startswith("@")]
+            raise scanner.error(f"unknown turtle module {name!r}{did_you_mean(name, known)}; the '@' names "
+                                f"are reserved for: {', '.join(known)}, @Gs_<type>, @Set_<key>", offset) from None
+        if accepted is not None and count not in accepted:
+            wanted = " or ".join(str(number) for number in accepted)
+            raise scanner.error(f"turtle module {name!r} takes {wanted} parameter(s), got {count}", offset)
+
+    def patterns(self, scanner: Scanner, variables: dict[str, int], *,
+                 allow_brackets: bool) -> tuple[PatternModule, ...]:
+        """Parse predecessor or context modules with formal parameters, up to < > : or the end."""
+        result = []
+        while not scanner.at_end() and scanner.peek(1) not in "<>:":
+            offset = scanner.offset
+            name = self.module_name(scanner)
+            if name in ("[", "]") and not allow_brackets:
+                raise scanner.error("brackets are only allowed in a right context", offset)
+            if name == "%":
+                raise scanner.error("the cut symbol '%' cannot be matched", offset)
+            arity = 0
+            if scanner.peek(1) == "(":
+                if name in ("[", "]"):
+                    raise scanner.error("brackets take no parameters")
+                scanner.take("(")
+                while True:
+                    formal_offset = (scanner.skip_space(), scanner.offset)[1]
+                    formal = scanner.identifier()
+                    if formal is None:
+                        raise scanner.error("expected a formal parameter name")
+                    if formal in variables:
+                        raise scanner.error(f"formal parameter {formal!r} appears twice in this production",
+                                            formal_offset)
+                    variables[formal] = len(variables) + 1
+                    arity += 1
+                    if scanner.take(")"):
+                        break
+                    scanner.expect(",", "',' or ')' in the formal parameters")
+            result.append(PatternModule(name, arity))
+        return tuple(result)
+
+    # -- productions -------------------------------------------------------------------------
+    def production(self, statement: Statement) -> None:
+        text = statement.text
+        arrow = text.index("-->")
+        if "-->" in text[arrow + 3:]:
+            raise statement.error("a second '-->' in this production (a new production must start "
+                                  "at the beginning of a line)", text.index("-->", arrow + 3))
+        scanner = Scanner(statement, 0, arrow)
+        variables: dict[str, int] = {}
+        scanner.skip_space()
+        first_offset = scanner.offset
+        first = self.patterns(scanner, variables, allow_brackets=False)
+        left: tuple[PatternModule, ...] = ()
+        right: tuple[PatternModule, ...] = ()
+        predecessor_offset = first_offset
+        if scanner.take("<"):
+            if not first:
+                raise scanner.error("expected a left context before '<'", first_offset)
+            left = first
+            scanner.skip_space()
+            predecessor_offset = scanner.offset
+            first = self.patterns(scanner, variables, allow_brackets=False)
+        if len(first) != 1:
+            what = "nothing" if not first else f"{len(first)} modules"
+            raise scanner.error(f"expected one predecessor module, found {what} (use 'left < module > right' "
+                                "for context)", predecessor_offset)
+        (predecessor,) = first
+        if predecessor.name in ("[", "]"):
+            raise scanner.error("brackets cannot be rewritten", predecessor_offset)
+        if scanner.take(">"):
+            right = self.patterns(scanner, variables, allow_brackets=True)
+            if not right:
+                raise scanner.error("expected a right context after '>'")
+            depth = 0
+            for module in right:
+                depth += {"[": 1, "]": -1}.get(module.name, 0)
+                if depth < 0:
+                    raise scanner.error("unbalanced ']' in the right context")
+        if (left or right) and self.section != "production":
+            raise scanner.error(f"context is not supported in {self.section} rules", first_offset)
+        scope = Scope(variables, self.constants, self.functions)
+        condition = None
+        if scanner.take(":"):
+            if scanner.take("*"):
+                pass
+            else:
+                expression = parse_expression(scanner, scope)
+                condition = expression.evaluate
+                if expression.constant is not None:
+                    value = expression.constant
+                    condition = None if value != 0.0 else (lambda environment: 0.0)
+        if not scanner.at_end():
+            raise scanner.error(f"expected ':' and a condition, or '-->', found {scanner.describe()}")
+        scanner = Scanner(statement, arrow + 3)
+        successor = self.modules(scanner, scope, successor=True)
+        probability = None
+        probability_offset = 0
+        if scanner.take(":"):
+            scanner.skip_space()
+            probability_offset = scanner.offset
+            expression = parse_expression(scanner, scope)
+            if expression.constant is not None and not 0.0 < expression.constant <= 1.0:
+                raise scanner.error(f"expected a probability in (0, 1], got {expression.constant:g}",
+                                    probability_offset)
+            probability = expression.evaluate
+        if not scanner.at_end():
+            raise scanner.error(f"expected the end of the production, found {scanner.describe()}")
+        fixed = None
+        if all(module.fixed is not None for module in successor):
+            fixed = tuple(module.fixed for module in successor)
+        inherit = next((index for index, module in enumerate(successor)
+                        if module.name == predecessor.name), -1)
+        self.rules[self.section].append(Production(
+            section=self.section, predecessor=predecessor.name, arity=predecessor.arity, left=left,
+            right=right, condition=condition, successor=successor, fixed_successor=fixed,
+            probability=probability, inherit=inherit, statement=statement,
+            probability_offset=probability_offset))
+
+    def _check_arities(self) -> None:
+        """A module that has rules must be written with a parameter count some rule accepts."""
+        arities: dict[str, dict[int, int]] = {}
+        for section in self.rules.values():
+            for rule in section:
+                arities.setdefault(rule.predecessor, {}).setdefault(rule.arity, rule.line)
+        for module, statement in self.uses:
+            accepted = arities.get(module.name)
+            if accepted is None or len(module.arguments) in accepted:
+                continue
+            if turtle_arity(module.name) is not None:
+                continue
+            count, line = next(iter(accepted.items()))
+            raise self.source.error(
+                f"{module.name} has {len(module.arguments)} parameter(s) here, but its rules take "
+                f"{' or '.join(str(number) for number in sorted(accepted))} (rule at line {line})",
+                module.line, module.column)
+
+
+def parse_model(text: str, *, path: str = "<string>", parameters: Mapping[str, object] | None = None,
+                functions: Mapping[str, Callable[[float], float]] | None = None,
+                base_directory: Path | None = None) -> Model:
+    """Parse a model.
+
+    Parameters
+    ----------
+    text : str
+        The model text.
+    path : str
+        File name for messages.
+    parameters : Mapping[str, float], optional
+        Values overriding the model's ``extern`` parameters.
+    functions : Mapping[str, callable], optional
+        Graphically defined functions, ``f(x) -> float``, callable as ``func(NAME, x)``.
+    base_directory : Path, optional
+        Where relative ``functions:`` files are looked for (default: the current directory).
+
+    Raises
+    ------
+    LSystemError
+        For any error in the text, an unknown parameter name or a bad parameter value.
+    """
+    source = Source.from_text(text, path)
+    parser = _ModelParser(source, parameters or {}, functions or {}, base_directory or Path.cwd())
+    return parser.parse()
