@@ -40,6 +40,10 @@ def _build_parser() -> argparse.ArgumentParser:
     mesh.add_argument("--out", help="output mesh file (.obj or .ply); default <template>.obj")
     mesh.add_argument("--scale", type=float, default=None,
                       help="uniform scale applied to the written vertices (default: paper units)")
+    mesh.add_argument("--lambda", dest="lambda_file", metavar="FILE.func",
+                      help="row spacing lambda(s) as a graphically defined function (replaces the preset)")
+    mesh.add_argument("--eta", dest="eta_file", metavar="FILE.func",
+                      help="vertices per row eta(s) as a graphically defined function (replaces the preset)")
     mesh.add_argument("--report", action="store_true", help="print the mesh quality report")
     mesh.set_defaults(run=_run_mesh)
     return parser
@@ -48,7 +52,8 @@ def _build_parser() -> argparse.ArgumentParser:
 def _run_mesh(args: argparse.Namespace) -> int:
     from spica.commands import mesh_command
 
-    report = mesh_command(args.template, quality=args.quality, out=args.out, scale=args.scale)
+    report = mesh_command(args.template, quality=args.quality, out=args.out, scale=args.scale,
+                          lambda_file=args.lambda_file, eta_file=args.eta_file)
     _print(f"wrote {report.path} ({report.quality.n_vertices} vertices, "
            f"{report.quality.n_triangles} triangles)")
     if args.report:
