@@ -1,0 +1,230 @@
+"""Every output of ``spica grow`` (SPEC 4.2), written all at once or not at all.
+
+:func:`write_outputs` writes into a fresh hidden folder beside ``out_dir`` and only when
+everything is written swaps it into place, so an interrupted or failed run leaves an earlier
+``out_dir`` exactly as it was. It replaces only an empty folder or an earlier spica output
+(a folder whose ``run.json`` says ``"generator": "spica"``), never anything else.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import secrets
+import shutil
+import time
+from dataclasses import dataclass, field
+from os import PathLike
+from pathlib import Path
+from typing import Callable
+
+from spica.errors import InputError, SpicaError
+from spica.outputs.gltf import DEFAULT_KEYFRAMES, write_gltf
+from spica.outputs.manifest import GENERATOR, write_manifest
+from spica.outputs.npz import write_ear_frames
+from spica.outputs.obj import write_stage_meshes
+from spica.outputs.plots import plot_growth
+from spica.outputs.stages import stage_frames
+from spica.outputs.traits import write_traits
+from spica.run import EarRun
+
+__all__ = ["write_outputs", "WrittenOutputs", "Progress"]
+
+#: progress callback: (step name, fraction of all output work done, in [0, 1])
+Progress = Callable[[str, float], None]
+
+# rough relative cost of each step, for the progress fraction
+_COST = {"ear_frames.npz": 3.0, "traits.csv": 0.1, "ear.glb": 2.0, "stages": 1.0,
+         "growth.png": 1.0, "renders": 4.0, "ear.usdc": 4.0, "run.json": 0.1}
+
+
+@dataclass(frozen=True)
+class WrittenOutputs:
+    """What :func:`write_outputs` wrote.
+
+    Attributes
+    ----------
+    folder : Path
+        The output folder (absolute).
+    files : tuple of str
+        Every file, relative to ``folder``, sorted.
+    timings : dict of str -> float
+        Seconds spent on each step.
+    """
+
+    folder: Path
+    files: tuple[str, ...]
+    timings: dict[str, float] = field(default_factory=dict)
+
+
+def _is_replaceable(folder: Path) -> bool:
+    try:
+        entries = list(folder.iterdir())
+    except OSError:
+        return False
+    if not entries:
+        return True
+    manifest = folder / "run.json"
+    try:
+        return json.loads(manifest.read_text(encoding="utf-8")).get("generator") == GENERATOR
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
+def _fresh_folder(parent: Path, prefix: str) -> Path:
+    for _ in range(100):
+        candidate = parent / f"{prefix}{secrets.token_hex(4)}"
+        try:
+            os.mkdir(candidate)  # mode 0o777 less the umask, like any folder the user makes
+        except FileExistsError:
+            continue
+        return candidate
+    raise FileExistsError(f"no free temporary folder name in {parent}")
+
+
+def _target(out_dir: str | PathLike) -> Path:
+    out = Path(out_dir).expanduser()
+    if out.name in ("", ".", ".."):
+        out = out.resolve()
+    parent = out.parent.resolve() if str(out.parent) else Path.cwd()
+    target = parent / out.name
+    here = Path.cwd().resolve()
+    if target.resolve() == here or target.resolve() in here.parents:
+        raise InputError("is the current folder or contains it; choose a folder inside it",
+                         path=target, parameter="out")
+    if target.exists() or target.is_symlink():
+        if not target.is_dir():
+            raise InputError("exists and is not a folder; choose another output folder",
+                             path=target, parameter="out")
+        if not _is_replaceable(target):
+            raise InputError("exists and is not a spica output folder (no spica run.json); "
+                             "refusing to replace it: choose another or empty it", path=target,
+                             parameter="out")
+    return target
+
+
+def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, usd: bool = False,
+                  progress: Progress | None = None, n_keyframes: int | None = DEFAULT_KEYFRAMES,
+                  compress: bool = True) -> WrittenOutputs:
+    """Write every output file of a run into ``out_dir``, atomically.
+
+    Writes ``ear_frames.npz``, ``traits.csv``, ``ear.glb``, ``stages/<stage>.obj`` + ``.mtl``,
+    ``growth.png``, ``renders/<stage>_<view>.png`` (with ``render``), ``ear.usdc`` (with
+    ``usd``) and last ``run.json``, which lists the files and adds the writing times.
+
+    Parameters
+    ----------
+    run : EarRun
+        The grown ear; ``metadata`` must hold what ``run.json`` needs
+        (:data:`spica.outputs.manifest.REQUIRED_METADATA`).
+    out_dir : str or PathLike
+        Output folder; created with its parents. An existing one is replaced only if it is
+        empty or an earlier spica output.
+    render : bool, default: True
+        Write the pyvista renders (the slowest step).
+    usd : bool, default: False
+        Write ``ear.usdc`` (needs ``usd-core``).
+    progress : callable, optional
+        ``progress(step, fraction)`` before each step and ``("done", 1.0)`` at the end.
+    n_keyframes : int or None, default: 11
+        Keyframes of ``ear.glb`` (None: every frame).
+    compress : bool, default: True
+        Deflate ``ear_frames.npz``.
+
+    Returns
+    -------
+    WrittenOutputs
+
+    Raises
+    ------
+    InputError
+        ``out_dir`` is a file, a folder that is not spica output, or cannot be written
+        (the message names the folder).
+    SpicaError
+        Writing failed part way (disk full, ...); ``out_dir`` is unchanged.
+    MissingDependencyError
+        ``usd=True`` without ``usd-core``.
+    """
+    target = _target(out_dir)
+    parent = target.parent
+    try:
+        parent.mkdir(parents=True, exist_ok=True)
+        temporary = _fresh_folder(parent, f".{target.name}.partial-")
+    except OSError as error:
+        raise InputError(f"cannot write the output folder here ({error.strerror or error})",
+                         path=target, parameter="out") from None
+    if usd:
+        from spica.outputs.usd import usd_available, write_usd
+
+        if not usd_available():
+            shutil.rmtree(temporary, ignore_errors=True)
+            from spica.errors import MissingDependencyError
+
+            raise MissingDependencyError("USD output needs usd-core: pip install 'spica[usd]'")
+    frames = stage_frames(run)
+    steps: list[tuple[str, Callable[[Path], object]]] = [
+        ("ear_frames.npz", lambda folder: write_ear_frames(run, folder / "ear_frames.npz", compress=compress)),
+        ("traits.csv", lambda folder: write_traits(run.traits, folder / "traits.csv")),
+        ("ear.glb", lambda folder: write_gltf(run, folder / "ear.glb", n_keyframes=n_keyframes)),
+        ("stages", lambda folder: write_stage_meshes(run, folder / "stages")),
+        ("growth.png", lambda folder: plot_growth(run.traits, folder / "growth.png", stage_frames=frames)),
+    ]
+    if render:
+        def renders(folder: Path) -> object:
+            from spica.outputs.renders import render_outputs
+
+            return render_outputs(run, folder / "renders")
+
+        steps.append(("renders", renders))
+    if usd:
+        steps.append(("ear.usdc", lambda folder: write_usd(run, folder / "ear.usdc")))
+    total = sum(_COST[name] for name, _ in steps) + _COST["run.json"]
+    timings: dict[str, float] = {}
+    done = 0.0
+    step = "start"
+    try:
+        for step, write in steps:
+            if progress is not None:
+                progress(step, done / total)
+            start = time.perf_counter()
+            write(temporary)
+            timings[step] = time.perf_counter() - start
+            done += _COST[step]
+        step = "run.json"
+        if progress is not None:
+            progress(step, done / total)
+        files = sorted(path.relative_to(temporary).as_posix()
+                       for path in temporary.rglob("*") if path.is_file()) + ["run.json"]
+        write_manifest(run, temporary / "run.json", files=sorted(files),
+                       extra_timings={"outputs": sum(timings.values())} | {
+                           f"outputs.{name}": seconds for name, seconds in timings.items()})
+        _swap(temporary, target)
+    except OSError as error:
+        shutil.rmtree(temporary, ignore_errors=True)
+        raise SpicaError(f"writing {step} for {target} failed: {error}; "
+                         f"the output folder is unchanged") from error
+    except BaseException:
+        shutil.rmtree(temporary, ignore_errors=True)
+        raise
+    if progress is not None:
+        progress("done", 1.0)
+    return WrittenOutputs(folder=target, files=tuple(sorted(files)), timings=timings)
+
+
+def _swap(temporary: Path, target: Path) -> None:
+    """Move ``temporary`` to ``target``; an existing ``target`` is put back if the move fails."""
+    if not (target.exists() or target.is_symlink()):
+        os.rename(temporary, target)
+        return
+    previous = _fresh_folder(target.parent, f".{target.name}.previous-")
+    os.rmdir(previous)  # only the unique name is wanted: rename needs a free destination
+    os.rename(target, previous)
+    try:
+        os.rename(temporary, target)
+    except BaseException:
+        os.rename(previous, target)
+        raise
+    if previous.is_symlink():
+        previous.unlink()
+    else:
+        shutil.rmtree(previous, ignore_errors=True)
