@@ -230,9 +230,10 @@ def patch_tree(patches: ArrayLike) -> ControlTree:
     patches = np.asarray(patches, dtype=np.float64)
     if patches.ndim == 4:
         patches = patches[None]
-    if patches.ndim != 5 or patches.shape[-1] != 3 or min(patches.shape[2:4]) < 2:
-        raise TopologyError(f"patches must have shape (K, P, p, q, 3) with p, q >= 2, got {patches.shape}",
-                            parameter="patches")
+    if (patches.ndim != 5 or patches.shape[-1] != 3 or patches.shape[3] < 2
+            or (patches.shape[1] > 1 and patches.shape[2] < 2)):
+        raise TopologyError(f"patches must have shape (K, P, p, q, 3) with q >= 2 (and p >= 2 for several "
+                            f"patches), got {patches.shape}", parameter="patches")
     n_poses, n_patches, p, q, _ = patches.shape
     if n_patches == 1:
         line = polyline_tree(p, q)
