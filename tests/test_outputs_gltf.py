@@ -96,6 +96,12 @@ def glb(glb_path):
     return Glb(glb_path.read_bytes())
 
 
+@pytest.fixture(scope="module")
+def material_glb_path(run, tmp_path_factory):
+    return write_gltf(run, tmp_path_factory.mktemp("gltf") / "ear.glb", n_keyframes=5,
+                      colour_encoding="material")
+
+
 def channels_of(glb: Glb, node_index: int) -> dict[str, dict]:
     animation = glb.json["animations"][0]
     found = {}
@@ -105,8 +111,9 @@ def channels_of(glb: Glb, node_index: int) -> dict[str, dict]:
     return found
 
 
-def test_validator_reports_no_errors_or_warnings(glb_path):
-    report = validate(glb_path)
+@pytest.mark.parametrize("encoding", ["vertex", "material"])
+def test_validator_reports_no_errors_or_warnings(glb_path, material_glb_path, encoding):
+    report = validate(glb_path if encoding == "vertex" else material_glb_path)
     assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
     assert report["issues"]["numWarnings"] == 0, report["issues"]["messages"]
     assert report["info"]["hasMorphTargets"] is True
@@ -147,6 +154,7 @@ def test_nodes_carry_organ_type_and_indices(run, glb):
     assert len(root["children"]) == run.n_organs
     for organ, name in enumerate(run.organ_name):
         extras = glb.node(str(name))["extras"]
+        assert extras["name"] == name  # three.js strips the dot from node names
         assert extras["organ_type"] == run.organ_type[organ]
         assert extras["organ_index"] == organ
         assert extras["parent_index"] == run.organ_parent[organ]
@@ -239,7 +247,21 @@ def test_emergence_is_a_step_scale_track_matching_present(run, glb):
             assert np.allclose(value, expected, rtol=1e-6), (name, frame)
 
 
-def test_colours_follow_the_run_through_animated_materials(run, glb):
+def test_vertex_colours_morph_with_the_keyframes(run, glb):
+    keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
+    assert len(glb.json["materials"]) == 1
+    assert glb.json["materials"][0]["pbrMetallicRoughness"]["baseColorFactor"] == [1, 1, 1, 1]
+    assert "extensionsUsed" not in glb.json
+    for organ, name in enumerate(run.organ_name):
+        primitive = glb.json["meshes"][glb.node(str(name))["mesh"]]["primitives"][0]
+        base = glb.accessor(primitive["attributes"]["COLOR_0"])
+        for target, frame in enumerate(keyframes):
+            colour = base if target == 0 else base + glb.accessor(primitive["targets"][target - 1]["COLOR_0"])
+            assert np.allclose(colour, run.organ_colour[frame, organ][None], atol=1e-6), (name, frame)
+
+
+def test_colours_follow_the_run_through_animated_materials(run, material_glb_path):
+    glb = Glb(material_glb_path.read_bytes())
     assert "KHR_animation_pointer" in glb.json["extensionsUsed"]
     assert "KHR_animation_pointer" not in glb.json.get("extensionsRequired", [])
     keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
@@ -273,9 +295,15 @@ def test_same_run_same_bytes(run):
                                                      n_keyframes=5)
 
 
-def test_single_frame_run_has_no_morphs_and_validates(tmp_path):
+def test_unknown_colour_encoding_is_refused(run):
+    with pytest.raises(ValueError, match="colour_encoding"):
+        build_glb(run, colour_encoding="texture")
+
+
+@pytest.mark.parametrize("encoding", ["vertex", "material"])
+def test_single_frame_run_has_no_morphs_and_validates(tmp_path, encoding):
     single = synthetic_ear_run(n_frames=1, n_spikelets=2)
-    path = write_gltf(single, tmp_path / "one.glb")
+    path = write_gltf(single, tmp_path / "one.glb", colour_encoding=encoding)
     report = validate(path)
     assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
     glb = Glb(path.read_bytes())

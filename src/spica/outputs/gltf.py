@@ -2,20 +2,30 @@
 
 Encoding (chosen to be exact at keyframes, small, and playable in Blender and three.js):
 
-- one node per organ, named ``<type>.<id>``, with the organ type, index, parent and the
-  pipeline's per-organ attributes in ``extras``; all organ nodes are children of one root
-  node ``ear`` whose ``extras`` map animation time to frame, thermal time and Zadoks code;
+- one node per organ, named ``<type>.<id>``, with the name (three.js strips dots from node
+  names), organ type, index, parent and the pipeline's per-organ attributes in ``extras``;
+  all organ nodes are children of one root node ``ear`` whose ``extras`` map animation time
+  to frame, thermal time and Zadoks code;
 - one mesh per organ whose base shape is the first keyframe and whose K - 1 morph targets
   hold the POSITION and NORMAL deltas of the other keyframes; a single ``weights``
   animation with LINEAR interpolation between one-hot weight rows, which reproduces every
   keyframe exactly and blends linearly between them;
 - emergence as a STEP ``scale`` track (1e-6 while absent, 1 once present), the portable
   choice (three.js does not implement ``KHR_node_visibility``);
-- colour by stage: one material per distinct colour trajectory whose ``baseColorFactor`` is
-  animated through ``KHR_animation_pointer`` (used, not required) at the keyframes. Colours
-  are uniform over an organ, so a material colour carries exactly the pipeline's data, where
-  per-vertex ``COLOR_0`` would repeat it on every vertex and cannot be morphed in core glTF.
-  Viewers without the extension show each organ's colour at the first frame it is present.
+- colour by stage, two encodings (``colour_encoding``):
+
+  ``"vertex"`` (default): a ``COLOR_0`` attribute (linear RGB, the organ's colour at the
+  first keyframe) with ``COLOR_0`` deltas in the same morph targets, under one white
+  material. glTF 2.0 allows ``COLOR_n`` in morph targets (support is optional for
+  clients); three.js and Unreal apply them with no plugin, so the colours animate with the
+  shapes. Costs 12 bytes per vertex per keyframe (a third more than positions + normals).
+  Viewers that ignore colour morphs show the heading colours.
+
+  ``"material"``: one material per distinct colour trajectory whose ``baseColorFactor`` is
+  animated through ``KHR_animation_pointer`` (used, not required) at the keyframes: compact
+  (colours are uniform over an organ), but three.js needs the separately registered
+  ``three-animation-pointer`` plugin. Without the extension an organ shows its colour at
+  the first frame it is present.
 
 Keyframes are K frames spread evenly over the run plus every stage frame, so the stage
 shapes are exact. Colours are linear RGB, as glTF expects.
@@ -35,13 +45,14 @@ from spica._version import __version__
 from spica.run import EarRun
 
 __all__ = ["write_gltf", "build_glb", "keyframe_indices", "vertex_normals", "organ_layout",
-           "HIDDEN_SCALE", "DEFAULT_KEYFRAMES", "FRAMES_PER_SECOND"]
+           "HIDDEN_SCALE", "DEFAULT_KEYFRAMES", "FRAMES_PER_SECOND", "COLOUR_ENCODINGS"]
 
 #: node scale of an organ that has not emerged (three.js and Blender skip a zero scale badly)
 HIDDEN_SCALE = 1e-6
 DEFAULT_KEYFRAMES = 11
 FRAMES_PER_SECOND = 24.0
 _POINTER = "KHR_animation_pointer"
+COLOUR_ENCODINGS = ("vertex", "material")
 
 
 def keyframe_indices(n_frames: int, n_keyframes: int | None = DEFAULT_KEYFRAMES,
@@ -173,7 +184,8 @@ def _floats(values: np.ndarray) -> list[float]:
 
 
 def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
-              frames_per_second: float = FRAMES_PER_SECOND) -> bytes:
+              frames_per_second: float = FRAMES_PER_SECOND,
+              colour_encoding: str = "vertex") -> bytes:
     """The bytes of ``ear.glb`` (see the module docstring for the encoding).
 
     Parameters
@@ -185,12 +197,16 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
         Evenly spread keyframes; None for one keyframe per frame (large files).
     frames_per_second : float, default: 24
         Animation time of frame f is ``f / frames_per_second`` seconds.
+    colour_encoding : {"vertex", "material"}, default: "vertex"
+        How stage colours are animated (see the module docstring).
 
     Returns
     -------
     bytes
         A GLB; the same run and options give the same bytes.
     """
+    if colour_encoding not in COLOUR_ENCODINGS:
+        raise ValueError(f"colour_encoding must be one of {COLOUR_ENCODINGS}, got {colour_encoding!r}")
     T, k = run.n_frames, run.n_organs
     stage_frames = dict(run.metadata.get("stage_frames", {}))
     keyframes = keyframe_indices(T, n_keyframes, stage_frames.values())
@@ -230,6 +246,13 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
                                    else (np.uint32, gltf.UNSIGNED_INT))
     index_view = blob.view(local.astype(index_type), target=gltf.ELEMENT_ARRAY_BUFFER)
     index_size = np.dtype(index_type).itemsize
+    colours = np.clip(run.organ_colour[keyframes], 0.0, 1.0)  # (K, k, 3)
+    by_vertex = colour_encoding == "vertex"
+    if by_vertex:
+        vertex_colours = colours[:, run.vertex_organ[order]]  # (K, n, 3)
+        colour_view = blob.view(vertex_colours[0], stride=12, target=gltf.ARRAY_BUFFER)
+        colour_deltas = (vertex_colours[1:] - vertex_colours[:1]).astype(np.float32)
+        colour_delta_view = blob.view(colour_deltas, stride=12, target=gltf.ARRAY_BUFFER) if K > 1 else None
 
     # animation data: key times, one-hot weight rows, emergence tracks, colour tracks
     key_times = (keyframes / frames_per_second).astype(np.float32)
@@ -262,7 +285,6 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
                               animation_accessor(np.repeat(scales, 3), "VEC3"))
         organ_emergence.append(emergence[key])
     # materials: one per distinct colour trajectory (at the keyframes)
-    colours = np.clip(run.organ_colour[keyframes], 0.0, 1.0)  # (K, k, 3)
     rgba = np.concatenate([colours, np.ones(colours.shape[:2] + (1,), np.float32)], axis=-1)
     first_present = np.where(run.present.any(axis=0), run.present.argmax(axis=0), 0)
     material_of: dict[bytes, int] = {}
@@ -270,7 +292,15 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
     materials: list[gltf.Material] = []
     material_tracks: list[int] = []
     animate_colour = K > 1
+    if by_vertex:  # colours live in COLOR_0; the material only adds the surface finish
+        materials.append(gltf.Material(
+            name="organ", pbrMetallicRoughness=gltf.PbrMetallicRoughness(
+                baseColorFactor=[1.0, 1.0, 1.0, 1.0], metallicFactor=0.0, roughnessFactor=0.65),
+            doubleSided=True))
     for organ in range(k):
+        if by_vertex:
+            organ_material[organ] = 0
+            continue
         trajectory = rgba[:, organ]
         static = np.clip(run.organ_colour[first_present[organ], organ], 0.0, 1.0)
         key = trajectory.tobytes() + static.tobytes()
@@ -312,7 +342,7 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
         name = str(run.organ_name[organ])
         parent = int(run.organ_parent[organ])
         node = gltf.Node(name=name, extras=_plain({
-            "organ_type": str(run.organ_type[organ]), "organ_index": organ,
+            "name": name, "organ_type": str(run.organ_type[organ]), "organ_index": organ,
             "parent": str(run.organ_name[parent]) if parent >= 0 else None, "parent_index": parent,
             "first_frame": int(first_present[organ]) if run.present[:, organ].any() else None,
             **dict(extras[organ]),
@@ -329,6 +359,8 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
                 POSITION=accessor(base_view, start * 12, count, gltf.FLOAT, gltf.VEC3,
                                   positions[0, start:stop]),
                 NORMAL=accessor(normal_view, start * 12, count, gltf.FLOAT, gltf.VEC3))
+            if by_vertex:
+                attributes.COLOR_0 = accessor(colour_view, start * 12, count, gltf.FLOAT, gltf.VEC3)
             targets = []
             for target in range(K - 1):
                 offset = (target * n + start) * 12
@@ -336,6 +368,8 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
                     POSITION=accessor(delta_view, offset, count, gltf.FLOAT, gltf.VEC3,
                                       position_deltas[target, start:stop]),
                     NORMAL=accessor(normal_delta_view, offset, count, gltf.FLOAT, gltf.VEC3)))
+                if by_vertex:
+                    targets[-1].COLOR_0 = accessor(colour_delta_view, offset, count, gltf.FLOAT, gltf.VEC3)
             indices = accessor(index_view, face_lo * 3 * index_size, (face_hi - face_lo) * 3,
                                index_component, gltf.SCALAR)
             primitive = gltf.Primitive(attributes=attributes, indices=indices, targets=targets,

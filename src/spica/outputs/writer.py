@@ -105,7 +105,7 @@ def _target(out_dir: str | PathLike) -> Path:
 
 def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, usd: bool = False,
                   progress: Progress | None = None, n_keyframes: int | None = DEFAULT_KEYFRAMES,
-                  compress: bool = True) -> WrittenOutputs:
+                  colour_encoding: str = "vertex", compress: bool = True) -> WrittenOutputs:
     """Write every output file of a run into ``out_dir``, atomically.
 
     Writes ``ear_frames.npz``, ``traits.csv``, ``ear.glb``, ``stages/<stage>.obj`` + ``.mtl``,
@@ -128,6 +128,8 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
         ``progress(step, fraction)`` before each step and ``("done", 1.0)`` at the end.
     n_keyframes : int or None, default: 11
         Keyframes of ``ear.glb`` (None: every frame).
+    colour_encoding : {"vertex", "material"}, default: "vertex"
+        How ``ear.glb`` animates colours (see :mod:`spica.outputs.gltf`).
     compress : bool, default: True
         Deflate ``ear_frames.npz``.
 
@@ -165,7 +167,8 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
     steps: list[tuple[str, Callable[[Path], object]]] = [
         ("ear_frames.npz", lambda folder: write_ear_frames(run, folder / "ear_frames.npz", compress=compress)),
         ("traits.csv", lambda folder: write_traits(run.traits, folder / "traits.csv")),
-        ("ear.glb", lambda folder: write_gltf(run, folder / "ear.glb", n_keyframes=n_keyframes)),
+        ("ear.glb", lambda folder: write_gltf(run, folder / "ear.glb", n_keyframes=n_keyframes,
+                                                  colour_encoding=colour_encoding)),
         ("stages", lambda folder: write_stage_meshes(run, folder / "stages")),
         ("growth.png", lambda folder: plot_growth(run.traits, folder / "growth.png", stage_frames=frames)),
     ]
