@@ -197,7 +197,7 @@ def organ_development(schedule: FrameSchedule, organ_type: ArrayLike, position: 
     progress = np.where(reference > 0, thermal_time[:, None] / np.where(reference > 0, reference, 1.0), 1.0)
     pose_time = np.where(clock < 0, HEADING_POSE_TIME * (1.0 - progress), clock)
     pose_time = np.where(grain[None] & after, FILLED_POSE_TIME * fill, pose_time)
-    pose_time = np.where((is_floret & ~grain)[None], np.minimum(clock, 0.0), pose_time)
+    pose_time = np.where((is_floret & ~grain)[None], np.minimum(pose_time, 0.0), pose_time)
 
     size = grain_size_factor(safe_position, safe_rank, p)
     linear = np.cbrt(size)
