@@ -51,7 +51,8 @@ def test_every_organ_starts_at_its_heading_pose_and_reaches_its_last():
     for i, organ in enumerate(TYPES):
         if organ == "floret" and i == 1:
             continue
-        assert state.pose_time[-1, i] >= builtin_key_poses(organ).key_times[-1] - 1e-6, organ
+        # (the fill logistic is within 1e-6 of full by then)
+        assert state.pose_time[-1, i] >= builtin_key_poses(organ).key_times[-1] * (1 - 1e-6) - 1e-9, organ
 
 
 def test_colours_presence_scale_and_grain_traits():
