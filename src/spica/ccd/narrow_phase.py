@@ -254,6 +254,10 @@ def _setup_vertex_face(coef, p0, a0, b0, c0, p1, a1, b1, c1):
         _set_linear(coef, 15 + j, c0, b0, c1, b1, j)   # e3 = c - b
     _set_cross(coef, _NORMAL, 12, 9, -1, 1.0)                    # n = e1 x e2
     _set_dot(coef, _CUBIC, _NORMAL, 0)                           # F = n . w
+
+
+@_inline
+def _conditions_vertex_face(coef):
     # P = (w x e2)_j, (w x e1)_j, (wb x e3)_j; Q = P - n_j, P + n_j, P + n_j
     _set_cross(coef, _CONDITIONS + 0, 0, 9, -1, 1.0)
     _set_cross(coef, _CONDITIONS + 3, 0, 9, _NORMAL, -1.0)
@@ -274,6 +278,10 @@ def _setup_edge_edge(coef, a0_t0, a1_t0, b0_t0, b1_t0, a0_t1, a1_t1, b0_t1, b1_t
         _set_linear(coef, 15 + j, b1_t0, b0_t0, b1_t1, b0_t1, j)  # B = b1 - b0
     _set_cross(coef, _NORMAL, 12, 15, -1, 1.0)                    # m = A x B
     _set_dot(coef, _CUBIC, _NORMAL, 0)                            # F = m . w0
+
+
+@_inline
+def _conditions_edge_edge(coef):
     # P = (A x w0)_j, Q = P + m_j; then the same for B x w0
     _set_cross(coef, _CONDITIONS + 0, 12, 0, -1, 1.0)
     _set_cross(coef, _CONDITIONS + 3, 12, 0, _NORMAL, 1.0)
@@ -294,10 +302,8 @@ def _norm_slack(coef, first, degree, d, c, h, h2, h3):
 
 
 @_inline
-def _maybe(coef, n_box, n_conditions, d, c, h):
-    """False when the conditions prove there is no contact for t in [c - h, c + h]."""
-    h2 = h * h
-    h3 = h2 * h
+def _maybe_box_cubic(coef, n_box, d, c, h, h2, h3):
+    """False when the boxes or the cubic prove there is no contact for t in [c - h, c + h]."""
     # boxes: some coordinate with every (point - corner) difference beyond +-d
     for j in range(3):
         above = True
@@ -317,7 +323,12 @@ def _maybe(coef, n_box, n_conditions, d, c, h):
     lo, hi = _range(coef, _CUBIC, 3, c, h, h2, h3)
     if lo > slack or hi < -slack:
         return False
-    # barycentric (or segment-parameter) sign conditions, component by component
+    return True
+
+
+@_inline
+def _maybe_conditions(coef, n_box, n_conditions, d, c, h, h2, h3):
+    """False when a barycentric (or segment-parameter) sign condition fails on the interval."""
     for i in range(n_conditions):
         slack = _norm_slack(coef, 3 * n_box + 3 * i, 1, d, c, h, h2, h3)
         base = _CONDITIONS + 6 * i
@@ -335,19 +346,34 @@ def _maybe(coef, n_box, n_conditions, d, c, h):
 
 
 @_inline
-def _search(coef, n_box, n_conditions, d):
+def _search(coef, kind, d):
     """Depth-first bisection of [0, 1], earliest half first; returns (toi or inf, evaluations).
 
-    Stackless: the current interval is [index, index + 1] * 2**-level.
+    Stackless: the current interval is [index, index + 1] * 2**-level. The condition
+    polynomials are only built once boxes and cubic fail to discard an interval.
     """
+    n_box = 3 if kind == 0 else 4
+    n_conditions = 3 if kind == 0 else 2
+    ready = False
     level = 0
     index = 0
     evaluations = 0
     while True:
         h = 2.0 ** (-level - 1)
         c = (2 * index + 1) * h
+        h2 = h * h
+        h3 = h2 * h
         evaluations += 1
-        if _maybe(coef, n_box, n_conditions, d, c, h):
+        maybe = _maybe_box_cubic(coef, n_box, d, c, h, h2, h3)
+        if maybe:
+            if not ready:
+                if kind == 0:
+                    _conditions_vertex_face(coef)
+                else:
+                    _conditions_edge_edge(coef)
+                ready = True
+            maybe = _maybe_conditions(coef, n_box, n_conditions, d, c, h, h2, h3)
+        if maybe:
             if level >= MAX_DEPTH or evaluations >= MAX_EVALUATIONS:
                 return c - h, evaluations
             level += 1
@@ -369,11 +395,11 @@ def _query_kernel(kind, points, d, toi, evaluations):
         if kind == 0:
             _setup_vertex_face(coef, points[0, i], points[1, i], points[2, i], points[3, i],
                                points[4, i], points[5, i], points[6, i], points[7, i])
-            toi[i], evaluations[i] = _search(coef, 3, 3, d)
+            toi[i], evaluations[i] = _search(coef, 0, d)
         else:
             _setup_edge_edge(coef, points[0, i], points[1, i], points[2, i], points[3, i],
                              points[4, i], points[5, i], points[6, i], points[7, i])
-            toi[i], evaluations[i] = _search(coef, 4, 2, d)
+            toi[i], evaluations[i] = _search(coef, 1, d)
 
 
 @_jit
@@ -388,11 +414,11 @@ def _pairs_kernel(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations):
         if kind == 0:
             _setup_vertex_face(coef, vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3],
                                vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3])
-            toi[i], evaluations[i] = _search(coef, 3, 3, d)
+            toi[i], evaluations[i] = _search(coef, 0, d)
         else:
             _setup_edge_edge(coef, vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3],
                              vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3])
-            toi[i], evaluations[i] = _search(coef, 4, 2, d)
+            toi[i], evaluations[i] = _search(coef, 1, d)
 
 
 def _stack_points(arguments, names):

@@ -1,0 +1,290 @@
+"""Whole-mesh continuous collision detection: swept boxes, hashed grid, conservative narrow phase.
+
+For a step from ``vertices_t0`` to ``vertices_t1`` (linear motion of every vertex):
+
+- vertex-face: box of each vertex's motion segment (enlarged by the thickness and an
+  outward rounding margin) against the box of each triangle's 6 positions;
+- edge-edge: boxes of each unique edge's 4 positions, the first set enlarged likewise;
+- pairs sharing a vertex are skipped; with ``groups`` (one id per vertex) pairs whose
+  vertices all lie in one group are skipped (an element whose vertices span several
+  groups is never skipped);
+- surviving pairs go to the narrow phase of :mod:`spica.ccd.narrow_phase`.
+
+Keep a :class:`CollisionDetector` alive across steps: it holds the topology, the edges
+and the time-stamped hash table.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from spica.ccd.broad_phase import HashGrid
+from spica.ccd.narrow_phase import _check_distance, pairs_ccd
+from spica.errors import InputError, TopologyError
+
+__all__ = ["CollisionDetector", "CollisionResult", "GroupCollisions", "find_collisions", "mesh_edges"]
+
+_MARGIN = 2.0**-40  # relative box enlargement: covers rounding of the box corners and a little more
+
+
+@dataclass(frozen=True)
+class GroupCollisions:
+    """Which groups (organs) touch which during the step.
+
+    Attributes
+    ----------
+    pairs : (P, 2) int64
+        Group pairs ``(g, h)`` with ``g < h``, sorted.
+    toi : (P,) float64
+        Earliest (conservative) time of impact of each pair.
+    """
+
+    pairs: np.ndarray
+    toi: np.ndarray
+
+    @property
+    def earliest(self) -> float:
+        """Earliest time of impact over all pairs; inf when there are none."""
+        return float(self.toi.min()) if len(self.toi) else float("inf")
+
+
+@dataclass(frozen=True)
+class CollisionResult:
+    """Contacts found over one step.
+
+    Attributes
+    ----------
+    vertex_face : (K, 2) int64
+        ``(vertex, face)`` rows of the vertex-face contacts.
+    vertex_face_toi : (K,) float64
+        Conservative time of impact of each row.
+    edge_edge : (L, 4) int64
+        ``(a0, a1, b0, b1)`` vertex indices of the edge-edge contacts.
+    edge_edge_toi : (L,) float64
+    toi : float
+        Earliest time of impact, inf when collision free.
+    n_candidates : int
+        Pairs the broad phase passed to the narrow phase.
+    """
+
+    vertex_face: np.ndarray
+    vertex_face_toi: np.ndarray
+    edge_edge: np.ndarray
+    edge_edge_toi: np.ndarray
+    toi: float
+    n_candidates: int
+    faces: np.ndarray = field(repr=False)
+
+    @property
+    def collision_free(self) -> bool:
+        return not np.isfinite(self.toi)
+
+    @property
+    def n_contacts(self) -> int:
+        return len(self.vertex_face) + len(self.edge_edge)
+
+    def group_collisions(self, groups) -> GroupCollisions:
+        """Reduce the contacts to group pairs with their earliest time of impact.
+
+        Parameters
+        ----------
+        groups : (n,) int
+            Group of each vertex (e.g. organ index).
+        """
+        groups = np.asarray(groups, dtype=np.int64)
+        first = np.concatenate([groups[self.vertex_face[:, 0]], groups[self.edge_edge[:, 0]]])
+        second = np.concatenate([groups[self.faces[self.vertex_face[:, 1], 0]], groups[self.edge_edge[:, 2]]])
+        toi = np.concatenate([self.vertex_face_toi, self.edge_edge_toi])
+        return _reduce_group_pairs(first, second, toi)
+
+
+def _reduce_group_pairs(first, second, toi) -> GroupCollisions:
+    pairs = np.stack([np.minimum(first, second), np.maximum(first, second)], axis=1)
+    if len(pairs) == 0:
+        return GroupCollisions(np.zeros((0, 2), dtype=np.int64), np.zeros(0))
+    order = np.lexsort((toi, pairs[:, 1], pairs[:, 0]))
+    pairs, toi = pairs[order], toi[order]
+    keep = np.ones(len(pairs), dtype=bool)
+    keep[1:] = np.any(pairs[1:] != pairs[:-1], axis=1)
+    return GroupCollisions(np.ascontiguousarray(pairs[keep]), np.ascontiguousarray(toi[keep]))
+
+
+def mesh_edges(faces: np.ndarray) -> np.ndarray:
+    """Unique undirected edges (min, max) of triangles, sorted by (max, min).
+
+    Parameters
+    ----------
+    faces : (m, 3) int
+
+    Returns
+    -------
+    (e, 2) int64
+    """
+    faces = np.asarray(faces, dtype=np.int64)
+    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
+    edges = np.unique(edges, axis=0)
+    return np.ascontiguousarray(edges[np.lexsort((edges[:, 0], edges[:, 1]))])
+
+
+def _element_groups(groups, elements):
+    """Group of each element when all its vertices share one, else -1."""
+    if groups is None:
+        return np.full(len(elements), -1, dtype=np.int64)
+    g = groups[elements]
+    return np.where(np.all(g == g[:, :1], axis=1), g[:, 0], -1).astype(np.int64)
+
+
+def _boxes(positions_t0, positions_t1, elements, enlarge):
+    """Boxes (lower, upper) of the elements' positions at both times, enlarged outward."""
+    corners = np.concatenate([positions_t0[elements], positions_t1[elements]], axis=1)
+    lower = corners.min(axis=1)
+    upper = corners.max(axis=1)
+    if enlarge is not None:
+        lower = lower - (enlarge + np.abs(lower) * _MARGIN)
+        upper = upper + (enlarge + np.abs(upper) * _MARGIN)
+    return np.ascontiguousarray(lower), np.ascontiguousarray(upper)
+
+
+class CollisionDetector:
+    """Broad and narrow phase for one mesh topology, reused over many steps.
+
+    Parameters
+    ----------
+    faces : (m, 3) int
+        Triangles, shared by every step.
+    n_vertices : int
+    groups : (n,) int, optional
+        Group of each vertex; pairs whose vertices all lie in one group are skipped.
+    min_distance : float, default 0.0
+        Contact thickness.
+    """
+
+    def __init__(self, faces, n_vertices: int, *, groups=None, min_distance: float = 0.0) -> None:
+        faces = np.asarray(faces)
+        if faces.ndim != 2 or faces.shape[1] != 3 or not np.issubdtype(faces.dtype, np.integer):
+            raise TopologyError(f"expected (m, 3) integer triangles, got {faces.shape} {faces.dtype}",
+                                parameter="faces")
+        faces = np.ascontiguousarray(faces, dtype=np.int64)
+        if len(faces) and (faces.min() < 0 or faces.max() >= n_vertices):
+            raise TopologyError(f"triangle vertex indices must lie in [0, {n_vertices})", parameter="faces")
+        self.faces = faces
+        self.n_vertices = int(n_vertices)
+        self.min_distance = _check_distance(min_distance)
+        self.edges = mesh_edges(faces)
+        if groups is not None:
+            groups = np.asarray(groups)
+            if groups.shape != (n_vertices,) or not np.issubdtype(groups.dtype, np.integer):
+                raise InputError(f"expected ({n_vertices},) integers, got {groups.shape} {groups.dtype}",
+                                 parameter="groups")
+            if len(groups) and groups.min() < 0:
+                raise InputError("group ids must be >= 0", parameter="groups")
+            groups = np.ascontiguousarray(groups, dtype=np.int64)
+        self.groups = groups
+        self._vertex_elements = np.arange(n_vertices, dtype=np.int64)[:, None]
+        self._vertex_groups = _element_groups(groups, self._vertex_elements)
+        self._face_groups = _element_groups(groups, faces)
+        self._edge_groups = _element_groups(groups, self.edges)
+        self.grid = HashGrid()
+
+    def _positions(self, vertices, name):
+        vertices = np.asarray(vertices, dtype=np.float64)
+        if vertices.shape != (self.n_vertices, 3):
+            raise InputError(f"expected ({self.n_vertices}, 3) floats, got {vertices.shape}", parameter=name)
+        if not np.isfinite(vertices).all():
+            raise InputError("coordinates must be finite", parameter=name)
+        return np.ascontiguousarray(vertices)
+
+    def candidates(self, vertices_t0, vertices_t1) -> tuple[np.ndarray, np.ndarray]:
+        """Broad phase only.
+
+        Returns
+        -------
+        vertex_face : (K, 2) int64
+            ``(vertex, face)`` candidate rows.
+        edge_edge : (L, 2) int64
+            ``(edge, edge)`` rows indexing :attr:`edges`.
+        """
+        v0 = self._positions(vertices_t0, "vertices_t0")
+        v1 = self._positions(vertices_t1, "vertices_t1")
+        return self._candidates(v0, v1)
+
+    def _candidates(self, v0, v1):
+        d = self.min_distance
+        vertex_lower, vertex_upper = _boxes(v0, v1, self._vertex_elements, d)
+        face_lower, face_upper = _boxes(v0, v1, self.faces, 0.0)
+        vertex_face = self.grid.pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
+                                      face_lower, face_upper, self.faces, self._face_groups)
+        # half the thickness on each side: boxes overlap exactly when their gap is <= d
+        edge_lower, edge_upper = _boxes(v0, v1, self.edges, 0.5 * d)
+        edge_edge = self.grid.pairs(edge_lower, edge_upper, self.edges, self._edge_groups)
+        return vertex_face, edge_edge
+
+    def detect(self, vertices_t0, vertices_t1) -> CollisionResult:
+        """Contacts over the linear step from ``vertices_t0`` to ``vertices_t1``.
+
+        Parameters
+        ----------
+        vertices_t0, vertices_t1 : (n, 3) float64
+
+        Returns
+        -------
+        CollisionResult
+        """
+        v0 = self._positions(vertices_t0, "vertices_t0")
+        v1 = self._positions(vertices_t1, "vertices_t1")
+        vf_pairs, ee_pairs = self._candidates(v0, v1)
+        vf_rows = np.concatenate([vf_pairs[:, :1], self.faces[vf_pairs[:, 1]]], axis=1)
+        ee_rows = np.concatenate([self.edges[ee_pairs[:, 0]], self.edges[ee_pairs[:, 1]]], axis=1)
+        vf_toi = pairs_ccd("vf", v0, v1, vf_rows, self.min_distance)
+        ee_toi = pairs_ccd("ee", v0, v1, ee_rows, self.min_distance)
+        vf_hit = np.isfinite(vf_toi)
+        ee_hit = np.isfinite(ee_toi)
+        order_vf = np.lexsort((vf_pairs[vf_hit, 1], vf_pairs[vf_hit, 0]))
+        order_ee = np.lexsort(tuple(ee_rows[ee_hit].T[::-1]))
+        toi = min(float(vf_toi.min(initial=np.inf)), float(ee_toi.min(initial=np.inf)))
+        return CollisionResult(
+            vertex_face=np.ascontiguousarray(vf_pairs[vf_hit][order_vf]),
+            vertex_face_toi=np.ascontiguousarray(vf_toi[vf_hit][order_vf]),
+            edge_edge=np.ascontiguousarray(ee_rows[ee_hit][order_ee]),
+            edge_edge_toi=np.ascontiguousarray(ee_toi[ee_hit][order_ee]),
+            toi=toi,
+            n_candidates=len(vf_pairs) + len(ee_pairs),
+            faces=self.faces,
+        )
+
+    def group_collisions(self, vertices_t0, vertices_t1) -> GroupCollisions:
+        """Which groups collide with which over the step, with the earliest toi per pair.
+
+        Requires ``groups``; see :meth:`CollisionResult.group_collisions`.
+        """
+        if self.groups is None:
+            raise InputError("the detector was built without groups", parameter="groups")
+        return self.detect(vertices_t0, vertices_t1).group_collisions(self.groups)
+
+
+def find_collisions(vertices_t0, vertices_t1, faces, *, groups=None, min_distance=0.0) -> CollisionResult:
+    """One-shot broad and narrow phase over a whole mesh (SPEC 4.3).
+
+    Parameters
+    ----------
+    vertices_t0, vertices_t1 : (n, 3) float64
+        Positions at both ends of the step; every vertex moves linearly.
+    faces : (m, 3) int
+        Triangles.
+    groups : (n,) int, optional
+        Group of each vertex; pairs inside one group are skipped.
+    min_distance : float, default 0.0
+        Contact thickness.
+
+    Returns
+    -------
+    CollisionResult
+        ``vertex_face`` (K, 2), ``edge_edge`` (L, 4), their per-row ``*_toi`` and ``toi``.
+    """
+    vertices_t0 = np.asarray(vertices_t0)
+    if vertices_t0.ndim != 2:
+        raise InputError(f"expected (n, 3) floats, got {vertices_t0.shape}", parameter="vertices_t0")
+    detector = CollisionDetector(faces, len(vertices_t0), groups=groups, min_distance=min_distance)
+    return detector.detect(vertices_t0, vertices_t1)
