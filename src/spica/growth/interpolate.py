@@ -69,6 +69,12 @@ class _Pair:
     levels: tuple[_Level, ...]
 
 
+def _rotate(frames: NDArray[np.float64], vectors: NDArray[np.float64]) -> NDArray[np.float64]:
+    """frames (..., 3, 3) times vectors (..., 3), as three broadcast multiply-adds (faster than matmul on 3 x 3)."""
+    return (frames[..., :, 0] * vectors[..., 0, None] + frames[..., :, 1] * vectors[..., 1, None]
+            + frames[..., :, 2] * vectors[..., 2, None])
+
+
 def _evaluate_pair(pair: _Pair, s: NDArray[np.float64], n_nodes: int, with_frames: bool):
     """Node positions (T, n_nodes, 3) and frames (T, n_nodes, 3, 3) at parameters s (T,)."""
     n_times = len(s)
@@ -79,14 +85,26 @@ def _evaluate_pair(pair: _Pair, s: NDArray[np.float64], n_nodes: int, with_frame
     column = s[:, None]
     for index, level in enumerate(pair.levels):
         relative = rot.slerp_unit(level.relative_a, level.relative_b, level.angle, column)
-        parent_frames = frames[:, level.parents]
+        x, y, z = relative[..., 0], relative[..., 1], relative[..., 2]
+        if with_frames or index + 1 < len(pair.levels):
+            # columns of rotation_from_z(relative), written out
+            k = 1.0 / (1.0 + z)
+            columns = [np.stack([1.0 - k * x * x, -k * x * y, -x], axis=-1),
+                       np.stack([-k * x * y, 1.0 - k * y * y, -y], axis=-1), relative]
+        else:
+            columns = [relative]
         if level.reference is not None:
-            parent_frames = parent_frames @ level.reference
-        direction = np.einsum("teij,tej->tei", parent_frames, relative)
+            # root edges: every parent is the root; apply the fixed reference frame first
+            parent_frames = frames[:, :1]
+            columns = [_rotate(level.reference, c) for c in columns]
+        else:
+            parent_frames = frames[:, level.parents]
+        columns = [_rotate(parent_frames, c) for c in columns]
+        direction = columns[-1]
         length = (1.0 - column) * level.length_a + column * level.length_b
         positions[:, level.nodes] = positions[:, level.parents] + length[..., None] * direction
-        if with_frames or index + 1 < len(pair.levels):
-            frames[:, level.nodes] = parent_frames @ rot.rotation_from_z(relative)
+        if len(columns) == 3:
+            frames[:, level.nodes] = np.stack(columns, axis=-1)
     return positions, frames
 
 
