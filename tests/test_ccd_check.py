@@ -1,0 +1,171 @@
+"""Static triangle intersection (against an exact rational SAT test) and `spica check` reports."""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from spica.ccd.check import check_arrays, check_frames
+from spica.ccd.exact import triangles_intersect
+from spica.ccd.intersections import intersecting_triangle_pairs, triangle_pairs_intersect
+from spica.errors import InputError
+
+
+def _area_is_zero(t):
+    a, b, c = (np.array(p, dtype=object) for p in t)
+    n = np.cross(b - a, c - a)
+    return not any(n)
+
+
+def _exact(t1, t2):
+    return triangles_intersect([[Fraction(int(x)) for x in p] for p in t1], [[Fraction(int(x)) for x in p] for p in t2])
+
+
+@settings(max_examples=400)
+@given(st.lists(st.integers(-3, 3), min_size=18, max_size=18), st.integers(0, 3))
+def test_static_test_equals_exact_on_small_integers(values, flatten):
+    points = np.array(values, dtype=np.float64).reshape(6, 3)
+    if flatten:  # coplanar and touching cases: put both triangles (or one) in a coordinate plane
+        points[: 3 if flatten == 1 else 6, flatten - 1] = 0.0
+    t1, t2 = points[:3], points[3:]
+    if _area_is_zero(t1.astype(int)) or _area_is_zero(t2.astype(int)):
+        return
+    hit = triangle_pairs_intersect(points, np.array([[0, 1, 2], [3, 4, 5]]), np.array([[0, 1]]))
+    assert hit[0] == _exact(t1, t2)
+
+
+def test_float_filter_decides_generic_cases_without_the_exact_path():
+    rng = np.random.default_rng(2)
+    vertices = rng.uniform(-1, 1, size=(600, 3))
+    faces = np.arange(600).reshape(-1, 3)
+    pairs = np.stack(np.triu_indices(200, 1), axis=1)[::7]
+    hit, uncertain = triangle_pairs_intersect(vertices, faces, pairs, return_uncertain=True)
+    assert uncertain.sum() == 0 and 0 < hit.sum() < len(pairs)
+    for k in range(0, len(pairs), 25):
+        first = [[Fraction(float(x)) for x in vertices[v]] for v in faces[pairs[k, 0]]]
+        second = [[Fraction(float(x)) for x in vertices[v]] for v in faces[pairs[k, 1]]]
+        assert hit[k] == triangles_intersect(first, second)
+
+
+def test_touching_cases():
+    faces = np.array([[0, 1, 2], [3, 4, 5]])
+    base = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0.0]])
+    cases = {
+        "vertex on face": (np.array([[0.25, 0.25, 0], [1, 1, 1], [0, 1, 1.0]]), True),
+        "edge on edge, coplanar": (np.array([[1, 0, 0], [0, 1, 0], [1, 1, 0.0]]), True),
+        "coplanar apart": (np.array([[1, 1, 0], [2, 1, 0], [1, 2, 0.0]]), False),
+        "coplanar inside": (np.array([[0.1, 0.1, 0], [0.3, 0.1, 0], [0.1, 0.3, 0.0]]), True),
+        "above": (np.array([[0, 0, 0.01], [1, 0, 0.01], [0, 1, 0.01]]), False),
+        "crossing": (np.array([[0.2, 0.2, -1], [0.2, 0.2, 1], [2, 2, 0.5]]), True),
+    }
+    for name, (other, expected) in cases.items():
+        vertices = np.concatenate([base, other])
+        assert triangle_pairs_intersect(vertices, faces, [[0, 1]])[0] == expected, name
+
+
+def _tetrahedron(centre, size=1.0):
+    corners = np.array([[1, 1, 1], [1, -1, -1], [-1, 1, -1], [-1, -1, 1.0]]) * size / 2 + centre
+    faces = np.array([[0, 1, 2], [0, 3, 1], [0, 2, 3], [1, 3, 2]])
+    return corners, faces
+
+
+def _scene(offsets, parent, present):
+    """Tetrahedra organs; offsets (T, k, 3) move them per frame."""
+    k = offsets.shape[1]
+    vertices, faces, organ = [], [], []
+    for i in range(k):
+        corners, f = _tetrahedron(np.zeros(3))
+        faces.append(f + 4 * i)
+        vertices.append(corners)
+        organ += [i] * 4
+    base = np.concatenate(vertices)
+    frames = np.stack([base + np.repeat(offsets[t], 4, axis=0) for t in range(len(offsets))]).astype(np.float32)
+    return dict(vertices=frames, faces=np.concatenate(faces).astype(np.int32), vertex_organ=np.array(organ, np.int32),
+                organ_name=np.array([f"floret.{i}" for i in range(k)]), organ_parent=np.array(parent, np.int32),
+                present=np.array(present, bool), organ_type=np.array(["floret"] * k))
+
+
+def test_check_reports_intersecting_organs_per_frame(tmp_path):
+    # frame 0 apart; frame 1: 0 and 1 overlap; 2 overlaps its parent 3 (skipped) all along;
+    # frame 2: 0 overlaps 4, but 4 is absent then
+    offsets = np.zeros((3, 5, 3))
+    offsets[:, 0] = [0, 0, 0]
+    offsets[:, 1] = [[3, 0, 0], [0.5, 0, 0], [3, 0, 0]]
+    offsets[:, 2] = [0, 6, 0]
+    offsets[:, 3] = [0.3, 6, 0]
+    offsets[:, 4] = [[0, -6, 0], [0, -6, 0], [0.2, 0.1, 0]]
+    present = np.ones((3, 5), bool)
+    present[2, 4] = False
+    data = _scene(offsets, [-1, -1, 3, -1, -1], present)
+    path = tmp_path / "ear_frames.npz"
+    np.savez(path, **data)
+    report = check_frames(path)
+    assert not report.ok
+    assert [f.frame for f in report.frames] == [1]
+    assert report.frames[0].organ_pairs.tolist() == [[0, 1]]
+    text = report.format()
+    assert "frame 1: floret.0 intersects floret.1" in text and "floret.2" not in text
+    # the same organ 4, present in frame 2, is reported
+    present[2, 4] = True
+    report = check_arrays(**{k: v for k, v in _scene(offsets, [-1, -1, 3, -1, -1], present).items() if k != "organ_type"})
+    assert [(f.frame, f.organ_pairs.tolist()) for f in report.frames] == [(1, [[0, 1]]), (2, [[0, 4]])]
+
+
+def test_check_clean_file(tmp_path):
+    offsets = np.zeros((2, 3, 3))
+    offsets[:, 1] = [3, 0, 0]
+    offsets[:, 2] = [[0, 3, 0], [0, 1.2, 0]]  # close (0.2 apart), not touching
+    path = tmp_path / "ear_frames.npz"
+    np.savez(path, **_scene(offsets, [-1, -1, -1], np.ones((2, 3), bool)))
+    report = check_frames(path)
+    assert report.ok and "no intersecting organs in 2 frames" in report.format()
+
+
+def test_intersecting_pairs_equal_exhaustive_search():
+    rng = np.random.default_rng(4)
+    centres = rng.uniform(-2, 2, size=(300, 1, 3))
+    vertices = (centres + 0.3 * rng.standard_normal((300, 3, 3))).reshape(-1, 3)
+    faces = np.arange(900).reshape(-1, 3)
+    groups = np.arange(300) // 3
+    parent = np.where(np.arange(100) % 2 == 1, np.arange(100) - 1, -1)
+    got = intersecting_triangle_pairs(vertices, faces, groups, parent)
+    pairs = np.stack(np.triu_indices(300, 1), axis=1)
+    related = (groups[pairs[:, 0]] == groups[pairs[:, 1]]) | (parent[groups[pairs[:, 0]]] == groups[pairs[:, 1]]) \
+        | (parent[groups[pairs[:, 1]]] == groups[pairs[:, 0]])
+    pairs = pairs[~related]
+    want = pairs[triangle_pairs_intersect(vertices, faces, pairs)]
+    assert got.tolist() == want.tolist() and len(want) > 10
+
+
+@pytest.mark.parametrize("drop, bad, message", [
+    ("present", None, "present"),
+    (None, ("faces", np.zeros((2, 4), np.int32)), "faces"),
+    (None, ("vertices", np.zeros((2, 3), np.float32)), "vertices"),
+    (None, ("vertex_organ", np.full(12, 9, np.int32)), "vertex_organ"),
+    (None, ("organ_parent", np.array([5, -1, -1], np.int32)), "organ_parent"),
+])
+def test_bad_files_raise_input_error(tmp_path, drop, bad, message):
+    offsets = np.zeros((2, 3, 3))
+    data = _scene(offsets, [-1, -1, -1], np.ones((2, 3), bool))
+    if drop:
+        del data[drop]
+    if bad:
+        data[bad[0]] = bad[1]
+    path = tmp_path / "ear_frames.npz"
+    np.savez(path, **data)
+    with pytest.raises(InputError, match=message) as error:
+        check_frames(path)
+    assert str(path) in str(error.value)
+
+
+def test_missing_and_unreadable_files(tmp_path):
+    with pytest.raises(InputError, match="not found"):
+        check_frames(tmp_path / "nope.npz")
+    junk = tmp_path / "junk.npz"
+    junk.write_text("not a zip")
+    with pytest.raises(InputError, match="junk.npz"):
+        check_frames(junk)
