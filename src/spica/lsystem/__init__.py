@@ -8,13 +8,14 @@
 - :func:`default_ear_model` / :func:`default_ear_path` give the built-in wheat ear.
 
 The model language is described in :mod:`spica.lsystem.parser` and
-``src/spica/data/models/README.md``; turtle conventions in :mod:`spica.lsystem.turtle`.
+the comments of ``spica/data/models/default_ear.lsys``; turtle conventions in :mod:`spica.lsystem.turtle`.
 """
 
 from spica.lsystem.engine import LSystem
 from spica.lsystem.modules import Module, ModuleString
 from spica.lsystem.source import LSystemError
 from spica.lsystem.turtle import Architecture, OrganInstance, interpret
+from spica.lsystem.ear import AWNLESS_PRESET, default_ear_model, default_ear_path
 
 __all__ = ["LSystem", "LSystemError", "Module", "ModuleString", "Architecture", "OrganInstance",
-           "interpret"]
+           "interpret", "default_ear_model", "default_ear_path", "AWNLESS_PRESET"]

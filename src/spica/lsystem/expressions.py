@@ -32,7 +32,7 @@ production's formal parameters, in order.
 from __future__ import annotations
 
 import math
-from dataclasses import dataclass
+from dataclasses import dataclass, field
 from typing import Callable, Mapping
 
 from spica.lsystem.source import LSystemError, Scanner, did_you_mean
@@ -113,12 +113,15 @@ class Scope:
         Graphically defined functions, reached as ``func(NAME, x)``.
     allow_random : bool
         Whether ``ran``, ``nran``, ``biran`` may be used (not in values fixed at load time).
+    user_functions : Mapping[str, Expression]
+        Functions defined in the model (``define NAME(x, y) = ...``), by name.
     """
 
     variables: Mapping[str, int]
     constants: Mapping[str, float]
     functions: Mapping[str, Callable[[float], float]]
     allow_random: bool = True
+    user_functions: Mapping[str, "Expression"] = field(default_factory=dict)
 
 
 @dataclass(frozen=True, eq=False)
@@ -131,10 +134,16 @@ class Expression:
         ``evaluate(environment) -> float``.
     constant : float or None
         The value when the expression depends on nothing but constants.
+    random : bool
+        Whether evaluating it draws random numbers.
+    arity : int
+        Number of formal parameters (for functions defined in a model).
     """
 
     evaluate: Evaluator
     constant: float | None
+    random: bool = False
+    arity: int = 0
 
 
 def parse_expression(scanner: Scanner, scope: Scope) -> Expression:
@@ -146,11 +155,12 @@ def parse_expression(scanner: Scanner, scope: Scope) -> Expression:
         On a syntax error, an unknown name or function, a wrong argument count, or a
         division by zero in a constant part.
     """
-    node = _Parser(scanner, scope).expression()
+    parser = _Parser(scanner, scope)
+    node = parser.expression()
     if node.constant is not None:
         value = node.constant
         return Expression(lambda environment: value, value)
-    return Expression(node.evaluate, None)
+    return Expression(node.evaluate, None, parser.random)
 
 
 class _Node:
@@ -174,6 +184,7 @@ class _Parser:
     def __init__(self, scanner: Scanner, scope: Scope) -> None:
         self.scanner = scanner
         self.scope = scope
+        self.random = False
 
     # -- precedence levels -------------------------------------------------------------
     def expression(self) -> _Node:
@@ -341,8 +352,10 @@ class _Parser:
             return self._if(arguments, offset)
         if name in RANDOM_FUNCTIONS:
             return self._random(name, arguments, offset)
+        if name in self.scope.user_functions:
+            return self._user_function(name, arguments, offset)
         if name not in FUNCTIONS:
-            known = [*FUNCTIONS, *RANDOM_FUNCTIONS, *_SPECIAL]
+            known = [*FUNCTIONS, *RANDOM_FUNCTIONS, *_SPECIAL, *self.scope.user_functions]
             raise scanner.error(f"unknown function {name!r}{did_you_mean(name, known)}", offset)
         low, high, function = FUNCTIONS[name]
         self._check_count(name, arguments, low, high, offset)
@@ -398,11 +411,27 @@ class _Parser:
             return _Node(lambda environment: safe(only(environment)))
         return _Node(lambda environment: safe(*[evaluate(environment) for evaluate in evaluators]))
 
+    def _user_function(self, name: str, arguments: list[_Node], offset: int) -> _Node:
+        function = self.scope.user_functions[name]
+        self._check_count(name, arguments, function.arity, function.arity, offset)
+        if function.random:
+            if not self.scope.allow_random:
+                raise self.scanner.error(f"{name}() draws random numbers, which is not allowed in a value "
+                                         "fixed at load time", offset)
+            self.random = True
+        body = function.evaluate
+        if not function.random and all(argument.constant is not None for argument in arguments):
+            return _const(body([None, *(argument.constant for argument in arguments)]))
+        evaluators = [argument.evaluate for argument in arguments]
+        return _Node(lambda environment: body([environment[0], *[evaluate(environment)
+                                                                   for evaluate in evaluators]]))
+
     def _random(self, name: str, arguments: list[_Node], offset: int) -> _Node:
         count, description = RANDOM_FUNCTIONS[name]
         if not self.scope.allow_random:
             raise self.scanner.error(f"random draws ({name}) are not allowed in a value fixed at load time",
                                      offset)
+        self.random = True
         self._check_count(name, arguments, count, count, offset)
         fail = self._fail(f"invalid arguments to {description}", offset)
         first = arguments[0].evaluate

@@ -4,6 +4,7 @@ A model is plain text (see the package documentation for the full syntax)::
 
     # comment                              everything after '#' on a line
     define LENGTH = 4.5                    a constant
+    define bell(x) = 1 - 0.3 * (2*x - 1)^2  a function of the model
     extern N = 20                          a parameter: a constant the caller may override
     functions: growth.fset                 graphically defined functions, for func(NAME, x)
     ignore: + - /                          modules skipped by context matching
@@ -34,7 +35,7 @@ from dataclasses import dataclass
 from pathlib import Path
 from typing import Callable, Mapping
 
-from spica.lsystem.expressions import Evaluator, Scope, parse_expression
+from spica.lsystem.expressions import Evaluator, Expression, Scope, parse_expression
 from spica.lsystem.modules import Module, turtle_arity
 from spica.lsystem.source import LSystemError, Scanner, Source, Statement, did_you_mean, split_statements
 
@@ -211,6 +212,7 @@ class _ModelParser:
         self.functions: dict[str, Callable[[float], float]] = dict(functions)
         self.base_directory = base_directory
         self.constants: dict[str, float] = {}
+        self.user_functions: dict[str, Expression] = {}
         self.parameters: dict[str, float] = {}
         self.axiom: tuple[SuccessorModule, ...] | None = None
         self.derivation_length: int | None = None
@@ -276,7 +278,7 @@ class _ModelParser:
         if keyword == "axiom":
             if self.axiom is not None:
                 raise scanner.error("a second 'Axiom:'; a model has one axiom", 0)
-            modules = self.modules(scanner, Scope({}, self.constants, self.functions), successor=True)
+            modules = self.modules(scanner, self.scope({}), successor=True)
             self._end(scanner, "the end of the axiom")
             self.axiom = modules
         elif keyword == "derivation length":
@@ -315,10 +317,11 @@ class _ModelParser:
             raise scanner.error(f"expected {what}, found {scanner.describe()}")
 
     def constant(self, scanner: Scanner, what: str) -> float:
-        scope = Scope({}, self.constants, self.functions, allow_random=False)
+        scope = self.scope({}, allow_random=False)
         expression = parse_expression(scanner, scope)
         self._end(scanner, f"the end of {what}")
-        assert expression.constant is not None  # no variables and no random draws in this scope
+        if expression.constant is None:  # cannot happen: no variables, no random draws in this scope
+            raise scanner.error(f"expected a constant value for {what}")
         return expression.constant
 
     def definition(self, statement: Statement, kind: str, offset: int) -> None:
@@ -327,14 +330,42 @@ class _ModelParser:
         name = scanner.identifier()
         if name is None:
             raise scanner.error(f"expected a name after '{kind}': {kind} NAME = value")
-        if name in self.constants:
+        if name in self.constants or name in self.user_functions:
             raise scanner.error(f"{name!r} is already defined", name_offset)
+        if scanner.peek(1) == "(":
+            if kind == "extern":
+                raise scanner.error("an extern parameter is a value, not a function")
+            self.function_definition(scanner, name)
+            return
         scanner.expect("=", f"'=' after the name: {kind} {name} = value")
         value = self.constant(scanner, f"the value of {name}")
         if kind == "extern":
             value = self.overrides.get(name, value)
             self.parameters[name] = value
         self.constants[name] = value
+
+    def function_definition(self, scanner: Scanner, name: str) -> None:
+        scanner.take("(")
+        formals: dict[str, int] = {}
+        if not scanner.take(")"):
+            while True:
+                formal_offset = (scanner.skip_space(), scanner.offset)[1]
+                formal = scanner.identifier()
+                if formal is None:
+                    raise scanner.error("expected a parameter name")
+                if formal in formals:
+                    raise scanner.error(f"parameter {formal!r} appears twice", formal_offset)
+                formals[formal] = len(formals) + 1
+                if scanner.take(")"):
+                    break
+                scanner.expect(",", "',' or ')' in the parameter list")
+        scanner.expect("=", f"'=' after the parameters: define {name}(...) = expression")
+        body = parse_expression(scanner, self.scope(formals))
+        self._end(scanner, f"the end of the definition of {name}")
+        self.user_functions[name] = Expression(body.evaluate, body.constant, body.random, len(formals))
+
+    def scope(self, variables: dict[str, int], *, allow_random: bool = True) -> Scope:
+        return Scope(variables, self.constants, self.functions, allow_random, self.user_functions)
 
     def name_list(self, scanner: Scanner) -> list[str]:
         names = []
@@ -509,7 +540,7 @@ class _ModelParser:
                     raise scanner.error("unbalanced ']' in the right context")
         if (left or right) and self.section != "production":
             raise scanner.error(f"context is not supported in {self.section} rules", first_offset)
-        scope = Scope(variables, self.constants, self.functions)
+        scope = self.scope(variables)
         condition = None
         if scanner.take(":"):
             if scanner.take("*"):
