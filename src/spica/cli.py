@@ -46,7 +46,73 @@ def _build_parser() -> argparse.ArgumentParser:
                       help="vertices per row eta(s) as a graphically defined function (replaces the preset)")
     mesh.add_argument("--report", action="store_true", help="print the mesh quality report")
     mesh.set_defaults(run=_run_mesh)
+
+    grow = commands.add_parser(
+        "grow", help="grow the ear from heading to maturity and write every output",
+        description="Grow a wheat ear from heading to maturity. With no options: the built-in awned "
+                    "ear, 100 frames, collisions on, outputs in spica-out/.")
+    grow.add_argument("--config", metavar="FILE.toml", help="TOML configuration (see `spica config`)")
+    grow.add_argument("--lsystem", metavar="FILE", help="L-system model (default: the built-in ear)")
+    grow.add_argument("--weather", metavar="FILE.csv", help="daily weather: date,tmin,tmax (degrees C)")
+    grow.add_argument("--seed", type=int, default=None, help="random seed (default 0)")
+    grow.add_argument("--frames", type=int, default=None, help="frames from heading to maturity (default 100)")
+    grow.add_argument("--quality", choices=QUALITIES, default=None, help="mesh density (default normal)")
+    grow.add_argument("--out", default="spica-out", help="output folder (default spica-out)")
+    grow.add_argument("--no-render", action="store_true", help="skip the PNG renders")
+    grow.add_argument("--no-collisions", action="store_true", help="skip collision detection and resolution")
+    grow.set_defaults(run=_run_grow)
+
+    check = commands.add_parser("check", help="report intersecting organs in an ear_frames.npz",
+                                description="Exit 0 when no two unattached organs intersect at any frame, "
+                                            "1 when some do (listed by frame and organ).")
+    check.add_argument("path", help="an ear_frames.npz written by spica grow")
+    check.set_defaults(run=_run_check)
+
+    config = commands.add_parser("config", help="print the full default configuration (TOML)")
+    config.set_defaults(run=_run_config)
     return parser
+
+
+def _run_grow(args: argparse.Namespace) -> int:
+    import time
+
+    from rich.console import Console
+    from rich.progress import BarColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from spica.commands import grow_command
+
+    console = Console(stderr=True)
+    start = time.perf_counter()
+    with Progress(TextColumn("{task.description:<12}"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"),
+                  TimeElapsedColumn(), console=console, transient=not console.is_terminal) as progress:
+        tasks: dict[str, int] = {}
+
+        def report(stage: str, fraction: float) -> None:
+            if stage not in tasks:
+                tasks[stage] = progress.add_task(stage, total=1.0)
+            progress.update(tasks[stage], completed=min(max(fraction, 0.0), 1.0))
+
+        result = grow_command(config=args.config, lsystem=args.lsystem, weather=args.weather, seed=args.seed,
+                              frames=args.frames, quality=args.quality, out=args.out, render=not args.no_render,
+                              collisions=not args.no_collisions, progress=report)
+    _print(f"wrote {result.out} ({result.n_frames} frames, {result.n_organs} organs, "
+           f"{result.n_faces} triangles) in {time.perf_counter() - start:.1f} s")
+    return 0
+
+
+def _run_check(args: argparse.Namespace) -> int:
+    from spica.ccd.check import check_frames
+
+    report = check_frames(args.path)
+    _print(report.format())
+    return 0 if report.ok else 1
+
+
+def _run_config(args: argparse.Namespace) -> int:
+    from spica.commands import default_config
+
+    sys.stdout.write(default_config())
+    return 0
 
 
 def _run_mesh(args: argparse.Namespace) -> int:

@@ -93,3 +93,54 @@ def mesh_command(template: str, *, quality: str = "normal", out: str | None = No
     path = Path(out) if out else Path(f"{Path(template).stem}.obj")
     write_mesh(path, vertices, faces)
     return MeshReport(path, mesh_quality(vertices, faces))
+
+
+# ------------------------------------------------------------------ grow, config
+
+
+@dataclass(frozen=True)
+class GrowReport:
+    """What ``spica grow`` made."""
+
+    out: Path
+    n_frames: int
+    n_organs: int
+    n_faces: int
+    files: tuple[str, ...]
+
+
+def default_config() -> str:
+    """``spica config``: the full default configuration with the built-in ear's parameters."""
+    from spica.config import default_config_text
+    from spica.lsystem import LSystem
+    from spica.pipeline import default_lsystem_path
+
+    return default_config_text(LSystem.from_file(default_lsystem_path()).parameters)
+
+
+def grow_command(*, config: str | None = None, lsystem: str | None = None, weather: str | None = None,
+                 seed: int | None = None, frames: int | None = None, quality: str | None = None,
+                 out: str = "spica-out", render: bool = True, collisions: bool = True,
+                 progress=None) -> GrowReport:
+    """``spica grow``: resolve the configuration, grow the ear, write every output atomically."""
+    from spica.config import Config, load_config
+    from spica.outputs.writer import _target, write_outputs
+    from spica.pipeline import grow
+
+    settings = load_config(config) if config else Config()
+    overrides = {"run__seed": seed, "run__frames": frames, "run__quality": quality}
+    settings = settings.with_values(**{k: v for k, v in overrides.items() if v is not None})
+    if not collisions:
+        settings = settings.with_values(collisions__enabled=False)
+    if not render:
+        settings = settings.with_values(outputs__render=False)
+    if lsystem is not None:
+        settings = settings.with_values(lsystem__file=str(Path(lsystem).resolve()))
+    if weather is not None:
+        settings = settings.with_values(weather__file=str(Path(weather).resolve()))
+    _target(out)  # refuse an unusable output folder before the work, not after
+    run = grow(settings, progress=(lambda stage, fraction: progress(stage, fraction)) if progress else None)
+    written = write_outputs(run, out, render=settings["outputs.render"], usd=settings["outputs.usd"],
+                            n_keyframes=settings["outputs.keyframes"],
+                            progress=(lambda step, fraction: progress("writing", fraction)) if progress else None)
+    return GrowReport(written.folder, run.n_frames, run.n_organs, len(run.faces), written.files)

@@ -1,0 +1,335 @@
+"""Collision resolution during growth (paper section 2.5; methods.md 4.5, scheme R2).
+
+Growth proposes a target mesh for every frame. Between consecutive frames every vertex moves
+linearly, and continuous collision detection (:mod:`spica.ccd`) finds the organ pairs that would
+touch during the step. The arrangement at the first frame must be free of intersections: :func:`separate_start` turns
+organs that overlap there apart with the same corrections (a static intersection test drives it)
+and the pipeline refuses a start it cannot free. For each step:
+
+1. apply every organ's accumulated rigid correction to its target;
+2. detect; drop pairs of organs attached to each other (parent and child) and pairs with an
+   organ that does not take part (see below) or is absent;
+3. for each colliding pair, the *yielding* organ turns about its attachment point by
+   ``step_angle`` degrees, around the axis that moves its centroid away from the other organ's
+   centroid (``k = (c - p) x (c - c_other)``); after half of the rounds it also slides by the
+   same arc length along that direction. The correction is stored on the organ: it persists in
+   every later frame (the organ keeps leaning), and organs carried by it (its awn) move with it;
+4. repeat up to ``max_iterations`` rounds; an organ still colliding then is *held*: its vertices
+   stop at the time of impact of the step (just before it), and if that still touches, at the
+   start of the step. Held organs are counted.
+
+Who takes part and who yields (``ORGAN_STIFFNESS``): the rachis, peduncle and leaf never yield;
+glumes yield to the rachis; florets yield to the rachis and glumes, and between two florets the
+one that flowers later (younger) yields -- the grain that fills later finds its room among the
+older ones. Awns take part only when asked (``awns = true``): they are thin, long and flexible,
+and their crossings do not change the ear's shape; when they do take part they yield to
+everything. Attached organs (a floret and its awn) are never tested against each other.
+"""
+
+from __future__ import annotations
+
+from dataclasses import dataclass, field
+
+import numpy as np
+from numpy.typing import NDArray
+
+from spica.ccd import CollisionDetector
+
+__all__ = ["ORGAN_STIFFNESS", "ResolutionSettings", "CollisionStats", "OrganRig", "resolve_growth",
+           "separate_start", "rotation_about"]
+
+#: higher yields less; equal stiffness: the organ with the later clock yields
+ORGAN_STIFFNESS = {"rachis": 10.0, "peduncle": 10.0, "leaf": 9.0, "glume": 5.0, "floret": 3.0, "awn": 1.0}
+
+
+@dataclass(frozen=True)
+class ResolutionSettings:
+    """Collision handling options (the ``[collisions]`` config section)."""
+
+    enabled: bool = True
+    min_distance: float = 0.0
+    max_iterations: int = 12
+    step_angle: float = 1.5
+    awns: bool = False
+
+
+@dataclass
+class CollisionStats:
+    """Counts over a run (``run.json``) and per frame (``traits.csv``)."""
+
+    candidates: int = 0
+    contacts: int = 0
+    resolved: int = 0
+    held: int = 0
+    detections: int = 0
+    separated: int = 0
+    resolved_per_frame: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
+
+    def as_dict(self) -> dict:
+        return {"candidates": int(self.candidates), "contacts": int(self.contacts),
+                "resolved": int(self.resolved), "held": int(self.held), "detections": int(self.detections),
+                "separated_at_start": int(self.separated)}
+
+
+@dataclass(frozen=True, eq=False)
+class OrganRig:
+    """What resolution needs to know about the organs.
+
+    Attributes
+    ----------
+    vertex_organ : (n,) int64
+        Organ of every vertex.
+    pivot : (k, 3) float64
+        Attachment point of every organ (its base), the centre of its corrective rotation.
+    parent : (k,) int64
+        Organ each organ is attached to (-1 none); attached pairs never collide.
+    carrier : (k,) int64
+        Organ whose correction an organ also undergoes (an awn's floret), -1 for none.
+    stiffness : (k,) float64
+        Higher yields less (see ``ORGAN_STIFFNESS``).
+    clock : (k,) float64
+        Developmental order (anthesis time); between equals, the later yields.
+    participates : (k,) bool
+        Whether an organ is tested at all.
+    """
+
+    vertex_organ: NDArray[np.int64]
+    pivot: NDArray[np.float64]
+    parent: NDArray[np.int64]
+    carrier: NDArray[np.int64]
+    stiffness: NDArray[np.float64]
+    clock: NDArray[np.float64]
+    participates: NDArray[np.bool_]
+
+    @property
+    def n_organs(self) -> int:
+        return len(self.pivot)
+
+
+def rotation_about(axis: NDArray[np.float64], degrees: float) -> NDArray[np.float64]:
+    """(3, 3) right-handed rotation about a unit axis (Rodrigues)."""
+    angle = np.radians(degrees)
+    x, y, z = axis
+    cross = np.array([[0.0, -z, y], [z, 0.0, -x], [-y, x, 0.0]])
+    return np.eye(3) + np.sin(angle) * cross + (1.0 - np.cos(angle)) * (cross @ cross)
+
+
+class _Corrections:
+    """Rigid corrections x' = R (x - p) + p + t per organ, composed with the carrier's."""
+
+    def __init__(self, rig: OrganRig) -> None:
+        self.rig = rig
+        k = rig.n_organs
+        self.rotation = np.repeat(np.eye(3)[None], k, axis=0)
+        self.translation = np.zeros((k, 3))
+
+    def effective(self) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
+        """Per organ (R, t) such that x' = R x + t, including the carrier's correction."""
+        pivot = self.rig.pivot
+        own_r = self.rotation
+        own_t = pivot + self.translation - np.einsum("kij,kj->ki", own_r, pivot)
+        carrier = self.rig.carrier
+        has = carrier >= 0
+        r, t = own_r.copy(), own_t.copy()
+        c = carrier[has]
+        # carried organ: first its own correction, then its carrier's
+        r[has] = np.einsum("kij,kjl->kil", own_r[c], own_r[has])
+        t[has] = np.einsum("kij,kj->ki", own_r[c], own_t[has]) + own_t[c]
+        return r, t
+
+    def apply(self, vertices: NDArray[np.float64]) -> NDArray[np.float64]:
+        r, t = self.effective()
+        organ = self.rig.vertex_organ
+        return np.einsum("nij,nj->ni", r[organ], vertices) + t[organ]
+
+    def push(self, organ: int, away_from: NDArray[np.float64], centroid: NDArray[np.float64],
+             degrees: float, slide: bool) -> None:
+        pivot = self.rig.pivot[organ]
+        lever = centroid - pivot
+        direction = centroid - away_from
+        axis = np.cross(lever, direction)
+        norm = np.linalg.norm(axis)
+        if norm < 1e-12 * max(np.linalg.norm(lever) * np.linalg.norm(direction), 1e-300):
+            # centroid straight in line with the other organ: turn about any axis across the lever
+            axis = np.cross(lever, np.eye(3)[int(np.argmin(np.abs(lever)))])
+            norm = np.linalg.norm(axis)
+        if norm > 0:
+            rotation = rotation_about(axis / norm, degrees)
+            # rotate about the pivot, after what is already there
+            self.rotation[organ] = rotation @ self.rotation[organ]
+            self.translation[organ] = rotation @ self.translation[organ]
+        if slide:
+            length = np.linalg.norm(direction)
+            if length > 0:
+                self.translation[organ] += direction / length * np.radians(degrees) * np.linalg.norm(lever)
+
+
+def _centroids(vertices: NDArray[np.float64], vertex_organ: NDArray[np.int64], k: int) -> NDArray[np.float64]:
+    sums = np.zeros((k, 3))
+    np.add.at(sums, vertex_organ, vertices)
+    counts = np.bincount(vertex_organ, minlength=k).astype(np.float64)
+    return sums / np.maximum(counts, 1)[:, None]
+
+
+def _relevant(pairs: NDArray[np.int64], rig: OrganRig, present: NDArray[np.bool_]) -> NDArray[np.bool_]:
+    a, b = pairs[:, 0], pairs[:, 1]
+    attached = (rig.parent[a] == b) | (rig.parent[b] == a) | (rig.carrier[a] == b) | (rig.carrier[b] == a)
+    return ~attached & rig.participates[a] & rig.participates[b] & present[a] & present[b]
+
+
+def _yielding(a: int, b: int, rig: OrganRig) -> tuple[int, int]:
+    """(yielding, other) of a colliding pair."""
+    sa, sb = rig.stiffness[a], rig.stiffness[b]
+    if sa != sb:
+        return (a, b) if sa < sb else (b, a)
+    if rig.clock[a] != rig.clock[b]:
+        return (a, b) if rig.clock[a] > rig.clock[b] else (b, a)
+    return (a, b) if a > b else (b, a)
+
+
+def separate_start(vertices: NDArray[np.float64], rig: OrganRig, present: NDArray[np.bool_],
+                   settings: ResolutionSettings, intersecting, *, max_rounds: int = 60) -> tuple[_Corrections, int, int]:
+    """Free the first frame of intersections with the same rigid corrections as during growth.
+
+    Parameters
+    ----------
+    vertices : (n, 3) float64
+        The first frame's targets.
+    intersecting : callable (vertices (n, 3)) -> (P, 2) int
+        Organ pairs that intersect (a static test), attached pairs already left out.
+
+    Returns
+    -------
+    corrections, rounds, moved : the corrections to apply to every frame, the rounds used, and
+    how many organs were moved. ``intersecting(corrections.apply(vertices))`` is empty unless
+    ``rounds == max_rounds``.
+    """
+    corrections = _Corrections(rig)
+    moved: set[int] = set()
+    for round_ in range(max_rounds):
+        current = corrections.apply(vertices)
+        pairs = np.asarray(intersecting(current), dtype=np.int64).reshape(-1, 2)
+        pairs = pairs[_relevant(pairs, rig, present)] if len(pairs) else pairs
+        if len(pairs) == 0:
+            return corrections, round_, len(moved)
+        centroids = _centroids(current, rig.vertex_organ, rig.n_organs)
+        turned: set[int] = set()
+        for a, b in pairs:
+            yielding, other = _yielding(int(a), int(b), rig)
+            if yielding not in turned:
+                turned.add(yielding)
+                corrections.push(yielding, centroids[other], centroids[yielding], settings.step_angle,
+                                 slide=round_ >= max_rounds // 2)
+        moved |= turned
+    return corrections, max_rounds, len(moved)
+
+
+def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: OrganRig,
+                   present: NDArray[np.bool_], settings: ResolutionSettings, *, progress=None,
+                   corrections: _Corrections | None = None) -> tuple[NDArray[np.float32], CollisionStats]:
+    """Grow through the target frames without letting organs pass through each other.
+
+    Parameters
+    ----------
+    targets : (T, n, 3) float64
+        Uncorrected growth positions of every vertex at every frame.
+    faces : (m, 3) int64
+        Triangles over all organs.
+    rig : OrganRig
+    present : (T, k) bool
+        Organs that exist at each frame.
+    settings : ResolutionSettings
+    progress : callable (fraction,) -> None, optional
+    corrections : optional
+        Corrections already found (by :func:`separate_start`); they apply to every frame.
+
+    Returns
+    -------
+    vertices : (T, n, 3) float32
+        Corrected frames.
+    stats : CollisionStats
+    """
+    n_frames = len(targets)
+    stats = CollisionStats(resolved_per_frame=np.zeros(n_frames, dtype=np.int64))
+    corrections = corrections or _Corrections(rig)
+    out = np.zeros(targets.shape, dtype=np.float32)
+    if not settings.enabled:
+        out[:] = targets
+        return out, stats
+    out[0] = corrections.apply(np.asarray(targets[0], dtype=np.float64))
+    if n_frames < 2:
+        return out, stats
+    organ = rig.vertex_organ
+    # only faces of participating organs enter the detector
+    face_organ = organ[faces[:, 0]]
+    tested_faces = faces[rig.participates[face_organ]]
+    detector = CollisionDetector(tested_faces, len(organ), groups=organ, min_distance=settings.min_distance)
+    k = rig.n_organs
+    previous = out[0].astype(np.float64)
+    for frame in range(1, n_frames):
+        alive = present[frame] & present[frame - 1]
+        current = corrections.apply(np.asarray(targets[frame], dtype=np.float64))
+        pushed: set[int] = set()
+        colliding = np.zeros((0, 2), dtype=np.int64)
+        toi = np.zeros(0)
+        for round_ in range(settings.max_iterations + 1):
+            groups = detector.group_collisions(previous, current)
+            stats.detections += 1
+            keep = _relevant(groups.pairs, rig, alive)
+            colliding, toi = groups.pairs[keep], groups.toi[keep]
+            if round_ == 0:
+                stats.candidates += int(len(groups.pairs))
+                stats.contacts += int(len(colliding))
+            if len(colliding) == 0 or round_ == settings.max_iterations:
+                break
+            centroids = _centroids(current, organ, k)
+            moved: set[int] = set()
+            for a, b in colliding:
+                yielding, other = _yielding(int(a), int(b), rig)
+                if yielding in moved:
+                    continue
+                moved.add(yielding)
+                corrections.push(yielding, centroids[other], centroids[yielding], settings.step_angle,
+                                 slide=round_ >= settings.max_iterations // 2)
+            pushed |= moved
+            current = corrections.apply(np.asarray(targets[frame], dtype=np.float64))
+        if len(colliding):
+            current = _hold(previous, current, colliding, toi, rig, detector, alive, stats)
+        stats.resolved += len(pushed)
+        stats.resolved_per_frame[frame] = len(pushed)
+        out[frame] = current
+        previous = current
+        if progress is not None:
+            progress(frame / (n_frames - 1))
+    return out, stats
+
+
+def _hold(previous, current, colliding, toi, rig: OrganRig, detector, alive, stats: CollisionStats):
+    """Stop the yielding organs of unresolved pairs at the time of impact, else at the step start.
+
+    At the start of the step everything is collision-free, so growing the held set (both organs of
+    every pair still in contact) until the check passes always ends.
+    """
+    organ = rig.vertex_organ
+    held = {_yielding(int(a), int(b), rig)[0]: float(t) for (a, b), t in zip(colliding, toi)}
+
+    def stopped(times: dict) -> np.ndarray:
+        moved = current.copy()
+        for index, time in times.items():
+            mask = organ == index
+            moved[mask] = previous[mask] + time * (current[mask] - previous[mask])
+        return moved
+
+    def remaining(moved):
+        groups = detector.group_collisions(previous, moved)
+        return groups.pairs[_relevant(groups.pairs, rig, alive)]
+
+    moved = stopped({index: max(0.0, 0.999 * time) for index, time in held.items()})
+    left = remaining(moved)
+    while len(left):
+        for a, b in left:
+            held[int(a)] = held[int(b)] = 0.0
+        moved = stopped({index: 0.0 for index in held})
+        left = remaining(moved)
+    stats.held += len(held)
+    return moved
