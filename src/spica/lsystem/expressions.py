@@ -404,7 +404,10 @@ class _Parser:
             return result
 
         if all(argument.constant is not None for argument in arguments):
-            return _const(safe(*(argument.constant for argument in arguments)))
+            try:
+                return _const(safe(*(argument.constant for argument in arguments)))
+            except LSystemError:
+                pass  # as for division: an error only when evaluated
         evaluators = [argument.evaluate for argument in arguments]
         if len(evaluators) == 1:
             (only,) = evaluators
@@ -493,7 +496,10 @@ class _Parser:
             return result
 
         if left.constant is not None and right.constant is not None:
-            return _const(safe(left.constant, right.constant))
+            try:
+                return _const(safe(left.constant, right.constant))
+            except LSystemError:
+                pass  # report it only if evaluated: it may sit in the untaken branch of an if()
         a, b = left.evaluate, right.evaluate
         return _Node(lambda environment: safe(a(environment), b(environment)))
 

@@ -275,6 +275,8 @@ class _ModelParser:
 
     def directive(self, statement: Statement, keyword: str, offset: int) -> None:
         scanner = Scanner(statement, offset)
+        scanner.skip_space()
+        offset = scanner.offset
         if keyword == "axiom":
             if self.axiom is not None:
                 raise scanner.error("a second 'Axiom:'; a model has one axiom", 0)
@@ -320,7 +322,8 @@ class _ModelParser:
         scope = self.scope({}, allow_random=False)
         expression = parse_expression(scanner, scope)
         self._end(scanner, f"the end of {what}")
-        if expression.constant is None:  # cannot happen: no variables, no random draws in this scope
+        if expression.constant is None:  # no variables, no draws: only a deferred error is left
+            expression.evaluate([None])
             raise scanner.error(f"expected a constant value for {what}")
         return expression.constant
 
