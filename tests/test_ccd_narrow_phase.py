@@ -163,14 +163,15 @@ def test_constructed_contacts_and_near_misses_against_exact_oracle(kind, planar)
     rng = np.random.default_rng(5 + planar + 2 * (kind == "ee"))
     build = _touching_vertex_face if kind == "vf" else _touching_edge_edge
     contacts = 0
-    for _ in range(60):
+    n_cases = 20 if planar else 60  # the coplanar oracle (F identically 0) is slow in Python
+    for _ in range(n_cases):
         points = build(rng, planar)
         exact, _ = _check_against_oracle(kind, points, expect=True)
         contacts += exact is True
         # near misses and grazes around the same contact
         _check_against_oracle(kind, _nudge(points, rng))
         _check_against_oracle(kind, _nudge(points, rng, Fraction(1, 2**20)))
-    assert contacts >= 40
+    assert contacts >= 2 * n_cases // 3
 
 
 @settings(max_examples=150)

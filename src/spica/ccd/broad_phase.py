@@ -21,7 +21,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["HashGrid", "brute_force_pairs"]
+__all__ = ["HashGrid", "brute_force_pairs", "element_boxes"]
 
 _jit = numba.njit(cache=True, nogil=True)
 
@@ -66,78 +66,132 @@ def _count_items(lower, upper, origin, inverse):
     return total
 
 
+@numba.njit
+def _insert(a, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, item_next, item_element, item_cell):
+    size = stamps.shape[0]
+    i0 = _cell(lower_a[a, 0], origin[0], inverse)
+    j0 = _cell(lower_a[a, 1], origin[1], inverse)
+    k0 = _cell(lower_a[a, 2], origin[2], inverse)
+    i1 = _cell(upper_a[a, 0], origin[0], inverse)
+    j1 = _cell(upper_a[a, 1], origin[1], inverse)
+    k1 = _cell(upper_a[a, 2], origin[2], inverse)
+    for i in range(i0, i1 + 1):
+        for j in range(j0, j1 + 1):
+            for k in range(k0, k1 + 1):
+                h = _bucket(i, j, k, size)
+                if stamps[h] != stamp:  # stale bucket from an earlier pass: reuse it
+                    stamps[h] = stamp
+                    heads[h] = -1
+                item_next[item] = heads[h]
+                item_element[item] = a
+                item_cell[item, 0] = i
+                item_cell[item, 1] = j
+                item_cell[item, 2] = k
+                heads[h] = item
+                item += 1
+    return item
+
+
+@numba.njit
+def _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b, group_parent,
+           origin, inverse, stamps, heads, stamp, item_next, item_element, item_cell, pairs, count):
+    size = stamps.shape[0]
+    i0 = _cell(lower_b[b, 0], origin[0], inverse)
+    j0 = _cell(lower_b[b, 1], origin[1], inverse)
+    k0 = _cell(lower_b[b, 2], origin[2], inverse)
+    i1 = _cell(upper_b[b, 0], origin[0], inverse)
+    j1 = _cell(upper_b[b, 1], origin[1], inverse)
+    k1 = _cell(upper_b[b, 2], origin[2], inverse)
+    for i in range(i0, i1 + 1):
+        for j in range(j0, j1 + 1):
+            for k in range(k0, k1 + 1):
+                h = _bucket(i, j, k, size)
+                if stamps[h] != stamp:
+                    continue
+                it = heads[h]
+                while it >= 0:
+                    a = item_element[it]
+                    if item_cell[it, 0] == i and item_cell[it, 1] == j and item_cell[it, 2] == k:
+                        overlap = True
+                        for d in range(3):
+                            if lower_a[a, d] > upper_b[b, d] or lower_b[b, d] > upper_a[a, d]:
+                                overlap = False
+                                break
+                        # report once: in the cell of the intersection's lower corner
+                        if (overlap
+                                and _cell(max(lower_a[a, 0], lower_b[b, 0]), origin[0], inverse) == i
+                                and _cell(max(lower_a[a, 1], lower_b[b, 1]), origin[1], inverse) == j
+                                and _cell(max(lower_a[a, 2], lower_b[b, 2]), origin[2], inverse) == k
+                                and not _filtered(a, b, elements_a, elements_b, group_a, group_b, group_parent)):
+                            if count == pairs.shape[0]:
+                                grown = np.empty((2 * pairs.shape[0], 2), dtype=np.int64)
+                                grown[:count] = pairs[:count]
+                                pairs = grown
+                            pairs[count, 0] = a
+                            pairs[count, 1] = b
+                            count += 1
+                    it = item_next[it]
+    return pairs, count
+
+
 @_jit
 def _grid_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
                 same_set, group_parent, origin, inverse, stamps, heads, stamp, n_items):
-    size = stamps.shape[0]
     item_next = np.empty(n_items, dtype=np.int64)
     item_element = np.empty(n_items, dtype=np.int64)
     item_cell = np.empty((n_items, 3), dtype=np.int64)
-    item = 0
-    for a in range(lower_a.shape[0]):
-        i0 = _cell(lower_a[a, 0], origin[0], inverse)
-        j0 = _cell(lower_a[a, 1], origin[1], inverse)
-        k0 = _cell(lower_a[a, 2], origin[2], inverse)
-        i1 = _cell(upper_a[a, 0], origin[0], inverse)
-        j1 = _cell(upper_a[a, 1], origin[1], inverse)
-        k1 = _cell(upper_a[a, 2], origin[2], inverse)
-        for i in range(i0, i1 + 1):
-            for j in range(j0, j1 + 1):
-                for k in range(k0, k1 + 1):
-                    h = _bucket(i, j, k, size)
-                    if stamps[h] != stamp:  # stale bucket from an earlier pass: reuse it
-                        stamps[h] = stamp
-                        heads[h] = -1
-                    item_next[item] = heads[h]
-                    item_element[item] = a
-                    item_cell[item, 0] = i
-                    item_cell[item, 1] = j
-                    item_cell[item, 2] = k
-                    heads[h] = item
-                    item += 1
-    capacity = 1024
-    pairs = np.empty((capacity, 2), dtype=np.int64)
+    pairs = np.empty((1024, 2), dtype=np.int64)
     count = 0
-    for b in range(lower_b.shape[0]):
-        i0 = _cell(lower_b[b, 0], origin[0], inverse)
-        j0 = _cell(lower_b[b, 1], origin[1], inverse)
-        k0 = _cell(lower_b[b, 2], origin[2], inverse)
-        i1 = _cell(upper_b[b, 0], origin[0], inverse)
-        j1 = _cell(upper_b[b, 1], origin[1], inverse)
-        k1 = _cell(upper_b[b, 2], origin[2], inverse)
-        for i in range(i0, i1 + 1):
-            for j in range(j0, j1 + 1):
-                for k in range(k0, k1 + 1):
-                    h = _bucket(i, j, k, size)
-                    if stamps[h] != stamp:
-                        continue
-                    it = heads[h]
-                    while it >= 0:
-                        a = item_element[it]
-                        if (item_cell[it, 0] == i and item_cell[it, 1] == j and item_cell[it, 2] == k
-                                and not (same_set and a >= b)):
-                            overlap = True
-                            for d in range(3):
-                                if lower_a[a, d] > upper_b[b, d] or lower_b[b, d] > upper_a[a, d]:
-                                    overlap = False
-                                    break
-                            if overlap:
-                                # report once: in the cell of the intersection's lower corner
-                                if (_cell(max(lower_a[a, 0], lower_b[b, 0]), origin[0], inverse) == i
-                                        and _cell(max(lower_a[a, 1], lower_b[b, 1]), origin[1], inverse) == j
-                                        and _cell(max(lower_a[a, 2], lower_b[b, 2]), origin[2], inverse) == k
-                                        and not _filtered(a, b, elements_a, elements_b, group_a, group_b,
-                                                          group_parent)):
-                                    if count == capacity:
-                                        grown = np.empty((2 * capacity, 2), dtype=np.int64)
-                                        grown[:count] = pairs[:count]
-                                        pairs = grown
-                                        capacity *= 2
-                                    pairs[count, 0] = a
-                                    pairs[count, 1] = b
-                                    count += 1
-                        it = item_next[it]
+    item = 0
+    if same_set:
+        # one sweep: each element meets the earlier ones already in the grid, then joins it
+        for b in range(lower_b.shape[0]):
+            pairs, count = _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
+                                  group_parent, origin, inverse, stamps, heads, stamp, item_next, item_element,
+                                  item_cell, pairs, count)
+            item = _insert(b, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, item_next,
+                           item_element, item_cell)
+    else:
+        for a in range(lower_a.shape[0]):
+            item = _insert(a, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, item_next,
+                           item_element, item_cell)
+        for b in range(lower_b.shape[0]):
+            pairs, count = _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
+                                  group_parent, origin, inverse, stamps, heads, stamp, item_next, item_element,
+                                  item_cell, pairs, count)
     return pairs[:count].copy()
+
+
+@_jit
+def element_boxes(vertices_t0, vertices_t1, elements, enlarge, margin):
+    """Boxes of elements over both positions, moved outward by ``enlarge + |x| margin``.
+
+    Parameters
+    ----------
+    vertices_t0, vertices_t1 : (n, 3) float64
+    elements : (e, k) int64
+    enlarge, margin : float
+
+    Returns
+    -------
+    lower, upper : (e, 3) float64
+    """
+    lower = np.empty((elements.shape[0], 3))
+    upper = np.empty((elements.shape[0], 3))
+    for e in range(elements.shape[0]):
+        for d in range(3):
+            lo = np.inf
+            hi = -np.inf
+            for q in range(elements.shape[1]):
+                v = elements[e, q]
+                lo = min(lo, vertices_t0[v, d], vertices_t1[v, d])
+                hi = max(hi, vertices_t0[v, d], vertices_t1[v, d])
+            if enlarge > 0.0 or margin > 0.0:
+                lo = lo - (enlarge + abs(lo) * margin)
+                hi = hi + (enlarge + abs(hi) * margin)
+            lower[e, d] = lo
+            upper[e, d] = hi
+    return lower, upper
 
 
 def _next_prime(n: int) -> int:

@@ -20,7 +20,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from spica.ccd.broad_phase import HashGrid
+from spica.ccd.broad_phase import HashGrid, element_boxes
 from spica.ccd.narrow_phase import _check_distance, pairs_ccd
 from spica.errors import InputError, TopologyError
 
@@ -138,13 +138,7 @@ def _element_groups(groups, elements):
 
 def _boxes(positions_t0, positions_t1, elements, enlarge):
     """Boxes (lower, upper) of the elements' positions at both times, enlarged outward."""
-    corners = np.concatenate([positions_t0[elements], positions_t1[elements]], axis=1)
-    lower = corners.min(axis=1)
-    upper = corners.max(axis=1)
-    if enlarge is not None:
-        lower = lower - (enlarge + np.abs(lower) * _MARGIN)
-        upper = upper + (enlarge + np.abs(upper) * _MARGIN)
-    return np.ascontiguousarray(lower), np.ascontiguousarray(upper)
+    return element_boxes(positions_t0, positions_t1, elements, float(enlarge), _MARGIN)
 
 
 class CollisionDetector:
