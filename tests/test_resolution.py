@@ -1,0 +1,104 @@
+import numpy as np
+import pytest
+import trimesh
+
+from spica.ccd import find_collisions, intersecting_triangle_pairs
+from spica.resolution import OrganRig, ResolutionSettings, resolve_growth, rotation_about, separate_start
+
+
+def two_spheres(frames=12, approach=1.6):
+    """Sphere 0 is fixed; sphere 1 (hinged at a pivot below it) is driven straight into sphere 0."""
+    ball = trimesh.creation.icosphere(subdivisions=1, radius=1.0)
+    n = len(ball.vertices)
+    faces = np.vstack([ball.faces, ball.faces + n])
+    t = np.linspace(0, 1, frames)[:, None, None]
+    first = np.broadcast_to(ball.vertices, (frames, n, 3))
+    second = ball.vertices + [3.0, 0, 0] - t * [approach, 0, 0]  # ends 1.4 apart: overlapping by 0.6
+    targets = np.concatenate([first, second], axis=1)
+    vertex_organ = np.repeat([0, 1], n)
+    rig = OrganRig(vertex_organ=vertex_organ, pivot=np.array([[0.0, 0, 0], [3.0, 0, -4.0]]),
+                   parent=np.array([-1, -1]), carrier=np.array([-1, -1]), stiffness=np.array([5.0, 3.0]),
+                   clock=np.array([0.0, 1.0]), participates=np.array([True, True]))
+    return targets, faces, rig
+
+
+def intersects(vertices, faces, rig):
+    face_organ = rig.vertex_organ[faces[:, 0]]
+    return len(intersecting_triangle_pairs(vertices.astype(np.float64), faces, face_organ, rig.parent)) > 0
+
+
+def assert_free_everywhere(vertices, faces, rig):
+    for frame in vertices:
+        assert not intersects(frame, faces, rig)
+    for before, after in zip(vertices[:-1], vertices[1:]):
+        result = find_collisions(before.astype(np.float64), after.astype(np.float64), faces, groups=rig.vertex_organ)
+        assert result.collision_free
+
+
+def test_the_target_really_collides():
+    targets, faces, rig = two_spheres()
+    assert not intersects(targets[0], faces, rig) and intersects(targets[-1], faces, rig)
+
+
+def test_the_yielding_organ_turns_away_and_stays_turned():
+    targets, faces, rig = two_spheres()
+    present = np.ones((len(targets), 2), bool)
+    vertices, stats = resolve_growth(targets, faces, rig, present, ResolutionSettings())
+    assert_free_everywhere(vertices, faces, rig)
+    assert stats.resolved > 0 and stats.held == 0
+    n = len(targets[0]) // 2
+    assert np.allclose(vertices[:, :n], targets[:, :n])  # the stiff organ never moves
+    # the yielding sphere keeps its shape (rigid) and its distance to the pivot
+    moved = vertices[-1, n:].astype(np.float64)
+    goal = targets[-1, n:]
+    assert np.allclose(np.linalg.norm(moved - moved.mean(0), axis=1), np.linalg.norm(goal - goal.mean(0), axis=1), atol=1e-4)
+    assert np.linalg.norm(moved.mean(0) - rig.pivot[1]) == pytest.approx(np.linalg.norm(goal.mean(0) - rig.pivot[1]), rel=1e-4)
+    # the correction persists: once it has turned, later frames stay away from the target
+    turned = np.linalg.norm(vertices[:, n:].mean(1) - targets[:, n:].mean(1), axis=1)
+    first = np.argmax(turned > 1e-6)
+    assert np.all(turned[first:] > 1e-6)
+
+
+def test_an_unresolvable_step_is_held_and_stays_free():
+    targets, faces, rig = two_spheres(frames=4, approach=2.5)
+    present = np.ones((len(targets), 2), bool)
+    settings = ResolutionSettings(max_iterations=1, step_angle=0.01)
+    vertices, stats = resolve_growth(targets, faces, rig, present, settings)
+    assert stats.held > 0
+    assert_free_everywhere(vertices, faces, rig)
+
+
+def test_attached_organs_are_not_separated():
+    targets, faces, rig = two_spheres()
+    rig = OrganRig(rig.vertex_organ, rig.pivot, np.array([-1, 0]), rig.carrier, rig.stiffness, rig.clock,
+                   rig.participates)
+    vertices, stats = resolve_growth(targets, faces, rig, np.ones((len(targets), 2), bool), ResolutionSettings())
+    assert np.allclose(vertices, targets, atol=1e-5) and stats.contacts == 0
+
+
+def test_collisions_off_returns_the_targets():
+    targets, faces, rig = two_spheres()
+    vertices, stats = resolve_growth(targets, faces, rig, np.ones((len(targets), 2), bool),
+                                     ResolutionSettings(enabled=False))
+    assert np.allclose(vertices, targets, atol=1e-5) and stats.detections == 0
+
+
+def test_overlap_at_the_start_is_separated():
+    targets, faces, rig = two_spheres()
+    start = targets[-1].astype(np.float64)  # overlapping
+    assert intersects(start, faces, rig)
+
+    def pairs(vertices):
+        return np.array([[0, 1]]) if intersects(vertices, faces, rig) else np.zeros((0, 2), int)
+
+    corrections, rounds, moved = separate_start(start, rig, np.array([True, True]), ResolutionSettings(), pairs)
+    assert rounds < 60 and moved == 1
+    assert not intersects(corrections.apply(start), faces, rig)
+
+
+def test_rotation_about_is_a_proper_rotation():
+    axis = np.array([1.0, 2.0, 2.0]) / 3
+    rotation = rotation_about(axis, 37.0)
+    assert np.allclose(rotation @ rotation.T, np.eye(3)) and np.isclose(np.linalg.det(rotation), 1)
+    assert np.allclose(rotation @ axis, axis)
+    assert np.isclose(np.degrees(np.arccos((np.trace(rotation) - 1) / 2)), 37.0)
