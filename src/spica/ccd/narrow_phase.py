@@ -388,21 +388,6 @@ def _search(coef, kind, d):
 
 
 @_jit
-def _query_kernel(kind, points, d, toi, evaluations):
-    """Run queries given as (8, N, 3) points: the row order of the public functions."""
-    coef = np.empty((_SLOTS, 4, 2))
-    for i in range(points.shape[1]):
-        if kind == 0:
-            _setup_vertex_face(coef, points[0, i], points[1, i], points[2, i], points[3, i],
-                               points[4, i], points[5, i], points[6, i], points[7, i])
-            toi[i], evaluations[i] = _search(coef, 0, d)
-        else:
-            _setup_edge_edge(coef, points[0, i], points[1, i], points[2, i], points[3, i],
-                             points[4, i], points[5, i], points[6, i], points[7, i])
-            toi[i], evaluations[i] = _search(coef, 1, d)
-
-
-@_jit
 def _pairs_kernel(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations):
     """Run queries on mesh pairs: rows of 4 vertex indices (p, a, b, c) or (a0, a1, b0, b1)."""
     coef = np.empty((_SLOTS, 4, 2))
@@ -467,10 +452,17 @@ def query_points(kind: str, points: np.ndarray, min_distance: float = 0.0) -> tu
     evaluations : (N,) int64
         Interval evaluations spent on each query (a cost measure for benchmarks).
     """
-    points = np.ascontiguousarray(points, dtype=np.float64)
-    toi = np.empty(points.shape[1])
-    evaluations = np.empty(points.shape[1], dtype=np.int64)
-    _query_kernel(0 if kind == "vf" else 1, points, float(min_distance), toi, evaluations)
+    points = np.asarray(points, dtype=np.float64)
+    n = points.shape[1]
+    # one compiled kernel serves both entry points: queries become a 4n-vertex "mesh"
+    vertices_t0 = np.ascontiguousarray(points[:4].transpose(1, 0, 2).reshape(4 * n, 3))
+    vertices_t1 = np.ascontiguousarray(points[4:].transpose(1, 0, 2).reshape(4 * n, 3))
+    rows = np.arange(4 * n, dtype=np.int64).reshape(n, 4)
+    toi = np.empty(n)
+    evaluations = np.empty(n, dtype=np.int64)
+    if n:
+        _pairs_kernel(0 if kind == "vf" else 1, vertices_t0, vertices_t1, rows, float(min_distance), toi,
+                      evaluations)
     return toi, evaluations
 
 
