@@ -16,50 +16,59 @@ floating point and then test "inside" at each root; both steps fail in degenerat
 (F identically zero for coplanar motion, double roots at grazing contact, parallel edges).
 
 Here the roots are never computed. The time interval is bisected depth first, earliest
-half first, and on each interval T = [t_lo, t_hi] a set of *necessary* conditions for a
-contact at some t in T is evaluated with interval arithmetic; T is discarded only when one
-condition provably fails for every t in T. The first interval that survives to the depth
-limit (width 2**-MAX_DEPTH) gives ``toi = t_lo``; all earlier ones were proved free, so
-``toi`` is a lower bound of the true earliest contact. Conditions, all written in vectors
-relative to one moving point so that a common translation cancels (with w = p - a,
-e1 = b - a, e2 = c - a, n = e1 x e2, wb = p - b, e3 = c - b; and for edges
-A = a1 - a0, B = b1 - b0, w0 = b0 - a0, w1 = b1 - a0, m = A x B; r is the contact offset,
-|r| <= d = min_distance):
+half first, and on each interval T = [c - h, c + h] a set of *necessary* conditions for a
+contact at some t in T is evaluated; T is discarded only when one condition provably
+fails for every t in T. The first interval that survives to the depth limit (width
+2**-MAX_DEPTH) gives ``toi = c - h``; every earlier interval was proved free, so ``toi`` is
+a lower bound of the true earliest contact. The conditions are polynomials in t, built
+once per query from vectors relative to one moving point (so a common translation
+cancels): with w = p - a, wb = p - b, wc = p - c, e1 = b - a, e2 = c - a, e3 = c - b,
+n = e1 x e2 (vertex-face), and w0 = b0 - a0, w1 = b1 - a0, w2 = b0 - a1, w3 = b1 - a1,
+A = a1 - a0, B = b1 - b0, m = A x B (edge-edge); r is the contact offset, |r| <= d:
 
-- boxes: ``w`` lies in the box of {0, e1, e2} (edges: box of {0, A} meets box of {w0, w1}),
-  both enlarged by d;
-- coplanarity: ``|F| <= d |n|`` (Provot's cubic, enlarged by the thickness);
-- barycentric signs as vectors: a contact ``p = a + alpha e1 + beta e2 + r`` gives
-  ``w x e2 = alpha n + r x e2``, ``w x e1 = -beta n + r x e1`` and
-  ``wb x e3 = -gamma n + r x e3`` with alpha, beta, gamma in [0, 1]; so every component
-  of ``w x e2`` lies in ``[0, 1] n_j +- d |e2|`` and so on. For edges,
+- boxes (degree 1): along some axis every ``(point - corner)`` difference exceeds d, or
+  every one is below -d (w, wb, wc; edges: w0 ... w3);
+- coplanarity (degree 3): ``|F| <= d |n|``, Provot's cubic ``F = n . w`` (``m . w0``);
+- barycentric signs as vectors (degree 2): a contact ``p = a + alpha e1 + beta e2 + r``
+  gives ``w x e2 = alpha n + r x e2``, ``w x e1 = -beta n + r x e1``,
+  ``wb x e3 = -gamma n + r x e3`` with alpha, beta, gamma in [0, 1]. Component j is
+  rejected when both ``P = (w x e2)_j`` and ``Q = P - n_j`` exceed ``d |e2|`` on T, or both
+  are below ``-d |e2|`` (likewise ``Q = P + n_j`` for the other two). For edges
   ``A x w0 = -u m - A x r`` and ``B x w0 = -s m - B x r`` with s, u in [0, 1].
 
 For d = 0 and a single instant these conditions are exact, including the degenerate
-cases: a zero-area triangle (n = 0) forces ``w x e`` = 0, i.e. p on the segment's line,
-and the box condition then places it on the segment; parallel edges (m = 0) need
-``A x w0 = 0`` (collinear lines) and the boxes then decide the overlap. So intervals
-around a true miss are eventually discarded and the only false positives are misses
-closer than what the depth limit and rounding can resolve.
+cases: a zero-area triangle (n = 0) forces ``w x e = 0``, i.e. p on the segment's line, and
+the boxes then place it on the segment; parallel edges (m = 0) need ``A x w0 = 0``
+(collinear lines) and the boxes decide the overlap; coplanar motion (F identically zero)
+is decided by the other conditions alone. So intervals around a true miss are eventually
+discarded; the only false positives are misses closer than the depth limit and rounding
+can resolve.
+
+The range of each polynomial over T comes from its Taylor form at the midpoint,
+``q(c) + q1 s + q2 s**2 + q3 s**3`` (q1, q2, q3 the Taylor coefficients at c) with s in
+[-h, h]: the odd terms range over ``+-|q_k| h**k`` and the even one over ``[0, h**2]``
+times q2. The overestimate is O(h**2), also at a double root (grazing contact), so few
+intervals are needed (about 36 evaluations for a true hit, 1 to 10 for most misses).
 
 Error bounds
 ------------
-Inputs are float64 and exact. Every interval endpoint is the rounded result of a single
-operation (``+``, ``-``, ``*``) on exact floats, so it is within half an ulp,
-``|x| 2**-53``, plus ``2**-1075`` on underflow, of the exact value. After each operation
-the lower endpoint is moved down and the upper one up by ``|x| 2**-50 + 2**-1020``,
-which is more than those errors including the rounding of the widening itself; by
-induction each computed interval contains the exact value of its quantity for every t in
-T (outward-rounded interval arithmetic, emulated with round-to-nearest). The interpolated
-vectors ``v(t) = (1 - t) v_t0 + t v_t1`` use three roundings and are widened by
-``(|v_t0| + |v_t1|) 2**-50 + 2**-1020``; the bisection points t are dyadic, so t and 1 - t
-are exact. Norms are bounded above by the L1 norm. All rejection tests are written as
-``if lower > upper: reject`` so that a NaN (overflow) never rejects. The guarantee holds
-for finite inputs whose degree-3 products do not overflow (|coordinates| < 1e100).
+Inputs are float64 and exact. All coefficients and ranges are intervals computed with
+emulated outward rounding: every interval endpoint is the round-to-nearest result of one
+``+``, ``-`` or ``*`` on floats, within ``|x| 2**-53`` (plus ``2**-1075`` on underflow) of
+the exact result of that operation; after each operation the lower endpoint is moved down
+and the upper one up by ``|x| 2**-50 + 2**-1020``, which exceeds that error including the
+rounding of the move itself. By induction each interval contains the exact value of its
+quantity (the exact polynomial coefficients of the exact input differences, then the exact
+range over T). Midpoints c and half-widths h are dyadic, hence exact. Norms are bounded
+above by the L1 norm with upward rounding. Every rejection is written ``if lower > upper``,
+so a NaN (overflow) never rejects. The guarantee holds for finite inputs whose degree-3
+products stay finite (|coordinates| below about 1e100).
 
 Cost is bounded: at most ``MAX_EVALUATIONS`` interval evaluations a query; a query that
 reaches the budget is reported as a hit at the start of the interval being examined
-(still conservative). Kernels are numba-compiled with ``cache=True``, one signature each.
+(still conservative). The sign-condition polynomials are only built for queries that
+survive the box and cubic tests. One numba kernel (``cache=True``, one signature) serves
+both the array API and mesh pairs.
 """
 
 from __future__ import annotations
