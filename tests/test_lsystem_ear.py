@@ -1,0 +1,242 @@
+"""The default ear model: structure, parameters, seeds, stable ids, clearances."""
+
+import itertools
+from math import comb
+
+import numpy as np
+import pytest
+
+from spica.lsystem import AWNLESS_PRESET, LSystemError, default_ear_model, default_ear_path
+
+
+@pytest.fixture(scope="module")
+def ear():
+    return default_ear_model().architecture(seed=0)
+
+
+def spikelet_indices(architecture):
+    return sorted({organ.spikelet for organ in architecture.of_type("glume")})
+
+
+def test_default_ear_has_20_lateral_spikelets_and_a_terminal_one(ear):
+    assert spikelet_indices(ear) == list(range(21))
+    counts = ear.counts()
+    assert counts["glume"] == 42 and counts["rachis"] == 20
+    assert counts["peduncle"] == 1 and counts["leaf"] == 1
+    for index in range(21):
+        assert sum(organ.spikelet == index for organ in ear.of_type("glume")) == 2
+    terminal = [organ for organ in ear.organs if organ.attributes.get("terminal") == 1]
+    assert {organ.spikelet for organ in terminal} == {20}
+    rudimentary = {organ.spikelet for organ in ear.of_type("floret") if organ.attributes["rudimentary"]}
+    assert rudimentary == {0, 1}
+
+
+def test_florets_per_spikelet_follow_position(ear):
+    per_spikelet = [sum(organ.spikelet == index for organ in ear.of_type("floret")) for index in range(21)]
+    assert per_spikelet[:2] == [2, 2]                 # rudimentary
+    assert per_spikelet[20] == 3                      # terminal
+    assert max(per_spikelet) == 5 and per_spikelet[19] == 3
+    middle = per_spikelet[8]
+    assert middle >= per_spikelet[2] and middle >= per_spikelet[18]
+    # florets alternate sides of the rachilla and step up it
+    for index in range(21):
+        florets = sorted((organ for organ in ear.of_type("floret") if organ.spikelet == index),
+                         key=lambda organ: organ.floret)
+        assert [organ.floret for organ in florets] == list(range(len(florets)))
+        assert [organ.attributes["side"] for organ in florets] == [1 - 2 * (r % 2) for r in range(len(florets))]
+
+
+def test_rachis_length_profile_and_taper(ear):
+    rachis = ear.of_type("rachis")
+    lengths = np.array([np.linalg.norm(organ.axis[-1] - organ.axis[0]) for organ in rachis])
+    assert lengths.sum() == pytest.approx(20 * 4.5, rel=1e-12)   # the bell is normalised to the mean
+    # bell: peak below mid-spike, shorter at both ends; amplitude a = 0.3, c = -0.1
+    x = np.arange(20) / 19
+    bell = 1 - 0.3 * (2 * x - 1 + 0.1) ** 2
+    np.testing.assert_allclose(lengths, 4.5 * bell / bell.mean(), rtol=1e-12)
+    assert 2 * rachis[0].radii[0] == pytest.approx(2.7) and 2 * rachis[-1].radii[-1] == pytest.approx(1.5)
+    tops = np.array([organ.axis[-1] for organ in rachis])
+    np.testing.assert_allclose(tops[:, :2], 0, atol=1e-9)        # straight, along +z
+    assert np.all(np.diff(tops[:, 2]) > 0)
+
+
+def test_spikelets_are_distichous(ear):
+    sides = []
+    for index in range(20):
+        glumes = [organ for organ in ear.of_type("glume") if organ.spikelet == index]
+        sides.append(np.sign(np.mean([organ.position[1] for organ in glumes])))
+    assert sides == [(-1) ** (index + 1) * sides[1] for index in range(20)]
+
+
+def test_terminal_spikelet_is_turned_90_degrees(ear):
+    terminal = [organ for organ in ear.of_type("floret") if organ.spikelet == 20]
+    lateral = [organ for organ in ear.of_type("floret") if organ.spikelet == 10]
+    # terminal florets lean within the plane of distichy (y-z); lateral ones across it (along x)
+    assert max(abs(organ.heading[0]) for organ in terminal) < 1e-9
+    assert max(abs(organ.heading[0]) for organ in lateral if organ.floret < 2) > 0.4
+
+
+def test_frames_are_orthonormal(ear):
+    for organ in ear.organs:
+        frame = organ.frame
+        np.testing.assert_allclose(frame @ frame.T, np.eye(3), atol=1e-9)
+        np.testing.assert_allclose(np.cross(organ.heading, organ.left), organ.up, atol=1e-9)
+
+
+def expected_grains(spikelets=20, central=2.85, end=1.0, rudimentary=0.4, terminal=1.5):
+    """Independent evaluation of the documented grain-set rule (see the model's header)."""
+    x = np.arange(spikelets) / (spikelets - 1)
+    bell = 1 - 0.3 * (2 * x - 1 + 0.1) ** 2
+    shape = np.clip((bell - bell[-1]) / (1 - bell[-1]), 0, 1)
+    florets = np.floor(3 + 2 * shape + 0.5)
+    grains = end + (central - end) * shape
+    florets[:2], grains[:2] = 2, rudimentary
+    florets, grains = np.append(florets, 3), np.append(grains, terminal)
+    probabilities = [np.clip(g - np.arange(n), 0, 1) for g, n in zip(grains, florets.astype(int))]
+    p = np.concatenate(probabilities)
+    return p.sum(), (p * (1 - p)).sum()
+
+
+def test_grain_set_matches_the_documented_profile_on_average():
+    mean, variance = expected_grains()
+    assert 42 <= mean <= 46                           # wheat-data 2.4: about 44 grains
+    lsystem = default_ear_model()
+    seeds = range(40)
+    totals = [sum(organ.attributes["grain"] for organ in lsystem.architecture(seed=seed).of_type("floret"))
+              for seed in seeds]
+    assert abs(np.mean(totals) - mean) < 4 * np.sqrt(variance / len(seeds))
+    assert len(set(totals)) > 1                       # the seed changes the grain set
+    # grain implies fertile; fertile florets are at least the grains
+    for organ in lsystem.architecture(seed=1).of_type("floret"):
+        assert organ.attributes["grain"] <= organ.attributes["fertile"]
+
+
+def test_same_seed_same_ear_different_seed_different_ear():
+    lsystem = default_ear_model()
+    first, again, other = (lsystem.architecture(seed=seed) for seed in (5, 5, 6))
+    key = lambda architecture: [(organ.organ_id, organ.organ_type, tuple(organ.position),
+                                 tuple(sorted(organ.attributes.items()))) for organ in architecture.organs]
+    assert key(first) == key(again)
+    assert key(first) != key(other)
+
+
+def test_parameters_change_counts_as_documented():
+    small = default_ear_model({"SPIKELETS": 16, "PEDUNCLE": 0, "FLAG_LEAF": 0}).architecture(seed=0)
+    assert spikelet_indices(small) == list(range(17))
+    assert "peduncle" not in small.counts() and "leaf" not in small.counts()
+    assert small.counts()["rachis"] == 16
+    bare = default_ear_model({"RUDIMENTARY": 0}).architecture(seed=0)
+    assert not any(organ.attributes["rudimentary"] for organ in bare.of_type("floret"))
+    with pytest.raises(LSystemError, match="did you mean 'SPIKELETS'"):
+        default_ear_model({"SPIKELET": 3})
+
+
+def test_awn_lengths_by_position_and_awnless_preset(ear):
+    awns = ear.of_type("awn")
+    florets = ear.by_id()
+    by_third = {0: [], 1: [], 2: []}
+    for awn in awns:
+        floret = florets[awn.parent]
+        assert floret.organ_type == "floret" and floret.organ_id // 1000 == awn.organ_id // 1000
+        length = np.linalg.norm(np.diff(awn.axis, axis=0), axis=1).sum()
+        assert length == pytest.approx(floret.attributes["awn_length"])
+        if floret.floret == 0 and floret.spikelet < 20:
+            by_third[min(floret.spikelet * 3 // 20, 2)].append(length)
+    means = [np.mean(by_third[third]) for third in range(3)]
+    assert means[0] < means[1] < means[2]
+    assert 30 <= means[0] <= 45 and 50 <= means[1] <= 62 and 60 <= means[2] <= 67
+    awnless = default_ear_model(awnless=True).architecture(seed=0)
+    assert AWNLESS_PRESET == {"AWNED": 0}
+    lengths = {organ.spikelet: organ.attributes["awn_length"] for organ in awnless.of_type("floret")
+               if organ.attributes["awn_length"] > 0}
+    assert set(lengths) == {18, 19, 20} and set(lengths.values()) <= {5.0, 5.0 * 0.85, 5.0 * 0.7}
+
+
+def test_organ_ids_are_stable_between_derivation_steps():
+    lsystem = default_ear_model({"SPIKELETS": 8})
+    previous = None
+    for steps in range(lsystem.derivation_length + 2):
+        organs = lsystem.architecture(steps, seed=3).by_id()
+        assert len(organs) == len(lsystem.architecture(steps, seed=3).organs)  # ids are unique
+        if previous is not None:
+            assert set(previous) <= set(organs)
+            for organ_id, organ in previous.items():
+                later = organs[organ_id]
+                assert (later.organ_type, later.spikelet, later.floret, later.parent) == \
+                       (organ.organ_type, organ.spikelet, organ.floret, organ.parent)
+                np.testing.assert_array_equal(later.position, organ.position)
+        previous = organs
+    assert len(previous) > 50
+
+
+def test_model_file_is_shipped_and_commented():
+    text = default_ear_path().read_text()
+    assert text.count("extern ") >= 40 and "Geometry" in text
+
+
+# ---- clearance at heading, with proxies of the organ shapes ------------------------------------
+
+def floret_proxy(samples=40):
+    """The paper's Table 1 hull, sampled, base at the origin, extent 1 x 1 x 1 (template convention)."""
+    from spica.surfaces.tables import table1_grain_hull
+
+    u = np.linspace(0, 1, samples)
+    basis = np.array([[comb(3, i) * t ** i * (1 - t) ** (3 - i) for i in range(4)] for t in u])
+    points = np.einsum("ui,vj,pijk->puvk", basis, basis, table1_grain_hull()).reshape(-1, 3)
+    low, high = points.min(0), points.max(0)
+    return (points - [0, 0, low[2]]) / (high - low)
+
+
+def glume_proxy(samples=40):
+    """A boat-shaped scale 1 wide, 1 deep (keel at -y, hollow towards +y), 1 long."""
+    s, angle = np.meshgrid(np.linspace(0, 1, samples), np.linspace(0, np.pi, samples))
+    half_width = 0.5 * np.sqrt(np.sin(np.pi * (0.1 + 0.9 * s)))
+    return np.stack([(half_width * np.cos(angle)).ravel(), (-half_width * np.sin(angle)).ravel() * 2,
+                     s.ravel()], axis=1)
+
+
+def organ_samples(organ, floret, glume):
+    if organ.organ_type in ("floret", "glume"):
+        local = (floret if organ.organ_type == "floret" else glume) * organ.scale
+        return organ.position + local @ np.stack([organ.left, organ.up, organ.heading])
+    points = []
+    for start, end, radius, frame in zip(organ.axis[:-1], organ.axis[1:], organ.radii[1:], organ.frames[1:]):
+        for t in np.linspace(0, 1, 8):
+            for angle in np.linspace(0, 2 * np.pi, 24, endpoint=False):
+                points.append(start + (end - start) * t + radius * (np.cos(angle) * frame[1] + np.sin(angle) * frame[2]))
+    return np.array(points)
+
+
+@pytest.mark.parametrize("parameters, seed", [({}, 0), ({}, 1), ({"SPIKELETS": 24}, 2)],
+                         ids=["default-0", "default-1", "24-spikelets"])
+def test_unattached_organs_keep_clear_at_heading(parameters, seed):
+    """Sampled proxies (Table 1 hull, a boat-shaped glume) stay apart by more than 0.2 mm.
+
+    The lead's mesh check is the authority; this guards the model's geometry meanwhile.
+    """
+    from scipy.spatial import cKDTree
+
+    floret, glume = floret_proxy(30), glume_proxy(24)
+    for seed in (seed,):
+        architecture = default_ear_model(parameters).architecture(seed=seed)
+        organs = [organ for organ in architecture.organs if organ.organ_type in ("floret", "glume", "rachis")]
+        samples = [organ_samples(organ, floret, glume) for organ in organs]
+        trees = [cKDTree(points) for points in samples]
+        centres = [points.mean(0) for points in samples]
+        radii = [np.linalg.norm(points - centre, axis=1).max() for points, centre in zip(samples, centres)]
+        checked = 0
+        for a, b in itertools.combinations(range(len(organs)), 2):
+            first, second = organs[a], organs[b]
+            if first.parent == second.organ_id or second.parent == first.organ_id:
+                continue                                    # attached to each other
+            if first.organ_type == second.organ_type == "rachis":
+                continue
+            if first.organ_type == second.organ_type == "floret" and first.spikelet == second.spikelet:
+                continue                                    # florets of one spikelet nest
+            if np.linalg.norm(centres[a] - centres[b]) > radii[a] + radii[b]:
+                continue
+            distance = trees[a].query(samples[b])[0].min()
+            checked += 1
+            assert distance > 0.2, (first.organ_type, first.spikelet, first.floret,
+                                    second.organ_type, second.spikelet, second.floret, distance)
+        assert checked > 200
