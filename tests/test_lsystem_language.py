@@ -259,3 +259,14 @@ def test_fuzz_random_text(text):
         LSystem.from_string(text, max_length=20_000).derive(3)
     except LSystemError:
         pass
+
+
+def test_functions_directive_with_the_real_function_loader(tmp_path):
+    # control points on the line y = x: the B-spline graph is that line, so f(x) = x
+    (tmp_path / "growth.func").write_text("fver 1 1\nname: GROWTH\nsamples: 100\nflip: off\npoints: 4\n"
+                                          "0 0\n0.3 0.3\n0.7 0.7\n1 1\n")
+    model = tmp_path / "model.lsys"
+    model.write_text("functions: growth.func\nAxiom: A(func(GROWTH, 0.25)) B(func(GROWTH, 0.5))\n")
+    derived = LSystem.from_file(model).derive(0)
+    assert derived[0].params[0] == pytest.approx(0.25, abs=1e-9)
+    assert derived[1].params[0] == pytest.approx(0.5, abs=1e-9)
