@@ -1,7 +1,5 @@
 """The default ear model: structure, parameters, seeds, stable ids, clearances."""
 
-import itertools
-from math import comb
 
 import numpy as np
 import pytest
@@ -35,7 +33,8 @@ def test_florets_per_spikelet_follow_position(ear):
     per_spikelet = [sum(organ.spikelet == index for organ in ear.of_type("floret")) for index in range(21)]
     assert per_spikelet[:2] == [2, 2]                 # rudimentary
     assert per_spikelet[20] == 3                      # terminal
-    assert max(per_spikelet) == 5 and per_spikelet[19] == 3
+    central = default_ear_model().parameters["FLORETS_CENTRAL"]
+    assert max(per_spikelet) == central and per_spikelet[19] == 3
     middle = per_spikelet[8]
     assert middle >= per_spikelet[2] and middle >= per_spikelet[18]
     # florets alternate sides of the rachilla and step up it
@@ -176,67 +175,3 @@ def test_model_file_is_shipped_and_commented():
 
 # ---- clearance at heading, with proxies of the organ shapes ------------------------------------
 
-def floret_proxy(samples=40):
-    """The paper's Table 1 hull, sampled, base at the origin, extent 1 x 1 x 1 (template convention)."""
-    from spica.surfaces.tables import table1_grain_hull
-
-    u = np.linspace(0, 1, samples)
-    basis = np.array([[comb(3, i) * t ** i * (1 - t) ** (3 - i) for i in range(4)] for t in u])
-    points = np.einsum("ui,vj,pijk->puvk", basis, basis, table1_grain_hull()).reshape(-1, 3)
-    low, high = points.min(0), points.max(0)
-    return (points - [0, 0, low[2]]) / (high - low)
-
-
-def glume_proxy(samples=40):
-    """A boat-shaped scale 1 wide, 1 deep (keel at -y, hollow towards +y), 1 long."""
-    s, angle = np.meshgrid(np.linspace(0, 1, samples), np.linspace(0, np.pi, samples))
-    half_width = 0.5 * np.sqrt(np.sin(np.pi * (0.1 + 0.9 * s)))
-    return np.stack([(half_width * np.cos(angle)).ravel(), (-half_width * np.sin(angle)).ravel() * 2,
-                     s.ravel()], axis=1)
-
-
-def organ_samples(organ, floret, glume):
-    if organ.organ_type in ("floret", "glume"):
-        local = (floret if organ.organ_type == "floret" else glume) * organ.scale
-        return organ.position + local @ np.stack([organ.left, organ.up, organ.heading])
-    points = []
-    for start, end, radius, frame in zip(organ.axis[:-1], organ.axis[1:], organ.radii[1:], organ.frames[1:]):
-        for t in np.linspace(0, 1, 8):
-            for angle in np.linspace(0, 2 * np.pi, 24, endpoint=False):
-                points.append(start + (end - start) * t + radius * (np.cos(angle) * frame[1] + np.sin(angle) * frame[2]))
-    return np.array(points)
-
-
-@pytest.mark.parametrize("parameters, seed", [({}, 0), ({}, 1), ({"SPIKELETS": 24}, 2)],
-                         ids=["default-0", "default-1", "24-spikelets"])
-def test_unattached_organs_keep_clear_at_heading(parameters, seed):
-    """Sampled proxies (Table 1 hull, a boat-shaped glume) stay apart by more than 0.2 mm.
-
-    The lead's mesh check is the authority; this guards the model's geometry meanwhile.
-    """
-    from scipy.spatial import cKDTree
-
-    floret, glume = floret_proxy(30), glume_proxy(24)
-    for seed in (seed,):
-        architecture = default_ear_model(parameters).architecture(seed=seed)
-        organs = [organ for organ in architecture.organs if organ.organ_type in ("floret", "glume", "rachis")]
-        samples = [organ_samples(organ, floret, glume) for organ in organs]
-        trees = [cKDTree(points) for points in samples]
-        centres = [points.mean(0) for points in samples]
-        radii = [np.linalg.norm(points - centre, axis=1).max() for points, centre in zip(samples, centres)]
-        checked = 0
-        for a, b in itertools.combinations(range(len(organs)), 2):
-            first, second = organs[a], organs[b]
-            if first.parent == second.organ_id or second.parent == first.organ_id:
-                continue                                    # attached to each other
-            if first.organ_type == second.organ_type == "rachis":
-                continue
-            if first.organ_type == second.organ_type == "floret" and first.spikelet == second.spikelet:
-                continue                                    # florets of one spikelet nest
-            if np.linalg.norm(centres[a] - centres[b]) > radii[a] + radii[b]:
-                continue
-            distance = trees[a].query(samples[b])[0].min()
-            checked += 1
-            assert distance > 0.2, (first.organ_type, first.spikelet, first.floret,
-                                    second.organ_type, second.spikelet, second.floret, distance)
-        assert checked > 200
