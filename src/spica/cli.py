@@ -141,7 +141,11 @@ def main(argv: Sequence[str] | None = None) -> int:
     try:
         return args.run(args)
     except InputError as error:
-        sys.stderr.write(f"spica: error: {error}\n")
+        # one line that says it all; a terminal also gets the source excerpt with its caret
+        first, *excerpt = str(error).splitlines() or [""]
+        sys.stderr.write(f"spica: error: {first}\n")
+        if excerpt and sys.stderr.isatty():
+            sys.stderr.write("\n".join(excerpt) + "\n")
         return 2
     except SpicaError as error:
         sys.stderr.write(f"spica: failed: {error}\n")

@@ -1,0 +1,170 @@
+"""The main job from the command line: `spica grow` writes every SPEC 4.2 file, and they hold up."""
+
+import csv
+import hashlib
+import json
+import shutil
+import subprocess
+from pathlib import Path
+
+import numpy as np
+import pytest
+import trimesh
+
+from spica.ccd.check import check_frames
+from spica.cli import main
+
+TOOLS = Path(__file__).resolve().parents[1] / "tools"
+STAGES = ("heading", "anthesis", "milk", "dough", "maturity")
+
+
+@pytest.fixture(scope="module")
+def default_run(tmp_path_factory):
+    out = tmp_path_factory.mktemp("run") / "spica-out"
+    assert main(["grow", "--out", str(out)]) == 0
+    return out
+
+
+def read_traits(path):
+    with open(path, newline="") as handle:
+        return list(csv.DictReader(handle))
+
+
+def test_every_output_exists_and_parses(default_run):
+    out = default_run
+    frames = np.load(out / "ear_frames.npz")
+    for name in ("vertices", "faces", "vertex_organ", "organ_type", "organ_name", "organ_parent", "thermal_time",
+                 "zadoks", "present"):
+        assert name in frames.files
+    assert frames["vertices"].shape[0] == 100 and frames["vertices"].dtype == np.float32
+    assert frames["faces"].dtype == np.int32 and frames["organ_parent"].dtype == np.int32
+    assert set(frames["organ_type"]) <= {"floret", "glume", "awn", "rachis", "peduncle", "leaf"}
+    manifest = json.loads((out / "run.json").read_text())
+    for key in ("version", "seed", "config", "lsystem_sha256", "frames", "n_vertices", "n_faces", "organs_by_type",
+                "collisions", "timings"):
+        assert key in manifest
+    for stage in ("phenology", "architecture", "templates", "growth", "collisions", "traits"):
+        assert manifest["timings"][stage] >= 0
+    import spica.pipeline
+
+    expected_sha = hashlib.sha256(spica.pipeline.default_lsystem_path().read_bytes()).hexdigest()
+    assert manifest["lsystem_sha256"] == expected_sha
+    rows = read_traits(out / "traits.csv")
+    assert len(rows) == 100 and [r["stage"] for r in rows][0] == "heading"
+    for view in ("front", "side", "top"):
+        assert (out / "renders" / f"maturity_{view}.png").stat().st_size > 10_000
+    assert (out / "growth.png").stat().st_size > 10_000
+
+
+def test_no_two_unattached_organs_intersect_at_any_frame(default_run):
+    report = check_frames(default_run / "ear_frames.npz")
+    assert report.ok, report.format()
+    assert main(["check", str(default_run / "ear_frames.npz")]) == 0
+
+
+def test_gltf_validates_and_loads(default_run):
+    node = shutil.which("node")
+    assert node and (TOOLS / "node_modules" / "gltf-validator").is_dir(), "run tools/setup-test-tools.sh"
+    result = subprocess.run([node, str(TOOLS / "validate_gltf.mjs"), str(default_run / "ear.glb")],
+                            capture_output=True, text=True)
+    report = json.loads(result.stdout)
+    assert report["issues"]["numErrors"] == 0, report["issues"]
+    scene = trimesh.load(default_run / "ear.glb")
+    frames = np.load(default_run / "ear_frames.npz")
+    assert len(scene.geometry) == len(frames["organ_name"])
+
+
+def test_stage_meshes_have_one_group_per_organ(default_run):
+    frames = np.load(default_run / "ear_frames.npz")
+    for stage in STAGES:
+        path = default_run / "stages" / f"{stage}.obj"
+        groups = [line.split()[1] for line in path.read_text().splitlines() if line.startswith("g ")]
+        assert len(groups) == len(set(groups)) > 100
+        assert set(groups) <= set(frames["organ_name"])
+        mesh = trimesh.load(path, process=False, force="mesh")
+        assert len(mesh.faces) > 10_000
+
+
+def test_mature_traits_are_in_the_published_ranges(default_run):
+    rows = read_traits(default_run / "traits.csv")
+    mature = rows[-1]
+    assert mature["stage"] == "maturity"
+    # wheat-data.md section 5
+    assert 50 <= float(mature["spike_length_mm"]) <= 140
+    assert 17 <= int(mature["n_spikelets"]) <= 25
+    assert 30 <= int(mature["n_grains"]) <= 60
+    assert 5.0 <= float(mature["grain_length_mm"]) <= 8.0
+    assert 2.5 <= float(mature["grain_width_mm"]) <= 4.5
+    assert 20 <= float(mature["grain_volume_mm3"]) <= 45
+
+
+def test_series_are_monotone_where_biology_says_so(default_run):
+    rows = read_traits(default_run / "traits.csv")
+    zadoks = np.array([float(r["zadoks"]) for r in rows])
+    grains = np.array([int(r["n_grains"]) for r in rows])
+    volume = np.array([float(r["grain_volume_mm3"]) if r["grain_volume_mm3"] else np.nan for r in rows])
+    assert np.all(np.diff(zadoks) >= 0) and zadoks[0] == 55 and zadoks[-1] == 92
+    assert np.all(np.diff(grains) >= 0)
+    thermal_time = np.array([float(r["thermal_time"]) for r in rows])
+    # Every grain grows until its own physiological maturity. The mean over grains may dip while new
+    # (small) grains are still being set, so look from the last grain set to the first grain's maturity:
+    # the earliest florets flower anthesis_spread / 2 before mid-anthesis.
+    from spica.phenology.parameters import DevelopmentParameters
+
+    p = DevelopmentParameters()
+    first_maturity = p.heading_to_anthesis - p.anthesis_spread / 2 + p.grain_filling_duration
+    all_set = np.argmax(grains == grains[-1])
+    window = (np.arange(len(rows)) >= all_set) & (thermal_time <= first_maturity)
+    assert window.sum() > 40
+    assert np.all(np.diff(volume[window]) >= 0)
+
+
+def test_same_seed_same_bytes_other_seed_other_ear(tmp_path):
+    digests = []
+    for name, seed in (("a", 3), ("b", 3), ("c", 4)):
+        out = tmp_path / name
+        assert main(["grow", "--seed", str(seed), "--frames", "12", "--no-render", "--quality", "draft",
+                     "--out", str(out)]) == 0
+        digests.append({f: hashlib.sha256((out / f).read_bytes()).hexdigest() for f in ("ear_frames.npz", "traits.csv")})
+    assert digests[0] == digests[1]
+    assert digests[0]["ear_frames.npz"] != digests[2]["ear_frames.npz"]
+
+
+GOOD_LSYSTEM_ERROR = "Axiom: A(1\n"
+
+
+@pytest.mark.parametrize("case", ["malformed toml", "unknown key", "wrong type", "out of range", "missing lsystem",
+                                  "lsystem syntax", "bad weather", "unwritable out"])
+def test_bad_input_exits_2_with_one_line_and_leaves_the_output_alone(tmp_path, capsys, case):
+    out = tmp_path / "spica-out"
+    out.mkdir()
+    (out / "run.json").write_text('{"generator": "spica"}')
+    before = {p.name: p.read_bytes() for p in out.iterdir()}
+    config = tmp_path / "run.toml"
+    arguments = ["grow", "--out", str(out), "--no-render", "--frames", "4"]
+    if case == "malformed toml":
+        config.write_text("[run\nseed = 1\n")
+    elif case == "unknown key":
+        config.write_text("[run]\nsede = 1\n")
+    elif case == "wrong type":
+        config.write_text('[run]\nframes = "many"\n')
+    elif case == "out of range":
+        config.write_text("[development]\nanthesis_spread = -5\n")
+    if config.exists():
+        arguments += ["--config", str(config)]
+    if case == "missing lsystem":
+        arguments += ["--lsystem", str(tmp_path / "absent.lsys")]
+    elif case == "lsystem syntax":
+        (tmp_path / "bad.lsys").write_text(GOOD_LSYSTEM_ERROR)
+        arguments += ["--lsystem", str(tmp_path / "bad.lsys")]
+    elif case == "bad weather":
+        (tmp_path / "w.csv").write_text("date,tmin,tmax\n2026-06-01,10,20\n2026-06-02,25,12\n")
+        arguments += ["--weather", str(tmp_path / "w.csv")]
+    elif case == "unwritable out":
+        blocker = tmp_path / "file"
+        blocker.write_text("not a folder")
+        arguments[arguments.index(str(out))] = str(blocker / "out")
+    assert main(arguments) == 2
+    error = capsys.readouterr().err.strip()
+    assert len(error.splitlines()) == 1 and error.startswith("spica: error:") and "Traceback" not in error
+    assert {p.name: p.read_bytes() for p in out.iterdir()} == before
