@@ -19,7 +19,7 @@ def spikelet_indices(architecture):
 def test_default_ear_has_20_lateral_spikelets_and_a_terminal_one(ear):
     assert spikelet_indices(ear) == list(range(21))
     counts = ear.counts()
-    assert counts["glume"] == 42 and counts["rachis"] == 20
+    assert counts["glume"] == 42 and counts["rachis"] == 20 + 1   # 20 internodes and the terminal stalk
     assert counts["peduncle"] == 1 and counts["leaf"] == 1
     for index in range(21):
         assert sum(organ.spikelet == index for organ in ear.of_type("glume")) == 2
@@ -46,8 +46,10 @@ def test_florets_per_spikelet_follow_position(ear):
 
 
 def test_rachis_length_profile_and_taper(ear):
-    rachis = ear.of_type("rachis")
+    *rachis, stalk = ear.of_type("rachis")   # 20 internodes, then the bare stalk of the terminal spikelet
     lengths = np.array([np.linalg.norm(organ.axis[-1] - organ.axis[0]) for organ in rachis])
+    assert np.linalg.norm(stalk.axis[-1] - stalk.axis[0]) == pytest.approx(6.0)  # TERMINAL_LIFT
+    np.testing.assert_allclose(stalk.axis[0], rachis[-1].axis[-1], atol=1e-12)   # it continues the rachis
     assert lengths.sum() == pytest.approx(20 * 4.5, rel=1e-12)   # the bell is normalised to the mean
     # bell: peak below mid-spike, shorter at both ends; amplitude a = 0.3, c = -0.1
     x = np.arange(20) / 19
@@ -123,7 +125,7 @@ def test_parameters_change_counts_as_documented():
     small = default_ear_model({"SPIKELETS": 16, "PEDUNCLE": 0, "FLAG_LEAF": 0}).architecture(seed=0)
     assert spikelet_indices(small) == list(range(17))
     assert "peduncle" not in small.counts() and "leaf" not in small.counts()
-    assert small.counts()["rachis"] == 16
+    assert small.counts()["rachis"] == 16 + 1
     bare = default_ear_model({"RUDIMENTARY": 0}).architecture(seed=0)
     assert not any(organ.attributes["rudimentary"] for organ in bare.of_type("floret"))
     with pytest.raises(LSystemError, match="did you mean 'SPIKELETS'"):

@@ -164,6 +164,22 @@ class _Corrections:
                 self.translation[organ] += direction / length * np.radians(degrees) * np.linalg.norm(lever)
 
 
+class _Detector:
+    """CCD over the participating organs only (their vertices compacted), reporting organ pairs."""
+
+    def __init__(self, faces: NDArray[np.int64], rig: OrganRig, min_distance: float) -> None:
+        self.tested = rig.participates[rig.vertex_organ]
+        index = np.full(len(self.tested), -1)
+        index[self.tested] = np.arange(int(self.tested.sum()))
+        chosen = faces[self.tested[faces[:, 0]]]
+        self.detector = CollisionDetector(index[chosen], int(self.tested.sum()), groups=rig.vertex_organ[self.tested],
+                                          min_distance=min_distance)
+
+    def group_collisions(self, vertices_t0: NDArray[np.float64], vertices_t1: NDArray[np.float64]):
+        return self.detector.group_collisions(np.ascontiguousarray(vertices_t0[self.tested]),
+                                              np.ascontiguousarray(vertices_t1[self.tested]))
+
+
 def _centroids(vertices: NDArray[np.float64], vertex_organ: NDArray[np.int64], k: int) -> NDArray[np.float64]:
     sums = np.zeros((k, 3))
     np.add.at(sums, vertex_organ, vertices)
@@ -260,10 +276,7 @@ def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: 
     if n_frames < 2:
         return out, stats
     organ = rig.vertex_organ
-    # only faces of participating organs enter the detector
-    face_organ = organ[faces[:, 0]]
-    tested_faces = faces[rig.participates[face_organ]]
-    detector = CollisionDetector(tested_faces, len(organ), groups=organ, min_distance=settings.min_distance)
+    detector = _Detector(faces, rig, settings.min_distance)
     k = rig.n_organs
     previous = out[0].astype(np.float64)
     for frame in range(1, n_frames):
