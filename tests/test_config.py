@@ -34,8 +34,8 @@ def test_values_are_read_and_relative_paths_resolve_against_the_file(tmp_path):
 
 
 @pytest.mark.parametrize("text, line, message", [
-    ("[run]\nseed = 1\nframez = 10\n", 3, "unknown key (did you mean 'frames'?)"),
-    ("[runn]\nseed = 1\n", 1, "unknown section [runn] (did you mean 'run'?)"),
+    ("[run]\nseed = 1\nframez = 10\n", 3, "unknown key; did you mean 'frames'?"),
+    ("[runn]\nseed = 1\n", 1, "unknown section [runn]; did you mean 'run'?"),
     ("[run]\nframes = \"ten\"\n", 2, "expected a whole number"),
     ("[run]\nframes = 1\n", 2, "expected at least 2"),
     ("[run]\nquality = \"ultra\"\n", 2, "expected one of draft, normal, fine"),

@@ -7,6 +7,7 @@ from hypothesis import given, strategies as st
 
 from spica.errors import InputError
 from spica.lsystem import LSystem, LSystemError, Module
+from spica.lsystem.modules import turtle_arity
 import spica.lsystem.parser as parser_module
 
 ISSUE_EXAMPLE = """# comment
@@ -47,19 +48,26 @@ names = st.sampled_from(["A", "B", "F", "f", "FF", "x1", "+", "-", "&", "^", "/"
 numbers = st.floats(-1e6, 1e6, allow_nan=False, allow_infinity=False)
 
 
+def parameters_for(name):
+    """Parameter lists (0 or 1 number) that the module ``name`` accepts."""
+    accepted = turtle_arity(name)
+    counts = [count for count in (0, 1) if accepted is None or count in accepted]
+    return st.sampled_from(counts).flatmap(lambda count: st.lists(numbers, min_size=count, max_size=count))
+
+
 @st.composite
 def module_strings(draw):
     modules = []
     for _ in range(draw(st.integers(0, 12))):
         if draw(st.booleans()):
-            inner = draw(st.lists(st.tuples(names, st.lists(numbers, max_size=1)), max_size=3))
+            inner = draw(st.lists(names.flatmap(lambda name: st.tuples(st.just(name), parameters_for(name))),
+                                  max_size=3))
             modules.append(Module("["))
             modules.extend(Module(name, tuple(params)) for name, params in inner)
             modules.append(Module("]"))
         else:
             name = draw(names)
-            count = draw(st.sampled_from([0, 1])) if name != "|" else 0
-            modules.append(Module(name, tuple(draw(st.lists(numbers, min_size=count, max_size=count)))))
+            modules.append(Module(name, tuple(draw(parameters_for(name)))))
     return modules
 
 

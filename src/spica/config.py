@@ -17,7 +17,6 @@ are refused naming the file, line and key.
 
 from __future__ import annotations
 
-import difflib
 import math
 import re
 import tomllib
@@ -26,7 +25,7 @@ from os import PathLike
 from pathlib import Path
 from typing import Any, Mapping
 
-from spica.errors import InputError
+from spica.errors import InputError, did_you_mean
 from spica.phenology.parameters import DevelopmentParameters
 
 __all__ = ["Config", "Setting", "SETTINGS", "load_config", "config_from_mapping", "default_config_text"]
@@ -165,11 +164,6 @@ def _line_of(text: str, section: str | None, key: str | None) -> int | None:
     return None
 
 
-def _suggest(name: str, candidates) -> str:
-    close = difflib.get_close_matches(name, list(candidates), n=1, cutoff=0.6)
-    return f" (did you mean '{close[0]}'?)" if close else ""
-
-
 def config_from_mapping(data: Mapping[str, Any], *, path: str | PathLike | None = None, text: str | None = None) -> Config:
     """Validate a parsed TOML mapping into a :class:`Config`."""
     values = {k: s.default for k, s in _BY_KEY.items()}
@@ -177,7 +171,7 @@ def config_from_mapping(data: Mapping[str, Any], *, path: str | PathLike | None 
     lsystem_parameters: dict[str, float] = {}
     for section, table in data.items():
         if section not in _SECTIONS:
-            raise InputError(f"unknown section [{section}]{_suggest(section, _SECTIONS)}", path=path,
+            raise InputError(f"unknown section [{section}]{did_you_mean(section, _SECTIONS)}", path=path,
                              line=_line_of(text, section, None), parameter=section)
         if not isinstance(table, dict):
             raise InputError(f"expected a table [{section}], got a value", path=path,
@@ -200,7 +194,7 @@ def config_from_mapping(data: Mapping[str, Any], *, path: str | PathLike | None 
             setting = _BY_KEY.get((section, key))
             if setting is None:
                 known = [k for (s, k) in _BY_KEY if s == section] + (["parameters"] if section == "lsystem" else [])
-                raise InputError(f"unknown key{_suggest(key, known)}", **where)
+                raise InputError(f"unknown key{did_you_mean(key, known)}", **where)
             problem = setting.check(value)
             if problem:
                 raise InputError(problem, **where)

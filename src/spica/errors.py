@@ -7,9 +7,11 @@ column where there is one, the parameter, and what was expected.
 
 from __future__ import annotations
 
+import difflib
 from os import PathLike
+from typing import Iterable
 
-__all__ = ["SpicaError", "InputError", "TopologyError", "MissingDependencyError"]
+__all__ = ["SpicaError", "InputError", "TopologyError", "MissingDependencyError", "did_you_mean"]
 
 
 class SpicaError(Exception):
@@ -66,3 +68,9 @@ class TopologyError(InputError):
 
 class MissingDependencyError(SpicaError, ImportError):
     """An optional dependency is needed; the message names the extra to install."""
+
+
+def did_you_mean(name: str, known: Iterable[str]) -> str:
+    """A ``"; did you mean 'x'?"`` suffix naming the closest known spelling, or ``""``."""
+    close = difflib.get_close_matches(name, sorted(set(known)), n=1, cutoff=0.6)
+    return f"; did you mean {close[0]!r}?" if close else ""

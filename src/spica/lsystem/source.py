@@ -9,13 +9,12 @@ points at the exact spot.
 from __future__ import annotations
 
 import bisect
-import difflib
 import re
 from dataclasses import dataclass
 from os import PathLike
 from typing import Iterable
 
-from spica.errors import InputError
+from spica.errors import InputError, did_you_mean
 
 __all__ = ["LSystemError", "Source", "Statement", "Scanner", "did_you_mean"]
 
@@ -67,11 +66,6 @@ class LSystemError(InputError):
             text += f"\n    {shown}\n    {' ' * (self.column - 1)}^"
         return text
 
-
-def did_you_mean(name: str, known: Iterable[str]) -> str:
-    """A ``"; did you mean 'x'?"`` suffix naming the closest known spelling, or ``""``."""
-    close = difflib.get_close_matches(name, sorted(set(known)), n=1, cutoff=0.6)
-    return f"; did you mean {close[0]!r}?" if close else ""
 
 
 @dataclass(frozen=True)
