@@ -59,3 +59,19 @@ def test_overrides_are_validated():
     assert config.with_values(run__frames=5)["run.frames"] == 5
     with pytest.raises(InputError, match="run.frames"):
         config.with_values(run__frames=0)
+
+
+def test_user_key_poses_are_read_and_checked(tmp_path):
+    path = tmp_path / "run.toml"
+    path.write_text('[key_poses.floret]\nfiles = ["a.s", "b.s"]\ntimes = [-100, 400]\nunit = 2\n')
+    poses = load_config(path).key_poses["floret"]
+    assert poses.files == (str(tmp_path / "a.s"), str(tmp_path / "b.s")) and poses.times == (-100.0, 400.0)
+    assert poses.unit == 2.0
+    for body, message in [('[key_poses.florett]\nfiles = ["a.s", "b.s"]\ntimes = [0, 1]\n', "did you mean 'floret'"),
+                          ('[key_poses.floret]\nfiles = ["a.s"]\ntimes = [0]\n', "at least 2"),
+                          ('[key_poses.floret]\nfiles = ["a.s", "b.s"]\ntimes = [5, 1]\n', "increasing"),
+                          ('[key_poses.floret]\nfiles = ["a.s", "b.s"]\ntimes = [0, 1]\nunits = 2\n', "did you mean 'unit'")]:
+        path.write_text(body)
+        with pytest.raises(InputError, match=message) as error:
+            load_config(path)
+        assert error.value.line is not None

@@ -60,6 +60,8 @@ def _build_parser() -> argparse.ArgumentParser:
     grow.add_argument("--out", default="spica-out", help="output folder (default spica-out)")
     grow.add_argument("--no-render", action="store_true", help="skip the PNG renders")
     grow.add_argument("--no-collisions", action="store_true", help="skip collision detection and resolution")
+    grow.add_argument("--set", dest="parameters", action="append", default=[], metavar="NAME=VALUE",
+                      help="override an L-system parameter, e.g. --set SPIKELETS=22 --set AWNED=0 (repeatable)")
     grow.set_defaults(run=_run_grow)
 
     check = commands.add_parser("check", help="report intersecting organs in an ear_frames.npz",
@@ -94,10 +96,24 @@ def _run_grow(args: argparse.Namespace) -> int:
 
         result = grow_command(config=args.config, lsystem=args.lsystem, weather=args.weather, seed=args.seed,
                               frames=args.frames, quality=args.quality, out=args.out, render=not args.no_render,
-                              collisions=not args.no_collisions, progress=report)
+                              collisions=not args.no_collisions, parameters=_parameters(args.parameters),
+                              progress=report)
     _print(f"wrote {result.out} ({result.n_frames} frames, {result.n_organs} organs, "
            f"{result.n_faces} triangles) in {time.perf_counter() - start:.1f} s")
     return 0
+
+
+def _parameters(items: list[str]) -> dict[str, float]:
+    values = {}
+    for item in items:
+        name, sep, value = item.partition("=")
+        try:
+            if not sep or not name.strip():
+                raise ValueError
+            values[name.strip()] = float(value)
+        except ValueError:
+            raise InputError(f"expected NAME=NUMBER, got '{item}'", parameter="--set") from None
+    return values
 
 
 def _run_check(args: argparse.Namespace) -> int:

@@ -121,7 +121,7 @@ def default_config() -> str:
 def grow_command(*, config: str | None = None, lsystem: str | None = None, weather: str | None = None,
                  seed: int | None = None, frames: int | None = None, quality: str | None = None,
                  out: str = "spica-out", render: bool = True, collisions: bool = True,
-                 progress=None) -> GrowReport:
+                 parameters: dict[str, float] | None = None, progress=None) -> GrowReport:
     """``spica grow``: resolve the configuration, grow the ear, write every output atomically."""
     from spica.config import Config, load_config
     from spica.outputs.writer import _target, write_outputs
@@ -138,6 +138,8 @@ def grow_command(*, config: str | None = None, lsystem: str | None = None, weath
         settings = settings.with_values(lsystem__file=str(Path(lsystem).resolve()))
     if weather is not None:
         settings = settings.with_values(weather__file=str(Path(weather).resolve()))
+    if parameters:
+        settings = settings.with_lsystem_parameters(parameters)
     _target(out)  # refuse an unusable output folder before the work, not after
     run = grow(settings, progress=(lambda stage, fraction: progress(stage, fraction)) if progress else None)
     written = write_outputs(run, out, render=settings["outputs.render"], usd=settings["outputs.usd"],

@@ -28,7 +28,8 @@ from typing import Any, Mapping
 from spica.errors import InputError, did_you_mean
 from spica.phenology.parameters import DevelopmentParameters
 
-__all__ = ["Config", "Setting", "SETTINGS", "load_config", "config_from_mapping", "default_config_text"]
+__all__ = ["Config", "Setting", "SETTINGS", "UserKeyPoses", "KEY_POSE_ORGANS", "load_config", "config_from_mapping",
+           "default_config_text"]
 
 
 @dataclass(frozen=True)
@@ -87,7 +88,18 @@ SETTINGS = (
 )
 
 _BY_KEY = {(s.section, s.key): s for s in SETTINGS}
-_SECTIONS = ("run", "lsystem", "weather", "development", "collisions", "outputs")
+_SECTIONS = ("run", "lsystem", "weather", "development", "collisions", "outputs", "key_poses")
+#: organ types whose key poses a user may give as .s files
+KEY_POSE_ORGANS = ("floret", "glume", "leaf")
+
+
+@dataclass(frozen=True)
+class UserKeyPoses:
+    """``[key_poses.<organ>]``: one ``.s`` file per pose, their pose times (Cd) and mm per unit."""
+
+    files: tuple[str, ...]
+    times: tuple[float, ...]
+    unit: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -103,6 +115,7 @@ class Config:
     development: DevelopmentParameters = field(default_factory=DevelopmentParameters)
     lsystem_parameters: Mapping[str, float] = field(default_factory=dict)
     path: str | None = None
+    key_poses: Mapping[str, UserKeyPoses] = field(default_factory=dict)
 
     def __getitem__(self, key: str) -> Any:
         """``config["run.seed"]``."""
@@ -123,6 +136,10 @@ class Config:
             values[(section, key)] = float(value) if isinstance(setting.default, float) else value
         return replace(self, values=values)
 
+    def with_lsystem_parameters(self, parameters: Mapping[str, float]) -> Config:
+        """A copy with more L-system parameter overrides (names are checked against the model later)."""
+        return replace(self, lsystem_parameters={**self.lsystem_parameters, **{k: float(v) for k, v in parameters.items()}})
+
     def resolve_path(self, value: str) -> Path:
         """A path from the config, relative to the config file's folder."""
         path = Path(value)
@@ -136,6 +153,8 @@ class Config:
         for (section, key), value in self.values.items():
             out[section][key] = value
         out["lsystem"]["parameters"] = dict(sorted(self.lsystem_parameters.items()))
+        out["key_poses"] = {organ: {"files": list(poses.files), "times": list(poses.times), "unit": poses.unit}
+                            for organ, poses in sorted(self.key_poses.items())}
         out["development"] = {f.name: getattr(self.development, f.name) for f in fields(self.development)}
         for key, value in out["development"].items():
             if isinstance(value, tuple):
@@ -169,6 +188,7 @@ def config_from_mapping(data: Mapping[str, Any], *, path: str | PathLike | None 
     values = {k: s.default for k, s in _BY_KEY.items()}
     development: dict[str, Any] = {}
     lsystem_parameters: dict[str, float] = {}
+    key_poses: dict[str, UserKeyPoses] = {}
     for section, table in data.items():
         if section not in _SECTIONS:
             raise InputError(f"unknown section [{section}]{did_you_mean(section, _SECTIONS)}", path=path,
@@ -180,6 +200,9 @@ def config_from_mapping(data: Mapping[str, Any], *, path: str | PathLike | None 
             where = dict(path=path, line=_line_of(text, section, key), parameter=f"{section}.{key}")
             if section == "development":
                 development[key] = value
+                continue
+            if section == "key_poses":
+                key_poses[key] = _user_key_poses(key, value, path, text)
                 continue
             if section == "lsystem" and key == "parameters":
                 if not isinstance(value, dict):
@@ -205,7 +228,39 @@ def config_from_mapping(data: Mapping[str, Any], *, path: str | PathLike | None 
         key = (error.parameter or "").split(".")[-1]
         raise InputError(error.message, path=path, line=_line_of(text, "development", key),
                          parameter=f"development.{key}" if key else "development") from None
-    return Config(values, parameters, lsystem_parameters, None if path is None else str(path))
+    if path is not None:
+        folder = Path(path).parent
+        key_poses = {organ: replace(poses, files=tuple(str(folder / f) if not Path(f).is_absolute() else f
+                                                     for f in poses.files))
+                     for organ, poses in key_poses.items()}
+    return Config(values, parameters, lsystem_parameters, None if path is None else str(path), key_poses)
+
+
+def _user_key_poses(organ: str, table: Any, path, text) -> UserKeyPoses:
+    section = f"key_poses.{organ}"
+
+    def fail(message, key=None):
+        return InputError(message, path=path, line=_line_of(text, section, key) or _line_of(text, section, None),
+                          parameter=f"{section}.{key}" if key else section)
+
+    if organ not in KEY_POSE_ORGANS:
+        raise fail(f"key poses can be given for {', '.join(KEY_POSE_ORGANS)}{did_you_mean(organ, KEY_POSE_ORGANS)}")
+    if not isinstance(table, dict):
+        raise fail("expected a table with files, times and unit")
+    unknown = sorted(set(table) - {"files", "times", "unit"})
+    if unknown:
+        raise fail(f"unknown key{did_you_mean(unknown[0], ['files', 'times', 'unit'])}", unknown[0])
+    files, times, unit = table.get("files"), table.get("times"), table.get("unit", 1.0)
+    if not isinstance(files, list) or len(files) < 2 or not all(isinstance(f, str) and f for f in files):
+        raise fail("expected a list of at least 2 .s file names, one per pose", "files")
+    if (not isinstance(times, list) or len(times) != len(files)
+            or not all(isinstance(t, (int, float)) and not isinstance(t, bool) and math.isfinite(t) for t in times)):
+        raise fail(f"expected {len(files)} numbers (Cd), one per file", "times")
+    if any(b <= a for a, b in zip(times, times[1:])):
+        raise fail("expected increasing times", "times")
+    if isinstance(unit, bool) or not isinstance(unit, (int, float)) or not unit > 0:
+        raise fail(f"expected a positive number (mm per surface unit), got {unit!r}", "unit")
+    return UserKeyPoses(tuple(files), tuple(float(t) for t in times), float(unit))
 
 
 def load_config(path: str | PathLike) -> Config:
@@ -270,6 +325,12 @@ def default_config_text(lsystem_defaults: Mapping[str, float] | None = None) -> 
             allowed = f"; one of {', '.join(setting.choices)}" if setting.choices else ""
             out.append(f"# {setting.description} [{setting.unit}]{allowed}")
             out.append(f"{setting.key} = {_toml_value(setting.default)}")
+        if section == "key_poses":
+            out.append("# your own key poses of a surface organ (floret, glume or leaf), one L-Studio .s file per pose:")
+            out.append("# [key_poses.floret]")
+            out.append('# files = ["young.s", "anthesis.s", "filled.s"]   # same patch layout in every file')
+            out.append("# times = [-100, 0, 400]   # pose times, Cd: -100 at heading .. 0 at the organ's anthesis, then Cd after it")
+            out.append("# unit = 1.0               # millimetres per surface unit (after dividing by SIZE)")
         if section == "lsystem":
             out.append("")
             out.append("[lsystem.parameters]")

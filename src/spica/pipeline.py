@@ -35,7 +35,7 @@ from numpy.typing import NDArray
 from spica._version import __version__
 from spica.config import Config
 from spica.errors import InputError, SpicaError
-from spica.growth.keyposes import KeyPoses, builtin_key_poses
+from spica.growth.keyposes import KeyPoses, builtin_key_poses, key_poses_from_surface_files
 from spica.meshing.presets import cylinder_resolution, mesh_surface_template
 from spica.meshing.repolygonization import ParameterMesh
 from spica.phenology.frames import FrameSchedule, frame_schedule, organ_development
@@ -88,10 +88,15 @@ def _architecture(config: Config, seed: int):
     return architecture, hashlib.sha256(data).hexdigest(), str(path)
 
 
-def _surface_template(organ_type: str, quality: str) -> _SurfaceTemplate:
-    surface: Surface = surface_template(organ_type)
-    key_poses = builtin_key_poses(organ_type)
-    mesh = mesh_surface_template(surface.local_patches(), organ_type, quality)
+def _surface_template(organ_type: str, quality: str, user=None) -> _SurfaceTemplate:
+    if user is None:
+        surface: Surface = surface_template(organ_type)
+        key_poses = builtin_key_poses(organ_type)
+        mesh = mesh_surface_template(surface.local_patches(), organ_type, quality)
+    else:
+        # the user's own surfaces: re-polygonize their mature pose with a density measured on it
+        key_poses = key_poses_from_surface_files(organ_type, user.files, user.times, unit=user.unit)
+        mesh = mesh_surface_template(key_poses.nets[-1], None, quality)
     # full size along each axis over the poses: a pose that bends or droops is not shorter
     extent = np.max([np.ptp(mesh.evaluate(net), axis=0) for net in key_poses.nets], axis=0)
     mature = mesh.evaluate(key_poses.nets[-1])
@@ -214,7 +219,8 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
                                         aborted=~flowers[owner] & np.isin(types[owner], ["floret"]))
 
     with timed("templates"):
-        templates = {name: _surface_template(name, quality) for name in SURFACE_ORGANS if name in types}
+        templates = {name: _surface_template(name, quality, config.key_poses.get(name))
+                     for name in SURFACE_ORGANS if name in types}
         cylinder_poses = {name: builtin_key_poses(name) for name in CYLINDER_ORGANS if name in types}
         resolution = {name: cylinder_resolution(name, quality) for name in CYLINDER_ORGANS if name in types}
 
