@@ -168,3 +168,33 @@ def test_bad_input_exits_2_with_one_line_and_leaves_the_output_alone(tmp_path, c
     error = capsys.readouterr().err.strip()
     assert len(error.splitlines()) == 1 and error.startswith("spica: error:") and "Traceback" not in error
     assert {p.name: p.read_bytes() for p in out.iterdir()} == before
+
+
+def test_the_animation_plays_in_threejs(default_run):
+    """three.js (GLTFLoader + AnimationMixer, as any web viewer) draws the ear of ear_frames.npz."""
+    node = shutil.which("node")
+    assert node and (TOOLS / "node_modules" / "three").is_dir(), "run tools/setup-test-tools.sh"
+    manifest = json.loads((default_run / "run.json").read_text())
+    frames = np.load(default_run / "ear_frames.npz")
+    n_frames = len(frames["thermal_time"])
+    stage_frames = sorted(set(manifest["stage_frames"].values()))
+    result = subprocess.run([node, str(TOOLS / "play_gltf.mjs"), str(default_run / "ear.glb"),
+                             *[str(frame / (n_frames - 1)) for frame in stage_frames]],
+                            capture_output=True, text=True, check=True)
+    played = json.loads(result.stdout)
+    names = list(frames["organ_name"])
+    assert played["meshes"] == len(names) and played["animations"] == 1
+    first_vertex = np.array([np.flatnonzero(frames["vertex_organ"] == organ)[0] for organ in range(len(names))])
+    for frame, drawn in zip(stage_frames, played["frames"]):
+        assert set(drawn["nodes"]) == set(names)
+        for organ, name in enumerate(names):
+            shown = drawn["nodes"][name]
+            if frames["present"][frame, organ]:
+                assert shown["scale"] == pytest.approx(1.0)
+                expected = frames["vertices"][frame, first_vertex[organ]]
+                assert np.allclose(shown["vertex0"], expected, atol=2e-3), (frame, name)
+            else:
+                assert shown["scale"] < 1e-3  # gone (an aborted floret), drawn at zero size
+    # the ear really changes between heading and maturity
+    a, b = played["frames"][0]["nodes"], played["frames"][-1]["nodes"]
+    assert sum(np.linalg.norm(np.subtract(a[n]["vertex0"], b[n]["vertex0"])) > 0.1 for n in names) > 50
