@@ -1,6 +1,18 @@
-"""Broad phase: axis-aligned boxes in a hashed uniform grid with time-stamped cells.
+"""Broad phase: overlapping pairs of axis-aligned boxes, two interchangeable methods.
 
-Boxes of one set are inserted into every grid cell they overlap; boxes of the other set
+Both return exactly the brute-force set of overlapping pairs after the same filters
+(shared vertex; same or attached groups); only their cost differs.
+
+- :func:`sweep_pairs` (default of :class:`~spica.ccd.CollisionDetector`): two levels. The
+  boxes of each group (organ) are bounded first; only group pairs that may collide (not
+  the same group, not parent and child) and whose group boxes overlap are examined, and
+  only on the elements of each group that meet the intersection of the two group boxes,
+  by sort and sweep along the longest axis of that intersection. Elements spanning groups
+  (group -1) form one extra group that meets every group and itself. For organs that are
+  close but separate this never touches the (many) overlapping pairs inside one organ.
+- :class:`HashGrid`: the time-stamped voxel grid of the paper, described below.
+
+Hash grid: boxes of one set are inserted into every grid cell they overlap; boxes of the other set
 then visit their cells and test the boxes found there. The grid is a hash table
 (Teschner, Heidelberger, Mueller, Pomeranets, Gross, "Optimized spatial hashing for
 collision detection of deformable objects", VMV 2003): cell (i, j, k) goes to bucket
@@ -21,7 +33,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["HashGrid", "brute_force_pairs", "element_boxes"]
+__all__ = ["HashGrid", "brute_force_pairs", "element_boxes", "sweep_pairs"]
 
 _jit = numba.njit(cache=True, nogil=True)
 
@@ -272,6 +284,310 @@ class HashGrid:
         return _grid_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
                            same_set, group_parent, origin, inverse, self._stamps, self._heads,
                            self._stamp, n_items)
+
+
+@numba.njit
+def _group_lists(group, k):
+    """CSR lists of element indices per group (mixed, -1, last as group k), ascending within a group."""
+    counts = np.zeros(k + 2, dtype=np.int64)
+    for e in range(group.shape[0]):
+        g = group[e] if group[e] >= 0 else k
+        counts[g + 1] += 1
+    for g in range(k + 1):
+        counts[g + 1] += counts[g]
+    fill = counts[:-1].copy()
+    order = np.empty(group.shape[0], dtype=np.int64)
+    for e in range(group.shape[0]):
+        g = group[e] if group[e] >= 0 else k
+        order[fill[g]] = e
+        fill[g] += 1
+    return counts, order
+
+
+@numba.njit
+def _group_boxes(lower, upper, start, order, k):
+    """Bounding box of each group's element boxes (empty groups: +inf lower, -inf upper), and the
+    summed side lengths of its elements along each axis."""
+    box_lower = np.full((k + 1, 3), np.inf)
+    box_upper = np.full((k + 1, 3), -np.inf)
+    sides = np.zeros((k + 1, 3))
+    for g in range(k + 1):
+        for i in range(start[g], start[g + 1]):
+            e = order[i]
+            for d in range(3):
+                box_lower[g, d] = min(box_lower[g, d], lower[e, d])
+                box_upper[g, d] = max(box_upper[g, d], upper[e, d])
+                sides[g, d] += upper[e, d] - lower[e, d]
+    return box_lower, box_upper, sides
+
+
+@numba.njit
+def _meets(lower, upper, e, box_lower, box_upper):
+    for d in range(3):
+        if lower[e, d] > box_upper[d] or box_lower[d] > upper[e, d]:
+            return False
+    return True
+
+
+@numba.njit
+def _restrict(lower, upper, start, order, g, box_lower, box_upper, out):
+    """Elements of group g whose boxes meet the box; written to out, returns their count."""
+    n = 0
+    for i in range(start[g], start[g + 1]):
+        e = order[i]
+        if _meets(lower, upper, e, box_lower, box_upper):
+            out[n] = e
+            n += 1
+    return n
+
+
+@numba.njit(inline="always")
+def _overlap(a, b, lower_a, upper_a, lower_b, upper_b):
+    for d in range(3):
+        if lower_a[a, d] > upper_b[b, d] or lower_b[b, d] > upper_a[a, d]:
+            return False
+    return True
+
+
+@numba.njit
+def _emit(a, b, elements_a, group_a, elements_b, group_b, group_parent, same_set, pairs, count):
+    """Append (a, b) (ordered when one set) unless the filters skip it."""
+    if _filtered(a, b, elements_a, elements_b, group_a, group_b, group_parent):
+        return pairs, count
+    if count == pairs.shape[0]:
+        grown = np.empty((2 * pairs.shape[0], 2), dtype=np.int64)
+        grown[:count] = pairs[:count]
+        pairs = grown
+    if same_set and b < a:
+        a, b = b, a
+    pairs[count, 0] = a
+    pairs[count, 1] = b
+    return pairs, count + 1
+
+
+@numba.njit
+def _sort_by_key(keys, items, n):
+    """Sort keys[:n] ascending in place, moving items[:n] along (quicksort, insertion sort below 16)."""
+    stack = np.empty(128, dtype=np.int64)
+    top = 0
+    left, right = 0, n - 1
+    while True:
+        while right - left >= 16:
+            middle = (left + right) >> 1
+            # median of three as pivot
+            if keys[middle] < keys[left]:
+                keys[middle], keys[left] = keys[left], keys[middle]
+                items[middle], items[left] = items[left], items[middle]
+            if keys[right] < keys[left]:
+                keys[right], keys[left] = keys[left], keys[right]
+                items[right], items[left] = items[left], items[right]
+            if keys[right] < keys[middle]:
+                keys[right], keys[middle] = keys[middle], keys[right]
+                items[right], items[middle] = items[middle], items[right]
+            pivot = keys[middle]
+            i, j = left, right
+            while i <= j:
+                while keys[i] < pivot:
+                    i += 1
+                while keys[j] > pivot:
+                    j -= 1
+                if i <= j:
+                    keys[i], keys[j] = keys[j], keys[i]
+                    items[i], items[j] = items[j], items[i]
+                    i += 1
+                    j -= 1
+            # continue with the smaller part, keep the larger one: the stack stays O(log n)
+            if j - left < right - i:
+                stack[top] = i
+                stack[top + 1] = right
+                right = j
+            else:
+                stack[top] = left
+                stack[top + 1] = j
+                left = i
+            top += 2
+        for i in range(left + 1, right + 1):
+            key = keys[i]
+            item = items[i]
+            j = i - 1
+            while j >= left and keys[j] > key:
+                keys[j + 1] = keys[j]
+                items[j + 1] = items[j]
+                j -= 1
+            keys[j + 1] = key
+            items[j + 1] = item
+        if top == 0:
+            return
+        top -= 2
+        left = stack[top]
+        right = stack[top + 1]
+
+
+@_jit
+def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b, same_set,
+                 group_parent):
+    k = group_parent.shape[0]
+    start_a, order_a = _group_lists(group_a, k)
+    box_lower_a, box_upper_a, sides_a = _group_boxes(lower_a, upper_a, start_a, order_a, k)
+    if same_set:
+        start_b, order_b, box_lower_b, box_upper_b, sides_b = start_a, order_a, box_lower_a, box_upper_a, sides_a
+    else:
+        start_b, order_b = _group_lists(group_b, k)
+        box_lower_b, box_upper_b, sides_b = _group_boxes(lower_b, upper_b, start_b, order_b, k)
+    list_a = np.empty(lower_a.shape[0], dtype=np.int64)
+    list_b = np.empty(lower_b.shape[0], dtype=np.int64)
+    key_a = np.empty(lower_a.shape[0])
+    key_b = np.empty(lower_b.shape[0])
+    meet_lower = np.empty(3)
+    meet_upper = np.empty(3)
+    pairs = np.empty((1024, 2), dtype=np.int64)
+    count = 0
+    for g in range(k + 1):
+        if start_a[g + 1] == start_a[g]:
+            continue
+        for h in range(g if same_set else 0, k + 1):
+            if start_b[h + 1] == start_b[h]:
+                continue
+            if g == h and g < k:
+                continue  # one group
+            if g < k and h < k and (group_parent[g] == h or group_parent[h] == g):
+                continue  # attached groups
+            overlap = True
+            for d in range(3):
+                meet_lower[d] = max(box_lower_a[g, d], box_lower_b[h, d])
+                meet_upper[d] = min(box_upper_a[g, d], box_upper_b[h, d])
+                if meet_lower[d] > meet_upper[d]:
+                    overlap = False
+            if not overlap:
+                continue
+            # sweep axis: the most elements side by side (extent over mean element side)
+            longest = 0
+            best = -1.0
+            na_all = start_a[g + 1] - start_a[g]
+            nb_all = start_b[h + 1] - start_b[h]
+            for d in range(3):
+                side = sides_a[g, d] / na_all + sides_b[h, d] / nb_all
+                score = (meet_upper[d] - meet_lower[d]) / side if side > 0.0 else np.inf
+                if score > best:
+                    best = score
+                    longest = d
+            # every overlapping pair (a in g, b in h) meets inside the intersection of the group boxes
+            na = _restrict(lower_a, upper_a, start_a, order_a, g, meet_lower, meet_upper, list_a)
+            if na == 0:
+                continue
+            if same_set and g == h:
+                # mixed elements among themselves: one sorted list, each pair once
+                for i in range(na):
+                    key_a[i] = lower_a[list_a[i], longest]
+                _sort_by_key(key_a, list_a, na)
+                for i in range(na):
+                    a = list_a[i]
+                    top = upper_a[a, longest]
+                    for j in range(i + 1, na):
+                        if key_a[j] > top:
+                            break
+                        b = list_a[j]
+                        if _overlap(a, b, lower_a, upper_a, lower_a, upper_a):
+                            pairs, count = _emit(a, b, elements_a, group_a, elements_a, group_a, group_parent,
+                                                 same_set, pairs, count)
+                continue
+            nb = _restrict(lower_b, upper_b, start_b, order_b, h, meet_lower, meet_upper, list_b)
+            if nb == 0:
+                continue
+            for i in range(na):
+                key_a[i] = lower_a[list_a[i], longest]
+            for j in range(nb):
+                key_b[j] = lower_b[list_b[j], longest]
+            _sort_by_key(key_a, list_a, na)
+            _sort_by_key(key_b, list_b, nb)
+            sorted_a, sorted_b, low_a, low_b = list_a, list_b, key_a, key_b
+            # pairs with lower_a <= lower_b <= upper_a along the axis ...
+            first = 0
+            for i in range(na):
+                a = sorted_a[i]
+                while first < nb and low_b[first] < low_a[i]:
+                    first += 1
+                top = upper_a[a, longest]
+                for j in range(first, nb):
+                    if low_b[j] > top:
+                        break
+                    b = sorted_b[j]
+                    if _overlap(a, b, lower_a, upper_a, lower_b, upper_b):
+                        pairs, count = _emit(a, b, elements_a, group_a, elements_b, group_b, group_parent,
+                                             same_set, pairs, count)
+            # ... and those with lower_b < lower_a <= upper_b: each overlapping pair exactly once
+            first = 0
+            for j in range(nb):
+                b = sorted_b[j]
+                while first < na and low_a[first] <= low_b[j]:
+                    first += 1
+                top = upper_b[b, longest]
+                for i in range(first, na):
+                    if low_a[i] > top:
+                        break
+                    a = sorted_a[i]
+                    if _overlap(a, b, lower_a, upper_a, lower_b, upper_b):
+                        pairs, count = _emit(a, b, elements_a, group_a, elements_b, group_b, group_parent,
+                                             same_set, pairs, count)
+    return pairs[:count].copy()
+
+
+def _default_parent(group_a, group_b):
+    n_groups = int(max(group_a.max(initial=-1), group_b.max(initial=-1))) + 1
+    return np.full(max(n_groups, 1), -1, dtype=np.int64)
+
+
+def _sorted_rows(pairs, n_b):
+    if len(pairs) < 2:
+        return pairs
+    return np.ascontiguousarray(pairs[np.argsort(pairs[:, 0] * max(n_b, 1) + pairs[:, 1], kind="stable")])
+
+
+def sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper_b=None, elements_b=None,
+                group_b=None, *, group_parent=None) -> np.ndarray:
+    """Overlapping box pairs by group boxes, then sort and sweep inside each group pair.
+
+    Same arguments, filters and answer as :meth:`HashGrid.pairs` and
+    :func:`brute_force_pairs`; boxes must satisfy ``lower <= upper``.
+
+    Parameters
+    ----------
+    lower_a, upper_a : (na, 3) float64
+        Box corners of the first set.
+    elements_a : (na, ka) int64
+        Mesh vertices of each element; pairs sharing a vertex are skipped.
+    group_a : (na,) int64
+        Group of each element, -1 for an element spanning several groups (never skipped).
+    lower_b, upper_b, elements_b, group_b : optional
+        The second set; omitted means set a against itself (pairs with a < b).
+    group_parent : (k,) int64, optional
+        Parent group of each group (-1 for none), covering every group id used: pairs in
+        the same group or in a parent and child group are skipped. Default: only the
+        same group.
+
+    Returns
+    -------
+    (P, 2) int64
+        Indices into set a and set b, rows sorted.
+
+    Notes
+    -----
+    Work is spent only where groups meet: the elements of group g that meet the
+    intersection of the boxes of g and h, swept along that intersection's longest axis.
+    Pairs inside one group are never enumerated. Without groups (all -1) this is a plain
+    sort and sweep of the whole set along its longest axis.
+    """
+    same_set = lower_b is None
+    if same_set:
+        lower_b, upper_b, elements_b, group_b = lower_a, upper_a, elements_a, group_a
+    if len(lower_a) == 0 or len(lower_b) == 0:
+        return np.zeros((0, 2), dtype=np.int64)
+    if group_parent is None:
+        group_parent = _default_parent(group_a, group_b)
+    group_parent = np.ascontiguousarray(group_parent, dtype=np.int64)
+    pairs = _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
+                         same_set, group_parent)
+    return _sorted_rows(pairs, len(lower_b))
 
 
 def brute_force_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper_b=None, elements_b=None,
