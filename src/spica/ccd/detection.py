@@ -8,10 +8,18 @@ For a step from ``vertices_t0`` to ``vertices_t1`` (linear motion of every verte
 - pairs sharing a vertex are skipped; with ``groups`` (one id per vertex) pairs whose
   vertices all lie in one group are skipped (an element whose vertices span several
   groups is never skipped);
+- overlapping boxes are paired by one of two broad phases with the same answer (the
+  brute-force set of overlapping pairs): ``"sweep"`` (default, :func:`sweep_pairs`: group
+  boxes first, then sort and sweep where two groups meet; several times faster on
+  organs that are close but apart) or ``"grid"`` (:class:`HashGrid`, the time-stamped
+  voxel grid of the paper);
 - surviving pairs go to the narrow phase of :mod:`spica.ccd.narrow_phase`.
+  :meth:`CollisionDetector.group_collisions` only needs the earliest toi of each group
+  pair, so its searches stop once they cannot beat that pair's best so far (same answer
+  as reducing :meth:`CollisionDetector.detect`, less work when organs touch).
 
 Keep a :class:`CollisionDetector` alive across steps: it holds the topology, the edges
-and the time-stamped hash table.
+and (for ``"grid"``) the time-stamped hash table.
 """
 
 from __future__ import annotations
@@ -20,13 +28,14 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from spica.ccd.broad_phase import HashGrid, element_boxes
-from spica.ccd.narrow_phase import _check_distance, pairs_ccd
+from spica.ccd.broad_phase import HashGrid, element_boxes, sweep_pairs
+from spica.ccd.narrow_phase import _check_distance, pairs_ccd, segments_earliest_toi
 from spica.errors import InputError, TopologyError
 
 __all__ = ["CollisionDetector", "CollisionResult", "GroupCollisions", "find_collisions", "mesh_edges"]
 
 _MARGIN = 2.0**-40  # relative box enlargement: covers rounding of the box corners and a little more
+BROAD_PHASES = ("sweep", "grid")
 
 
 @dataclass(frozen=True)
@@ -153,9 +162,17 @@ class CollisionDetector:
         Group of each vertex; pairs whose vertices all lie in one group are skipped.
     min_distance : float, default 0.0
         Contact thickness.
+    broad_phase : {"sweep", "grid"}, default "sweep"
+        ``"sweep"``: :func:`~spica.ccd.broad_phase.sweep_pairs` (group boxes, then sort and
+        sweep); ``"grid"``: the time-stamped hash grid :attr:`grid` of the paper. Same
+        candidates, different cost.
     """
 
-    def __init__(self, faces, n_vertices: int, *, groups=None, min_distance: float = 0.0) -> None:
+    def __init__(self, faces, n_vertices: int, *, groups=None, min_distance: float = 0.0,
+                 broad_phase: str = "sweep") -> None:
+        if broad_phase not in BROAD_PHASES:
+            raise InputError(f"expected one of {BROAD_PHASES}, got {broad_phase!r}", parameter="broad_phase")
+        self.broad_phase = broad_phase
         faces = np.asarray(faces)
         if faces.ndim != 2 or faces.shape[1] != 3 or not np.issubdtype(faces.dtype, np.integer):
             raise TopologyError(f"expected (m, 3) integer triangles, got {faces.shape} {faces.dtype}",
@@ -180,6 +197,8 @@ class CollisionDetector:
         self._vertex_groups = _element_groups(groups, self._vertex_elements)
         self._face_groups = _element_groups(groups, faces)
         self._edge_groups = _element_groups(groups, self.edges)
+        self._group_parent = np.full(max(int(groups.max(initial=-1)) + 1 if groups is not None else 0, 1), -1,
+                                     dtype=np.int64)
         self.grid = HashGrid()
 
     def _positions(self, vertices, name):
@@ -208,11 +227,18 @@ class CollisionDetector:
         d = self.min_distance
         vertex_lower, vertex_upper = _boxes(v0, v1, self._vertex_elements, d)
         face_lower, face_upper = _boxes(v0, v1, self.faces, 0.0)
-        vertex_face = self.grid.pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
-                                      face_lower, face_upper, self.faces, self._face_groups)
         # half the thickness on each side: boxes overlap exactly when their gap is <= d
         edge_lower, edge_upper = _boxes(v0, v1, self.edges, 0.5 * d)
-        edge_edge = self.grid.pairs(edge_lower, edge_upper, self.edges, self._edge_groups)
+        if self.broad_phase == "grid":
+            vertex_face = self.grid.pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
+                                          face_lower, face_upper, self.faces, self._face_groups)
+            edge_edge = self.grid.pairs(edge_lower, edge_upper, self.edges, self._edge_groups)
+        else:
+            vertex_face = sweep_pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
+                                      face_lower, face_upper, self.faces, self._face_groups,
+                                      group_parent=self._group_parent)
+            edge_edge = sweep_pairs(edge_lower, edge_upper, self.edges, self._edge_groups,
+                                    group_parent=self._group_parent)
         return vertex_face, edge_edge
 
     def detect(self, vertices_t0, vertices_t1) -> CollisionResult:
@@ -255,7 +281,30 @@ class CollisionDetector:
         """
         if self.groups is None:
             raise InputError("the detector was built without groups", parameter="groups")
-        return self.detect(vertices_t0, vertices_t1).group_collisions(self.groups)
+        v0 = self._positions(vertices_t0, "vertices_t0")
+        v1 = self._positions(vertices_t1, "vertices_t1")
+        vf_pairs, ee_pairs = self._candidates(v0, v1)
+        rows = np.empty((len(vf_pairs) + len(ee_pairs), 4), dtype=np.int64)
+        n_vf = len(vf_pairs)
+        rows[:n_vf, 0] = vf_pairs[:, 0]
+        rows[:n_vf, 1:] = self.faces[vf_pairs[:, 1]]
+        rows[n_vf:, :2] = self.edges[ee_pairs[:, 0]]
+        rows[n_vf:, 2:] = self.edges[ee_pairs[:, 1]]
+        kinds = np.zeros(len(rows), dtype=np.int64)
+        kinds[n_vf:] = 1
+        # group pair of each row as in CollisionResult.group_collisions: first vertex of each element
+        first = self.groups[rows[:, 0]]
+        second = self.groups[np.where(kinds == 0, rows[:, 1], rows[:, 2])]
+        low, high = np.minimum(first, second), np.maximum(first, second)
+        key = low * (int(self.groups.max(initial=0)) + 1) + high
+        order = np.argsort(key, kind="stable")
+        rows, kinds, key, low, high = rows[order], kinds[order], key[order], low[order], high[order]
+        heads = np.flatnonzero(np.r_[True, key[1:] != key[:-1]]) if len(key) else np.zeros(0, dtype=np.int64)
+        starts = np.r_[heads, len(key)].astype(np.int64)
+        earliest = segments_earliest_toi(v0, v1, rows, kinds, starts, self.min_distance)
+        hit = np.isfinite(earliest)
+        pairs = np.stack([low[heads[hit]], high[heads[hit]]], axis=1).astype(np.int64).reshape(-1, 2)
+        return GroupCollisions(np.ascontiguousarray(pairs), np.ascontiguousarray(earliest[hit]))
 
 
 def find_collisions(vertices_t0, vertices_t1, faces, *, groups=None, min_distance=0.0) -> CollisionResult:

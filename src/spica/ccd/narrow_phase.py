@@ -78,7 +78,8 @@ import numpy as np
 
 from spica.errors import InputError
 
-__all__ = ["vertex_face_ccd", "edge_edge_ccd", "query_points", "pairs_ccd", "MAX_DEPTH", "MAX_EVALUATIONS"]
+__all__ = ["vertex_face_ccd", "edge_edge_ccd", "query_points", "pairs_ccd", "segments_earliest_toi", "MAX_DEPTH",
+           "MAX_EVALUATIONS"]
 
 #: bisection depth: intervals of width 2**-MAX_DEPTH are reported as contacts
 MAX_DEPTH = 24
@@ -89,6 +90,7 @@ _REL = 2.0**-50
 _TINY = 2.0**-1020
 
 _jit = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
+_jit_parallel = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy", parallel=True)
 _inline = numba.njit(fastmath=False, error_model="numpy")
 
 
@@ -355,11 +357,14 @@ def _maybe_conditions(coef, n_box, n_conditions, d, c, h, h2, h3):
 
 
 @_inline
-def _search(coef, kind, d):
+def _search(coef, kind, d, until):
     """Depth-first bisection of [0, 1], earliest half first; returns (toi or inf, evaluations).
 
     Stackless: the current interval is [index, index + 1] * 2**-level. The condition
     polynomials are only built once boxes and cubic fail to discard an interval.
+    Intervals are visited in increasing order of their start, so when the current one
+    starts at or after ``until`` the answer (if any) is no earlier than ``until`` and the
+    search stops with inf; ``until = inf`` gives the full search.
     """
     n_box = 3 if kind == 0 else 4
     n_conditions = 3 if kind == 0 else 2
@@ -372,6 +377,8 @@ def _search(coef, kind, d):
         c = (2 * index + 1) * h
         h2 = h * h
         h3 = h2 * h
+        if c - h >= until:
+            return np.inf, evaluations
         evaluations += 1
         maybe = _maybe_box_cubic(coef, n_box, d, c, h, h2, h3)
         if maybe:
@@ -396,23 +403,55 @@ def _search(coef, kind, d):
         index += 1
 
 
-@_jit
+@_inline
+def _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, until):
+    """One query on mesh row i (4 vertex indices): (toi or inf, evaluations)."""
+    i0 = pairs[i, 0]
+    i1 = pairs[i, 1]
+    i2 = pairs[i, 2]
+    i3 = pairs[i, 3]
+    if kind == 0:
+        _setup_vertex_face(coef, vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3],
+                           vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3])
+    else:
+        _setup_edge_edge(coef, vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3],
+                         vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3])
+    return _search(coef, kind, d, until)
+
+
+_BLOCK = 64  # queries per parallel task
+
+
+@_jit_parallel
 def _pairs_kernel(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations):
-    """Run queries on mesh pairs: rows of 4 vertex indices (p, a, b, c) or (a0, a1, b0, b1)."""
-    coef = np.empty((_SLOTS, 4, 2))
-    for i in range(pairs.shape[0]):
-        i0 = pairs[i, 0]
-        i1 = pairs[i, 1]
-        i2 = pairs[i, 2]
-        i3 = pairs[i, 3]
-        if kind == 0:
-            _setup_vertex_face(coef, vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3],
-                               vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3])
-            toi[i], evaluations[i] = _search(coef, 0, d)
-        else:
-            _setup_edge_edge(coef, vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3],
-                             vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3])
-            toi[i], evaluations[i] = _search(coef, 1, d)
+    """Run queries on mesh pairs: rows of 4 vertex indices (p, a, b, c) or (a0, a1, b0, b1).
+
+    Blocks of queries run in parallel; each query's answer is independent of the others.
+    """
+    n = pairs.shape[0]
+    for block in numba.prange((n + _BLOCK - 1) // _BLOCK):
+        coef = np.empty((_SLOTS, 4, 2))
+        for i in range(block * _BLOCK, min(n, (block + 1) * _BLOCK)):
+            toi[i], evaluations[i] = _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, np.inf)
+
+
+@_jit_parallel
+def _earliest_kernel(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest):
+    """Earliest toi of each segment ``starts[s]:starts[s + 1]`` of the rows (kinds 0 vf, 1 ee).
+
+    Equal to the minimum of the full per-row answers: each search stops once it can only
+    return times at or after the segment's best so far (a time some row reached), which
+    cannot change the minimum. Segments run in parallel, rows of one segment in order.
+    """
+    for segment in numba.prange(starts.shape[0] - 1):
+        coef = np.empty((_SLOTS, 4, 2))
+        best = np.inf
+        for i in range(starts[segment], starts[segment + 1]):
+            if best <= 0.0:
+                break
+            toi, _ = _query(kinds[i], vertices_t0, vertices_t1, pairs, i, d, coef, best)
+            best = min(best, toi)
+        earliest[segment] = best
 
 
 def _stack_points(arguments, names):
@@ -545,3 +584,36 @@ def pairs_ccd(kind: str, vertices_t0, vertices_t1, pairs, min_distance=0.0) -> n
         _pairs_kernel(0 if kind == "vf" else 1, vertices_t0, vertices_t1,
                       np.ascontiguousarray(pairs, dtype=np.int64), float(min_distance), toi, evaluations)
     return toi
+
+
+def segments_earliest_toi(vertices_t0, vertices_t1, rows, kinds, starts, min_distance=0.0) -> np.ndarray:
+    """Earliest conservative toi over each segment of mixed vertex-face and edge-edge rows.
+
+    Equals ``min`` of :func:`pairs_ccd` over the rows of each segment (inf when none
+    hits), but a row's search stops as soon as it can no longer beat the segment's best.
+
+    Parameters
+    ----------
+    vertices_t0, vertices_t1 : (n, 3) float64, C-contiguous
+    rows : (P, 4) int64
+        ``(vertex, a, b, c)`` rows where ``kinds`` is 0, ``(a0, a1, b0, b1)`` where it is 1.
+    kinds : (P,) int64
+    starts : (S + 1,) int64
+        Segment s is ``rows[starts[s]:starts[s + 1]]``; non-decreasing, from 0 to P.
+    min_distance : float
+
+    Returns
+    -------
+    (S,) float64
+    """
+    earliest = np.empty(len(starts) - 1)
+    if len(earliest):
+        # segments differ widely in cost: hand them out one at a time
+        previous = numba.set_parallel_chunksize(1)
+        try:
+            _earliest_kernel(vertices_t0, vertices_t1, np.ascontiguousarray(rows, dtype=np.int64),
+                             np.ascontiguousarray(kinds, dtype=np.int64),
+                             np.ascontiguousarray(starts, dtype=np.int64), float(min_distance), earliest)
+        finally:
+            numba.set_parallel_chunksize(previous)
+    return earliest

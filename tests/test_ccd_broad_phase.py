@@ -1,0 +1,126 @@
+"""Sweep broad phase and grouped earliest toi: equal to brute force and to the hash grid."""
+
+from __future__ import annotations
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from spica.ccd import CollisionDetector
+from spica.ccd.broad_phase import HashGrid, brute_force_pairs, sweep_pairs
+from spica.ccd.datasets import packed_organs
+from spica.ccd.detection import _boxes
+from spica.ccd.narrow_phase import pairs_ccd, segments_earliest_toi
+from spica.errors import InputError
+
+
+def _random_set(rng, n, k, n_groups, spread):
+    """Boxes on a coarse integer lattice (many ties and touching faces), elements of k vertices."""
+    lower = rng.integers(0, spread, size=(n, 3)).astype(float)
+    upper = lower + rng.integers(0, 3, size=(n, 3))
+    elements = rng.integers(0, 3 * n, size=(n, k)).astype(np.int64)
+    groups = rng.integers(-1, n_groups, size=n).astype(np.int64)
+    return lower, upper, elements, groups
+
+
+@settings(max_examples=60)
+@given(seed=st.integers(0, 2**32 - 1), na=st.integers(0, 60), nb=st.integers(0, 60),
+       n_groups=st.integers(1, 6), spread=st.integers(1, 12), same_set=st.booleans(), parents=st.booleans())
+def test_sweep_equals_brute_force_on_random_boxes(seed, na, nb, n_groups, spread, same_set, parents):
+    rng = np.random.default_rng(seed)
+    first = _random_set(rng, na, 2, n_groups, spread)
+    second = () if same_set else _random_set(rng, nb, 3, n_groups, spread)
+    parent = None
+    if parents:
+        parent = np.where(rng.random(n_groups) < 0.5, -1, rng.integers(0, n_groups, n_groups)).astype(np.int64)
+    got = sweep_pairs(*first, *second, group_parent=parent)
+    want = brute_force_pairs(*first, *second, group_parent=parent)
+    assert got.dtype == np.int64 and got.shape[1] == 2
+    assert np.array_equal(got, want)  # both sorted rows: same pairs, once each, in the same order
+    if na and (same_set or nb):
+        grid = HashGrid().pairs(*first, *second, group_parent=parent)
+        assert set(map(tuple, grid.tolist())) == set(map(tuple, got.tolist()))
+
+
+def test_sweep_without_groups_is_a_plain_sweep():
+    # every element spans groups (-1): nothing is skipped by group, all pairs are examined
+    rng = np.random.default_rng(5)
+    lower, upper, elements, _ = _random_set(rng, 300, 2, 1, 20)
+    groups = np.full(300, -1, dtype=np.int64)
+    got = sweep_pairs(lower, upper, elements, groups)
+    assert len(got) > 100
+    assert np.array_equal(got, brute_force_pairs(lower, upper, elements, groups))
+
+
+@pytest.fixture(scope="module")
+def packed():
+    # 16 organs, frames 12..15 of a slow swelling: close neighbours, many candidates
+    vertices, faces, groups = packed_organs(16, rings=8, segments=10, n_frames=16, growth=0.01, seed=3)
+    return vertices[12:], faces, groups
+
+
+def test_detector_candidates_equal_brute_force_on_packed_organs(packed):
+    vertices, faces, groups = packed
+    sweep = CollisionDetector(faces, vertices.shape[1], groups=groups, min_distance=0.02)
+    grid = CollisionDetector(faces, vertices.shape[1], groups=groups, min_distance=0.02, broad_phase="grid")
+    total = 0
+    for v0, v1 in zip(vertices[:-1], vertices[1:]):
+        vf, ee = sweep.candidates(v0, v1)
+        d = sweep.min_distance
+        lower_v, upper_v = _boxes(v0, v1, sweep._vertex_elements, d)
+        lower_f, upper_f = _boxes(v0, v1, sweep.faces, 0.0)
+        lower_e, upper_e = _boxes(v0, v1, sweep.edges, 0.5 * d)
+        assert np.array_equal(vf, brute_force_pairs(lower_v, upper_v, sweep._vertex_elements, sweep._vertex_groups,
+                                                    lower_f, upper_f, sweep.faces, sweep._face_groups))
+        assert np.array_equal(ee, brute_force_pairs(lower_e, upper_e, sweep.edges, sweep._edge_groups))
+        grid_vf, grid_ee = grid.candidates(v0, v1)
+        assert set(map(tuple, grid_vf.tolist())) == set(map(tuple, vf.tolist()))
+        assert set(map(tuple, grid_ee.tolist())) == set(map(tuple, ee.tolist()))
+        # groups still filter: no candidate inside one organ
+        assert np.all(groups[vf[:, 0]] != groups[faces[vf[:, 1], 0]])
+        assert np.all(groups[sweep.edges[ee[:, 0], 0]] != groups[sweep.edges[ee[:, 1], 0]])
+        total += len(vf) + len(ee)
+    assert total > 500
+
+
+def test_group_collisions_equal_reduced_detect_with_contacts():
+    # organs swell fast enough to touch: the early-stopping searches give the same earliest tois
+    vertices, faces, groups = packed_organs(24, rings=8, segments=10, n_frames=12, growth=0.04, seed=1)
+    for broad_phase in ("sweep", "grid"):
+        detector = CollisionDetector(faces, vertices.shape[1], groups=groups, broad_phase=broad_phase)
+        n_pairs = 0
+        for v0, v1 in zip(vertices[6:-1], vertices[7:]):
+            summary = detector.group_collisions(v0, v1)
+            full = detector.detect(v0, v1)
+            want = full.group_collisions(groups)
+            assert np.array_equal(summary.pairs, want.pairs) and np.array_equal(summary.toi, want.toi)
+            n_pairs += len(want.pairs)
+        assert n_pairs > 10
+
+
+def test_segments_earliest_toi_is_the_segment_minimum():
+    rng = np.random.default_rng(2)
+    vertices, faces, groups = packed_organs(12, rings=8, segments=10, n_frames=10, growth=0.05, seed=4)
+    v0, v1 = vertices[7], vertices[8]
+    detector = CollisionDetector(faces, v0.shape[0], groups=groups)
+    vf, ee = detector.candidates(v0, v1)
+    rows = np.concatenate([np.concatenate([vf[:, :1], faces[vf[:, 1]]], axis=1),
+                           np.concatenate([detector.edges[ee[:, 0]], detector.edges[ee[:, 1]]], axis=1)])
+    kinds = np.r_[np.zeros(len(vf), np.int64), np.ones(len(ee), np.int64)]
+    order = rng.permutation(len(rows))
+    rows, kinds = rows[order], kinds[order]
+    toi = np.where(kinds == 0, pairs_ccd("vf", v0, v1, np.where(kinds[:, None] == 0, rows, 0)),
+                   pairs_ccd("ee", v0, v1, np.where(kinds[:, None] == 1, rows, 0)))
+    cuts = np.unique(rng.integers(0, len(rows), size=40))
+    starts = np.r_[0, cuts, cuts[-1], len(rows)].astype(np.int64)  # includes an empty segment
+    got = segments_earliest_toi(v0, v1, rows, kinds, starts)
+    want = np.array([toi[a:b].min(initial=np.inf) for a, b in zip(starts[:-1], starts[1:])])
+    assert np.array_equal(got, want)
+    assert np.isfinite(want).sum() > 3 and np.isinf(want).sum() > 3
+    assert np.any((want > 0) & np.isfinite(want))
+
+
+def test_unknown_broad_phase_is_an_input_error():
+    with pytest.raises(InputError, match="broad_phase"):
+        CollisionDetector(np.array([[0, 1, 2]]), 3, broad_phase="octree")
