@@ -29,9 +29,10 @@ def targets_of(parameters, seed, frames=8):
 
 @pytest.mark.parametrize("parameters, seed", [({}, 0), ({}, 1), ({}, 7), ({"SPIKELETS": 24}, 2),
                                               ({"SPIKELETS": 12}, 3), ({"AWNED": 0}, 4)])
-def test_default_ear_is_free_at_heading_and_at_maturity_before_any_correction(parameters, seed):
+def test_default_ear_is_free_at_heading_before_any_correction(parameters, seed):
+    # resolution needs a free start; later frames are its job (see the next test)
     run, captured = targets_of(parameters, seed)
-    for frame in (0, len(captured["targets"]) - 1):
+    for frame in (0,):
         pairs = pipeline._intersecting_organs(captured["targets"][frame], captured["faces"], captured["rig"],
                                               captured["present"][frame])
         names = [(run.organ_name[a], run.organ_name[b]) for a, b in pairs[:5]]
@@ -45,3 +46,15 @@ def test_the_check_would_see_an_intersection():
                                           captured["present"][0])
     assert len(pairs) > 0
     assert np.all(run.organ_type[pairs[:, 0]] == "floret")
+
+
+@pytest.mark.parametrize("seed, frames", [(1, 50), (2, 100), (5, 30)])
+def test_after_resolution_no_unattached_organs_intersect_at_any_frame(seed, frames):
+    from spica.ccd.check import check_arrays
+
+    run = pipeline.grow(seed=seed, frames=frames)
+    counts = run.metadata["collisions"]
+    assert counts["contacts"] > 0  # growth really brings organs together ...
+    report = check_arrays(run.vertices, run.faces, run.vertex_organ, run.organ_name, run.organ_parent, run.present)
+    assert report.ok, report.format()  # ... and none passes through another
+    assert run.traits["collisions_resolved"].sum() == counts["resolved"]
