@@ -75,3 +75,15 @@ def test_user_key_poses_are_read_and_checked(tmp_path):
         with pytest.raises(InputError, match=message) as error:
             load_config(path)
         assert error.value.line is not None
+
+
+def test_spica_config_prints_the_full_default_configuration(capsys):
+    from spica.cli import main
+    from spica.lsystem import default_ear_model
+
+    assert main(["config"]) == 0
+    text = capsys.readouterr().out
+    config = config_from_mapping(tomllib.loads(text))
+    assert config.development == DevelopmentParameters() and config["run.frames"] == 100
+    for name, value in default_ear_model().parameters.items():
+        assert f"# {name} = {float(value)!r}" in text
