@@ -121,6 +121,22 @@ def test_segments_earliest_toi_is_the_segment_minimum():
     assert np.any((want > 0) & np.isfinite(want))
 
 
-def test_unknown_broad_phase_is_an_input_error():
+def test_broad_phase_choice():
+    faces = np.array([[0, 1, 2], [3, 4, 5]])
+    assert CollisionDetector(faces, 6).broad_phase == "grid"
+    assert CollisionDetector(faces, 6, groups=[0, 0, 0, 1, 1, 1]).broad_phase == "sweep"
+    assert CollisionDetector(faces, 6, broad_phase="sweep").broad_phase == "sweep"
     with pytest.raises(InputError, match="broad_phase"):
-        CollisionDetector(np.array([[0, 1, 2]]), 3, broad_phase="octree")
+        CollisionDetector(faces, 6, broad_phase="octree")
+
+
+def test_sweep_without_groups_equals_grid_on_organs_as_one_mesh():
+    # one mesh, no groups: every element in the mixed group, swept against itself
+    rng = np.random.default_rng(9)
+    vertices, faces, _ = packed_organs(6, rings=8, segments=10, n_frames=8, growth=0.05, seed=2)
+    v0, v1 = vertices[6], vertices[7] + 0.02 * rng.standard_normal(vertices[7].shape)
+    sweep = CollisionDetector(faces, v0.shape[0], broad_phase="sweep").detect(v0, v1)
+    grid = CollisionDetector(faces, v0.shape[0], broad_phase="grid").detect(v0, v1)
+    assert sweep.n_candidates == grid.n_candidates > 1000
+    assert np.array_equal(sweep.vertex_face, grid.vertex_face) and np.array_equal(sweep.edge_edge, grid.edge_edge)
+    assert np.array_equal(sweep.vertex_face_toi, grid.vertex_face_toi) and sweep.toi == grid.toi

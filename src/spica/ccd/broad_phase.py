@@ -3,7 +3,7 @@
 Both return exactly the brute-force set of overlapping pairs after the same filters
 (shared vertex; same or attached groups); only their cost differs.
 
-- :func:`sweep_pairs` (default of :class:`~spica.ccd.CollisionDetector`): two levels. The
+- :func:`sweep_pairs` (default of :class:`~spica.ccd.CollisionDetector` with groups): two levels. The
   boxes of each group (organ) are bounded first; only group pairs that may collide (not
   the same group, not parent and child) and whose group boxes overlap are examined, and
   only on the elements of each group that meet the intersection of the two group boxes,

@@ -9,10 +9,11 @@ For a step from ``vertices_t0`` to ``vertices_t1`` (linear motion of every verte
   vertices all lie in one group are skipped (an element whose vertices span several
   groups is never skipped);
 - overlapping boxes are paired by one of two broad phases with the same answer (the
-  brute-force set of overlapping pairs): ``"sweep"`` (default, :func:`sweep_pairs`: group
+  brute-force set of overlapping pairs): ``"sweep"`` (:func:`sweep_pairs`: group
   boxes first, then sort and sweep where two groups meet; several times faster on
   organs that are close but apart) or ``"grid"`` (:class:`HashGrid`, the time-stamped
-  voxel grid of the paper);
+  voxel grid of the paper). The default ``"auto"`` takes the sweep with groups and the
+  grid without (one mesh in self-contact: the grid is 2-4x faster on the Belgrod frames);
 - surviving pairs go to the narrow phase of :mod:`spica.ccd.narrow_phase`.
   :meth:`CollisionDetector.group_collisions` only needs the earliest toi of each group
   pair, so its searches stop once they cannot beat that pair's best so far (same answer
@@ -35,7 +36,7 @@ from spica.errors import InputError, TopologyError
 __all__ = ["CollisionDetector", "CollisionResult", "GroupCollisions", "find_collisions", "mesh_edges"]
 
 _MARGIN = 2.0**-40  # relative box enlargement: covers rounding of the box corners and a little more
-BROAD_PHASES = ("sweep", "grid")
+BROAD_PHASES = ("auto", "sweep", "grid")
 
 
 @dataclass(frozen=True)
@@ -162,16 +163,19 @@ class CollisionDetector:
         Group of each vertex; pairs whose vertices all lie in one group are skipped.
     min_distance : float, default 0.0
         Contact thickness.
-    broad_phase : {"sweep", "grid"}, default "sweep"
+    broad_phase : {"auto", "sweep", "grid"}, default "auto"
         ``"sweep"``: :func:`~spica.ccd.broad_phase.sweep_pairs` (group boxes, then sort and
-        sweep); ``"grid"``: the time-stamped hash grid :attr:`grid` of the paper. Same
-        candidates, different cost.
+        sweep); ``"grid"``: the time-stamped hash grid :attr:`grid` of the paper; ``"auto"``:
+        the sweep when ``groups`` is given, else the grid. Same candidates, different cost;
+        the chosen one is :attr:`broad_phase`.
     """
 
     def __init__(self, faces, n_vertices: int, *, groups=None, min_distance: float = 0.0,
-                 broad_phase: str = "sweep") -> None:
+                 broad_phase: str = "auto") -> None:
         if broad_phase not in BROAD_PHASES:
             raise InputError(f"expected one of {BROAD_PHASES}, got {broad_phase!r}", parameter="broad_phase")
+        if broad_phase == "auto":
+            broad_phase = "grid" if groups is None else "sweep"
         self.broad_phase = broad_phase
         faces = np.asarray(faces)
         if faces.ndim != 2 or faces.shape[1] != 3 or not np.issubdtype(faces.dtype, np.integer):
