@@ -202,3 +202,18 @@ def test_bad_input_is_an_input_error():
         find_collisions(v, np.zeros((3, 3)), np.array([[0, 1, 2]]))
     with pytest.raises(InputError, match="groups"):
         find_collisions(v, v, np.array([[0, 1, 2]]), groups=np.zeros(2, dtype=int))
+
+
+def test_attached_groups_are_skipped_when_parents_are_given():
+    # two overlapping squares moving into each other: reported, unless one is the other's parent
+    faces = np.array([[0, 1, 2], [0, 2, 3], [4, 5, 6], [4, 6, 7]])
+    square = np.array([[0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]], dtype=float)
+    t0 = np.vstack([square, square + [0.25, 0.25, 0.5]])
+    t1 = np.vstack([square, square + [0.25, 0.25, -0.5]])
+    groups = np.repeat([0, 1], 4)
+    for broad_phase in ("sweep", "grid"):
+        free = CollisionDetector(faces, 8, groups=groups, broad_phase=broad_phase).group_collisions(t0, t1)
+        assert free.pairs.tolist() == [[0, 1]]
+        attached = CollisionDetector(faces, 8, groups=groups, broad_phase=broad_phase,
+                                     group_parent=np.array([-1, 0])).group_collisions(t0, t1)
+        assert len(attached.pairs) == 0

@@ -172,8 +172,9 @@ class _Detector:
         index = np.full(len(self.tested), -1)
         index[self.tested] = np.arange(int(self.tested.sum()))
         chosen = faces[self.tested[faces[:, 0]]]
+        # attached organs (a floret on its internode, an awn on its floret) are never tested
         self.detector = CollisionDetector(index[chosen], int(self.tested.sum()), groups=rig.vertex_organ[self.tested],
-                                          min_distance=min_distance)
+                                          min_distance=min_distance, group_parent=rig.parent)
 
     def group_collisions(self, vertices_t0: NDArray[np.float64], vertices_t1: NDArray[np.float64]):
         return self.detector.group_collisions(np.ascontiguousarray(vertices_t0[self.tested]),

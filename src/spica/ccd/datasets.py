@@ -13,9 +13,10 @@ from pathlib import Path
 
 import numpy as np
 
+from spica.ccd.detection import mesh_edges
 from spica.errors import InputError
 
-__all__ = ["QuerySet", "read_queries", "read_ply_vertices_faces", "unique_edges", "belgrod_scenes", "packed_organs"]
+__all__ = ["QuerySet", "read_queries", "read_ply_vertices_faces", "belgrod_scenes", "packed_organs"]
 
 
 @dataclass(frozen=True)
@@ -89,25 +90,6 @@ def read_ply_vertices_faces(path) -> tuple[np.ndarray, np.ndarray]:
     return np.asarray(mesh.vertices, dtype=np.float64), np.asarray(mesh.faces, dtype=np.int64)
 
 
-def unique_edges(faces: np.ndarray) -> np.ndarray:
-    """Unique undirected edges (min, max), sorted by (max, min) as ``igl::edges`` orders them.
-
-    Parameters
-    ----------
-    faces : (m, 3) int
-
-    Returns
-    -------
-    (e, 2) int64
-    """
-    faces = np.asarray(faces, dtype=np.int64)
-    edges = np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]])
-    edges = np.sort(edges, axis=1)
-    edges = np.unique(edges, axis=0)
-    order = np.lexsort((edges[:, 0], edges[:, 1]))
-    return edges[order]
-
-
 def belgrod_scenes(root) -> list[dict]:
     """The Belgrod 2023 scenes under ``root``: frames, edges and the ground-truth pairs.
 
@@ -127,7 +109,7 @@ def belgrod_scenes(root) -> list[dict]:
         v1, faces1 = read_ply_vertices_faces(frames[1])
         if not np.array_equal(faces, faces1):
             raise InputError("frames do not share connectivity", path=frames[1])
-        edges = unique_edges(faces)
+        edges = mesh_edges(faces)  # the order the Belgrod edge ids follow (igl::edges)
         step = frames[0].stem
         n_vertices, n_edges = len(v0), len(edges)
         record = {"name": scene.name, "vertices_t0": v0, "vertices_t1": v1, "faces": faces, "edges": edges}

@@ -168,10 +168,13 @@ class CollisionDetector:
         sweep); ``"grid"``: the time-stamped hash grid :attr:`grid` of the paper; ``"auto"``:
         the sweep when ``groups`` is given, else the grid. Same candidates, different cost;
         the chosen one is :attr:`broad_phase`.
+    group_parent : (G,) int, optional
+        Parent group of each group (-1 none): pairs between a group and its parent are skipped too
+        (organs attached to each other). Needs ``groups``.
     """
 
     def __init__(self, faces, n_vertices: int, *, groups=None, min_distance: float = 0.0,
-                 broad_phase: str = "auto") -> None:
+                 broad_phase: str = "auto", group_parent=None) -> None:
         if broad_phase not in BROAD_PHASES:
             raise InputError(f"expected one of {BROAD_PHASES}, got {broad_phase!r}", parameter="broad_phase")
         if broad_phase == "auto":
@@ -201,8 +204,14 @@ class CollisionDetector:
         self._vertex_groups = _element_groups(groups, self._vertex_elements)
         self._face_groups = _element_groups(groups, faces)
         self._edge_groups = _element_groups(groups, self.edges)
-        self._group_parent = np.full(max(int(groups.max(initial=-1)) + 1 if groups is not None else 0, 1), -1,
-                                     dtype=np.int64)
+        n_groups = max(int(groups.max(initial=-1)) + 1 if groups is not None else 0, 1)
+        if group_parent is None:
+            self._group_parent = np.full(n_groups, -1, dtype=np.int64)
+        else:
+            parent = np.asarray(group_parent)
+            if groups is None or parent.ndim != 1 or len(parent) < n_groups or not np.issubdtype(parent.dtype, np.integer):
+                raise InputError(f"expected ({n_groups},) integers with groups given", parameter="group_parent")
+            self._group_parent = np.ascontiguousarray(parent, dtype=np.int64)
         self.grid = HashGrid()
 
     def _positions(self, vertices, name):
@@ -235,8 +244,10 @@ class CollisionDetector:
         edge_lower, edge_upper = _boxes(v0, v1, self.edges, 0.5 * d)
         if self.broad_phase == "grid":
             vertex_face = self.grid.pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
-                                          face_lower, face_upper, self.faces, self._face_groups)
-            edge_edge = self.grid.pairs(edge_lower, edge_upper, self.edges, self._edge_groups)
+                                          face_lower, face_upper, self.faces, self._face_groups,
+                                          group_parent=self._group_parent)
+            edge_edge = self.grid.pairs(edge_lower, edge_upper, self.edges, self._edge_groups,
+                                        group_parent=self._group_parent)
         else:
             vertex_face = sweep_pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
                                       face_lower, face_upper, self.faces, self._face_groups,
