@@ -79,14 +79,17 @@ def _count_items(lower, upper, origin, inverse):
 
 
 @numba.njit
+def _cell_range(lower, upper, index, origin, inverse):
+    """Grid cells (i0, j0, k0, i1, j1, k1) covered by box ``index``, inclusive."""
+    return (_cell(lower[index, 0], origin[0], inverse), _cell(lower[index, 1], origin[1], inverse),
+            _cell(lower[index, 2], origin[2], inverse), _cell(upper[index, 0], origin[0], inverse),
+            _cell(upper[index, 1], origin[1], inverse), _cell(upper[index, 2], origin[2], inverse))
+
+
+@numba.njit
 def _insert(a, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, item_next, item_element, item_cell):
     size = stamps.shape[0]
-    i0 = _cell(lower_a[a, 0], origin[0], inverse)
-    j0 = _cell(lower_a[a, 1], origin[1], inverse)
-    k0 = _cell(lower_a[a, 2], origin[2], inverse)
-    i1 = _cell(upper_a[a, 0], origin[0], inverse)
-    j1 = _cell(upper_a[a, 1], origin[1], inverse)
-    k1 = _cell(upper_a[a, 2], origin[2], inverse)
+    i0, j0, k0, i1, j1, k1 = _cell_range(lower_a, upper_a, a, origin, inverse)
     for i in range(i0, i1 + 1):
         for j in range(j0, j1 + 1):
             for k in range(k0, k1 + 1):
@@ -108,12 +111,7 @@ def _insert(a, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, it
 def _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b, group_parent,
            origin, inverse, stamps, heads, stamp, item_next, item_element, item_cell, pairs, count):
     size = stamps.shape[0]
-    i0 = _cell(lower_b[b, 0], origin[0], inverse)
-    j0 = _cell(lower_b[b, 1], origin[1], inverse)
-    k0 = _cell(lower_b[b, 2], origin[2], inverse)
-    i1 = _cell(upper_b[b, 0], origin[0], inverse)
-    j1 = _cell(upper_b[b, 1], origin[1], inverse)
-    k1 = _cell(upper_b[b, 2], origin[2], inverse)
+    i0, j0, k0, i1, j1, k1 = _cell_range(lower_b, upper_b, b, origin, inverse)
     for i in range(i0, i1 + 1):
         for j in range(j0, j1 + 1):
             for k in range(k0, k1 + 1):

@@ -357,16 +357,7 @@ class LSystem:
                     position += 1
                     continue
                 if pattern.name == "]":
-                    depth = 0
-                    while position < count:
-                        name = modules[position].name
-                        if name == "[":
-                            depth += 1
-                        elif name == "]":
-                            if depth == 0:
-                                break
-                            depth -= 1
-                        position += 1
+                    position = _branch_end(modules, position, count)
                     if position >= count:
                         return None
                     position += 1
@@ -536,15 +527,20 @@ def _cut(modules: list[Module], ids: list[int]) -> tuple[list[Module], list[int]
             output_ids.append(ids[position])
             position += 1
             continue
-        depth = 0
-        position += 1
-        while position < count:
-            name = modules[position].name
-            if name == "[":
-                depth += 1
-            elif name == "]":
-                if depth == 0:
-                    break
-                depth -= 1
-            position += 1
+        position = _branch_end(modules, position + 1, count)
     return output, output_ids
+
+
+def _branch_end(modules, position: int, count: int) -> int:
+    """Index of the ``]`` closing the branch that ``position`` is inside (``count`` if none)."""
+    depth = 0
+    while position < count:
+        name = modules[position].name
+        if name == "[":
+            depth += 1
+        elif name == "]":
+            if depth == 0:
+                return position
+            depth -= 1
+        position += 1
+    return position
