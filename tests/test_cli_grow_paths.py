@@ -1,0 +1,50 @@
+import datetime as dt
+
+import numpy as np
+import pytest
+
+from spica.cli import main
+
+
+def test_weather_file_drives_the_clock(tmp_path):
+    # 15 C mean every day: 1070 Cd from heading to maturity takes 71.3 days
+    start = dt.date(2026, 6, 1)
+    rows = ["date,tmin,tmax"] + [f"{start + dt.timedelta(days=d)},8,22" for d in range(80)]
+    (tmp_path / "weather.csv").write_text("\n".join(rows) + "\n")
+    out = tmp_path / "out"
+    assert main(["grow", "--weather", str(tmp_path / "weather.csv"), "--frames", "6", "--no-render",
+                 "--no-collisions", "--quality", "draft", "--out", str(out)]) == 0
+    frames = np.load(out / "ear_frames.npz")
+    assert frames["thermal_time"][-1] == pytest.approx(1070.0)
+    # a file that ends before maturity is refused, naming it
+    (tmp_path / "short.csv").write_text("\n".join(rows[:30]) + "\n")
+    assert main(["grow", "--weather", str(tmp_path / "short.csv"), "--frames", "6", "--no-render",
+                 "--out", str(tmp_path / "out2")]) == 2
+
+
+def test_check_exits_1_and_names_the_organs_when_they_intersect(tmp_path, capsys):
+    out = tmp_path / "out"
+    assert main(["grow", "--frames", "3", "--no-render", "--quality", "draft", "--out", str(out)]) == 0
+    # without resolution, the filling florets of the default ear do pass through each other
+    loose = tmp_path / "loose"
+    assert main(["grow", "--frames", "3", "--no-render", "--quality", "draft", "--no-collisions",
+                 "--out", str(loose)]) == 0
+    capsys.readouterr()
+    assert main(["check", str(loose / "ear_frames.npz")]) == 1
+    frames = dict(np.load(out / "ear_frames.npz"))
+    names = list(frames["organ_name"])
+    a, b = names.index(next(n for n in names if n.startswith("floret."))), names.index(
+        [n for n in names if n.startswith("floret.")][5])
+    # move floret b onto floret a in the last frame
+    vertices = frames["vertices"].copy()
+    mask_a, mask_b = frames["vertex_organ"] == a, frames["vertex_organ"] == b
+    vertices[-1, mask_b] += vertices[-1, mask_a].mean(0) - vertices[-1, mask_b].mean(0)
+    frames["vertices"] = vertices
+    broken = tmp_path / "broken.npz"
+    np.savez(broken, **frames)
+    capsys.readouterr()
+    assert main(["check", str(out / "ear_frames.npz")]) == 0
+    assert main(["check", str(broken)]) == 1
+    text = capsys.readouterr().out
+    assert names[a] in text and names[b] in text and "frame 2" in text
+    assert main(["check", str(tmp_path / "missing.npz")]) == 2
