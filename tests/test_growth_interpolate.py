@@ -6,7 +6,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
-from spica.errors import InputError, TopologyError
+from spica.errors import InputError
 from spica.growth import interpolate_control_net, interpolate_patches, patch_tree
 from spica.surfaces.tables import table1_grain_hull
 

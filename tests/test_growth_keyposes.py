@@ -46,7 +46,6 @@ def test_floret_hull_sizes_follow_the_cultivar():
     # the base ring is centred on the origin
     ring = poses.nets[:, 0, 0, :]   # row 0 of patch 0 lies on the base ring
     assert np.all(np.abs(ring[..., 2]) < 0.05)
-    tree = poses.interpolator.tree
     for k in range(3):
         centre = poses.interpolator.key_points[k, 0]
         assert np.linalg.norm(centre[:2]) < 0.05 and abs(centre[2]) < 0.05

@@ -12,7 +12,6 @@ import bisect
 import re
 from dataclasses import dataclass
 from os import PathLike
-from typing import Iterable
 
 from spica.errors import InputError, did_you_mean
 
