@@ -83,3 +83,20 @@ def test_templates_and_bad_input():
         GeneralizedCylinder(np.array([[0, 0, 0], [0, 0, 1.0]]), np.array([0.1, -1.0]))
     with pytest.raises(InputError, match="axis"):
         GeneralizedCylinder(np.array([[0, 0, 0.0]]), np.array([0.1]))
+
+
+def test_radius_profile_from_a_graphically_defined_function():
+    from spica.surfaces.functions import GraphFunction
+
+    # an awn-like taper: factor 1 at the base falling linearly to 0.25 at the tip (x(s) = s, y linear)
+    taper = GraphFunction(np.array([[0, 1.0], [1 / 3, 0.75], [2 / 3, 0.5], [1, 0.25]]))
+    axis = np.array([[0, 0, 0], [0, 0, 30.0]])
+    n_rings, n_sides = 7, 8
+    cylinder = GeneralizedCylinder(axis, np.array([0.2, 0.2]), n_rings=n_rings, contour=circle_contour(n_sides),
+                                   radius_profile=taper)
+    rings = cylinder.vertices[: n_rings * n_sides].reshape(n_rings, n_sides, 3)
+    radius = np.linalg.norm(rings[..., :2], axis=-1)
+    s = np.linspace(0, 1, n_rings)
+    assert np.allclose(radius, (0.2 * (1 - 0.75 * s))[:, None], atol=1e-9)
+    with pytest.raises(InputError, match="radius_profile"):
+        GeneralizedCylinder(axis, np.array([0.2, 0.2]), radius_profile=lambda s: s - 0.5).vertices

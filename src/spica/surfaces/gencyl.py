@@ -200,6 +200,10 @@ class GeneralizedCylinder:
         Tangent directions at the control points (the turtle headings).
     reference : (3,) float64, optional
         Initial section orientation (e.g. the turtle's left at the base).
+    radius_profile : callable (k,) -> (k,), optional
+        A radius profile of the relative axis position s in [0, 1] (base 0, tip 1), typically a
+        graphically defined function (:class:`~spica.surfaces.functions.GraphFunction`, e.g. an
+        awn tapering to its tip); it multiplies the interpolated ``radii``.
     """
 
     axis: NDArray[np.float64]
@@ -208,6 +212,7 @@ class GeneralizedCylinder:
     contour: NDArray[np.float64] | None = None
     headings: NDArray[np.float64] | None = None
     reference: NDArray[np.float64] | None = None
+    radius_profile: object = None
 
     def __post_init__(self) -> None:
         axis = np.array(self.axis, dtype=np.float64)
@@ -241,4 +246,10 @@ class GeneralizedCylinder:
             reference = np.eye(3)[int(np.argmin(np.abs(t0)))]
         normals = rotation_minimizing_frames(positions, tangents, reference)
         radii = np.interp(parameter, np.arange(len(self.radii)), self.radii)
+        if self.radius_profile is not None:
+            relative = parameter / parameter[-1]
+            profile = np.asarray(self.radius_profile(relative), dtype=np.float64).reshape(-1)
+            if profile.shape != relative.shape or not np.all(np.isfinite(profile)) or np.any(profile <= 0):
+                raise InputError("must give a positive radius factor at every ring", parameter="radius_profile")
+            radii = radii * profile
         return sweep(positions, tangents, normals, radii, self.contour)
