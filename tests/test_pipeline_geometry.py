@@ -58,3 +58,33 @@ def test_after_resolution_no_unattached_organs_intersect_at_any_frame(seed, fram
     report = check_arrays(run.vertices, run.faces, run.vertex_organ, run.organ_name, run.organ_parent, run.present)
     assert report.ok, report.format()  # ... and none passes through another
     assert run.traits["collisions_resolved"].sum() == counts["resolved"]
+
+
+def test_the_ear_nods_rigidly_after_soft_dough():
+    from dataclasses import replace
+
+    from spica.resolution import rotation_about
+
+    base = Config().with_values(collisions__enabled=False)
+    erect = Config(base.values, replace(base.development, ear_bend_at_maturity=0.0))
+    bent_run = pipeline.grow(base, frames=9, seed=0)
+    erect_run = pipeline.grow(erect, frames=9, seed=0)
+    p = base.development
+    before = bent_run.thermal_time <= p.dough
+    assert np.array_equal(bent_run.vertices[before], erect_run.vertices[before])
+    ear = ~np.isin(bent_run.organ_type, ["peduncle", "leaf"])[bent_run.vertex_organ]
+    rachis_base = min((erect_run.vertices[0, erect_run.vertex_organ == i].astype(float) for i in
+                       np.flatnonzero(erect_run.organ_type == "rachis")), key=lambda v: v[:, 2].min())
+    pivot = np.array([0.0, 0.0, rachis_base[:, 2].min() - p.ear_bend_zone])
+    # at maturity: the erect ear turned by the full bend about the x axis through the pivot
+    turn = rotation_about(np.array([1.0, 0.0, 0.0]), p.ear_bend_at_maturity)
+    expected = (erect_run.vertices[-1, ear].astype(float) - pivot) @ turn.T + pivot
+    assert np.allclose(bent_run.vertices[-1, ear], expected, atol=2e-4)
+    # the stem bends only in its top zone, the leaf not at all
+    stem = (bent_run.organ_type == "peduncle")[bent_run.vertex_organ]
+    low = stem & (erect_run.vertices[-1, :, 2] < pivot[2])
+    assert np.array_equal(bent_run.vertices[-1, low], erect_run.vertices[-1, low])
+    leaf = (bent_run.organ_type == "leaf")[bent_run.vertex_organ]
+    assert np.array_equal(bent_run.vertices[-1, leaf], erect_run.vertices[-1, leaf])
+    # the spike length is measured along the ear, so the nod does not shorten it
+    assert bent_run.traits["spike_length_mm"][-1] == pytest.approx(erect_run.traits["spike_length_mm"][-1], rel=1e-5)

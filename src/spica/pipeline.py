@@ -7,7 +7,9 @@ Stages, each timed in ``metadata["timings"]``:
 3. ``templates``    organ templates, their key poses and re-polygonization, once per template;
 4. ``growth``       per organ and frame: key-pose interpolation at the organ's own clock,
                     evaluation at the fixed (u, v) vertices, placement on the ear;
-5. ``collisions``   continuous collision detection between frames and rigid resolution;
+5. ``collisions``   continuous collision detection between frames and rigid resolution; then the
+                    ear nods at the peduncle top from soft dough to maturity (a rigid turn of the
+                    whole ear, so it changes no contact inside it);
 6. ``traits``       the trait table from geometry and development.
 
 Placement of a surface organ: the template has width W, depth D and length L (its largest
@@ -285,9 +287,12 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
                                          progress=lambda fraction: report("collisions", fraction))
         stats.separated = separated
 
+        nod = _nod_angles(schedule)
+        vertices, ear_axis = _nod(vertices, vertex_organ, types, organs, nod, schedule.parameters.ear_bend_zone)
+
     with timed("traits"):
         stage_frames = _stage_frames(schedule)
-        traits = _traits(vertices, vertex_organ, types, spikelets, development, schedule, stats)
+        traits = _traits(vertices, vertex_organ, types, spikelets, development, schedule, stats, ear_axis)
 
     names = np.array([f"{o.organ_type}.{o.organ_id}" for o in organs])
     extras = tuple(
@@ -334,13 +339,58 @@ def _check_heading(vertices, faces, rig: OrganRig, present, organs) -> None:
                          f"give the organs more room in the L-system")
 
 
-def _traits(vertices, vertex_organ, types, spikelets, development, schedule: FrameSchedule, stats) -> dict:
-    """The traits.csv columns: geometry for the spike, the development model for grains."""
+def _nod_angles(schedule: FrameSchedule) -> NDArray[np.float64]:
+    """(T,) nod of the ear in degrees: erect until soft dough (Z85), smoothly to its maximum at Z92."""
+    p = schedule.parameters
+    x = np.clip((schedule.thermal_time - p.dough) / (p.maturity - p.dough), 0.0, 1.0)
+    return p.ear_bend_at_maturity * x * x * (3.0 - 2.0 * x)
+
+
+def _nod(vertices: NDArray[np.float32], vertex_organ, types, organs, angles, zone: float):
+    """Bend the top ``zone`` mm of the peduncle and nod the ear rigidly with it, after resolution.
+
+    The ear turns as one rigid body, so no contact inside it changes; the peduncle's top bends
+    progressively (angle growing linearly over the zone), so the stem stays continuous.
+
+    Returns
+    -------
+    vertices : (T, n, 3) float32
+    ear_axis : (T, 3) float64
+        The ear's axis (initially +z) at every frame, for measuring along the ear.
+    """
+    axis = np.zeros((len(angles), 3))
+    axis[:, 2] = 1.0
+    if not np.any(angles > 0):
+        return vertices, axis
+    rachis = [o for o in organs if o.organ_type == "rachis" and o.axis is not None]
+    base = rachis[0].axis[0] if rachis else np.zeros(3)
+    pivot = base - np.array([0.0, 0.0, zone])
+    ear = ~np.isin(types, ["peduncle", "leaf"])[vertex_organ]
+    stem = (types == "peduncle")[vertex_organ]
+    out = vertices.copy()
+    radians = np.radians(angles)
+    for frame in np.flatnonzero(angles > 0):
+        relative = vertices[frame].astype(np.float64) - pivot
+        weight = np.where(ear, 1.0, np.where(stem, np.clip(relative[:, 2] / zone, 0.0, 1.0), 0.0))
+        phi = radians[frame] * weight
+        cos, sin = np.cos(phi), np.sin(phi)
+        y, z = relative[:, 1], relative[:, 2]
+        # rotation about the x axis through the pivot: the ear nods towards -y
+        out[frame, :, 1] = pivot[1] + y * cos - z * sin
+        out[frame, :, 2] = pivot[2] + y * sin + z * cos
+        axis[frame] = [0.0, -np.sin(radians[frame]), np.cos(radians[frame])]
+    return out, axis
+
+
+def _traits(vertices, vertex_organ, types, spikelets, development, schedule: FrameSchedule, stats,
+            ear_axis) -> dict:
+    """The traits.csv columns: geometry for the spike (measured along the ear's axis), the development
+    model for grains."""
     n_frames = len(vertices)
     spike = np.isin(types, ["floret", "glume", "rachis"])
     on_spike = spike[vertex_organ]
     rachis = (types == "rachis")[vertex_organ]
-    z = vertices[:, :, 2]
+    z = np.einsum("tnk,tk->tn", vertices, ear_axis)
     if rachis.any():
         spike_length = z[:, on_spike].max(axis=1) - z[:, rachis].min(axis=1)
     else:

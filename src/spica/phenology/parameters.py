@@ -90,6 +90,11 @@ class DevelopmentParameters:
         Green ear reflectance, linear RGB. (0.27, 0.31, 0.13): Helios ``WheatSpike.mtl``.
     ripe_colour : tuple of 3 float
         Ripe (straw-gold) ear, linear RGB. (0.78, 0.64, 0.36) [A].
+    ear_bend_at_maturity : float
+        Nod of the ear at the peduncle top, reached at harvest ripeness (Z92) from an erect ear at
+        soft dough (Z85), degrees. 20 for awned ears, 5 awnless (0 - 35) [A] (wheat-data 2.9; no data).
+    ear_bend_zone : float
+        Length of the peduncle top that bends, mm. 40 [A].
     """
 
     base_temperature: float = 0.0
@@ -124,6 +129,8 @@ class DevelopmentParameters:
     glume_tip_colour_lead: float = 50.0
     green_colour: tuple = (0.27, 0.31, 0.13)
     ripe_colour: tuple = (0.78, 0.64, 0.36)
+    ear_bend_at_maturity: float = 20.0
+    ear_bend_zone: float = 40.0
 
     def __post_init__(self) -> None:
         for item in fields(self):
@@ -171,6 +178,8 @@ class DevelopmentParameters:
         need("grain_position_amplitude", 0.0 <= self.grain_position_amplitude < 1.0, "in [0, 1)")
         need("senescence_midpoint", 0.0 < self.senescence_midpoint <= 2.0, "in (0, 2] (a fraction of te)")
         need("senescence_width", 0.0 < self.senescence_width <= 0.5, "in (0, 0.5] (a fraction of te)")
+        need("ear_bend_at_maturity", 0.0 <= self.ear_bend_at_maturity <= 60.0, "between 0 and 60 degrees")
+        need("ear_bend_zone", self.ear_bend_zone > 0, "positive (mm)")
         for name in ("green_colour", "ripe_colour"):
             colour = getattr(self, name)
             need(name, len(colour) == 3 and all(0.0 <= c <= 1.0 for c in colour), "3 linear RGB values in [0, 1]")
