@@ -48,3 +48,17 @@ def test_check_exits_1_and_names_the_organs_when_they_intersect(tmp_path, capsys
     text = capsys.readouterr().out
     assert names[a] in text and names[b] in text and "frame 2" in text
     assert main(["check", str(tmp_path / "missing.npz")]) == 2
+
+
+@pytest.mark.parametrize("body, message", [
+    ("Axiom: ~lemma(3)\n", "unknown type 'lemma'"),
+    ("Axiom: ~florett(3)\n", "did you mean 'floret'"),
+    ("Axiom: @Gs F(2) @Ge\n", "unknown type 'cylinder'"),
+    ("Axiom: F(2)\n", "draws no organ"),
+])
+def test_models_that_draw_nothing_spica_can_grow_are_refused(tmp_path, capsys, body, message):
+    model = tmp_path / "model.lsys"
+    model.write_text(body)
+    assert main(["grow", "--lsystem", str(model), "--frames", "3", "--no-render", "--out", str(tmp_path / "o")]) == 2
+    error = capsys.readouterr().err
+    assert message in error and str(model) in error and len(error.strip().splitlines()) == 1

@@ -36,7 +36,7 @@ from numpy.typing import NDArray
 
 from spica._version import __version__
 from spica.config import Config
-from spica.errors import InputError, SpicaError
+from spica.errors import InputError, SpicaError, did_you_mean
 from spica.growth.keyposes import KeyPoses, builtin_key_poses, key_poses_from_surface_files
 from spica.meshing.presets import cylinder_resolution, mesh_surface_template
 from spica.meshing.repolygonization import ParameterMesh
@@ -193,7 +193,15 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         schedule = frame_schedule(n_frames, config.development, clock=_clock(config))
     with timed("architecture"):
         architecture, lsystem_sha256, lsystem_path = _architecture(config, seed)
-        organs = [o for o in architecture.organs if o.organ_type in SURFACE_ORGANS + CYLINDER_ORGANS]
+        known = SURFACE_ORGANS + CYLINDER_ORGANS
+        unknown = sorted({o.organ_type for o in architecture.organs} - set(known))
+        if unknown:
+            raise InputError(f"draws organs of unknown type {', '.join(repr(u) for u in unknown)}"
+                             f"{did_you_mean(unknown[0], known)} (spica grows "
+                             f"{', '.join('~' + t for t in SURFACE_ORGANS)} and "
+                             f"{', '.join('@Gs_' + t for t in CYLINDER_ORGANS)})", path=lsystem_path,
+                             parameter="lsystem")
+        organs = list(architecture.organs)
         if not organs:
             raise InputError("the L-system draws no organ (expected ~floret, ~glume, ~leaf or "
                              "@Gs_awn / @Gs_rachis / @Gs_peduncle)", path=lsystem_path, parameter="lsystem")
