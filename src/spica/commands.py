@@ -124,7 +124,7 @@ def grow_command(*, config: str | None = None, lsystem: str | None = None, weath
                  parameters: dict[str, float] | None = None, progress=None) -> GrowReport:
     """``spica grow``: resolve the configuration, grow the ear, write every output atomically."""
     from spica.config import Config, load_config
-    from spica.outputs.writer import _target, write_outputs
+    from spica.outputs.writer import output_folder, write_outputs
     from spica.pipeline import grow
 
     settings = load_config(config) if config else Config()
@@ -140,7 +140,7 @@ def grow_command(*, config: str | None = None, lsystem: str | None = None, weath
         settings = settings.with_values(weather__file=str(Path(weather).resolve()))
     if parameters:
         settings = settings.with_lsystem_parameters(parameters)
-    _target(out)  # refuse an unusable output folder before the work, not after
+    output_folder(out)  # refuse an unusable output folder before the work, not after
     run = grow(settings, progress=(lambda stage, fraction: progress(stage, fraction)) if progress else None)
     written = write_outputs(run, out, render=settings["outputs.render"], usd=settings["outputs.usd"],
                             n_keyframes=settings["outputs.keyframes"],

@@ -43,7 +43,7 @@ from spica.meshing.repolygonization import ParameterMesh
 from spica.phenology.frames import FrameSchedule, frame_schedule, organ_development
 from spica.phenology.thermal_time import constant_temperature_clock, read_weather, weather_clock
 from spica.resolution import ORGAN_STIFFNESS, OrganRig, ResolutionSettings, resolve_growth, separate_start
-from spica.run import STAGES, EarRun
+from spica.run import EarRun, stage_frames_of
 from spica.surfaces.gencyl import circle_contour, cylinder_faces, hermite_axis, rotation_minimizing_frames, sweep
 from spica.surfaces.lstudio import Surface
 from spica.surfaces.templates import surface_template
@@ -114,16 +114,6 @@ def _organ_scale(requested: NDArray[np.float64], extent: NDArray[np.float64]) ->
 
 def _basis(organ) -> NDArray[np.float64]:
     return np.stack([organ.left, organ.up, organ.heading])
-
-
-def _stage_frames(schedule: FrameSchedule) -> dict[str, int]:
-    from spica.phenology.stages import thermal_time_of_stage
-
-    out = {}
-    for stage, code in STAGES.items():
-        target = float(thermal_time_of_stage(code, schedule.parameters))
-        out[stage] = int(np.argmin(np.abs(schedule.thermal_time - target)))
-    return out
 
 
 def _cylinder_geometry(organ, rings: int, sides: int, length_ratio: NDArray[np.float64],
@@ -299,7 +289,7 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         vertices, ear_axis = _nod(vertices, vertex_organ, types, organs, nod, schedule.parameters.ear_bend_zone)
 
     with timed("traits"):
-        stage_frames = _stage_frames(schedule)
+        stage_frames = stage_frames_of(schedule.zadoks)
         traits = _traits(vertices, vertex_organ, types, spikelets, development, schedule, stats, ear_axis)
 
     names = np.array([f"{o.organ_type}.{o.organ_id}" for o in organs])

@@ -12,13 +12,37 @@ from typing import Any, Mapping
 
 import numpy as np
 
-__all__ = ["EarRun", "ORGAN_TYPES", "STAGES", "TRAIT_COLUMNS"]
+__all__ = ["EarRun", "ORGAN_TYPES", "STAGES", "TRAIT_COLUMNS", "stage_frames_of"]
 
 #: organ types of SPEC 4.2, in a fixed order
 ORGAN_TYPES = ("floret", "glume", "awn", "rachis", "peduncle", "leaf")
 
 #: named stages and the Zadoks code each one is reached at
 STAGES = {"heading": 55.0, "anthesis": 65.0, "milk": 75.0, "dough": 85.0, "maturity": 92.0}
+
+
+
+def stage_frames_of(zadoks: np.ndarray) -> dict[str, int]:
+    """The frame that shows each named stage: the first whose Zadoks code reaches the stage's code.
+
+    Parameters
+    ----------
+    zadoks : (T,) float64
+        Zadoks code of every frame, non-decreasing.
+
+    Returns
+    -------
+    dict of str -> int
+        In :data:`STAGES` order; stages the run never reaches are left out.
+    """
+    zadoks = np.asarray(zadoks, dtype=np.float64)
+    frames = {}
+    for stage, code in STAGES.items():
+        reached = np.flatnonzero(zadoks >= code - 1e-9)
+        if reached.size:
+            frames[stage] = int(reached[0])
+    return frames
+
 
 #: columns of traits.csv, in order (SPEC 4.2)
 TRAIT_COLUMNS = (

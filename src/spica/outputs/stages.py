@@ -2,9 +2,7 @@
 
 from __future__ import annotations
 
-import numpy as np
-
-from spica.run import STAGES, EarRun
+from spica.run import STAGES, EarRun, stage_frames_of
 
 __all__ = ["stage_frames"]
 
@@ -35,9 +33,4 @@ def stage_frames(run: EarRun) -> dict[str, int]:
         if outside:
             raise ValueError(f"stage_frames outside the run's {run.n_frames} frames: {outside}")
         return frames
-    frames = {}
-    for stage, code in STAGES.items():
-        reached = np.flatnonzero(run.zadoks >= code)
-        if reached.size:
-            frames[stage] = int(reached[0])
-    return frames
+    return stage_frames_of(run.zadoks)

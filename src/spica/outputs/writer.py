@@ -28,7 +28,7 @@ from spica.outputs.stages import stage_frames
 from spica.outputs.traits import write_traits
 from spica.run import EarRun
 
-__all__ = ["write_outputs", "WrittenOutputs", "Progress"]
+__all__ = ["write_outputs", "output_folder", "WrittenOutputs", "Progress"]
 
 #: progress callback: (step name, fraction of all output work done, in [0, 1])
 Progress = Callable[[str, float], None]
@@ -82,7 +82,15 @@ def _fresh_folder(parent: Path, prefix: str) -> Path:
     raise FileExistsError(f"no free temporary folder name in {parent}")
 
 
-def _target(out_dir: str | PathLike) -> Path:
+def output_folder(out_dir: str | PathLike) -> Path:
+    """The absolute output folder :func:`write_outputs` would write, checked before any work.
+
+    Raises
+    ------
+    InputError
+        ``out_dir`` is a file, the current folder, a folder that is not spica output, or cannot
+        be created (the message names the folder).
+    """
     out = Path(out_dir).expanduser()
     if out.name in ("", ".", ".."):
         out = out.resolve()
@@ -147,7 +155,7 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
     MissingDependencyError
         ``usd=True`` without ``usd-core``.
     """
-    target = _target(out_dir)
+    target = output_folder(out_dir)
     parent = target.parent
     try:
         parent.mkdir(parents=True, exist_ok=True)

@@ -156,6 +156,13 @@ def _error(path, line_number, message):
     return InputError(message, path=path, line=line_number)
 
 
+def _whole_number(path, line_number, key: str, value: str) -> int:
+    try:
+        return int(value)
+    except ValueError:
+        raise _error(path, line_number, f"{key}: expected a whole number, got '{value.strip()}'") from None
+
+
 def _parse_records(path: Path, lines: list[str]) -> dict[str, GraphFunction]:
     """Parse one or more function records (fver 1 1 / legacy range:) from numbered lines."""
     functions: dict[str, GraphFunction] = {}
@@ -182,10 +189,7 @@ def _parse_records(path: Path, lines: list[str]) -> dict[str, GraphFunction]:
     if stripped and stripped[0].lower().startswith("funcgalleryver"):
         position = 1
         number, value = keyed("items")
-        try:
-            count = int(value)
-        except ValueError:
-            raise _error(path, number, f"items: expected a whole number, got '{value}'") from None
+        count = _whole_number(path, number, "items", value)
 
     while True:
         while position < len(stripped) and not stripped[position]:
@@ -198,10 +202,7 @@ def _parse_records(path: Path, lines: list[str]) -> dict[str, GraphFunction]:
         if header.lower().startswith("fver"):
             _, name = keyed("name")
             number, value = keyed("samples")
-            try:
-                samples = int(value)
-            except ValueError:
-                raise _error(path, number, f"samples: expected a whole number, got '{value}'") from None
+            samples = _whole_number(path, number, "samples", value)
             # optional editor-only lines until 'points:'
             while True:
                 number, text = next_line()
@@ -217,10 +218,7 @@ def _parse_records(path: Path, lines: list[str]) -> dict[str, GraphFunction]:
                 raise _error(path, number, f"expected 'points: n', got '{text}'")
         else:
             raise _error(path, number, f"expected 'fver 1 1' (or legacy 'range:'), got '{header}'")
-        try:
-            n_points = int(text.split(":", 1)[1])
-        except (IndexError, ValueError):
-            raise _error(path, number, f"points: expected a whole number, got '{text}'") from None
+        n_points = _whole_number(path, number, "points", text.split(":", 1)[1] if ":" in text else text)
         if n_points < 1:
             raise _error(path, number, f"points: expected at least 1, got {n_points}")
         first_point_line = position + 1
