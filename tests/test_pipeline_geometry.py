@@ -4,6 +4,7 @@ import numpy as np
 import pytest
 
 import spica.pipeline as pipeline
+from spica.resolution import intersecting_organs
 from spica.config import Config
 from spica.resolution import ResolutionSettings
 
@@ -33,7 +34,7 @@ def test_default_ear_is_free_at_heading_before_any_correction(parameters, seed):
     # resolution needs a free start; later frames are its job (see the next test)
     run, captured = targets_of(parameters, seed)
     for frame in (0,):
-        pairs = pipeline._intersecting_organs(captured["targets"][frame], captured["faces"], captured["rig"],
+        pairs = intersecting_organs(captured["targets"][frame], captured["faces"], captured["rig"],
                                               captured["present"][frame])
         names = [(run.organ_name[a], run.organ_name[b]) for a, b in pairs[:5]]
         assert len(pairs) == 0, (frame, names)
@@ -42,7 +43,7 @@ def test_default_ear_is_free_at_heading_before_any_correction(parameters, seed):
 def test_the_check_would_see_an_intersection():
     # the same test on a deliberately overlapping ear: turn every inner floret onto its basal neighbour
     run, captured = targets_of({"FLORET_ANGLE_INNER": 0, "FLORET_ANGLE": 5}, 0)
-    pairs = pipeline._intersecting_organs(captured["targets"][0], captured["faces"], captured["rig"],
+    pairs = intersecting_organs(captured["targets"][0], captured["faces"], captured["rig"],
                                           captured["present"][0])
     assert len(pairs) > 0
     assert np.all(run.organ_type[pairs[:, 0]] == "floret")

@@ -34,9 +34,10 @@ import numpy as np
 from numpy.typing import NDArray
 
 from spica.ccd import CollisionDetector
+from spica.errors import SpicaError
 
 __all__ = ["ORGAN_STIFFNESS", "ResolutionSettings", "CollisionStats", "OrganRig", "resolve_growth",
-           "separate_start", "rotation_about"]
+           "separate_start", "free_start", "intersecting_organs", "rotation_about"]
 
 #: higher yields less; equal stiffness: the organ with the later clock yields
 ORGAN_STIFFNESS = {"rachis": 10.0, "peduncle": 10.0, "leaf": 9.0, "glume": 5.0, "floret": 3.0, "awn": 1.0}
@@ -347,3 +348,59 @@ def _hold(previous, current, colliding, toi, rig: OrganRig, detector, alive, sta
         left = remaining(moved)
     stats.held += len(held)
     return moved
+
+
+def intersecting_organs(vertices: NDArray[np.float64], faces: NDArray[np.int64], rig: OrganRig,
+                        present: NDArray[np.bool_]) -> NDArray[np.int64]:
+    """(P, 2) organ pairs, not attached, whose meshes intersect (static test, independent of the CCD).
+
+    Parameters
+    ----------
+    vertices : (n, 3) float64
+    faces : (m, 3) int
+    rig : OrganRig
+    present : (k,) bool
+        Organs that exist in this frame; absent ones and those that take no part are left out.
+    """
+    from spica.ccd import intersecting_triangle_pairs
+
+    face_organ = rig.vertex_organ[faces[:, 0]]
+    tested = rig.participates[face_organ] & present[face_organ]
+    chosen = faces[tested]
+    pairs = intersecting_triangle_pairs(vertices, chosen, face_organ[tested], rig.parent)
+    if len(pairs) == 0:
+        return np.zeros((0, 2), dtype=np.int64)
+    organs = np.sort(face_organ[tested][pairs], axis=1)
+    a, b = organs[:, 0], organs[:, 1]
+    carried = (rig.carrier[a] == b) | (rig.carrier[b] == a)
+    return np.unique(organs[~carried], axis=0)
+
+
+def free_start(vertices: NDArray[np.float64], faces: NDArray[np.int64], rig: OrganRig, present: NDArray[np.bool_],
+               settings: ResolutionSettings, names) -> tuple[_Corrections, int]:
+    """Separate the organs of one frame statically (:func:`separate_start`) and refuse what stays stuck.
+
+    Parameters
+    ----------
+    vertices : (n, 3) float64
+    names : (k,) str
+        Organ names, for the error message.
+
+    Returns
+    -------
+    corrections, moved : the rigid corrections and the number of organs they move.
+
+    Raises
+    ------
+    SpicaError
+        Organs still intersect after separation (resolution needs a free start).
+    """
+    corrections, _, moved = separate_start(vertices, rig, present, settings,
+                                           lambda current: intersecting_organs(current, faces, rig, present))
+    pairs = intersecting_organs(corrections.apply(vertices), faces, rig, present)
+    if len(pairs):
+        first = ", ".join(f"{names[a]} and {names[b]}" for a, b in pairs[:3])
+        raise SpicaError(f"the ear intersects itself at heading ({len(pairs)} organ pairs: {first}"
+                         f"{', ...' if len(pairs) > 3 else ''}); collision resolution needs a free start: "
+                         f"give the organs more room in the L-system")
+    return corrections, moved

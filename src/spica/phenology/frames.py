@@ -77,6 +77,12 @@ class FrameSchedule:
     def n_frames(self) -> int:
         return len(self.thermal_time)
 
+    def subset(self, frames) -> "FrameSchedule":
+        """The schedule of some of its frames only (a sequence of frame indices)."""
+        frames = np.asarray(frames, dtype=np.int64)
+        return FrameSchedule(self.thermal_time[frames], self.zadoks[frames], self.stage[frames],
+                             None if self.day is None else self.day[frames], self.parameters)
+
 
 def frame_schedule(n_frames: int = 100, parameters: DevelopmentParameters | None = None, *,
                    run_length: float | None = None, clock: ThermalClock | None = None) -> FrameSchedule:

@@ -1,0 +1,70 @@
+"""The trait table (``traits.csv``): spike geometry measured on the mesh, grain traits from development."""
+
+from __future__ import annotations
+
+import numpy as np
+from numpy.typing import NDArray
+
+from spica.phenology.frames import FrameSchedule, OrganDevelopment
+from spica.resolution import CollisionStats
+
+__all__ = ["ear_traits"]
+
+
+def ear_traits(vertices: NDArray[np.float32], vertex_organ: NDArray[np.int64], types: NDArray[np.str_],
+               spikelets: NDArray[np.int64], development: OrganDevelopment, schedule: FrameSchedule,
+               stats: CollisionStats, ear_axis: NDArray[np.float64]) -> dict:
+    """The traits.csv columns: geometry for the spike (measured along the ear's axis), the development
+    model for grains.
+
+    Parameters
+    ----------
+    vertices : (T, n, 3) float32
+    vertex_organ : (n,) int
+    types : (k,) str
+    spikelets : (k,) int
+        Spikelet index of every organ, -1 off the spike.
+    development : OrganDevelopment
+    schedule : FrameSchedule
+    stats : CollisionStats
+    ear_axis : (T, 3) float64
+        The ear's axis at every frame (it nods at maturity).
+
+    Returns
+    -------
+    dict of str -> (T,) array, the columns of :data:`spica.run.TRAIT_COLUMNS`
+    """
+    n_frames = len(vertices)
+    spike = np.isin(types, ["floret", "glume", "rachis"])
+    on_spike = spike[vertex_organ]
+    rachis = (types == "rachis")[vertex_organ]
+    z = np.einsum("tnk,tk->tn", vertices, ear_axis)
+    if rachis.any():
+        spike_length = z[:, on_spike].max(axis=1) - z[:, rachis].min(axis=1)
+    else:
+        spike_length = np.ptp(z[:, on_spike], axis=1) if on_spike.any() else np.zeros(n_frames)
+    present = development.present
+    florets = types == "floret"
+    has_grain = np.isfinite(development.grain_length) & (development.clock > 0) & present
+    n_grains = has_grain.sum(axis=1)
+
+    def mean(values):
+        with np.errstate(invalid="ignore"):
+            total = np.where(has_grain, values, 0.0).sum(axis=1)
+            return np.where(n_grains > 0, total / np.maximum(n_grains, 1), np.nan)
+
+    spikelet_present = [len({int(s) for s in spikelets[present[t] & (spikelets >= 0)]}) for t in range(n_frames)]
+    return {
+        "frame": np.arange(n_frames),
+        "thermal_time": schedule.thermal_time,
+        "zadoks": schedule.zadoks,
+        "stage": np.asarray(schedule.stage, dtype=str),
+        "spike_length_mm": spike_length.astype(np.float64),
+        "n_spikelets": np.array(spikelet_present),
+        "n_florets": (present & florets).sum(axis=1),
+        "n_grains": n_grains,
+        "grain_length_mm": mean(development.grain_length),
+        "grain_width_mm": mean(development.grain_width),
+        "grain_volume_mm3": mean(development.grain_volume),
+        "collisions_resolved": stats.resolved_per_frame.astype(np.int64),
+    }
