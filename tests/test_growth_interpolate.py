@@ -7,7 +7,8 @@ from hypothesis import strategies as st
 from scipy.spatial.transform import Rotation
 
 from spica.errors import InputError
-from spica.growth import interpolate_control_net, interpolate_patches, patch_tree
+from spica.growth import (BUILTIN_ORGANS, KeyPoses, builtin_key_poses, interpolate_control_net, interpolate_patches,
+                          patch_tree)
 from spica.surfaces.tables import table1_grain_hull
 
 
@@ -307,3 +308,185 @@ def test_independent_patch_interpolation_would_tear_the_hull():
     poses = hull_poses()[1:]
     middle = np.stack([interpolate_control_net(poses[:, k], [0.0, 1.0], 0.5) for k in range(4)])
     assert np.max(np.abs(middle[0, 3, :] - middle[1, 0, :])) > 1.0
+
+
+# ---------------------------------------------------------------- a net moves as one body
+
+
+def pairwise_distances(net):
+    points = net.reshape(-1, 3)
+    return np.linalg.norm(points[:, None] - points[None], axis=-1)
+
+
+def relative_distance_error(a, nets):
+    """Largest change of any distance between control points of a, over nets (T, ...), relative to a's size."""
+    reference = pairwise_distances(a)
+    return max(np.max(np.abs(pairwise_distances(net) - reference)) for net in nets) / reference.max()
+
+
+def base_centroid(net):
+    return net.reshape(-1, net.shape[-2], 3)[:, 0].mean(axis=0)
+
+
+def rigid_path(a, b, rotation, s):
+    """Oracle of the documented motion: c(s) + exp(s log R) (a - c_a), c the centroid of the base points."""
+    centre = (1 - s) * base_centroid(a) + s * base_centroid(b)
+    turn = Rotation.from_rotvec(s * rotation.as_rotvec())
+    return centre + turn.apply((a - base_centroid(a)).reshape(-1, 3)).reshape(a.shape)
+
+
+def shortest_arc(a, b):
+    """The rotation of smallest angle taking unit vector a to unit vector b (axis a x b)."""
+    axis = np.cross(a, b)
+    return Rotation.from_rotvec(unit(axis) * np.arctan2(np.linalg.norm(axis), a @ b))
+
+
+def is_collinear(net):
+    """Every control point on one line (independent of spica: singular values of the centred points)."""
+    points = net.reshape(-1, 3)
+    singular = np.linalg.svd(points - points.mean(axis=0), compute_uv=False)
+    return singular[1] <= 1e-10 * singular[0]
+
+
+def line_direction(net):
+    first = net.reshape(-1, net.shape[-2], 3)[0]
+    return unit(first[-1] - first[0])
+
+
+def near_line_net(rng, p, q, spread):
+    """p polylines of q points climbing one random line, each point off it by up to ``spread`` sideways.
+
+    The base points share one height, so the spokes from their centroid are sideways; segments are
+    0.5-2 long and, for spread <= 0.3, within 60 degrees of the line (no hairpins).
+    """
+    axis = unit(rng.normal(size=3))
+    across = np.linalg.svd(axis[None])[2][1:]                      # (2, 3) orthonormal, perpendicular
+    heights = np.concatenate([np.zeros((p, 1)), np.cumsum(rng.uniform(0.5, 2.0, size=(p, q - 1)), axis=1)], axis=1)
+    offsets = rng.uniform(-1.0, 1.0, size=(p, q, 2)) * spread
+    return rng.normal(size=3) * 3 + heights[..., None] * axis + offsets @ across
+
+
+def test_the_issue_example_four_straight_polylines_from_a_ring_turn_as_one_body():
+    # point (a, k) = ((1 + 0.3k) cos(30a deg), (1 + 0.3k) sin(30a deg), 2k); before the fix each
+    # polyline turned on its own and distances held only to 8e-3 at t = 0.5
+    k = np.arange(4.0)
+    angle = np.radians(30.0 * np.arange(4))[:, None]
+    radius = 1 + 0.3 * k
+    a = np.stack([radius * np.cos(angle), radius * np.sin(angle), np.broadcast_to(2.0 * k, (4, 4))], axis=-1)
+    rotation = Rotation.from_rotvec(2.5 * unit(np.array([1.0, 2.0, 0.5])))
+    b = rotation.apply(a.reshape(-1, 3)).reshape(a.shape) + np.array([3.0, -1.0, 2.0])
+    s = np.array([0.0, 0.25, 0.5, 0.75, 1.0])
+    out, frames = interpolate_control_net(np.stack([a, b]), [0.0, 1.0], s, return_frames=True)
+    assert relative_distance_error(a, out) <= 1e-9
+    scale = np.abs(b).max()
+    for fraction, net, frame in zip(s, out, frames):
+        assert np.max(np.abs(net - rigid_path(a, b, rotation, fraction))) <= 1e-9 * scale
+        turn = Rotation.from_rotvec(fraction * rotation.as_rotvec()).as_matrix()
+        assert np.allclose(frame, turn @ frames[0], atol=1e-9)
+    assert np.max(np.abs(out[[0, -1]] - np.stack([a, b]))) <= 1e-12 * scale
+
+
+@settings(max_examples=120)
+@given(st.integers(0, 2**32 - 1), st.integers(1, 4), st.integers(2, 6),
+       st.one_of(st.just(0.0), st.floats(-5.0, np.log10(0.3)).map(lambda x: 10.0**x)),
+       st.floats(0.05, 2.9), st.lists(st.floats(0.0, 1.0), min_size=1, max_size=4))
+def test_rigid_pairs_of_random_nets_move_rigidly_along_the_interpolated_rotation(seed, p, q, spread, angle,
+                                                                                 fractions):
+    rng = np.random.default_rng(seed)
+    a = near_line_net(rng, p, q, spread)
+    rotation = Rotation.from_rotvec(angle * unit(rng.normal(size=3)))
+    b = rotation.apply(a.reshape(-1, 3)).reshape(a.shape) + rng.normal(size=3) * 5
+    s = np.array([0.0, 1.0, *fractions])
+    out, frames = interpolate_control_net(np.stack([a, b]), [0.0, 1.0], s, return_frames=True)
+    scale = max(np.abs(a).max(), np.abs(b).max())
+    assert relative_distance_error(a, out) <= 1e-9
+    assert np.max(np.abs(out[:2] - np.stack([a, b]))) <= 1e-12 * scale     # key poses exactly
+    # a collinear net (spread 0, or a single segment) is fixed by its poses only up to a spin about
+    # its line: it takes the twist-free swing of the line instead of the rotation that made it
+    motion = shortest_arc(line_direction(a), line_direction(b)) if is_collinear(a) else rotation
+    for fraction, net, frame in zip(s, out, frames):
+        assert np.max(np.abs(net - rigid_path(a, b, motion, fraction))) <= 1e-9 * scale
+        turn = Rotation.from_rotvec(fraction * motion.as_rotvec()).as_matrix()
+        assert np.allclose(frame, turn @ frames[0], atol=1e-8)
+
+
+def test_a_collinear_net_keeps_its_distances_and_takes_the_twist_free_swing():
+    # three polylines on one line (the base points coincide): every point lies on the axis
+    axis = unit(np.array([0.3, -0.2, 1.0]))
+    heights = np.array([[0.0, 1.0, 2.5, 4.0], [0.0, 0.5, 1.5, 3.0], [0.0, 2.0, 3.0, 3.5]])
+    a = np.array([1.0, 2.0, 3.0]) + heights[..., None] * axis
+    swing = Rotation.from_rotvec([0.4, 0.9, -0.3])
+    spin = Rotation.from_rotvec(1.2 * axis)                            # about the net's own line
+    shift = np.array([-2.0, 0.5, 1.0])
+    centred = (a - a[0, 0]).reshape(-1, 3)
+    b = a[0, 0] + swing.apply(centred).reshape(a.shape) + shift
+    b_spun = a[0, 0] + (swing * spin).apply(centred).reshape(a.shape) + shift
+    # not determined: the spin moves no point, so both rotations give the same key poses
+    assert np.max(np.abs(b - b_spun)) <= 1e-13
+    s = np.linspace(0.0, 1.0, 9)
+    out, frames = interpolate_control_net(np.stack([a, b_spun]), [0.0, 1.0], s, return_frames=True)
+    # determined: the key poses, every distance, the base centroid moving linearly
+    assert np.max(np.abs(out[[0, -1]] - np.stack([a, b_spun]))) <= 1e-12 * np.abs(b).max()
+    assert relative_distance_error(a, out) <= 1e-12
+    assert np.allclose(out[:, 0, 0], (1 - s)[:, None] * a[0, 0] + s[:, None] * b[0, 0], atol=1e-12)
+    # chosen: the line turns along the great circle (the shortest arc, whatever spin made b) ...
+    chosen = shortest_arc(axis, line_direction(b))
+    paths = np.stack([rigid_path(a, b, chosen, fraction) for fraction in s])
+    assert np.max(np.abs(out - paths)) <= 1e-12 * np.abs(b).max()
+    # ... which differs from the path of the rotation that made b: the data cannot tell them apart
+    assert np.max(np.abs(out[4] - rigid_path(a, b, swing * spin, 0.5))) > 0.1
+    # and the frames carry no spin about the line: they turn by the swing only
+    for fraction, frame in zip(s, frames):
+        turn = Rotation.from_rotvec(fraction * chosen.as_rotvec()).as_matrix()
+        assert np.allclose(frame, turn @ frames[0], atol=1e-12)
+        assert np.allclose(frame[..., :, 2], turn @ axis, atol=1e-12)
+
+
+def test_a_slight_bend_that_changes_side_is_a_half_turn_of_the_whole_organ():
+    # one nearly straight polyline bent 1 degree towards +x, then towards -x: as one body this is a
+    # spin by 180 degrees about its axis, which cannot be interpolated; a straight middle pose can
+    def bent(degrees):
+        turns = np.radians(degrees) * np.arange(4)
+        steps = np.stack([np.sin(turns), np.zeros(4), np.cos(turns)], axis=1)
+        return np.concatenate([[[0.0, 0, 0]], np.cumsum(steps, axis=0)])[None]
+
+    with pytest.raises(InputError, match="as a whole turns by 180.0 degrees"):
+        interpolate_control_net(np.stack([bent(1.0), bent(-1.0)]), [0.0, 1.0], 0.5)
+    out = interpolate_control_net(np.stack([bent(1.0), bent(0.0), bent(-1.0)]), [0.0, 1.0, 2.0],
+                                  np.linspace(0.0, 2.0, 9))
+    assert np.max(np.abs(out[..., 1])) < 1e-14          # the bend changes side within its plane
+
+
+@pytest.mark.parametrize("organ", BUILTIN_ORGANS)
+def test_builtin_poses_moved_rigidly_interpolate_rigidly(organ):
+    # before the fix the nearly straight awn and peduncle drifted by up to 2e-4 of their size
+    poses = builtin_key_poses(organ)
+    rng = np.random.default_rng(sum(map(ord, organ)))
+    s = np.linspace(0.0, 1.0, 7)
+    for pose in np.array(poses.nets):   # writeable copies for scipy
+        rotation = Rotation.from_rotvec(2.0 * unit(rng.normal(size=3)))
+        moved = rotation.apply(pose.reshape(-1, 3)).reshape(pose.shape) + rng.normal(size=3) * 20
+        pair = KeyPoses(organ, [0.0, 1.0], np.stack([pose, moved]))    # the pipeline's welded tree
+        out = pair.at(s)
+        scale = np.abs(moved).max()
+        assert relative_distance_error(pose, out) <= 1e-9
+        assert np.max(np.abs(out[[0, -1]] - np.stack([pose, moved]))) <= 1e-12 * scale
+        motion = shortest_arc(line_direction(pose), line_direction(moved)) if is_collinear(pose) else rotation
+        centred = (pose - pose.reshape(-1, 3).mean(axis=0)).reshape(-1, 3)
+        for fraction, net in zip(s, out):
+            # the turn about the mean of the points (the tree's root of a welded surface is its base ring)
+            turned = Rotation.from_rotvec(fraction * motion.as_rotvec()).apply(centred)
+            assert np.max(np.abs(net.reshape(-1, 3) - net.reshape(-1, 3).mean(axis=0) - turned)) <= 1e-9 * scale
+
+
+def test_builtin_organs_keep_their_plane_and_symmetry():
+    # the built-in axes bend within the x-z plane and the glume is mirror-symmetric about x = 0
+    # (rows reversed): a spurious twist about the organ's axis would break either
+    for organ in ("awn", "rachis", "peduncle"):
+        poses = builtin_key_poses(organ)
+        out = poses.at(np.linspace(poses.key_times[0], poses.key_times[-1], 41))
+        assert np.max(np.abs(out[..., 1])) <= 1e-12 * np.abs(out).max()
+    poses = builtin_key_poses("glume")
+    out = poses.at(np.linspace(poses.key_times[0], poses.key_times[-1], 41))
+    mirrored = out[:, :, ::-1] * np.array([-1.0, 1.0, 1.0])
+    assert np.max(np.abs(mirrored - out)) <= 1e-12 * np.abs(out).max()

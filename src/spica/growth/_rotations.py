@@ -11,7 +11,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 __all__ = ["normalize", "angle_between", "slerp_unit", "rotation_from_z", "minimal_rotation",
-           "reference_frame", "rotation_exp", "rotation_log", "best_rotation"]
+           "reference_frame", "rotation_exp", "rotation_log", "best_rotation", "swing_twist_rotation"]
 
 
 def normalize(vectors: NDArray[np.float64]) -> NDArray[np.float64]:
@@ -153,15 +153,84 @@ def reference_frame(direction: NDArray[np.float64]) -> NDArray[np.float64]:
     return np.stack([normal, binormal, direction], axis=-1)
 
 
+#: below this ratio of the two largest singular values the directions count as nearly collinear
+#: (the ratio is about the squared angular spread of the directions, here ~2 degrees)
+NEARLY_COLLINEAR_BELOW = 1e-3
+#: above this ratio the directions are spread well enough for the plain Kabsch solution (~6 degrees)
+WELL_SPREAD_ABOVE = 1e-2
+#: a pose whose weighted directions all lie within this angle (radians) of their axis is collinear
+COLLINEAR_TOLERANCE = 1e-10
+
+
+def _half_turn_or_swing(axis_a: NDArray[np.float64], axis_b: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The smallest rotation (3, 3) taking unit axis_a to axis_b; a half turn about a perpendicular if opposite."""
+    if np.dot(axis_a, axis_b) <= -1.0 + 1e-12:
+        return rotation_exp(np.pi * reference_frame(axis_a)[:, 0])
+    return minimal_rotation(axis_a, axis_b)
+
+
+def swing_twist_rotation(a: NDArray[np.float64], b: NDArray[np.float64], weights: NDArray[np.float64],
+                         axis_a: NDArray[np.float64], axis_b: NDArray[np.float64], *,
+                         collinear_tolerance: float = COLLINEAR_TOLERANCE) -> NDArray[np.float64]:
+    """The rotation ``T S`` (3, 3): swing S of axis_a onto axis_b, then the best twist T about axis_b.
+
+    The twist angle is the weighted two-dimensional best fit (Procrustes) of the components of
+    the directions perpendicular to the axes, after the swing. Those components are taken as
+    differences of unit vectors, so the twist keeps full relative precision however small they
+    are; this is the well-conditioned form of the best rotation for nearly collinear directions,
+    where Kabsch's correlation matrix holds the twist only in its tiny second singular value.
+
+    For a rigid pair (``b_i = R a_i`` and ``axis_b = R axis_a``) the result is R to rounding. When
+    every weighted direction of a, or every one of b, lies within ``collinear_tolerance`` radians
+    of its axis, that pose is collinear: its spin about the axis is free (any twist maps it
+    equally well) and the twist-free swing S is returned.
+
+    Parameters
+    ----------
+    a, b : (n, 3) float64
+        Unit directions.
+    weights : (n,) float64
+        Non-negative weights.
+    axis_a, axis_b : (3,) float64
+        Unit axes of a and b (the dominant directions, oriented alike).
+
+    Returns
+    -------
+    (3, 3) float64
+    """
+    swing = _half_turn_or_swing(axis_a, axis_b)
+    used = weights > 0.0
+    w = weights[used]
+    lateral_a = a[used] - (a[used] @ axis_a)[:, None] * axis_a
+    lateral_b = b[used] - (b[used] @ axis_b)[:, None] * axis_b
+    if (len(w) == 0 or np.max(np.linalg.norm(lateral_a, axis=1)) <= collinear_tolerance
+            or np.max(np.linalg.norm(lateral_b, axis=1)) <= collinear_tolerance):
+        return swing
+    lateral_a = lateral_a @ swing.T
+    cosine = np.sum(w * np.sum(lateral_a * lateral_b, axis=1))
+    sine = np.sum(w * (np.cross(lateral_a, lateral_b) @ axis_b))
+    return rotation_exp(np.arctan2(sine, cosine) * axis_b) @ swing
+
+
 def best_rotation(a: NDArray[np.float64], b: NDArray[np.float64], weights: NDArray[np.float64], *,
-                  collinear_below: float = 0.01, well_posed_above: float = 0.05) -> NDArray[np.float64]:
+                  nearly_collinear_below: float = NEARLY_COLLINEAR_BELOW,
+                  well_spread_above: float = WELL_SPREAD_ABOVE,
+                  collinear_tolerance: float = COLLINEAR_TOLERANCE) -> NDArray[np.float64]:
     """The rotation R (3, 3) that best maps unit directions a (n, 3) onto b (n, 3).
 
-    Maximises sum_i w_i b_i . (R a_i) (Kabsch / Horn). When the directions are nearly collinear
-    the twist about their common axis is not determined by the data; there the result blends
-    smoothly (by the ratio of the two largest singular values of the correlation matrix, between
-    ``collinear_below`` and ``well_posed_above``) into the twist-free swing taking the dominant
-    direction of a onto that of b, so a nearly straight organ never spins about its own axis.
+    Maximises sum_i w_i b_i . (R a_i) (Kabsch / Horn) when the directions are spread out (ratio
+    of the two largest singular values of the correlation matrix above ``well_spread_above``).
+    When they are nearly collinear (ratio below ``nearly_collinear_below``) Kabsch's twist about
+    their common axis loses precision (its error grows like rounding / ratio), and the result is
+    :func:`swing_twist_rotation` about the dominant directions instead; in between the two are
+    blended smoothly along the geodesic between them.
+
+    Guarantee: if ``b_i = R a_i`` for a rotation R (a rigid pair), the result is R to rounding,
+    for every spread of the directions, except when they are collinear (every weighted direction
+    within ``collinear_tolerance`` radians of one axis): then R is determined only up to a spin
+    about that axis and the twist-free swing of the axis is returned. The twist of a nearly
+    straight pair that is not rigid follows its small sideways components like any other best fit
+    (a slight bend that changes sides is a spin of the organ about its axis).
 
     Parameters
     ----------
@@ -180,18 +249,15 @@ def best_rotation(a: NDArray[np.float64], b: NDArray[np.float64], weights: NDArr
     if not singular[0] > 0.0:
         return np.eye(3)
     right = right_t.T
+    ratio = singular[1] / singular[0]
     sign = np.sign(np.linalg.det(right @ left.T)) or 1.0
     kabsch = right @ np.diag([1.0, 1.0, sign]) @ left.T
-    ratio = singular[1] / singular[0]
-    if ratio >= well_posed_above:
+    if ratio >= well_spread_above:
         return kabsch
-    dominant_a, dominant_b = left[:, 0], right[:, 0]
-    if np.dot(dominant_a, dominant_b) <= -1.0 + 1e-12:
-        # an exact half turn of a straight organ: any perpendicular axis is as good, use Kabsch's
-        return kabsch
-    swing = minimal_rotation(dominant_a, dominant_b)
-    if ratio <= collinear_below:
-        return swing
-    u = (ratio - collinear_below) / (well_posed_above - collinear_below)
+    # the dominant singular vectors are oriented alike (left[:, 0] . C right[:, 0] = singular[0] > 0)
+    axial = swing_twist_rotation(a, b, weights, left[:, 0], right[:, 0], collinear_tolerance=collinear_tolerance)
+    if ratio <= nearly_collinear_below:
+        return axial
+    u = (ratio - nearly_collinear_below) / (well_spread_above - nearly_collinear_below)
     blend = u * u * (3.0 - 2.0 * u)
-    return swing @ rotation_exp(blend * rotation_log(swing.T @ kabsch))
+    return axial @ rotation_exp(blend * rotation_log(axial.T @ kabsch))

@@ -11,12 +11,40 @@ the interpolation parameter s in [0, 1]:
    rotation-minimizing frame with no twist about the tangent.
 2. Lengths are interpolated linearly, relative directions spherically (slerp, exact at s = 0, 1
    and stable for tiny angles), and the net is rebuilt from the base outwards.
-3. The root of the tree is the centroid of the base points, interpolated linearly. Its frame is
-   the pose's reference frame in A (third column towards the centroid of the whole net) and, in B,
-   the same frame turned by the rotation that best maps A's edge directions onto B's
-   (length-weighted Kabsch; twist-free for nearly straight organs). The root frame is interpolated
-   as a rotation (geodesic in SO(3)). Hence a rigidly moved pose pair interpolates through rigid
-   motions only, and a pose pair that differs only in segment lengths keeps every direction.
+3. The whole net is one body with one root, whatever its layout (a net of polylines or a welded
+   multi-patch surface): the virtual root of the tree, the centroid of the base points,
+   interpolated linearly. Its frame is the pose's reference frame in A (third column towards the
+   centroid of the whole net) and, in B, the same frame turned by the rotation R that best maps
+   the directions of *all* edges of A onto those of B together (length-weighted Kabsch; for
+   nearly collinear nets its well-conditioned swing-twist form, see
+   :func:`~spica.growth._rotations.best_rotation`). The root frame is interpolated along the
+   geodesic exp(s log R). A pose pair that differs only in segment lengths keeps every direction.
+
+Rigid motions. If B is A moved rigidly, ``B = R A + t`` for a rotation R of less than
+``max_turn_degrees``, then at every s in [0, 1]::
+
+    net(s) = c(s) + exp(s log R) (A - c_A),    c(s) = (1 - s) c_A + s c_B,
+
+c being the centroid of the base points: every distance holds to rounding (about 1e-14
+relative; tested to 1e-9), and the net moves along the geodesic of R, its frames turning by
+exp(s log R) as well. Distances hold however nearly straight the net is. The path holds to the
+precision with which the key poses fix R: when the edges spread by an angle theta about a
+common axis, the rounding of the coordinates leaves the spin of R about that axis uncertain by
+about 1e-16 / theta, and the points between the poses inherit that times the net's size (for
+theta above 1e-6 this is below 1e-9 of the size). The limit is the one exception: a *collinear*
+net (every control point on one line; in practice every edge within 1e-10 rad of one axis). Its
+key poses fix R only up to a spin about that line, which moves no control point of either pose,
+so the path between the two lines is not determined by the data. The interpolation then takes
+the twist-free swing S, the smallest rotation from the line of A to the line of B:
+``net(s) = c(s) + exp(s log S) (A - c_A)``. Determined: the key poses (exact), every distance
+at every s (rigid), the base centroid moving linearly. Chosen, not determined: the line turning
+along the great circle between its two directions, and frames that carry no spin about it.
+
+Nearly straight pairs that are not rigid follow the same best fit: a slight bend that changes
+side between poses is a spin of the organ about its axis (a bend that flips to the opposite side
+is a half turn and refused below), and a net drawn straight with rounded coordinates takes the
+spin of its rounding noise, which moves its points by no more than that noise but turns its
+frames.
 
 Refused (``InputError``, when the poses are prepared): corresponding directions that turn by more
 than ``max_turn_degrees`` between consecutive poses (slerp of nearly opposite directions is
@@ -327,8 +355,9 @@ def interpolate_control_net(nets: ArrayLike, key_times: ArrayLike, t: ArrayLike,
     ----------
     nets : (K, p, q, 3) float64
         Key poses; ``nets[k, a]`` is the a-th open control polyline from base (index 0) to tip
-        (index q - 1). The base points of the polylines hang from their centroid (see
-        :mod:`spica.growth.interpolate` for the scheme).
+        (index q - 1). The base points of the polylines hang from their centroid, and the whole
+        net is interpolated as one body from that one root (see :mod:`spica.growth.interpolate`
+        for the scheme).
     key_times : (K,) float64
         Strictly increasing times of the poses.
     t : float or (T,) float64
@@ -341,7 +370,12 @@ def interpolate_control_net(nets: ArrayLike, key_times: ArrayLike, t: ArrayLike,
     Returns
     -------
     nets : (p, q, 3) or (T, p, q, 3) float64
-        Exactly (to rounding) ``nets[k]`` at ``t == key_times[k]``.
+        Exactly (to rounding) ``nets[k]`` at ``t == key_times[k]``. Between two key poses that
+        are one rigid motion ``x -> R x + t`` apart (R under ``max_turn_degrees``), the net moves
+        rigidly: at parameter s it is ``c(s) + exp(s log R) (nets[k] - c_k)``, where c is the
+        centroid of the base points and c(s) moves linearly; distances hold to rounding. Only a
+        collinear net (all points on one line) is exempt from the rotation part: its spin about
+        the line is free, and the twist-free swing of the line is used (still rigid).
     frames : (p, q - 1, 3, 3) or (T, p, q - 1, 3, 3) float64
         Only with ``return_frames``: frame of segment j of polyline a (third column its direction),
         carried along each polyline by parallel transport.

@@ -8,7 +8,9 @@ patches (the welded seams of the Table 1 grain hull) are interpolated once and s
 
 Every tree has a virtual root, node 0: the centroid of its ``base_nodes`` (the contact region,
 e.g. the open base ring of the hull or the base points of the polylines). The base nodes hang from
-the root by "spokes"; every other node hangs from one parent. Edges run from base to tip.
+the root by "spokes"; every other node hangs from one parent. Edges run from base to tip. One root
+per net makes the net one body: its rotation between key poses is fitted once, over all edges,
+so the polylines of a net (or the patches of a surface) turn together.
 
 Two layouts are built in:
 
