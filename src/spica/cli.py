@@ -1,4 +1,4 @@
-"""Command line of spica: ``spica grow | mesh | check | config``.
+"""Command line of spica: ``spica grow | mesh | check | batch | config``.
 
 This is the only module that writes to the terminal. Exit codes (SPEC 4.1): 0 success,
 1 failure while running, 2 bad input or usage, with one clear line and no traceback.
@@ -70,6 +70,26 @@ def _build_parser() -> argparse.ArgumentParser:
     check.add_argument("path", help="an ear_frames.npz written by spica grow")
     check.set_defaults(run=_run_check)
 
+    batch = commands.add_parser(
+        "batch", help="run a design of experiments (many ears) on Dask, locally or on a cluster",
+        description="Run every run of a design: a CSV (one row per run: name, seed, L-system parameters, "
+                    "dotted config keys) or a TOML [sample] (sobol, lhs, grid). Outputs in DIR/runs/<name>/, "
+                    "DIR/traits.parquet, DIR/summary.csv, DIR/batch.json. Rerunning resumes. "
+                    "Exit 0 when every run succeeds, 1 when some fail.")
+    batch.add_argument("design", metavar="DESIGN", help="design file (.csv or .toml)")
+    batch.add_argument("--out", required=True, metavar="DIR", help="batch folder (new, empty, or a batch to resume)")
+    batch.add_argument("--scheduler", metavar="ADDRESS",
+                       help="a running Dask scheduler, e.g. tcp://host:8786 (default: a local cluster)")
+    batch.add_argument("--workers", type=int, default=None, metavar="N",
+                       help="local worker processes (default: the cores); with --scheduler, wait for N workers")
+    batch.add_argument("--frames", type=int, default=None, help="frames of every run (default 100)")
+    batch.add_argument("--quality", choices=QUALITIES, default=None, help="mesh density (default normal)")
+    batch.add_argument("--no-render", action="store_true", help="skip the PNG renders")
+    batch.add_argument("--outputs", metavar="LIST", default=None,
+                       help="write only these outputs per run: npz,traits,glb,stages,growth,renders,usd "
+                            "(traits and run.json always)")
+    batch.set_defaults(run=_run_batch)
+
     config = commands.add_parser("config", help="print the full default configuration (TOML)")
     config.set_defaults(run=_run_config)
     return parser
@@ -114,6 +134,53 @@ def _parameters(items: list[str]) -> dict[str, float]:
         except ValueError:
             raise InputError(f"expected NAME=NUMBER, got '{item}'", parameter="--set") from None
     return values
+
+
+def _run_batch(args: argparse.Namespace) -> int:
+    import contextlib
+    import time
+
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn, \
+        TimeRemainingColumn
+
+    from spica.batch.batch import run_design
+
+    console = Console(stderr=True)
+    start = time.perf_counter()
+    final = {}
+    progress = Progress(TextColumn("runs"), BarColumn(), MofNCompleteColumn(), TextColumn("{task.fields[counts]}"),
+                        TimeElapsedColumn(), TextColumn("ETA"), TimeRemainingColumn(), console=console,
+                        transient=not console.is_terminal)
+    with contextlib.ExitStack() as stack:
+        def report(state) -> None:
+            if "bar" not in final:  # the first report comes after the design is checked
+                stack.enter_context(progress)
+                final["bar"] = progress.add_task("runs", total=None, counts="")
+            bar = final["bar"]
+            cluster = state.cluster or {}
+            if cluster.get("dashboard") and "dashboard" not in final:
+                final["dashboard"] = cluster["dashboard"]
+                progress.console.print(f"dashboard: {cluster['dashboard']}")
+            final["state"] = state
+            # resumed runs are not work: the ETA counts only the runs computed now
+            progress.update(bar, total=state.total - state.resumed,
+                            completed=state.done - state.resumed + state.failed,
+                            counts=f"{state.done} done, {state.failed} failed, {state.running} running"
+                                   + (f" ({state.resumed} resumed)" if state.resumed else ""))
+
+        summary = run_design(args.design, args.out, scheduler=args.scheduler, workers=args.workers,
+                             frames=args.frames, quality=args.quality, render=not args.no_render,
+                             outputs=args.outputs, progress=report)
+    rows = summary.select(["name", "status", "error"]).to_pylist()
+    failed = [row for row in rows if row["status"] != "ok"]
+    for row in failed:
+        sys.stderr.write(f"spica: run {row['name']} failed: {row['error']}\n")
+    resumed = final["state"].resumed if "state" in final else 0
+    _print(f"wrote {args.out}: {len(rows) - len(failed)} of {len(rows)} runs ok"
+           + (f" ({resumed} resumed)" if resumed else "") + (f", {len(failed)} failed" if failed else "")
+           + f" in {time.perf_counter() - start:.1f} s")
+    return 1 if failed else 0
 
 
 def _run_check(args: argparse.Namespace) -> int:

@@ -107,10 +107,9 @@ def open_client(scheduler: str | None = None, workers: int | None = None, *,
         raise InputError(f"expected a positive whole number of workers, got {workers!r}", parameter="workers")
     if scheduler is None:
         n = workers or os.cpu_count() or 1
-        # no dashboard port unless bokeh is there to serve it (no clash between concurrent batches)
-        dashboard = ":0" if _has_bokeh() else None
+        # a free port: the scheduler's HTTP server always runs, and 8787 may be another batch's
         cluster = LocalCluster(n_workers=n, threads_per_worker=1, processes=True,
-                               dashboard_address=dashboard, silence_logs=logging.CRITICAL)
+                               dashboard_address=":0", silence_logs=logging.CRITICAL)
         try:
             client = Client(cluster, timeout=timeout)
             try:
@@ -144,10 +143,16 @@ def _has_bokeh() -> bool:
 
 
 def dashboard_link(client: Any) -> str | None:
-    """The scheduler's dashboard URL, or None when it serves none (e.g. bokeh is missing)."""
+    """The scheduler's dashboard URL, or None when it serves none.
+
+    A local cluster without bokeh serves only a page asking for bokeh: None. A remote
+    scheduler's link is given as it is (its own environment decides).
+    """
     try:
         info = client.scheduler_info()
         if not info.get("services", {}).get("dashboard"):
+            return None
+        if getattr(client, "cluster", None) is not None and not _has_bokeh():
             return None
         return client.dashboard_link
     except Exception:  # noqa: BLE001 - a missing dashboard is not an error

@@ -16,7 +16,7 @@ import time
 from dataclasses import dataclass, field
 from os import PathLike
 from pathlib import Path
-from typing import Callable
+from typing import Callable, Collection
 
 from spica.errors import InputError, SpicaError
 from spica.outputs.gltf import DEFAULT_KEYFRAMES, write_gltf
@@ -28,7 +28,7 @@ from spica.outputs.stages import stage_frames
 from spica.outputs.traits import write_traits
 from spica.run import EarRun
 
-__all__ = ["write_outputs", "output_folder", "WrittenOutputs", "Progress"]
+__all__ = ["write_outputs", "output_folder", "WrittenOutputs", "Progress", "STEPS"]
 
 #: progress callback: (step name, fraction of all output work done, in [0, 1])
 Progress = Callable[[str, float], None]
@@ -36,6 +36,8 @@ Progress = Callable[[str, float], None]
 # rough relative cost of each step, for the progress fraction
 _COST = {"ear_frames.npz": 3.0, "traits.csv": 0.1, "ear.glb": 2.0, "stages": 1.0,
          "growth.png": 1.0, "renders": 4.0, "ear.usdc": 4.0, "run.json": 0.1}
+#: the steps ``write_outputs(only=...)`` can pick (run.json is always written)
+STEPS = tuple(name for name in _COST if name != "run.json")
 
 
 @dataclass(frozen=True)
@@ -113,7 +115,8 @@ def output_folder(out_dir: str | PathLike) -> Path:
 
 def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, usd: bool = False,
                   progress: Progress | None = None, n_keyframes: int | None = DEFAULT_KEYFRAMES,
-                  colour_encoding: str = "vertex", compress: bool = True) -> WrittenOutputs:
+                  colour_encoding: str = "vertex", compress: bool = True,
+                  only: Collection[str] | None = None) -> WrittenOutputs:
     """Write every output file of a run into ``out_dir``, atomically.
 
     Writes ``ear_frames.npz``, ``traits.csv``, ``ear.glb``, ``stages/<stage>.obj`` + ``.mtl``,
@@ -140,6 +143,10 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
         How ``ear.glb`` animates colours (see :mod:`spica.outputs.gltf`).
     compress : bool, default: True
         Deflate ``ear_frames.npz``.
+    only : collection of str, optional
+        Write only these steps (:data:`STEPS`: ``ear_frames.npz``, ``traits.csv``, ``ear.glb``,
+        ``stages``, ``growth.png``, ``renders``, ``ear.usdc``; the last two also need ``render``
+        / ``usd``). ``run.json`` is always written. None: every step.
 
     Returns
     -------
@@ -189,6 +196,12 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
         steps.append(("renders", renders))
     if usd:
         steps.append(("ear.usdc", lambda folder: write_usd(run, folder / "ear.usdc")))
+    if only is not None:
+        unknown = sorted(set(only) - set(STEPS))
+        if unknown:
+            shutil.rmtree(temporary, ignore_errors=True)
+            raise ValueError(f"unknown output steps {unknown}, expected some of {', '.join(STEPS)}")
+        steps = [(name, write) for name, write in steps if name in only]
     total = sum(_COST[name] for name, _ in steps) + _COST["run.json"]
     timings: dict[str, float] = {}
     done = 0.0
