@@ -225,12 +225,14 @@ def best_rotation(a: NDArray[np.float64], b: NDArray[np.float64], weights: NDArr
     :func:`swing_twist_rotation` about the dominant directions instead; in between the two are
     blended smoothly along the geodesic between them.
 
-    Guarantee: if ``b_i = R a_i`` for a rotation R (a rigid pair), the result is R to rounding,
-    for every spread of the directions, except when they are collinear (every weighted direction
-    within ``collinear_tolerance`` radians of one axis): then R is determined only up to a spin
-    about that axis and the twist-free swing of the axis is returned. The twist of a nearly
-    straight pair that is not rigid follows its small sideways components like any other best fit
-    (a slight bend that changes sides is a spin of the organ about its axis).
+    Guarantee: if ``b_i = R a_i`` for a rotation R (a rigid pair), the result is R to rounding
+    for every spread of the directions (its spin about a nearly common axis to about rounding /
+    spread in radians, which is as well as the rounded directions fix it), except when they are
+    collinear (every weighted direction within ``collinear_tolerance`` radians of one axis): then
+    R is determined only up to a spin about that axis and the twist-free swing of the axis is
+    returned. The twist of a nearly straight pair that is not rigid follows its small sideways
+    components like any other best fit (a slight bend that changes sides is a spin of the organ
+    about its axis).
 
     Parameters
     ----------
