@@ -70,6 +70,19 @@ def _build_parser() -> argparse.ArgumentParser:
     check.add_argument("path", help="an ear_frames.npz written by spica grow")
     check.set_defaults(run=_run_check)
 
+    profile = commands.add_parser(
+        "profile", help="measure the enclosed cross-section profile of an ear or a spike mesh",
+        description="Measure the enclosed cross-section profile as the micro-CT spikes of ct-profiles were "
+                    "measured (PCA axis, 100 slices, enclosed areas, awns clipped): of an ear_frames.npz frame "
+                    "(florets, glumes and rachis) or of a surface mesh in mm (STL, PLY, OBJ). Prints length, "
+                    "largest section, volume and peak position; writes one row per slice.")
+    profile.add_argument("input", metavar="INPUT", help="an ear_frames.npz, or a .stl, .ply or .obj mesh")
+    profile.add_argument("--frame", type=int, default=None, metavar="K",
+                         help="frame of an npz (default: the last; negative counts from the end)")
+    profile.add_argument("--out", default="profile.csv", metavar="FILE.csv",
+                         help="slice table: slice,u,z_mm,area_mm2 (default profile.csv)")
+    profile.set_defaults(run=_run_profile)
+
     batch = commands.add_parser(
         "batch", help="run a design of experiments (many ears) on Dask, locally or on a cluster",
         description="Run every run of a design: a CSV (one row per run: name, seed, L-system parameters, "
@@ -189,6 +202,32 @@ def _run_check(args: argparse.Namespace) -> int:
     report = check_frames(args.path)
     _print(report.format())
     return 0 if report.ok else 1
+
+
+def _run_profile(args: argparse.Namespace) -> int:
+    from spica.measure.profile import profile_of_file, write_profile_csv
+
+    out = _csv_destination(args.out)
+    profile = profile_of_file(args.input, frame=args.frame)
+    write_profile_csv(profile, out)
+    _print(f"length {profile.length_mm:.1f} mm (slices over {profile.slice_span_mm:.1f} mm)"
+           f"{', awns clipped' if profile.clipped else ''}")
+    _print(f"largest section {profile.max_section_mm2:.1f} mm² (largest bin {profile.bin_max_mm2:.1f} mm²)")
+    _print(f"volume {profile.volume_mm3:.0f} mm³")
+    _print(f"peak at {profile.peak_pos:.3f} of the length")
+    _print(f"wrote {out} ({len(profile.z_mm)} slices)")
+    return 0
+
+
+def _csv_destination(out: str):
+    from pathlib import Path
+
+    path = Path(out)
+    if path.suffix.lower() != ".csv":
+        raise InputError(f"expected a .csv file name, got '{path.name}'", parameter="--out")
+    if not path.parent.is_dir():
+        raise InputError("folder does not exist", path=path.parent, parameter="--out")
+    return path
 
 
 def _run_config(args: argparse.Namespace) -> int:

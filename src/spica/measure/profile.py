@@ -1,0 +1,417 @@
+"""The enclosed cross-section profile of a spike, measured as the micro-CT spikes were.
+
+The definition is ``../shared/data/ct-profiles/README.md`` (the Watkins CT table):
+
+1. align the mesh by PCA of its vertices, first principal axis to z, base at the bottom;
+2. cut it with ``n_slices`` planes perpendicular to z, equally spaced between 1 % of the z-extent
+   inside the base and 1 % inside the tip (where pyvista's ``slice_along_axis(n, axis='z')``
+   puts them: ``linspace(z_min + 0.01 L, z_max - 0.01 L, n)``);
+3. per plane, the area enclosed by the section curves: every bounded region cut off by them,
+   holes and gaps closed between organs included, concavities open to the outside not; the
+   section of an open sheet (a glume) is a curve that can close a region together with others
+   (:mod:`spica.measure.sections` samples that region on a grid of spacing ``resolution_mm``);
+4. awns: where, past the middle, the section area first drops below 4 mm², the mesh is clipped
+   and steps 2 and 3 are redone on the part below.
+
+From the areas a(u) at u = (z - z_first) / (z_last - z_first): the largest single section; the
+20-bin profile, the piecewise-linear a(u) averaged over 20 equal bins of u, divided by the largest
+bin; the peak position, the largest bin's centre refined by a parabola through it and its
+neighbours; and the volume, the integral of a(z) over the slice span divided by
+:data:`CT_VOLUME_RATIO` (on the CT spikes that integral is on average 1.024 times the mesh
+volume, so this is the comparable number: a cylinder of length L and section A measures
+0.98 L A / 1.024).
+
+Orientation: on an ``ear_frames.npz`` the base is where the rachis starts (the peduncle's side);
+on a plain mesh file, the end lower in the file's own z (scans stand upright).
+"""
+
+from __future__ import annotations
+
+import io
+import zipfile
+from dataclasses import dataclass
+from os import PathLike
+from pathlib import Path
+
+import numpy as np
+from numpy.typing import NDArray
+
+from spica.errors import InputError
+from spica.measure.sections import enclosed_areas, section_segments
+
+__all__ = ["SectionProfile", "enclosed_profile", "spike_mesh", "spike_axis", "profile_of_file",
+           "format_profile_csv", "write_profile_csv", "SPIKE_ORGANS", "CT_VOLUME_RATIO", "N_BINS",
+           "AWN_CLIP_MM2", "RESOLUTION_MM", "MESH_SUFFIXES"]
+
+#: organ types a CT spike holds (no awns, stem or leaf)
+SPIKE_ORGANS = ("floret", "glume", "rachis")
+#: integral of the enclosed area over the slice span / mesh volume, mean of the CT spikes
+CT_VOLUME_RATIO = 1.024
+#: bins of the normalised profile p00 .. p19
+N_BINS = 20
+#: the awn clipping threshold (section area past the middle), mm²
+AWN_CLIP_MM2 = 4.0
+#: default grid spacing of the enclosed-area sampling, mm (a micro-CT voxel is 0.05-0.07 mm)
+RESOLUTION_MM = 0.05
+#: mesh files read with trimesh
+MESH_SUFFIXES = (".stl", ".ply", ".obj")
+_EDGE = 0.01  # planes start 1 % of the extent inside each end
+
+
+@dataclass(frozen=True, eq=False)
+class SectionProfile:
+    """One spike's enclosed cross-section profile (the columns of the CT table and the slices).
+
+    Attributes
+    ----------
+    z_mm : (S,) float64
+        Slice positions along the spike axis, measured from the base of the (clipped) spike.
+    u : (S,) float64
+        Relative slice position, 0 at the first slice, 1 at the last.
+    area_mm2 : (S,) float64
+        Enclosed section area of every slice.
+    length_mm : float
+        Extent of the (clipped) spike along its axis.
+    slice_span_mm : float
+        First to last slice (0.98 of the length).
+    max_section_mm2 : float
+        Largest single-slice area.
+    bin_max_mm2 : float
+        Largest of the 20 bin means.
+    peak_pos : float
+        Relative position of the profile maximum: the largest bin's centre, refined by a
+        parabola through it and its two neighbours.
+    bins : (20,) float64
+        The normalised profile ``p00 .. p19`` (bin means over ``bin_max_mm2``; max 1).
+    volume_mm3 : float
+        Integral of the enclosed area over the slice span, divided by :data:`CT_VOLUME_RATIO`.
+    clipped : bool
+        Whether the awn rule clipped the mesh.
+    """
+
+    z_mm: NDArray[np.float64]
+    u: NDArray[np.float64]
+    area_mm2: NDArray[np.float64]
+    length_mm: float
+    slice_span_mm: float
+    max_section_mm2: float
+    bin_max_mm2: float
+    peak_pos: float
+    bins: NDArray[np.float64]
+    volume_mm3: float
+    clipped: bool = False
+
+    @property
+    def raw_peak_pos(self) -> float:
+        """Relative position of the largest single slice."""
+        return float(self.u[int(np.argmax(self.area_mm2))])
+
+    def rows(self) -> list[tuple[int, float, float, float]]:
+        """One ``(slice, u, z_mm, area_mm2)`` per slice, base first."""
+        return [(k, float(u), float(z), float(a))
+                for k, (u, z, a) in enumerate(zip(self.u, self.z_mm, self.area_mm2))]
+
+
+def _planes(lo: float, hi: float, n_slices: int) -> NDArray[np.float64]:
+    margin = _EDGE * (hi - lo)
+    return np.linspace(lo + margin, hi - margin, n_slices)
+
+
+def _bin_means(u: NDArray[np.float64], area: NDArray[np.float64], n_bins: int) -> NDArray[np.float64]:
+    """Mean of the piecewise-linear a(u) over n equal bins of [0, 1] (exact integrals)."""
+    # cumulative integral at the breakpoints, then the quadratic F(x) of the segment holding x
+    cumulative = np.concatenate([[0.0], np.cumsum(np.diff(u) * (area[1:] + area[:-1]) / 2.0)])
+    edges = np.linspace(0.0, 1.0, n_bins + 1)
+    k = np.clip(np.searchsorted(u, edges, side="right") - 1, 0, len(u) - 2)
+    width = u[k + 1] - u[k]
+    dx = edges - u[k]
+    slope = (area[k + 1] - area[k]) / width
+    integral = cumulative[k] + area[k] * dx + slope * dx * dx / 2.0
+    return np.diff(integral) * n_bins
+
+
+def _peak_position(bins: NDArray[np.float64]) -> float:
+    n = len(bins)
+    i = int(np.argmax(bins))
+    shift = 0.0
+    if 0 < i < n - 1:
+        left, centre, right = bins[i - 1], bins[i], bins[i + 1]
+        curvature = left - 2.0 * centre + right
+        if curvature < 0:
+            shift = 0.5 * (left - right) / curvature
+    return (i + 0.5 + shift) / n
+
+
+def _principal_axis(points: NDArray[np.float64]) -> NDArray[np.float64]:
+    centred = points - points.mean(axis=0)
+    _, vectors = np.linalg.eigh(centred.T @ centred)
+    return vectors[:, -1]
+
+
+def _frame(axis: NDArray[np.float64]) -> NDArray[np.float64]:
+    """(3, 3) rotation whose rows are two unit vectors perpendicular to ``axis`` and ``axis``."""
+    axis = axis / np.linalg.norm(axis)
+    helper = np.eye(3)[int(np.argmin(np.abs(axis)))]
+    first = np.cross(axis, helper)
+    first /= np.linalg.norm(first)
+    return np.stack([first, np.cross(axis, first), axis])
+
+
+def _upward(axis: NDArray[np.float64]) -> NDArray[np.float64]:
+    """The sign of ``axis`` that points up the file: +z, then +y, then +x break ties."""
+    for component in (2, 1, 0):
+        if abs(axis[component]) > 1e-12:
+            return axis if axis[component] > 0 else -axis
+    return axis
+
+
+def enclosed_profile(vertices: NDArray[np.floating], faces: NDArray[np.integer], *, n_slices: int = 100,
+                     axis: NDArray[np.floating] | None = None, resolution_mm: float = RESOLUTION_MM,
+                     awn_clip_mm2: float | None = AWN_CLIP_MM2) -> SectionProfile:
+    """Measure the enclosed cross-section profile of a mesh (see the module notes).
+
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        Vertex positions in mm.
+    faces : (m, 3) int
+        Triangles; closed organ surfaces and open sheets alike.
+    n_slices : int, default 100
+        Number of planes (the CT table used 100).
+    axis : (3,) float, optional
+        Spike axis pointing from base to tip; default: the first principal axis of the vertices,
+        pointing up the file's z (then y, then x).
+    resolution_mm : float, default :data:`RESOLUTION_MM`
+        Grid spacing of the area sampling; also the width below which a gap between curves
+        counts as closed, like a scan's voxel.
+    awn_clip_mm2 : float or None, default :data:`AWN_CLIP_MM2`
+        The awn rule's threshold; None measures the whole mesh.
+
+    Returns
+    -------
+    SectionProfile
+
+    Raises
+    ------
+    ValueError
+        Fewer than 3 slices, no triangles, non-finite coordinates, or a mesh without extent
+        along the axis.
+    """
+    points = np.asarray(vertices, dtype=np.float64)
+    faces = np.asarray(faces, dtype=np.int64)
+    if points.ndim != 2 or points.shape[1] != 3 or faces.ndim != 2 or faces.shape[1] != 3:
+        raise ValueError(f"expected (n, 3) vertices and (m, 3) faces, got {points.shape} and {faces.shape}")
+    if n_slices < 3:
+        raise ValueError(f"n_slices must be at least 3, got {n_slices}")
+    if len(faces) == 0:
+        raise ValueError("the mesh has no triangles")
+    if faces.min() < 0 or faces.max() >= len(points):
+        raise ValueError(f"face indices outside [0, {len(points)})")
+    mask = np.zeros(len(points), dtype=bool)
+    mask[faces.ravel()] = True
+    used = points[mask]
+    if not np.isfinite(used).all():
+        raise ValueError("the mesh has non-finite vertex coordinates")
+    direction = _upward(_principal_axis(used)) if axis is None else np.asarray(axis, dtype=np.float64)
+    if direction.shape != (3,) or not np.linalg.norm(direction) > 0:
+        raise ValueError(f"axis must be a non-zero (3,) vector, got {direction}")
+    aligned = (points - used.mean(axis=0)) @ _frame(direction).T
+    z = aligned[faces, 2]
+    base, top = float(z.min()), float(z.max())
+    if not top > base:
+        raise ValueError("the mesh has no extent along its axis")
+    planes = _planes(base, top, n_slices)
+    areas = _areas(aligned, faces, planes, resolution_mm)
+    clipped = False
+    if awn_clip_mm2 is not None:
+        u = (planes - planes[0]) / (planes[-1] - planes[0])
+        low = np.flatnonzero((u > 0.5) & (areas < awn_clip_mm2))
+        if low.size:
+            cut = planes[low[0]]
+            # the clipped mesh ends at the cut where a triangle reaches it, else at its highest vertex below
+            reaches = (z.min(axis=1) <= cut) & (z.max(axis=1) >= cut)
+            top = cut if reaches.any() else float(z[z <= cut].max())
+            planes = _planes(base, top, n_slices)
+            areas = _areas(aligned, faces, planes, resolution_mm)
+            clipped = True
+    return _profile(planes - base, areas, top - base, clipped)
+
+
+def _areas(aligned, faces, planes, resolution_mm) -> NDArray[np.float64]:
+    offsets, segments = section_segments(aligned, faces, planes)
+    return enclosed_areas(offsets, segments, resolution_mm)[0]
+
+
+def _profile(z: NDArray[np.float64], areas: NDArray[np.float64], length: float, clipped: bool) -> SectionProfile:
+    span = float(z[-1] - z[0])
+    u = (z - z[0]) / span
+    means = _bin_means(u, areas, N_BINS)
+    bin_max = float(means.max())
+    bins = means / bin_max if bin_max > 0 else np.zeros(N_BINS)
+    volume = float(np.sum(np.diff(z) * (areas[1:] + areas[:-1]) / 2.0)) / CT_VOLUME_RATIO
+    return SectionProfile(z_mm=z, u=u, area_mm2=areas, length_mm=float(length), slice_span_mm=span,
+                          max_section_mm2=float(areas.max()), bin_max_mm2=bin_max, peak_pos=_peak_position(means),
+                          bins=bins, volume_mm3=volume, clipped=clipped)
+
+
+def spike_mesh(vertices: NDArray[np.floating], faces: NDArray[np.integer], vertex_organ: NDArray[np.integer],
+               organ_type: NDArray[np.str_], present_row: NDArray[np.bool_] | None = None
+               ) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """The part of an ear a CT scan holds: florets, glumes and rachis, present organs only.
+
+    Parameters
+    ----------
+    vertices : (n, 3) float
+        One frame.
+    faces : (m, 3) int
+    vertex_organ : (n,) int
+    organ_type : (k,) str
+    present_row : (k,) bool, optional
+        Which organs exist at this frame (default: all).
+
+    Returns
+    -------
+    vertices : (n', 3) float64
+        The chosen organs' vertices.
+    faces : (m', 3) int64
+        Their triangles, indices into the returned vertices.
+    """
+    chosen = np.isin(np.asarray(organ_type), SPIKE_ORGANS)
+    if present_row is not None:
+        chosen &= np.asarray(present_row, dtype=bool)
+    keep = chosen[np.asarray(vertex_organ)]
+    faces = np.asarray(faces, dtype=np.int64)
+    renumber = np.cumsum(keep) - 1
+    kept = faces[keep[faces[:, 0]]]
+    return np.asarray(vertices, dtype=np.float64)[keep], renumber[kept]
+
+
+def spike_axis(vertices: NDArray[np.floating], faces: NDArray[np.integer], vertex_organ: NDArray[np.integer],
+               organ_type: NDArray[np.str_], present_row: NDArray[np.bool_] | None = None) -> NDArray[np.float64]:
+    """(3,) the spike's first principal axis, pointing from the base (where the rachis starts) to the tip.
+
+    The base is the peduncle's side of the spike; without a peduncle, the rachis's first vertex
+    (spica sweeps cylinders from their base); without either, up the file's z.
+    """
+    points, _ = spike_mesh(vertices, faces, vertex_organ, organ_type, present_row)
+    axis = _principal_axis(points)
+    vertices = np.asarray(vertices, dtype=np.float64)
+    organ_type = np.asarray(organ_type)
+    present = np.ones(len(organ_type), bool) if present_row is None else np.asarray(present_row, bool)
+    on = present[vertex_organ]
+    peduncle = (organ_type == "peduncle")[vertex_organ] & on
+    rachis = np.flatnonzero((organ_type == "rachis")[vertex_organ] & on)
+    if peduncle.any():
+        below = vertices[peduncle].mean(axis=0) - points.mean(axis=0)
+    elif rachis.size:
+        below = vertices[rachis[0]] - vertices[rachis].mean(axis=0)
+    else:
+        return _upward(axis)
+    return -axis if below @ axis > 0 else axis
+
+
+def profile_of_file(path: str | PathLike, *, frame: int | None = None, n_slices: int = 100,
+                    resolution_mm: float = RESOLUTION_MM) -> SectionProfile:
+    """The enclosed profile of an ``ear_frames.npz`` frame or of a surface mesh file.
+
+    Parameters
+    ----------
+    path : str or PathLike
+        An ``ear_frames.npz`` (florets, glumes and rachis of one frame are measured, base where the
+        rachis starts) or an STL, PLY or OBJ mesh in mm (all of it, base down its z).
+    frame : int, optional
+        Frame of an npz (default: the last; negative counts from the end). Not for mesh files.
+    n_slices, resolution_mm
+        As :func:`enclosed_profile`.
+
+    Returns
+    -------
+    SectionProfile
+
+    Raises
+    ------
+    InputError
+        Missing file, a file that is neither an npz nor a readable mesh, a frame out of range, or
+        a mesh that encloses no area (an open sheet alone); the message names the file.
+    """
+    path = Path(path)
+    if not path.is_file():
+        raise InputError("no such file (expected an ear_frames.npz or an STL, PLY or OBJ mesh)", path=path)
+    if path.suffix.lower() == ".npz" or zipfile.is_zipfile(path):
+        vertices, faces, axis = _npz_spike(path, frame)
+    else:
+        if frame is not None:
+            raise InputError("--frame applies to an ear_frames.npz, not to a mesh file", path=path,
+                             parameter="frame")
+        vertices, faces = _mesh_file(path)
+        axis = None
+    try:
+        profile = enclosed_profile(vertices, faces, n_slices=n_slices, axis=axis, resolution_mm=resolution_mm)
+    except ValueError as error:
+        raise InputError(f"cannot be measured: {error}", path=path) from None
+    if not profile.max_section_mm2 > 0:
+        raise InputError("encloses no area in any section (an open surface alone? the profile needs "
+                         "closed surfaces or sheets that close regions together)", path=path)
+    return profile
+
+
+def _npz_spike(path: Path, frame: int | None):
+    from spica.outputs.npz import read_ear_frames
+
+    run = read_ear_frames(path)
+    index = run.n_frames - 1 if frame is None else frame
+    if not -run.n_frames <= index < run.n_frames:
+        raise InputError(f"{frame} is out of range: the file has {run.n_frames} frames "
+                         f"(0 to {run.n_frames - 1}, or negative from the end)", path=path, parameter="frame")
+    index %= run.n_frames
+    arrays = (run.vertices[index], run.faces, run.vertex_organ, run.organ_type, run.present[index])
+    vertices, faces = spike_mesh(*arrays)
+    if len(faces) == 0:
+        raise InputError(f"no floret, glume or rachis present at frame {index}", path=path, parameter="frame")
+    return vertices, faces, spike_axis(*arrays)
+
+
+def _mesh_file(path: Path):
+    import trimesh
+
+    if path.suffix.lower() not in MESH_SUFFIXES:
+        raise InputError(f"expected an ear_frames.npz or a mesh file ({', '.join(MESH_SUFFIXES)}), "
+                         f"got '{path.suffix or path.name}'", path=path)
+    try:
+        mesh = trimesh.load(path, force="mesh", process=False)
+    except Exception as error:  # trimesh raises many kinds on malformed files
+        raise InputError(f"not a readable {path.suffix[1:].upper()} mesh ({type(error).__name__}: "
+                         f"{str(error).splitlines()[0] if str(error) else 'unreadable'})", path=path) from None
+    vertices = np.asarray(getattr(mesh, "vertices", np.zeros((0, 3))), dtype=np.float64)
+    faces = np.asarray(getattr(mesh, "faces", np.zeros((0, 3))), dtype=np.int64)
+    if len(faces) == 0 or vertices.ndim != 2 or faces.ndim != 2 or faces.shape[1] != 3:
+        raise InputError(f"not a triangle mesh: no triangles read from this {path.suffix[1:].upper()} file",
+                         path=path)
+    # one vertex per position (STL repeats them per triangle): the PCA weighs each point once
+    # and neighbouring triangles share their edges, as in the npz
+    unique, first, inverse = np.unique(vertices, axis=0, return_index=True, return_inverse=True)
+    order = np.argsort(first)  # keep the file's vertex order
+    rank = np.empty_like(order)
+    rank[order] = np.arange(len(order))
+    return unique[order], rank[inverse.reshape(-1)][faces]
+
+
+def format_profile_csv(profile: SectionProfile) -> str:
+    """The text of ``profile.csv``: ``slice,u,z_mm,area_mm2``, one row per slice, fixed decimals."""
+    buffer = io.StringIO()
+    buffer.write("slice,u,z_mm,area_mm2\n")
+    for k, u, z, area in profile.rows():
+        buffer.write(f"{k},{u:.6f},{z:.4f},{area:.4f}\n")
+    return buffer.getvalue()
+
+
+def write_profile_csv(profile: SectionProfile, path: str | PathLike) -> Path:
+    """Write :func:`format_profile_csv` to ``path`` atomically (a temporary file renamed into place)."""
+    path = Path(path)
+    temporary = path.with_name(f".{path.name}.tmp")
+    try:
+        temporary.write_bytes(format_profile_csv(profile).encode("utf-8"))
+        temporary.replace(path)
+    finally:
+        temporary.unlink(missing_ok=True)
+    return path
