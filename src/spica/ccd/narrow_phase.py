@@ -67,8 +67,64 @@ products stay finite (|coordinates| below about 1e100).
 Cost is bounded: at most ``MAX_EVALUATIONS`` interval evaluations a query; a query that
 reaches the budget is reported as a hit at the start of the interval being examined
 (still conservative). The sign-condition polynomials are only built for queries that
-survive the box and cubic tests. One numba kernel (``cache=True``, one signature) serves
-both the array API and mesh pairs.
+survive the box and cubic tests.
+
+Floating-point filter
+---------------------
+The outward-rounded interval arithmetic above costs about six floating-point operations and
+two branches per operation. The search is therefore driven by a *filter*: the same tests,
+on the same intervals, in the same order, evaluated in plain float64 with one a priori
+error bound per polynomial (a semi-static filter in the style of exact-predicate
+libraries). The interval tests run only on the rare intervals the filter cannot decide.
+
+*Coefficients.* Let V be the exact differences of the input coordinates (x0 - y0, x1 - y1);
+the computed ones are ``v = V (1 + delta)``, ``|delta| <= u = 2**-53``. Every coefficient is
+a sum of products of V's, computed by + - * in a fixed order; alongside, the same
+operations on absolute values with every - replaced by + give the *shadow* coefficient
+``S >= 0``. By the standard model ``fl(a op b) = (a op b)(1 + delta)`` (exact for the
+subnormal results of + and -), each monomial of a computed coefficient carries a product
+of at most D <= 24 factors ``(1 + delta)``, so ``|computed - exact| <= gamma_D S_exact`` and
+``S_exact <= S / (1 - gamma_D)`` with ``gamma_D = D u / (1 - D u)``. Products may underflow;
+each then errs by at most 2**-1075 absolutely, amplified by at most the later factors
+(coordinate differences <= 2**101, see below): together below ``ETA = 2**-900``.
+
+*Ranges.* The Taylor form of a polynomial q over [c - h, c + h] (c, h dyadic, c <= 1,
+h <= 1/2) is Lipschitz in the coefficients with constant <= 4 in the L1 norm: the value at
+c moves by <= sum |dq_i|, the slope term by <= (|dq_1| + 2 |dq_2| + 3 |dq_3|) h, the
+curvature and cubic terms by <= (|dq_2| + 3 |dq_3|) h**2 + |dq_3| h**3. Evaluating it in
+float64 (<= 16 roundings per path, all factors c, h <= 1, products by h, h**2, h**3 exact)
+errs by <= gamma_16 * 4 * sum |q_i|. With ``S_k = sum_i S_k,i`` of polynomial k,
+``E_k = 2**-44 S_k + ETA`` exceeds the sum of both, of the final subtraction's rounding
+and of the rounding of ``E_k`` itself (4 gamma_24 + 4 gamma_16 + u < 170 u < 2**-44 = 512 u).
+So the exact Taylor bounds of the exact polynomial lie within ``E_k`` of the computed ones.
+A polynomial whose shadow is exactly 0 is exactly 0 (no shadow product underflows when
+every nonzero |v| >= 2**-300, so a zero shadow means a zero factor in every monomial):
+its E is 0.
+
+*Decisions.* A test that rejects by at least E (``lo - E > threshold``) rejects the exact
+Taylor range, hence the exact polynomial: the interval is free. A test that fails to reject
+by at least E (``lo + E <= threshold``) cannot be passed by the exact Taylor bounds, nor by
+the interval enclosure, which contains them. Anything else is *doubtful*; an interval that
+survives with a doubtful test is decided by the interval tests (coefficients built on
+first need). With a thickness d > 0 the slack d |v| is bounded above and below in the same
+way (its own errors, then a relative margin 2**-48 for the last roundings).
+
+*Consequences.* (1) Every interval dropped is provably free: the filter-driven search is
+conservative exactly as the interval search is (0 false negatives, toi a lower bound of
+the first contact). (2) An interval survives the filter-driven search only if it survives
+the interval search; both visit intervals in the same depth-first order with the same
+depth and budget, so the filter-driven answer is never a hit where the interval search
+answers a miss, and its toi is never earlier: false hits cannot rise above the interval
+search's. (3) The filter applies when every coordinate difference is finite, at most
+2**101 and, when nonzero, at least 2**-300; otherwise the query runs the interval
+search alone. The sign conditions' second members are written without cancellation
+(``P - n_j`` becomes ``(wb x e2)_j``, see :func:`_f_conditions`): the same polynomials, so
+(2) holds, but exact zeros of degenerate inputs stay exact zeros.
+
+In practice the filter decides well over 90 % of the queries of the shared sets on its
+own. Kernels are compiled for explicit signatures (``cache=True``): batches below
+``PARALLEL_MIN`` queries run on one thread, which keeps the fixed cost of a call to the
+numba dispatch and a few array checks (microseconds).
 """
 
 from __future__ import annotations
@@ -89,9 +145,12 @@ MAX_EVALUATIONS = 2048
 _REL = 2.0**-50
 _TINY = 2.0**-1020
 
-_jit = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy")
-_jit_parallel = numba.njit(cache=True, nogil=True, fastmath=False, error_model="numpy", parallel=True)
 _inline = numba.njit(fastmath=False, error_model="numpy")
+
+
+def _jit_signature(signature, parallel=False):
+    """Kernels compiled for one explicit signature (compiled or loaded from the cache at import)."""
+    return numba.njit(signature, cache=True, nogil=True, fastmath=False, error_model="numpy", parallel=parallel)
 
 
 @_inline
@@ -357,6 +416,21 @@ def _maybe_conditions(coef, n_box, n_conditions, d, c, h, h2, h3):
 
 
 @_inline
+def _interval_node(coef, kind, n_box, n_conditions, ready, d, c, h, h2, h3):
+    """Interval tests on [c - h, c + h]: (False when the interval is proved free, ready)."""
+    maybe = _maybe_box_cubic(coef, n_box, d, c, h, h2, h3)
+    if maybe:
+        if not ready:
+            if kind == 0:
+                _conditions_vertex_face(coef)
+            else:
+                _conditions_edge_edge(coef)
+            ready = True
+        maybe = _maybe_conditions(coef, n_box, n_conditions, d, c, h, h2, h3)
+    return maybe, ready
+
+
+@_inline
 def _search(coef, kind, d, until):
     """Depth-first bisection of [0, 1], earliest half first; returns (toi or inf, evaluations).
 
@@ -380,15 +454,7 @@ def _search(coef, kind, d, until):
         if c - h >= until:
             return np.inf, evaluations
         evaluations += 1
-        maybe = _maybe_box_cubic(coef, n_box, d, c, h, h2, h3)
-        if maybe:
-            if not ready:
-                if kind == 0:
-                    _conditions_vertex_face(coef)
-                else:
-                    _conditions_edge_edge(coef)
-                ready = True
-            maybe = _maybe_conditions(coef, n_box, n_conditions, d, c, h, h2, h3)
+        maybe, ready = _interval_node(coef, kind, n_box, n_conditions, ready, d, c, h, h2, h3)
         if maybe:
             if level >= MAX_DEPTH or evaluations >= MAX_EVALUATIONS:
                 return c - h, evaluations
@@ -403,40 +469,359 @@ def _search(coef, kind, d, until):
         index += 1
 
 
+# ---------------------------------------------------------------------------------------
+# Floating-point filter: the same search on plain float64 polynomials with one a priori
+# error bound per polynomial (see "Floating-point filter" in the module docstring).
+# ---------------------------------------------------------------------------------------
+
+#: relative error constant K of the filter: |computed Taylor bound - exact one| <= K S_k + ETA
+_FILTER_K = 2.0**-44
+_FILTER_ETA = 2.0**-900
+#: coordinate differences the filter accepts: magnitudes up to 2**101, nonzero ones from
+#: 2**-300 (no underflow of the absolute-value shadow); otherwise the interval search alone
+_FILTER_RANGE = 2.0**101
+_FILTER_SMALLEST = 2.0**-300
+_SLACK_UP = 1.0 + 2.0**-48
+_SLACK_DOWN = 1.0 - 2.0**-48
+
+
 @_inline
-def _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, until):
-    """One query on mesh row i (4 vertex indices): (toi or inf, evaluations)."""
+def _f_error(s, k):
+    total = ((s[k, 0] + s[k, 1]) + s[k, 2]) + s[k, 3]
+    return _FILTER_K * total + _FILTER_ETA if total > 0.0 else 0.0  # a zero shadow: exactly zero
+
+
+@_inline
+def _f_linear(a, s, err, k, x0, y0, x1, y1, j):
+    """Poly k := component j of (x - y)(t); returns the end-point magnitude test (see _FILTER_RANGE)."""
+    v0 = x0[j] - y0[j]
+    v1 = x1[j] - y1[j]
+    a[k, 0] = v0
+    a[k, 1] = v1 - v0
+    a[k, 2] = 0.0
+    a[k, 3] = 0.0
+    s[k, 0] = abs(v0)
+    s[k, 1] = abs(v1) + abs(v0)
+    s[k, 2] = 0.0
+    s[k, 3] = 0.0
+    err[k] = _f_error(s, k)
+    m0 = abs(v0)
+    m1 = abs(v1)
+    return (m0 <= _FILTER_RANGE and m1 <= _FILTER_RANGE and (m0 == 0.0 or m0 >= _FILTER_SMALLEST)
+            and (m1 == 0.0 or m1 >= _FILTER_SMALLEST))  # False also for NaN
+
+
+@_inline
+def _f_cross(a, s, err, out, x, y, extra, extra_sign):
+    """Polys out..out+2 := (x) x (y) + extra_sign * (extra), with the absolute-value shadow in s."""
+    for j in range(3):
+        k = (j + 1) % 3
+        m = (j + 2) % 3
+        o = out + j
+        for i in range(4):
+            a[o, i] = 0.0
+            s[o, i] = 0.0
+        for p in range(2):
+            for q in range(2):
+                a[o, p + q] += a[x + k, p] * a[y + m, q] - a[x + m, p] * a[y + k, q]
+                s[o, p + q] += s[x + k, p] * s[y + m, q] + s[x + m, p] * s[y + k, q]
+        if extra >= 0:
+            for i in range(3):
+                a[o, i] += extra_sign * a[extra + j, i]
+                s[o, i] += s[extra + j, i]
+        err[o] = _f_error(s, o)
+
+
+@_inline
+def _f_dot(a, s, err, out, n, w):
+    """Poly out := (degree-2 vector n) . (degree-1 vector w)."""
+    for i in range(4):
+        a[out, i] = 0.0
+        s[out, i] = 0.0
+    for j in range(3):
+        for p in range(3):
+            for q in range(2):
+                a[out, p + q] += a[n + j, p] * a[w + j, q]
+                s[out, p + q] += s[n + j, p] * s[w + j, q]
+    err[out] = _f_error(s, out)
+
+
+@_inline
+def _f_setup_vertex_face(a, s, err, p0, a0, b0, c0, p1, a1, b1, c1):
+    usable = True
+    for j in range(3):
+        usable &= _f_linear(a, s, err, 0 + j, p0, a0, p1, a1, j)
+        usable &= _f_linear(a, s, err, 3 + j, p0, b0, p1, b1, j)
+        usable &= _f_linear(a, s, err, 6 + j, p0, c0, p1, c1, j)
+        usable &= _f_linear(a, s, err, 9 + j, c0, a0, c1, a1, j)
+        usable &= _f_linear(a, s, err, 12 + j, b0, a0, b1, a1, j)
+        usable &= _f_linear(a, s, err, 15 + j, c0, b0, c1, b1, j)
+    _f_cross(a, s, err, _NORMAL, 12, 9, -1, 1.0)
+    _f_dot(a, s, err, _CUBIC, _NORMAL, 0)
+    return usable
+
+
+@_inline
+def _f_setup_edge_edge(a, s, err, a0_t0, a1_t0, b0_t0, b1_t0, a0_t1, a1_t1, b0_t1, b1_t1):
+    usable = True
+    for j in range(3):
+        usable &= _f_linear(a, s, err, 0 + j, b0_t0, a0_t0, b0_t1, a0_t1, j)
+        usable &= _f_linear(a, s, err, 3 + j, b1_t0, a0_t0, b1_t1, a0_t1, j)
+        usable &= _f_linear(a, s, err, 6 + j, b0_t0, a1_t0, b0_t1, a1_t1, j)
+        usable &= _f_linear(a, s, err, 9 + j, b1_t0, a1_t0, b1_t1, a1_t1, j)
+        usable &= _f_linear(a, s, err, 12 + j, a1_t0, a0_t0, a1_t1, a0_t1, j)
+        usable &= _f_linear(a, s, err, 15 + j, b1_t0, b0_t0, b1_t1, b0_t1, j)
+    _f_cross(a, s, err, _NORMAL, 12, 15, -1, 1.0)
+    _f_dot(a, s, err, _CUBIC, _NORMAL, 0)
+    return usable
+
+
+@_inline
+def _f_conditions(a, s, err, kind):
+    """The sign-condition pairs (P, Q) as plain cross products of the linear polys.
+
+    Same polynomials as the interval search's ``P -+ n``, written without the cancellation:
+    vertex-face ``w x e2 - n = wb x e2``, ``w x e1 + n = wc x e1``, ``wb x e3 + n = w x e3``
+    (n = e1 x e2 = e1 x e3); edge-edge ``A x w0 + m = A x w1``, ``B x w0 + m = B x w2``.
+    """
+    if kind == 0:
+        _f_cross(a, s, err, _CONDITIONS + 0, 0, 9, -1, 1.0)
+        _f_cross(a, s, err, _CONDITIONS + 3, 3, 9, -1, 1.0)
+        _f_cross(a, s, err, _CONDITIONS + 6, 0, 12, -1, 1.0)
+        _f_cross(a, s, err, _CONDITIONS + 9, 6, 12, -1, 1.0)
+        _f_cross(a, s, err, _CONDITIONS + 12, 3, 15, -1, 1.0)
+        _f_cross(a, s, err, _CONDITIONS + 15, 0, 15, -1, 1.0)
+    else:
+        _f_cross(a, s, err, _CONDITIONS + 0, 12, 0, -1, 1.0)
+        _f_cross(a, s, err, _CONDITIONS + 3, 12, 3, -1, 1.0)
+        _f_cross(a, s, err, _CONDITIONS + 6, 15, 0, -1, 1.0)
+        _f_cross(a, s, err, _CONDITIONS + 9, 15, 6, -1, 1.0)
+
+
+@_inline
+def _f_range(a, k, degree, c, h, h2, h3):
+    """Taylor form of poly k over [c - h, c + h] in plain float64 (error: see _f_error)."""
+    q0 = a[k, 0]
+    q1 = a[k, 1]
+    if degree == 1:
+        v = q1 * c + q0
+        r = abs(q1) * h
+        return v - r, v + r
+    q2 = a[k, 2]
+    if degree == 2:
+        t = q2 * c
+        v = (t + q1) * c + q0
+        r = abs((t + t) + q1) * h
+        cu = q2 * h2
+        return (v - r) + min(0.0, cu), (v + r) + max(0.0, cu)
+    q3 = a[k, 3]
+    t3 = q3 * c
+    curvature = (t3 + t3 + t3) + q2
+    slope = (curvature + q2) * c + q1
+    v = ((t3 + q2) * c + q1) * c + q0
+    r = abs(slope) * h + abs(q3) * h3
+    cu = curvature * h2
+    return (v - r) + min(0.0, cu), (v + r) + max(0.0, cu)
+
+
+@_inline
+def _f_slack(a, err, first, degree, d, c, h, h2, h3):
+    """Bounds (upper, lower) of the interval search's slack d * |v| (L1 norm) on the interval."""
+    if d == 0.0:
+        return 0.0, 0.0
+    upper = 0.0
+    lower = 0.0
+    for j in range(3):
+        lo, hi = _f_range(a, first + j, degree, c, h, h2, h3)
+        e = err[first + j]
+        m = max(abs(lo), abs(hi))
+        upper += m + e
+        lower += max(0.0, m - e)
+    return d * upper * _SLACK_UP, d * lower * _SLACK_DOWN
+
+
+@_inline
+def _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3):
+    """One interval: returns (state, ready); state 0 = proved free, 1 = survives, 2 = survives
+    but some test came within its error bound of rejecting (the interval search might reject)."""
+    doubtful = False
+    for j in range(3):
+        above = True
+        above_maybe = True
+        below = True
+        below_maybe = True
+        for q in range(n_box):
+            k = 3 * q + j
+            lo, hi = _f_range(a, k, 1, c, h, h2, h3)
+            e = err[k]
+            if not lo - e > d:
+                above = False
+            if not lo + e > d:
+                above_maybe = False
+            if not hi + e < -d:
+                below = False
+            if not hi - e < -d:
+                below_maybe = False
+            if not (above_maybe or below_maybe):
+                break
+        if above or below:
+            return 0, ready
+        doubtful = doubtful or above_maybe or below_maybe
+    upper, lower = _f_slack(a, err, _NORMAL, 2, d, c, h, h2, h3)
+    lo, hi = _f_range(a, _CUBIC, 3, c, h, h2, h3)
+    e = err[_CUBIC]
+    if lo - e > upper or hi + e < -upper:
+        return 0, ready
+    doubtful = doubtful or lo + e > lower or hi - e < -lower
+    if not ready:
+        _f_conditions(a, s, err, kind)
+        ready = True
+    for i in range(n_conditions):
+        upper, lower = _f_slack(a, err, 3 * n_box + 3 * i, 1, d, c, h, h2, h3)
+        base = _CONDITIONS + 6 * i
+        for j in range(3):
+            lo, hi = _f_range(a, base + j, 2, c, h, h2, h3)
+            e = err[base + j]
+            if lo + e > lower or hi - e < -lower:
+                lo_q, hi_q = _f_range(a, base + 3 + j, 2, c, h, h2, h3)
+                e_q = err[base + 3 + j]
+                if (lo - e > upper and lo_q - e_q > upper) or (hi + e < -upper and hi_q + e_q < -upper):
+                    return 0, ready
+                if (lo + e > lower and lo_q + e_q > lower) or (hi - e < -lower and hi_q - e_q < -lower):
+                    doubtful = True
+    return (2 if doubtful else 1), ready
+
+
+@_inline
+def _f_search(a, s, err, coef, kind, d, until, refine, p0, q0, r0, s0, p1, q1, r1, s1):
+    """The search of :func:`_search` driven by the filter: (toi or inf, filter evaluations,
+    interval evaluations).
+
+    An interval the filter proves free is dropped; one it keeps for sure is kept; a doubtful
+    one (a test within its error bound of rejecting) is decided by the interval tests, whose
+    coefficients are set up on first need from the end points p0 ... s1 (or kept, when
+    ``refine`` is False: the filter alone, for tests).
+    """
+    n_box = 3 if kind == 0 else 4
+    n_conditions = 3 if kind == 0 else 2
+    ready = False
+    interval_setup = False
+    interval_ready = False
+    level = 0
+    index = 0
+    evaluations = 0
+    interval_evaluations = 0
+    while True:
+        h = 2.0 ** (-level - 1)
+        c = (2 * index + 1) * h
+        h2 = h * h
+        h3 = h2 * h
+        if c - h >= until:
+            return np.inf, evaluations, interval_evaluations
+        evaluations += 1
+        state, ready = _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3)
+        if state == 2 and refine:
+            if not interval_setup:
+                if kind == 0:
+                    _setup_vertex_face(coef, p0, q0, r0, s0, p1, q1, r1, s1)
+                else:
+                    _setup_edge_edge(coef, p0, q0, r0, s0, p1, q1, r1, s1)
+                interval_setup = True
+            interval_evaluations += 1
+            maybe, interval_ready = _interval_node(coef, kind, n_box, n_conditions, interval_ready, d, c, h, h2, h3)
+            if not maybe:
+                state = 0
+        if state:
+            if level >= MAX_DEPTH or evaluations >= MAX_EVALUATIONS:
+                return c - h, evaluations, interval_evaluations
+            level += 1
+            index *= 2
+            continue
+        while index & 1:
+            index >>= 1
+            level -= 1
+        if level == 0:
+            return np.inf, evaluations, interval_evaluations
+        index += 1
+
+
+@_inline
+def _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, until, mode):
+    """One query on mesh row i (4 vertex indices): (toi or inf, filter and interval evaluations).
+
+    ``mode`` 0: the filter-driven search, or the interval search alone where the filter's
+    range condition fails (coordinate differences beyond 2**101, or not finite); 1: the
+    filter alone (doubtful intervals kept; for tests); 2: the interval search alone.
+    """
     i0 = pairs[i, 0]
     i1 = pairs[i, 1]
     i2 = pairs[i, 2]
     i3 = pairs[i, 3]
+    p0, q0, r0, s0 = vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3]
+    p1, q1, r1, s1 = vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3]
     if kind == 0:
-        _setup_vertex_face(coef, vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3],
-                           vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3])
+        usable = _f_setup_vertex_face(a, s, err, p0, q0, r0, s0, p1, q1, r1, s1)
     else:
-        _setup_edge_edge(coef, vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3],
-                         vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3])
-    return _search(coef, kind, d, until)
+        usable = _f_setup_edge_edge(a, s, err, p0, q0, r0, s0, p1, q1, r1, s1)
+    if usable and mode != 2:
+        return _f_search(a, s, err, coef, kind, d, until, mode == 0, p0, q0, r0, s0, p1, q1, r1, s1)
+    if kind == 0:
+        _setup_vertex_face(coef, p0, q0, r0, s0, p1, q1, r1, s1)
+    else:
+        _setup_edge_edge(coef, p0, q0, r0, s0, p1, q1, r1, s1)
+    toi, evaluations = _search(coef, kind, d, until)
+    return toi, 0, evaluations
 
 
 _BLOCK = 64  # queries per parallel task
+#: batches below this many queries run on one thread (a parallel launch costs more than it saves)
+PARALLEL_MIN = 4096
+
+_PAIRS_SIGNATURE = ("void(int64, float64[:, ::1], float64[:, ::1], int64[:, ::1], float64, float64[::1], int64[:, ::1], "
+                    "int64)")
+_EARLIEST_SIGNATURE = ("void(float64[:, ::1], float64[:, ::1], int64[:, ::1], int64[::1], int64[::1], float64, "
+                       "float64[::1])")
 
 
-@_jit_parallel
-def _pairs_kernel(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations):
-    """Run queries on mesh pairs: rows of 4 vertex indices (p, a, b, c) or (a0, a1, b0, b1).
+@_inline
+def _pairs_range(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, start, stop, mode):
+    coef = np.empty((_SLOTS, 4, 2))
+    a = np.empty((_SLOTS, 4))
+    s = np.empty((_SLOTS, 4))
+    err = np.empty(_SLOTS)
+    for i in range(start, stop):
+        toi[i], evaluations[i, 0], evaluations[i, 1] = _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, a,
+                                                              s, err, np.inf, mode)
 
-    Blocks of queries run in parallel; each query's answer is independent of the others.
-    """
+
+@_jit_signature(_PAIRS_SIGNATURE)
+def _pairs_serial(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, mode):
+    """Run queries on mesh pairs: rows of 4 vertex indices (p, a, b, c) or (a0, a1, b0, b1)."""
+    _pairs_range(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, 0, pairs.shape[0], mode)
+
+
+@_jit_signature(_PAIRS_SIGNATURE, parallel=True)
+def _pairs_parallel(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, mode):
+    """:func:`_pairs_serial` with blocks of queries in parallel (answers are independent)."""
     n = pairs.shape[0]
     for block in numba.prange((n + _BLOCK - 1) // _BLOCK):
-        coef = np.empty((_SLOTS, 4, 2))
-        for i in range(block * _BLOCK, min(n, (block + 1) * _BLOCK)):
-            toi[i], evaluations[i] = _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, np.inf)
+        _pairs_range(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, block * _BLOCK,
+                     min(n, (block + 1) * _BLOCK), mode)
 
 
-@_jit_parallel
-def _earliest_kernel(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest):
+@_inline
+def _earliest_segment(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest, segment, coef, a, s, err):
+    best = np.inf
+    for i in range(starts[segment], starts[segment + 1]):
+        if best <= 0.0:
+            break
+        toi, _, _ = _query(kinds[i], vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, best, 0)
+        best = min(best, toi)
+    earliest[segment] = best
+
+
+@_jit_signature(_EARLIEST_SIGNATURE, parallel=True)
+def _earliest_parallel(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest):
     """Earliest toi of each segment ``starts[s]:starts[s + 1]`` of the rows (kinds 0 vf, 1 ee).
 
     Equal to the minimum of the full per-row answers: each search stops once it can only
@@ -445,27 +830,47 @@ def _earliest_kernel(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest
     """
     for segment in numba.prange(starts.shape[0] - 1):
         coef = np.empty((_SLOTS, 4, 2))
-        best = np.inf
-        for i in range(starts[segment], starts[segment + 1]):
-            if best <= 0.0:
-                break
-            toi, _ = _query(kinds[i], vertices_t0, vertices_t1, pairs, i, d, coef, best)
-            best = min(best, toi)
-        earliest[segment] = best
+        a = np.empty((_SLOTS, 4))
+        s = np.empty((_SLOTS, 4))
+        err = np.empty(_SLOTS)
+        _earliest_segment(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest, segment, coef, a, s, err)
 
 
-def _stack_points(arguments, names):
+@_jit_signature(_EARLIEST_SIGNATURE)
+def _earliest_serial(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest):
+    """:func:`_earliest_parallel` on one thread."""
+    coef = np.empty((_SLOTS, 4, 2))
+    a = np.empty((_SLOTS, 4))
+    s = np.empty((_SLOTS, 4))
+    err = np.empty(_SLOTS)
+    for segment in range(starts.shape[0] - 1):
+        _earliest_segment(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest, segment, coef, a, s, err)
+
+
+MODES = {"filter": 0, "filter only": 1, "interval only": 2}
+
+
+def _run_pairs(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, mode=0):
+    kernel = _pairs_parallel if len(pairs) >= PARALLEL_MIN and numba.get_num_threads() > 1 else _pairs_serial
+    kernel(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, mode)
+
+
+def _gather(arguments, names):
+    """The 8 query arguments as two (4 N, 3) vertex arrays (t0, t1): query i is rows 4 i .. 4 i + 3."""
     arrays = [np.asarray(a, dtype=np.float64) for a in arguments]
     shape = arrays[0].shape
     for name, array in zip(names, arrays):
         if array.shape != shape or array.ndim not in (1, 2) or array.shape[-1] != 3:
             raise InputError(f"expected (N, 3) or (3,) float64 like {names[0]} "
                              f"with shape {shape}, got shape {array.shape}", parameter=name)
-    points = np.ascontiguousarray(np.stack([a.reshape(-1, 3) for a in arrays]))
-    if not np.isfinite(points).all():
-        bad = names[int(np.nonzero(~np.isfinite(points).reshape(8, -1).all(axis=1))[0][0])]
+    n = 1 if len(shape) == 1 else shape[0]
+    vertices = np.empty((2, n, 4, 3))
+    for k, array in enumerate(arrays):
+        vertices[k // 4, :, k % 4] = array
+    if not np.isfinite(vertices).all():
+        bad = next(name for name, array in zip(names, arrays) if not np.isfinite(array).all())
         raise InputError("coordinates must be finite", parameter=bad)
-    return points
+    return vertices[0].reshape(4 * n, 3), vertices[1].reshape(4 * n, 3)
 
 
 def _check_distance(min_distance):
@@ -478,12 +883,16 @@ def _check_distance(min_distance):
 
 def _run(kind, arguments, names, min_distance):
     d = _check_distance(min_distance)
-    points = _stack_points(arguments, names)
-    toi, _ = query_points("vf" if kind == 0 else "ee", points, d)
+    vertices_t0, vertices_t1 = _gather(arguments, names)
+    n = len(vertices_t0) // 4
+    toi = np.empty(n)
+    _run_pairs(kind, vertices_t0, vertices_t1, np.arange(4 * n, dtype=np.int64).reshape(n, 4), d, toi,
+               np.empty((n, 2), dtype=np.int64))
     return np.isfinite(toi), toi
 
 
-def query_points(kind: str, points: np.ndarray, min_distance: float = 0.0) -> tuple[np.ndarray, np.ndarray]:
+def query_points(kind: str, points: np.ndarray, min_distance: float = 0.0,
+                 method: str = "filter") -> tuple[np.ndarray, np.ndarray]:
     """Narrow phase on stacked, already validated queries.
 
     Parameters
@@ -492,25 +901,30 @@ def query_points(kind: str, points: np.ndarray, min_distance: float = 0.0) -> tu
     points : (8, N, 3) float64
         The 8 arguments of :func:`vertex_face_ccd` or :func:`edge_edge_ccd`, stacked.
     min_distance : float
+    method : {"filter", "filter only", "interval only"}
+        ``"filter"`` (the narrow phase); ``"filter only"`` keeps the intervals the filter
+        cannot decide instead of asking the interval tests (conservative, for tests);
+        ``"interval only"`` is the interval search without the filter (the slower method
+        the filter refines; for tests and benchmarks).
 
     Returns
     -------
     toi : (N,) float64
         Conservative earliest contact time, inf where there is none.
-    evaluations : (N,) int64
-        Interval evaluations spent on each query (a cost measure for benchmarks).
+    evaluations : (N, 2) int64
+        Interval evaluations spent on each query by the filter and by the interval search
+        (0 where the filter settled the query): a cost measure for benchmarks.
     """
     points = np.asarray(points, dtype=np.float64)
     n = points.shape[1]
-    # one compiled kernel serves both entry points: queries become a 4n-vertex "mesh"
-    vertices_t0 = np.ascontiguousarray(points[:4].transpose(1, 0, 2).reshape(4 * n, 3))
-    vertices_t1 = np.ascontiguousarray(points[4:].transpose(1, 0, 2).reshape(4 * n, 3))
-    rows = np.arange(4 * n, dtype=np.int64).reshape(n, 4)
+    # the queries become a 4n-vertex "mesh" for the one kernel family
+    vertices = np.ascontiguousarray(points.reshape(2, 4, n, 3).transpose(0, 2, 1, 3)).reshape(2, 4 * n, 3)
     toi = np.empty(n)
-    evaluations = np.empty(n, dtype=np.int64)
+    evaluations = np.zeros((n, 2), dtype=np.int64)
     if n:
-        _pairs_kernel(0 if kind == "vf" else 1, vertices_t0, vertices_t1, rows, float(min_distance), toi,
-                      evaluations)
+        _run_pairs(0 if kind == "vf" else 1, vertices[0], vertices[1],
+                   np.arange(4 * n, dtype=np.int64).reshape(n, 4), float(min_distance), toi, evaluations,
+                   MODES[method])
     return toi, evaluations
 
 
@@ -579,10 +993,11 @@ def pairs_ccd(kind: str, vertices_t0, vertices_t1, pairs, min_distance=0.0) -> n
         Conservative earliest contact time, inf where there is none.
     """
     toi = np.empty(len(pairs))
-    evaluations = np.empty(len(pairs), dtype=np.int64)
+    evaluations = np.empty((len(pairs), 2), dtype=np.int64)
     if len(pairs):
-        _pairs_kernel(0 if kind == "vf" else 1, vertices_t0, vertices_t1,
-                      np.ascontiguousarray(pairs, dtype=np.int64), float(min_distance), toi, evaluations)
+        _run_pairs(0 if kind == "vf" else 1, np.ascontiguousarray(vertices_t0, dtype=np.float64),
+                   np.ascontiguousarray(vertices_t1, dtype=np.float64), np.ascontiguousarray(pairs, dtype=np.int64),
+                   float(min_distance), toi, evaluations)
     return toi
 
 
@@ -607,13 +1022,17 @@ def segments_earliest_toi(vertices_t0, vertices_t1, rows, kinds, starts, min_dis
     (S,) float64
     """
     earliest = np.empty(len(starts) - 1)
-    if len(earliest):
+    arguments = (np.ascontiguousarray(vertices_t0, dtype=np.float64),
+                 np.ascontiguousarray(vertices_t1, dtype=np.float64), np.ascontiguousarray(rows, dtype=np.int64),
+                 np.ascontiguousarray(kinds, dtype=np.int64), np.ascontiguousarray(starts, dtype=np.int64),
+                 float(min_distance), earliest)
+    if len(rows) < PARALLEL_MIN or len(earliest) < 2 or numba.get_num_threads() < 2:
+        _earliest_serial(*arguments)
+    elif len(earliest):
         # segments differ widely in cost: hand them out one at a time
         previous = numba.set_parallel_chunksize(1)
         try:
-            _earliest_kernel(vertices_t0, vertices_t1, np.ascontiguousarray(rows, dtype=np.int64),
-                             np.ascontiguousarray(kinds, dtype=np.int64),
-                             np.ascontiguousarray(starts, dtype=np.int64), float(min_distance), earliest)
+            _earliest_parallel(*arguments)
         finally:
             numba.set_parallel_chunksize(previous)
     return earliest
