@@ -293,6 +293,29 @@ def test_enclosed_area_matches_exact_union_oracle(shapes):
     assert area[0] == pytest.approx(exact, abs=0.02 * perimeter * 0.5)
 
 
+@st.composite
+def lattice_polygons(draw):
+    """Simple polygons with whole-number corners: edges through grid centres, 45 degree runs, ..."""
+    n = draw(st.integers(3, 10))
+    corners = draw(st.lists(st.tuples(st.integers(-6, 6), st.integers(-6, 6)), min_size=n, max_size=n, unique=True))
+    points = np.array(corners, float)
+    centre = points.mean(axis=0) + 1e-3  # star-shaped about an off-lattice point: a simple polygon
+    order = np.argsort(np.arctan2(points[:, 1] - centre[1], points[:, 0] - centre[0]))
+    return points[order]
+
+
+@settings(max_examples=60)
+@given(lattice_polygons(), st.sampled_from([0.25, 0.5, 0.125]))
+def test_no_leak_through_curves_on_grid_lines(polygon, h):
+    """Degenerate on purpose: corners and edges meet the grid's lines and centres exactly."""
+    exact = shapely.Polygon(polygon)
+    if not exact.is_valid or exact.area < 1.0:
+        return
+    segments = np.c_[polygon, np.roll(polygon, -1, axis=0)]
+    area, _ = enclosed_areas(np.array([0, len(segments)]), segments, h)
+    assert area[0] == pytest.approx(exact.area, abs=exact.length * h)
+
+
 COARSE = {"n_slices": 20, "resolution_mm": 0.1}  # the properties hold at any setting; keep the tests quick
 
 
@@ -472,3 +495,58 @@ def test_cli_frame_out_of_range(tmp_path, capsys):
     assert "frame" in err and "3 frames" in err
     with pytest.raises(InputError, match="out of range"):
         profile_of_file(tmp_path / "ear_frames.npz", frame=-4)
+
+
+# --- per-frame measures of traits.csv ----------------------------------------------------------------
+
+def _box_ear_run(nod_degrees: float) -> EarRun:
+    """A box-shaped spike 10 wide (x) and 6 thick (y) round a rachis, on a peduncle, nodding about x."""
+    organs = [("floret", box((-5.0, -3.0, 0.0), (5.0, 3.0, 40.0))), ("rachis", cylinder(0.8, 40.0, sides=32)),
+              ("peduncle", shifted(cylinder(1.0, 20.0, sides=32), (0, 0, -20.0))),
+              ("awn", shifted(cylinder(0.2, 30.0, sides=16), (0, 0, 40.0)))]
+    vertices, faces = merged(*(mesh for _, mesh in organs))
+    k = len(organs)
+    frames = []
+    for degrees in (0.0, nod_degrees):
+        turn = _rotation((np.radians(degrees), 0.0, 0.0))
+        frames.append(vertices @ turn.T)
+    return EarRun(vertices=np.stack(frames), faces=faces,
+                  vertex_organ=np.repeat(np.arange(k), [len(mesh[0]) for _, mesh in organs]),
+                  organ_type=np.array([t for t, _ in organs]), organ_name=np.array([f"{t}.{i}" for i, (t, _) in
+                                                                                   enumerate(organs)]),
+                  organ_parent=np.full(k, -1), thermal_time=np.array([0.0, 1.0]), zadoks=np.array([55.0, 92.0]),
+                  present=np.ones((2, k), bool), organ_colour=np.full((2, k, 3), 0.5, np.float32))
+
+
+def test_spike_measures_width_thickness_section_volume():
+    from spica.measure.profile import FRAME_RESOLUTION_MM, FRAME_SLICES, ear_profile, spike_measures
+
+    run = _box_ear_run(nod_degrees=70.0)
+    arrays = (run.faces, run.vertex_organ, run.organ_type)
+    fine = spike_measures(run.vertices, *arrays, run.present, n_slices=100, resolution_mm=0.05)
+    # measured in the ear's own frame: the nod changes nothing
+    np.testing.assert_allclose(fine["spike_width_mm"], 10.0, rtol=1e-6)
+    np.testing.assert_allclose(fine["spike_thickness_mm"], 6.0, rtol=1e-6)
+    np.testing.assert_allclose(fine["max_section_mm2"], 60.0, rtol=0.01)
+    np.testing.assert_allclose(fine["spike_volume_mm3"], 60.0 * 0.98 * 40.0 / CT_VOLUME_RATIO, rtol=0.02)
+    # the fine setting is exactly ear_profile (profile.csv, spica profile)
+    for t in range(2):
+        profile = ear_profile(run.vertices[t], *arrays, run.present[t])
+        assert fine["max_section_mm2"][t] == profile.max_section_mm2
+        assert fine["spike_volume_mm3"][t] == profile.volume_mm3
+    coarse = spike_measures(run.vertices, *arrays, run.present)
+    assert (FRAME_SLICES, FRAME_RESOLUTION_MM) == (25, 0.2)
+    np.testing.assert_allclose(coarse["max_section_mm2"], fine["max_section_mm2"], rtol=0.01)
+    np.testing.assert_allclose(coarse["spike_volume_mm3"], fine["spike_volume_mm3"], rtol=0.01)
+
+
+def test_spike_measures_without_spike_organs_are_empty():
+    from spica.measure.profile import MEASURE_COLUMNS, spike_measures
+
+    run = _box_ear_run(nod_degrees=0.0)
+    present = run.present.copy()
+    present[0, :2] = False  # no floret, no rachis at frame 0
+    columns = spike_measures(run.vertices, run.faces, run.vertex_organ, run.organ_type, present)
+    assert set(columns) == set(MEASURE_COLUMNS)
+    assert all(np.isnan(columns[name][0]) for name in MEASURE_COLUMNS)
+    assert all(np.isfinite(columns[name][1]) for name in MEASURE_COLUMNS)

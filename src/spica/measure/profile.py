@@ -39,7 +39,8 @@ from numpy.typing import NDArray
 from spica.errors import InputError
 from spica.measure.sections import enclosed_areas, section_segments
 
-__all__ = ["SectionProfile", "enclosed_profile", "spike_mesh", "spike_axis", "profile_of_file",
+__all__ = ["SectionProfile", "enclosed_profile", "spike_mesh", "spike_axis", "ear_profile", "spike_measures",
+           "profile_of_file", "FRAME_SLICES", "FRAME_RESOLUTION_MM", "MEASURE_COLUMNS",
            "format_profile_csv", "write_profile_csv", "SPIKE_ORGANS", "CT_VOLUME_RATIO", "N_BINS",
            "AWN_CLIP_MM2", "RESOLUTION_MM", "MESH_SUFFIXES"]
 
@@ -55,7 +56,13 @@ AWN_CLIP_MM2 = 4.0
 RESOLUTION_MM = 0.05
 #: mesh files read with trimesh
 MESH_SUFFIXES = (".stl", ".ply", ".obj")
+#: the per-frame setting of traits.csv (:func:`spike_measures`): fewer planes, a coarser grid
+FRAME_SLICES = 25
+FRAME_RESOLUTION_MM = 0.2
+#: columns :func:`spike_measures` adds to traits.csv
+MEASURE_COLUMNS = ("spike_width_mm", "spike_thickness_mm", "max_section_mm2", "spike_volume_mm3")
 _EDGE = 0.01  # planes start 1 % of the extent inside each end
+_FILE_X = np.array([1.0, 0.0, 0.0])  # the section's first axis: the file's x, made perpendicular to the axis
 
 
 @dataclass(frozen=True, eq=False)
@@ -148,12 +155,17 @@ def _principal_axis(points: NDArray[np.float64]) -> NDArray[np.float64]:
     return vectors[:, -1]
 
 
-def _frame(axis: NDArray[np.float64]) -> NDArray[np.float64]:
-    """(3, 3) rotation whose rows are two unit vectors perpendicular to ``axis`` and ``axis``."""
+def _frame(axis: NDArray[np.float64], across: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+    """(3, 3) rotation whose rows are x', y', z' = axis: x' is ``across`` made perpendicular to the axis
+    (default: any perpendicular), y' = z' x x'."""
     axis = axis / np.linalg.norm(axis)
-    helper = np.eye(3)[int(np.argmin(np.abs(axis)))]
-    first = np.cross(axis, helper)
-    first /= np.linalg.norm(first)
+    first = None
+    if across is not None:
+        first = across - (across @ axis) * axis
+        first = first / np.linalg.norm(first) if np.linalg.norm(first) > 1e-9 else None
+    if first is None:
+        first = np.cross(axis, np.eye(3)[int(np.argmin(np.abs(axis)))])
+        first /= np.linalg.norm(first)
     return np.stack([first, np.cross(axis, first), axis])
 
 
@@ -215,31 +227,38 @@ def enclosed_profile(vertices: NDArray[np.floating], faces: NDArray[np.integer],
     direction = _upward(_principal_axis(used)) if axis is None else np.asarray(axis, dtype=np.float64)
     if direction.shape != (3,) or not np.linalg.norm(direction) > 0:
         raise ValueError(f"axis must be a non-zero (3,) vector, got {direction}")
-    aligned = (points - used.mean(axis=0)) @ _frame(direction).T
-    z = aligned[faces, 2]
+    renumber = np.cumsum(mask) - 1
+    aligned = (used - used.mean(axis=0)) @ _frame(direction, _FILE_X).T
+    return _aligned_profile(aligned, renumber[faces], n_slices, resolution_mm, awn_clip_mm2)
+
+
+def _aligned_profile(aligned: NDArray[np.float64], faces: NDArray[np.int64], n_slices: int, resolution_mm: float,
+                     awn_clip_mm2: float | None) -> SectionProfile:
+    """Steps 2 to 4 on a mesh turned so that its axis is z, base down; every vertex used by a face."""
+    z = aligned[:, 2]
     base, top = float(z.min()), float(z.max())
     if not top > base:
         raise ValueError("the mesh has no extent along its axis")
     planes = _planes(base, top, n_slices)
-    areas = _areas(aligned, faces, planes, resolution_mm)
+    areas, crossed = _areas(aligned, faces, planes, resolution_mm)
     clipped = False
     if awn_clip_mm2 is not None:
         u = (planes - planes[0]) / (planes[-1] - planes[0])
         low = np.flatnonzero((u > 0.5) & (areas < awn_clip_mm2))
         if low.size:
             cut = planes[low[0]]
-            # the clipped mesh ends at the cut where a triangle reaches it, else at its highest vertex below
-            reaches = (z.min(axis=1) <= cut) & (z.max(axis=1) >= cut)
-            top = cut if reaches.any() else float(z[z <= cut].max())
+            # the clipped mesh ends at the cut if a triangle crosses it, else at its highest vertex below
+            top = cut if crossed[low[0]] else float(z[z <= cut].max())
             planes = _planes(base, top, n_slices)
-            areas = _areas(aligned, faces, planes, resolution_mm)
+            areas, _ = _areas(aligned, faces, planes, resolution_mm)
             clipped = True
     return _profile(planes - base, areas, top - base, clipped)
 
 
-def _areas(aligned, faces, planes, resolution_mm) -> NDArray[np.float64]:
+def _areas(aligned, faces, planes, resolution_mm) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Enclosed area of every plane and whether any triangle crosses it."""
     offsets, segments = section_segments(aligned, faces, planes)
-    return enclosed_areas(offsets, segments, resolution_mm)[0]
+    return enclosed_areas(offsets, segments, resolution_mm)[0], np.diff(offsets) > 0
 
 
 def _profile(z: NDArray[np.float64], areas: NDArray[np.float64], length: float, clipped: bool) -> SectionProfile:
@@ -252,6 +271,39 @@ def _profile(z: NDArray[np.float64], areas: NDArray[np.float64], length: float, 
     return SectionProfile(z_mm=z, u=u, area_mm2=areas, length_mm=float(length), slice_span_mm=span,
                           max_section_mm2=float(areas.max()), bin_max_mm2=bin_max, peak_pos=_peak_position(means),
                           bins=bins, volume_mm3=volume, clipped=clipped)
+
+
+@dataclass(frozen=True, eq=False)
+class _SpikeParts:
+    """Which vertices and faces of an ear a CT scan holds, and where its base is."""
+
+    keep: NDArray[np.bool_]  # (n,) vertices of present florets, glumes and rachis
+    faces: NDArray[np.int64]  # (m', 3) their triangles, indices into the kept vertices
+    peduncle: NDArray[np.bool_]  # (n,) vertices of a present peduncle
+    rachis: NDArray[np.int64]  # indices of the present rachis vertices, in file order
+
+
+def _spike_parts(faces, vertex_organ, organ_type, present_row) -> _SpikeParts:
+    organ_type = np.asarray(organ_type)
+    vertex_organ = np.asarray(vertex_organ)
+    present = np.ones(len(organ_type), bool) if present_row is None else np.asarray(present_row, dtype=bool)
+    keep = (np.isin(organ_type, SPIKE_ORGANS) & present)[vertex_organ]
+    faces = np.asarray(faces, dtype=np.int64)
+    renumber = np.cumsum(keep) - 1
+    return _SpikeParts(keep=keep, faces=renumber[faces[keep[faces[:, 0]]]],
+                       peduncle=((organ_type == "peduncle") & present)[vertex_organ],
+                       rachis=np.flatnonzero(((organ_type == "rachis") & present)[vertex_organ]))
+
+
+def _base_to_tip(axis, centre, vertices, parts: _SpikeParts) -> NDArray[np.float64]:
+    """Orient ``axis`` away from the base: the peduncle's side, else the rachis's first vertex."""
+    if parts.peduncle.any():
+        below = vertices[parts.peduncle].mean(axis=0) - centre
+    elif parts.rachis.size:
+        below = vertices[parts.rachis[0]] - vertices[parts.rachis].mean(axis=0)
+    else:
+        return _upward(axis)
+    return -axis if below @ axis > 0 else axis
 
 
 def spike_mesh(vertices: NDArray[np.floating], faces: NDArray[np.integer], vertex_organ: NDArray[np.integer],
@@ -276,14 +328,8 @@ def spike_mesh(vertices: NDArray[np.floating], faces: NDArray[np.integer], verte
     faces : (m', 3) int64
         Their triangles, indices into the returned vertices.
     """
-    chosen = np.isin(np.asarray(organ_type), SPIKE_ORGANS)
-    if present_row is not None:
-        chosen &= np.asarray(present_row, dtype=bool)
-    keep = chosen[np.asarray(vertex_organ)]
-    faces = np.asarray(faces, dtype=np.int64)
-    renumber = np.cumsum(keep) - 1
-    kept = faces[keep[faces[:, 0]]]
-    return np.asarray(vertices, dtype=np.float64)[keep], renumber[kept]
+    parts = _spike_parts(faces, vertex_organ, organ_type, present_row)
+    return np.asarray(vertices, dtype=np.float64)[parts.keep], parts.faces
 
 
 def spike_axis(vertices: NDArray[np.floating], faces: NDArray[np.integer], vertex_organ: NDArray[np.integer],
@@ -291,23 +337,79 @@ def spike_axis(vertices: NDArray[np.floating], faces: NDArray[np.integer], verte
     """(3,) the spike's first principal axis, pointing from the base (where the rachis starts) to the tip.
 
     The base is the peduncle's side of the spike; without a peduncle, the rachis's first vertex
-    (spica sweeps cylinders from their base); without either, up the file's z.
+    (spica sweeps cylinders from their base); without either, up the file's z. Arguments as
+    :func:`spike_mesh`.
     """
-    points, _ = spike_mesh(vertices, faces, vertex_organ, organ_type, present_row)
-    axis = _principal_axis(points)
+    parts = _spike_parts(faces, vertex_organ, organ_type, present_row)
     vertices = np.asarray(vertices, dtype=np.float64)
-    organ_type = np.asarray(organ_type)
-    present = np.ones(len(organ_type), bool) if present_row is None else np.asarray(present_row, bool)
-    on = present[vertex_organ]
-    peduncle = (organ_type == "peduncle")[vertex_organ] & on
-    rachis = np.flatnonzero((organ_type == "rachis")[vertex_organ] & on)
-    if peduncle.any():
-        below = vertices[peduncle].mean(axis=0) - points.mean(axis=0)
-    elif rachis.size:
-        below = vertices[rachis[0]] - vertices[rachis].mean(axis=0)
-    else:
-        return _upward(axis)
-    return -axis if below @ axis > 0 else axis
+    points = vertices[parts.keep]
+    return _base_to_tip(_principal_axis(points), points.mean(axis=0), vertices, parts)
+
+
+def ear_profile(vertices: NDArray[np.floating], faces: NDArray[np.integer], vertex_organ: NDArray[np.integer],
+                organ_type: NDArray[np.str_], present_row: NDArray[np.bool_] | None = None, *,
+                n_slices: int = 100, resolution_mm: float = RESOLUTION_MM) -> SectionProfile:
+    """The enclosed profile of one ear frame: :func:`spike_mesh` measured along :func:`spike_axis`.
+
+    What ``spica profile ear_frames.npz`` and ``profile.csv`` report. Arguments as :func:`spike_mesh`
+    and :func:`enclosed_profile`.
+
+    Raises
+    ------
+    ValueError
+        No floret, glume or rachis present.
+    """
+    points, spike_faces = spike_mesh(vertices, faces, vertex_organ, organ_type, present_row)
+    if len(spike_faces) == 0:
+        raise ValueError("no floret, glume or rachis present")
+    axis = spike_axis(vertices, faces, vertex_organ, organ_type, present_row)
+    return enclosed_profile(points, spike_faces, n_slices=n_slices, axis=axis, resolution_mm=resolution_mm)
+
+
+def spike_measures(vertices: NDArray[np.floating], faces: NDArray[np.integer], vertex_organ: NDArray[np.integer],
+                   organ_type: NDArray[np.str_], present: NDArray[np.bool_], *, n_slices: int = FRAME_SLICES,
+                   resolution_mm: float = FRAME_RESOLUTION_MM) -> dict[str, NDArray[np.float64]]:
+    """Per-frame spike measures of ``traits.csv``, by the definition of :func:`ear_profile`.
+
+    Width (face view) is the spike's extent along the ear's x made perpendicular to its axis,
+    across the plane of distichy; thickness (edge view) the extent along the third direction,
+    in that plane. Largest section and volume come from the enclosed profile at the per-frame
+    setting (``n_slices`` planes, grid ``resolution_mm``): the profile of the same definition,
+    sampled more coarsely (README: its accuracy against the 100-plane setting).
+
+    Parameters
+    ----------
+    vertices : (T, n, 3) float
+    faces : (m, 3) int
+    vertex_organ : (n,) int
+    organ_type : (k,) str
+    present : (T, k) bool
+
+    Returns
+    -------
+    dict of str -> (T,) float64
+        :data:`MEASURE_COLUMNS`; NaN at a frame without floret, glume or rachis.
+    """
+    n_frames = len(vertices)
+    columns = {name: np.full(n_frames, np.nan) for name in MEASURE_COLUMNS}
+    parts_of: dict[bytes, _SpikeParts] = {}
+    for t in range(n_frames):
+        row = np.asarray(present[t], dtype=bool)
+        parts = parts_of.get(row.tobytes())
+        if parts is None:
+            parts = parts_of[row.tobytes()] = _spike_parts(faces, vertex_organ, organ_type, row)
+        if len(parts.faces) == 0:
+            continue
+        frame = np.asarray(vertices[t], dtype=np.float64)
+        points = frame[parts.keep]
+        axis = _base_to_tip(_principal_axis(points), points.mean(axis=0), frame, parts)
+        profile = enclosed_profile(points, parts.faces, n_slices=n_slices, axis=axis, resolution_mm=resolution_mm)
+        across, along = _frame(axis, _FILE_X)[:2] @ points.T
+        columns["spike_width_mm"][t] = np.ptp(across)
+        columns["spike_thickness_mm"][t] = np.ptp(along)
+        columns["max_section_mm2"][t] = profile.max_section_mm2
+        columns["spike_volume_mm3"][t] = profile.volume_mm3
+    return columns
 
 
 def profile_of_file(path: str | PathLike, *, frame: int | None = None, n_slices: int = 100,
@@ -338,24 +440,23 @@ def profile_of_file(path: str | PathLike, *, frame: int | None = None, n_slices:
     if not path.is_file():
         raise InputError("no such file (expected an ear_frames.npz or an STL, PLY or OBJ mesh)", path=path)
     if path.suffix.lower() == ".npz" or zipfile.is_zipfile(path):
-        vertices, faces, axis = _npz_spike(path, frame)
+        profile = _npz_profile(path, frame, n_slices, resolution_mm)
     else:
         if frame is not None:
             raise InputError("--frame applies to an ear_frames.npz, not to a mesh file", path=path,
                              parameter="frame")
         vertices, faces = _mesh_file(path)
-        axis = None
-    try:
-        profile = enclosed_profile(vertices, faces, n_slices=n_slices, axis=axis, resolution_mm=resolution_mm)
-    except ValueError as error:
-        raise InputError(f"cannot be measured: {error}", path=path) from None
+        try:
+            profile = enclosed_profile(vertices, faces, n_slices=n_slices, resolution_mm=resolution_mm)
+        except ValueError as error:
+            raise InputError(f"cannot be measured: {error}", path=path) from None
     if not profile.max_section_mm2 > 0:
         raise InputError("encloses no area in any section (an open surface alone? the profile needs "
                          "closed surfaces or sheets that close regions together)", path=path)
     return profile
 
 
-def _npz_spike(path: Path, frame: int | None):
+def _npz_profile(path: Path, frame: int | None, n_slices: int, resolution_mm: float) -> SectionProfile:
     from spica.outputs.npz import read_ear_frames
 
     run = read_ear_frames(path)
@@ -364,11 +465,11 @@ def _npz_spike(path: Path, frame: int | None):
         raise InputError(f"{frame} is out of range: the file has {run.n_frames} frames "
                          f"(0 to {run.n_frames - 1}, or negative from the end)", path=path, parameter="frame")
     index %= run.n_frames
-    arrays = (run.vertices[index], run.faces, run.vertex_organ, run.organ_type, run.present[index])
-    vertices, faces = spike_mesh(*arrays)
-    if len(faces) == 0:
-        raise InputError(f"no floret, glume or rachis present at frame {index}", path=path, parameter="frame")
-    return vertices, faces, spike_axis(*arrays)
+    try:
+        return ear_profile(run.vertices[index], run.faces, run.vertex_organ, run.organ_type, run.present[index],
+                           n_slices=n_slices, resolution_mm=resolution_mm)
+    except ValueError as error:
+        raise InputError(f"frame {index}: {error}", path=path, parameter="frame") from None
 
 
 def _mesh_file(path: Path):

@@ -10,11 +10,13 @@ chains with bit-identical shared end points.
 :func:`enclosed_areas` measures, per plane, the area enclosed by the segments: every
 bounded region of the plane cut by the curves (holes and gaps closed off between organs
 included), not what is connected to the outside (open concavities). It works on a grid of
-cell centres ``h`` apart: two neighbouring centres are joined unless a segment crosses the
-link between them (a crossing is assigned to exactly one link by the same comparisons that
-place the centres, so a closed curve separates the centres inside from those outside); a
-flood fill from the grid's border finds what is outside; the area is the number of centres
-not reached times ``h**2``. That is the exact enclosed area sampled at the centres (error
+cell centres ``h`` apart: two neighbouring centres are joined unless a segment passes between
+them; a flood fill from the grid's border finds what is outside; the area is the number of
+centres not reached times ``h**2``. Which side of a segment a centre lies on is decided
+exactly, in integers (end points snapped to a lattice :data:`SNAP` times finer than the grid,
+shared end points alike), with the centre moved by an infinitesimal (eps, eps**2) so that it
+lies on no segment's line: every test of a centre against a segment agrees, along rows and
+columns, so a closed curve lets no fill through, whatever its position on the grid. That is the exact enclosed area sampled at the centres (error
 of the order of the perimeter over ``h``, averaging out; about 0.1 % on a 10 mm disc at
 ``h = 0.05`` mm); in addition, a channel narrower than about ``h`` between two curves does
 not let the fill through, so ``h`` acts like the voxel size of a scan, below which
@@ -26,7 +28,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["section_segments", "enclosed_areas", "GRID_OFFSET", "MAX_CELLS"]
+__all__ = ["section_segments", "enclosed_areas", "GRID_OFFSET", "MAX_CELLS", "SNAP"]
 
 #: fraction of a cell between the lowest curve point and the first interior centre column
 #: (irrational, so that round coordinates such as a box's walls do not fall on centres)
@@ -35,13 +37,22 @@ GRID_OFFSET = float(np.sqrt(2.0) - 1.0)
 #: largest grid per plane; a plane that would need more cells gets a coarser h
 MAX_CELLS = 4_000_000
 
+#: lattice steps per grid cell that segment end points are snapped to (int64 products stay exact)
+SNAP = 256
+
 _jit = numba.njit(cache=True, nogil=True)
 
 
 @_jit
-def _crossing_planes(lo, hi, planes):
-    """First and one past the last plane index with lo < plane <= hi."""
-    return np.searchsorted(planes, lo, side="right"), np.searchsorted(planes, hi, side="right")
+def _first_above(value, planes, start, step):
+    """The first plane index k with planes[k] > value (len(planes) if none); planes nearly evenly spaced."""
+    n = planes.shape[0]
+    k = min(max(int(np.floor((value - start) / step)) + 1, 0), n)
+    while k > 0 and planes[k - 1] > value:
+        k -= 1
+    while k < n and planes[k] <= value:
+        k += 1
+    return k
 
 
 @_jit
@@ -57,28 +68,32 @@ def _edge_point(points, a, b, c, out, k):
 
 @_jit
 def _section_segments(points, faces, planes):
-    n_planes = planes.shape[0]
+    n_planes, n_faces = planes.shape[0], faces.shape[0]
+    z = points[:, 2].copy()
+    start = planes[0]
+    step = (planes[-1] - start) / (n_planes - 1) if n_planes > 1 and planes[-1] > start else 1.0
+    # a triangle crosses plane c when min z < c <= max z: planes first[f] .. last[f] - 1
+    first = np.empty(n_faces, dtype=np.int64)
+    last = np.empty(n_faces, dtype=np.int64)
     counts = np.zeros(n_planes + 1, dtype=np.int64)
-    for f in range(faces.shape[0]):
-        z0, z1, z2 = points[faces[f, 0], 2], points[faces[f, 1], 2], points[faces[f, 2], 2]
-        first, last = _crossing_planes(min(z0, z1, z2), max(z0, z1, z2), planes)
-        for k in range(first, last):
+    for f in range(n_faces):
+        z0, z1, z2 = z[faces[f, 0]], z[faces[f, 1]], z[faces[f, 2]]
+        first[f] = _first_above(min(z0, z1, z2), planes, start, step)
+        last[f] = _first_above(max(z0, z1, z2), planes, start, step)
+        for k in range(first[f], last[f]):
             counts[k + 1] += 1
     offsets = np.cumsum(counts)
     fill = offsets[:-1].copy()
     ends = np.empty((offsets[-1] * 2, 2), dtype=np.float64)
-    for f in range(faces.shape[0]):
-        v = faces[f]
-        z0, z1, z2 = points[v[0], 2], points[v[1], 2], points[v[2], 2]
-        first, last = _crossing_planes(min(z0, z1, z2), max(z0, z1, z2), planes)
-        for k in range(first, last):
+    for f in range(n_faces):
+        for k in range(first[f], last[f]):
             c = planes[k]
             slot = fill[k]
             fill[k] += 1
             found = 0
             for e in range(3):
-                a, b = v[e], v[(e + 1) % 3]
-                if (points[a, 2] < c) != (points[b, 2] < c):
+                a, b = faces[f, e], faces[f, (e + 1) % 3]
+                if (z[a] < c) != (z[b] < c):
                     _edge_point(points, a, b, c, ends, 2 * slot + found)
                     found += 1
     return offsets, ends.reshape(-1, 4)
@@ -109,36 +124,60 @@ def section_segments(points: np.ndarray, faces: np.ndarray, planes: np.ndarray) 
 
 
 @_jit
-def _link_index(value, origin, h, n):
-    """The i with origin + i h <= value < origin + (i + 1) h, by the comparisons that place centres."""
-    i = int(np.floor((value - origin) / h))
-    while i + 1 < n and origin + (i + 1) * h <= value:
-        i += 1
-    while i >= 0 and origin + i * h > value:
-        i -= 1
-    return i
+def _side(ax, ay, bx, by, cx, cy):
+    """Sign of orient2d(a, b, c + (eps, eps**2)) for integer points, eps infinitesimal: exact, never 0.
+
+    The perturbed centre lies on no segment's line, so every test of one centre against one
+    segment agrees, whichever grid line it is made along.
+    """
+    det = (bx - ax) * (cy - ay) - (by - ay) * (cx - ax)
+    if det != 0:
+        return 1 if det > 0 else -1
+    if by != ay:
+        return 1 if by < ay else -1
+    return 1 if bx > ax else -1
 
 
 @_jit
-def _block_crossings(segments, origin_a, origin_b, h, na, nb, axis_a, walls):
-    """Block the links along axis a (between centres a, a + 1 on line b) that a segment crosses."""
-    axis_b = 1 - axis_a
-    for s in range(segments.shape[0]):
-        pa, pb = segments[s, axis_a], segments[s, axis_b]
-        qa, qb = segments[s, 2 + axis_a], segments[s, 2 + axis_b]
-        lo, hi = min(pb, qb), max(pb, qb)
-        j0 = max(int(np.floor((lo - origin_b) / h)) - 1, 0)
-        j1 = min(int(np.floor((hi - origin_b) / h)) + 1, nb - 1)
-        for j in range(j0, j1 + 1):
-            line = origin_b + j * h
-            if (pb < line) != (qb < line):
-                crossing = pa + (line - pb) * (qa - pa) / (qb - pb)
-                i = _link_index(crossing, origin_a, h, na)
-                if 0 <= i < na - 1:
-                    if axis_a == 0:
-                        walls[i, j] = 1
-                    else:
-                        walls[j, i] = 1
+def _block_row_crossings(ends, nx, ny, across):
+    """across[i, j] = 1 where a segment passes between centres (i, j) and (i + 1, j)."""
+    for s in range(ends.shape[0]):
+        px, py, qx, qy = ends[s, 0], ends[s, 1], ends[s, 2], ends[s, 3]
+        if py > qy:
+            px, py, qx, qy = qx, qy, px, py
+        # rows y = j SNAP + eps**2 it crosses: py <= j SNAP < qy
+        for j in range(max(-(-py // SNAP), 0), min(-(-qy // SNAP), ny)):
+            y = j * SNAP
+            estimate = px + (y - py) * (qx - px) / (qy - py)
+            i = min(max(int(np.floor(estimate / SNAP)), -1), nx - 1)
+            # centre i left of the upward segment, centre i + 1 right of it
+            while i >= 0 and _side(px, py, qx, qy, i * SNAP, y) < 0:
+                i -= 1
+            while i + 1 < nx and _side(px, py, qx, qy, (i + 1) * SNAP, y) > 0:
+                i += 1
+            if 0 <= i < nx - 1:
+                across[i, j] = 1
+
+
+@_jit
+def _block_column_crossings(ends, nx, ny, along):
+    """along[i, j] = 1 where a segment passes between centres (i, j) and (i, j + 1)."""
+    for s in range(ends.shape[0]):
+        px, py, qx, qy = ends[s, 0], ends[s, 1], ends[s, 2], ends[s, 3]
+        if px > qx:
+            px, py, qx, qy = qx, qy, px, py
+        # columns x = i SNAP + eps it crosses: px <= i SNAP < qx
+        for i in range(max(-(-px // SNAP), 0), min(-(-qx // SNAP), nx)):
+            x = i * SNAP
+            estimate = py + (x - px) * (qy - py) / (qx - px)
+            j = min(max(int(np.floor(estimate / SNAP)), -1), ny - 1)
+            # centre j below the rightward segment (on its right), centre j + 1 above it
+            while j >= 0 and _side(px, py, qx, qy, x, j * SNAP) > 0:
+                j -= 1
+            while j + 1 < ny and _side(px, py, qx, qy, x, (j + 1) * SNAP) < 0:
+                j += 1
+            if 0 <= j < ny - 1:
+                along[i, j] = 1
 
 
 @_jit
@@ -158,40 +197,45 @@ def _enclosed_area(segments, h_wanted, offset, max_cells):
     x0, y0 = x_lo - (1.0 + offset) * h, y_lo - (1.0 + offset) * h
     nx = int(np.floor((x_hi - x0) / h)) + 2
     ny = int(np.floor((y_hi - y0) / h)) + 2
+    # end points on a lattice SNAP times finer than the grid, in integers: exact side tests;
+    # a shared end point snaps to the same lattice point, so closed chains stay closed
+    ends = np.empty(segments.shape, dtype=np.int64)
+    for s in range(segments.shape[0]):
+        for c in range(4):
+            origin = x0 if c % 2 == 0 else y0
+            ends[s, c] = np.int64(np.round((segments[s, c] - origin) / h * SNAP))
     across = np.zeros((nx, ny), dtype=np.uint8)  # across[i, j]: link (i, j) - (i + 1, j) blocked
     along = np.zeros((nx, ny), dtype=np.uint8)  # along[i, j]: link (i, j) - (i, j + 1) blocked
-    _block_crossings(segments, x0, y0, h, nx, ny, 0, across)
-    _block_crossings(segments, y0, x0, h, ny, nx, 1, along)
-    outside = np.zeros((nx, ny), dtype=np.uint8)
+    _block_row_crossings(ends, nx, ny, across)
+    _block_column_crossings(ends, nx, ny, along)
+    # flood fill from a corner over the flat cell index c = i ny + j
+    right, up = across.ravel(), along.ravel()
+    outside = np.zeros(nx * ny, dtype=np.uint8)
     stack = np.empty(nx * ny, dtype=np.int64)
     stack[0] = 0
-    outside[0, 0] = 1
-    top, reached = 1, 1
+    outside[0] = 1
+    top = 1
     while top:
         top -= 1
         cell = stack[top]
-        i, j = cell // ny, cell % ny
-        if i + 1 < nx and not across[i, j] and not outside[i + 1, j]:
-            outside[i + 1, j] = 1
+        j = cell % ny
+        if cell + ny < nx * ny and not right[cell] and not outside[cell + ny]:
+            outside[cell + ny] = 1
             stack[top] = cell + ny
             top += 1
-            reached += 1
-        if i > 0 and not across[i - 1, j] and not outside[i - 1, j]:
-            outside[i - 1, j] = 1
+        if cell >= ny and not right[cell - ny] and not outside[cell - ny]:
+            outside[cell - ny] = 1
             stack[top] = cell - ny
             top += 1
-            reached += 1
-        if j + 1 < ny and not along[i, j] and not outside[i, j + 1]:
-            outside[i, j + 1] = 1
+        if j + 1 < ny and not up[cell] and not outside[cell + 1]:
+            outside[cell + 1] = 1
             stack[top] = cell + 1
             top += 1
-            reached += 1
-        if j > 0 and not along[i, j - 1] and not outside[i, j - 1]:
-            outside[i, j - 1] = 1
+        if j > 0 and not up[cell - 1] and not outside[cell - 1]:
+            outside[cell - 1] = 1
             stack[top] = cell - 1
             top += 1
-            reached += 1
-    return (nx * ny - reached) * h * h, h
+    return (nx * ny - int(outside.sum())) * h * h, h
 
 
 @_jit
