@@ -20,3 +20,30 @@ def shared_dir() -> Path:
     if not SHARED.is_dir():
         pytest.fail(f"shared/ folder not found beside the checkout at {SHARED}")
     return SHARED
+
+
+def grow_in_subprocess(out: Path, *, seed: int = 0, frames: int = 12) -> Path:
+    """Grow a small run with the CLI in a fresh process (draft, no renders, no collision
+    resolution, which can take minutes on a loaded machine): ``out``."""
+    import subprocess
+    import sys
+
+    env = {**os.environ, "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"}
+    result = subprocess.run([sys.executable, "-m", "spica", "grow", "--frames", str(frames), "--quality", "draft",
+                             "--no-render", "--no-collisions", "--seed", str(seed), "--out", str(out)],
+                            capture_output=True, text=True, env=env, timeout=600)
+    assert result.returncode == 0, result.stderr
+    return out
+
+
+@pytest.fixture(scope="session")
+def grow_small():
+    """:func:`grow_in_subprocess`, for tests that need a run of their own."""
+    return grow_in_subprocess
+
+
+@pytest.fixture(scope="session")
+def small_grown_run(tmp_path_factory) -> Path:
+    """One small `spica grow` output (12 frames, draft, no collisions, seed 0), grown once per session in
+    its own process."""
+    return grow_in_subprocess(tmp_path_factory.mktemp("small-run") / "run")

@@ -51,10 +51,13 @@ class Glb:
         self.binary = data[bin_offset + 8:bin_offset + 8 + bin_length]
 
     def accessor(self, index: int) -> np.ndarray:
+        """Accessor values as stored (integers stay integers), zeros without a bufferView (3.6.2.1)."""
         accessor = self.json["accessors"][index]
-        view = self.json["bufferViews"][accessor["bufferView"]]
         dtype = np.dtype(COMPONENTS[accessor["componentType"]]).newbyteorder("<")
         width = WIDTH[accessor["type"]]
+        if "bufferView" not in accessor:
+            return np.zeros((accessor["count"], width), dtype=dtype)
+        view = self.json["bufferViews"][accessor["bufferView"]]
         element = dtype.itemsize * width
         stride = view.get("byteStride", element)
         start = view.get("byteOffset", 0) + accessor.get("byteOffset", 0)
@@ -63,6 +66,16 @@ class Glb:
                             offset=start)
         rows = np.lib.stride_tricks.as_strided(raw, shape=(count, element), strides=(stride, 1))
         return np.ascontiguousarray(rows).view(dtype).reshape(count, width)
+
+    def values(self, index: int) -> np.ndarray:
+        """Accessor values as a client reads them: normalized integers mapped to [-1, 1] or [0, 1]
+        (glTF 2.0 section 3.11, max(c / (2^(b-1) - 1), -1) for signed), as float64."""
+        accessor = self.json["accessors"][index]
+        raw = self.accessor(index)
+        if not accessor.get("normalized", False):
+            return raw.astype(np.float64)
+        info = np.iinfo(raw.dtype)
+        return np.maximum(raw.astype(np.float64) / info.max, -1.0)
 
     def node(self, name: str) -> dict:
         return next(node for node in self.json["nodes"] if node.get("name") == name)
@@ -88,7 +101,9 @@ def run():
 
 @pytest.fixture(scope="module")
 def glb_path(run, tmp_path_factory):
-    return write_gltf(run, tmp_path_factory.mktemp("gltf") / "ear.glb", n_keyframes=5)
+    # the exact encoding: float attributes, one-hot targets, vertex colours
+    return write_gltf(run, tmp_path_factory.mktemp("gltf") / "ear.glb", n_keyframes=5, quantize=False,
+                      colour_encoding="vertex")
 
 
 @pytest.fixture(scope="module")
@@ -318,3 +333,155 @@ def test_keyframe_indices_property(n_frames, n_keyframes, required):
     assert {frame for frame in required if 0 <= frame < n_frames} <= set(keyframes.tolist())
     assert len(keyframes) <= min(n_frames, n_keyframes + len(required))
     assert np.array_equal(keyframe_indices(n_frames, None), np.arange(n_frames))
+
+
+# ---------------------------------------------------------------- the default: KHR_mesh_quantization
+
+@pytest.fixture(scope="module", params=["material", "vertex"])
+def quantized(run, tmp_path_factory, request):
+    path = write_gltf(run, tmp_path_factory.mktemp("gltf") / f"q-{request.param}.glb", n_keyframes=5,
+                      colour_encoding=request.param)
+    return request.param, path, Glb(path.read_bytes())
+
+
+def decoded_shapes(glb: Glb, name: str, attribute: str) -> list[np.ndarray]:
+    """An organ's attribute at every keyframe: base plus the increments of the targets before it."""
+    primitive = glb.json["meshes"][glb.node(name)["mesh"]]["primitives"][0]
+    shape = glb.values(primitive["attributes"][attribute])
+    shapes = [shape]
+    for target in primitive.get("targets", []):
+        shape = shape + glb.values(target[attribute])
+        shapes.append(shape)
+    return shapes
+
+
+def grid(glb: Glb) -> tuple[np.ndarray, float]:
+    root = glb.node("ear")
+    scale = root["scale"]
+    assert scale[0] == scale[1] == scale[2] > 0  # uniform, so normals need no correction
+    return np.asarray(root["translation"]), scale[0]
+
+
+def test_quantized_is_the_default_and_validates(run, quantized):
+    encoding, path, glb = quantized
+    assert glb.json["extensionsRequired"] == ["KHR_mesh_quantization"]
+    assert "KHR_mesh_quantization" in glb.json["extensionsUsed"]
+    assert Glb(build_glb(run, n_keyframes=5)).json["extensionsRequired"] == ["KHR_mesh_quantization"]
+    report = validate(path)
+    assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
+    assert report["issues"]["numWarnings"] == 0, report["issues"]["messages"]
+    # positions are int16 on the grid, normals int8 normalized
+    primitive = glb.json["meshes"][0]["primitives"][0]
+    assert glb.json["accessors"][primitive["attributes"]["POSITION"]]["componentType"] == 5122
+    normal = glb.json["accessors"][primitive["attributes"]["NORMAL"]]
+    assert normal["componentType"] == 5120 and normal["normalized"] is True
+
+
+def test_quantized_keyframes_decode_to_the_run_within_half_a_grid_step(run, quantized):
+    _, _, glb = quantized
+    keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
+    centre, step = grid(glb)
+    everything = run.vertices[keyframes].reshape(-1, 3).astype(np.float64)
+    extent = (everything.max(axis=0) - everything.min(axis=0)).max()
+    assert step <= extent / 65532 * (1 + 1e-12)  # int16 covers the whole ear: about 0.006 mm for the default
+    for organ, name in enumerate(run.organ_name):
+        mine = np.flatnonzero(run.vertex_organ == organ)
+        shapes = decoded_shapes(glb, str(name), "POSITION")
+        assert len(shapes) == len(keyframes)
+        for shape, frame in zip(shapes, keyframes):
+            world = centre + step * shape
+            tolerance = step / 2 + 2e-7 * np.abs(run.vertices[frame, mine]).max()
+            assert np.abs(world - run.vertices[frame, mine]).max() <= tolerance, (name, frame)
+
+
+def test_quantized_weights_add_the_increments_linearly(run, quantized):
+    _, _, glb = quantized
+    keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
+    index = glb.json["nodes"].index(glb.node(str(run.organ_name[3])))
+    sampler = channels_of(glb, index)["weights"]
+    times = glb.accessor(sampler["input"])[:, 0]
+    K = len(keyframes)
+    weights = glb.accessor(sampler["output"]).reshape(K, K - 1)
+    for j in range(K):
+        assert np.array_equal(sample(times, weights, times[j], "LINEAR"), (np.arange(K - 1) < j).astype(float))
+    halfway = sample(times, weights, 0.5 * (times[1] + times[2]), "LINEAR")
+    assert np.allclose(halfway, [1.0, 0.5] + [0.0] * (K - 3))
+
+
+def test_quantized_normals_match_an_independent_oracle(run, quantized):
+    _, _, glb = quantized
+    keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
+    dots = []
+    for organ, name in enumerate(run.organ_name):
+        mine = np.flatnonzero(run.vertex_organ == organ)
+        local_faces = np.searchsorted(mine, run.organ_faces(organ))
+        shapes = decoded_shapes(glb, str(name), "NORMAL")
+        # an int8 grid normal is unit to within half a grid step per component
+        assert np.abs(np.linalg.norm(shapes[0], axis=1) - 1).max() <= np.sqrt(3) / 254 + 1e-9
+        for normal, frame in zip(shapes, keyframes):
+            mesh = trimesh.Trimesh(run.vertices[frame, mine].astype(np.float64), local_faces, process=False)
+            summed = trimesh.geometry.index_sparse(len(mine), local_faces) @ (mesh.face_normals * mesh.area_faces[:, None])
+            oracle = summed / np.linalg.norm(summed, axis=1, keepdims=True)
+            dots.append(np.sum(normal / np.linalg.norm(normal, axis=1, keepdims=True) * oracle, axis=1))
+    # half a step of 1/127 per component is at most 0.4 degrees
+    assert np.concatenate(dots).min() > np.cos(np.radians(0.5))
+
+
+def test_quantized_vertex_colours_reach_every_keyframe_colour(run, quantized):
+    encoding, _, glb = quantized
+    if encoding != "vertex":
+        assert all("COLOR_0" not in mesh["primitives"][0]["attributes"] for mesh in glb.json["meshes"])
+        return
+    keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
+    for organ, name in enumerate(run.organ_name):
+        for colour, frame in zip(decoded_shapes(glb, str(name), "COLOR_0"), keyframes):
+            assert np.abs(colour - run.organ_colour[frame, organ][None]).max() <= 0.5 / 127 + 1e-6, (name, frame)
+
+
+def test_quantized_plays_in_threejs(run, quantized):
+    _, path, glb = quantized
+    node = shutil.which("node")
+    assert node and (TOOLS / "node_modules" / "three").is_dir(), "run tools/setup-test-tools.sh"
+    keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
+    _, step = grid(glb)
+    result = subprocess.run([node, str(TOOLS / "play_gltf.mjs"), str(path),
+                             *[str(frame / (run.n_frames - 1)) for frame in keyframes]],
+                            capture_output=True, text=True, check=True, timeout=120)
+    played = json.loads(result.stdout)
+    first_vertex = [int(np.flatnonzero(run.vertex_organ == organ)[0]) for organ in range(run.n_organs)]
+    for frame, drawn in zip(keyframes, played["frames"]):
+        for organ, name in enumerate(run.organ_name):
+            shown = drawn["nodes"][str(name)]
+            if run.present[frame, organ]:
+                assert shown["scale"] == pytest.approx(1.0)
+                assert np.abs(np.subtract(shown["vertex0"], run.vertices[frame, first_vertex[organ]])).max() <= step
+            else:
+                assert shown["scale"] < 1e-3
+
+
+def test_quantized_loads_in_trimesh_at_the_first_frame(run, quantized):
+    _, path, glb = quantized
+    _, step = grid(glb)
+    scene = trimesh.load(path, force="scene")
+    assert sorted(scene.geometry) == sorted(run.organ_name.tolist())
+    for organ, name in enumerate(run.organ_name):
+        transform, geometry_name = scene.graph[str(name)]
+        vertices = trimesh.transform_points(scene.geometry[geometry_name].vertices, transform)
+        if run.present[0, organ]:
+            assert np.abs(vertices - run.vertices[0, run.vertex_organ == organ]).max() <= step
+
+
+def test_quantized_grown_ear_is_at_least_three_times_smaller_than_the_exact_encoding(small_grown_run):
+    from spica.outputs.npz import read_ear_frames
+
+    manifest = json.loads((small_grown_run / "run.json").read_text())
+    grown = read_ear_frames(small_grown_run / "ear_frames.npz")
+    grown = type(grown)(**{**{f: getattr(grown, f) for f in grown.__dataclass_fields__},
+                           "metadata": {**grown.metadata, "stage_frames": manifest["stage_frames"]}})
+    exact = build_glb(grown, quantize=False, colour_encoding="vertex")
+    small = build_glb(grown)
+    assert len(exact) >= 3 * len(small), (len(exact), len(small))
+    # and spica grow writes that encoding
+    written = Glb((small_grown_run / "ear.glb").read_bytes()).json
+    assert written["extensionsRequired"] == ["KHR_mesh_quantization"]
+    assert "KHR_animation_pointer" in written["extensionsUsed"]

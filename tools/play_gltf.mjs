@@ -1,6 +1,7 @@
 // Load a GLB in three.js (GLTFLoader, as a browser viewer does), play its animation with an
 // AnimationMixer and print, at each requested animation fraction, what three.js would draw:
-// per node its morph influences, world scale and the morphed position of vertex 0.
+// per node its morph influences, its scale relative to the ear's root node (which may carry the
+// KHR_mesh_quantization grid) and the morphed position of vertex 0 in scene (world) coordinates.
 // Usage: node play_gltf.mjs FILE FRACTION [FRACTION ...]      (fractions of the clip, 0 .. 1)
 import { readFile } from "node:fs/promises";
 import * as THREE from "three";
@@ -13,6 +14,7 @@ const gltf = await new Promise((resolve, reject) => new GLTFLoader().parse(buffe
 const mixer = new THREE.AnimationMixer(gltf.scene);
 for (const clip of gltf.animations) mixer.clipAction(clip).play();
 const duration = Math.max(...gltf.animations.map((clip) => clip.duration));
+const root = gltf.scene.children[0];
 const meshes = [];
 gltf.scene.traverse((object) => { if (object.isMesh) meshes.push(object); });
 
@@ -26,10 +28,13 @@ for (const fraction of fractions.map(Number)) {
     const node = mesh.userData.name ? mesh : mesh.parent;
     const name = node.userData.name ?? node.name;
     const scale = new THREE.Vector3();
+    const rootScale = new THREE.Vector3();
     mesh.matrixWorld.decompose(new THREE.Vector3(), new THREE.Quaternion(), scale);
+    root.matrixWorld.decompose(new THREE.Vector3(), new THREE.Quaternion(), rootScale);
     const position = new THREE.Vector3();
     mesh.getVertexPosition(0, position);  // applies the morph targets with the current influences
-    nodes[name] = { influences: Array.from(mesh.morphTargetInfluences ?? []), scale: scale.x,
+    mesh.localToWorld(position);
+    nodes[name] = { influences: Array.from(mesh.morphTargetInfluences ?? []), scale: scale.x / rootScale.x,
                     vertex0: [position.x, position.y, position.z] };
   }
   frames.push({ fraction, nodes });

@@ -103,6 +103,17 @@ def _build_parser() -> argparse.ArgumentParser:
                             "(traits and run.json always)")
     batch.set_defaults(run=_run_batch)
 
+    view = commands.add_parser(
+        "view", help="open a run in the browser: time slider, organ picking, traits",
+        description="Serve a run (or every run of a `spica batch` folder) as a local web page on 127.0.0.1 "
+                    "and open it in the default browser. Read-only; stop with Ctrl-C.")
+    view.add_argument("run_dir", nargs="?", default="spica-out", metavar="RUN_DIR",
+                      help="output of spica grow or spica batch (default spica-out)")
+    view.add_argument("--port", type=int, default=8765, help="port (default 8765; 0 picks a free one)")
+    view.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
+    view.add_argument("--no-browser", action="store_true", help="only print the URL")
+    view.set_defaults(run=_run_view)
+
     config = commands.add_parser("config", help="print the full default configuration (TOML)")
     config.set_defaults(run=_run_config)
     return parser
@@ -228,6 +239,32 @@ def _csv_destination(out: str):
     if not path.parent.is_dir():
         raise InputError("folder does not exist", path=path.parent, parameter="--out")
     return path
+
+
+def _run_view(args: argparse.Namespace) -> int:
+    import signal
+    import webbrowser
+
+    from spica.view import open_server
+
+    server = open_server(args.run_dir, host=args.host, port=args.port)
+
+    def stop(signum, frame):
+        raise KeyboardInterrupt
+
+    previous = signal.signal(signal.SIGTERM, stop)
+    try:
+        _print(f"spica view: serving {server.runs.folder} at {server.url} (Ctrl-C stops)")
+        sys.stdout.flush()
+        if not args.no_browser:
+            webbrowser.open(server.url)
+        server.serve_forever()
+    except KeyboardInterrupt:
+        _print("spica view: stopped")
+    finally:
+        signal.signal(signal.SIGTERM, previous)
+        server.server_close()
+    return 0
 
 
 def _run_config(args: argparse.Namespace) -> int:

@@ -6,26 +6,41 @@ Encoding (chosen to be exact at keyframes, small, and playable in Blender and th
   names), organ type, index, parent and the pipeline's per-organ attributes in ``extras``;
   all organ nodes are children of one root node ``ear`` whose ``extras`` map animation time
   to frame, thermal time and Zadoks code;
-- one mesh per organ whose base shape is the first keyframe and whose K - 1 morph targets
-  hold the POSITION and NORMAL deltas of the other keyframes; a single ``weights``
-  animation with LINEAR interpolation between one-hot weight rows, which reproduces every
-  keyframe exactly and blends linearly between them;
+- one mesh per organ whose base shape is the first keyframe, with K - 1 morph targets and a
+  ``weights`` animation with LINEAR interpolation, which reproduces every keyframe and blends
+  linearly between them. Two geometry encodings (``quantize``):
+
+  quantized (default, ``KHR_mesh_quantization``, required): positions are int16 on one
+  uniform grid over the whole run (step = largest extent / 65532, about 0.006 mm for the
+  default ear) whose centre and step are the root node's translation and scale; normals are
+  normalized int8. Target j holds the *increment* from keyframe j to j + 1 (weights rows
+  ``[1] * j + [0] * (K - 1 - j)``), stored in the smallest exact type per organ and target:
+  int8 when it fits (most grain filling steps do), else int16; all-zero increments have no
+  data at all (an accessor without a bufferView). Every keyframe decodes to its own grid
+  point, so nothing builds up; about 3.5x smaller than the exact float encoding for the
+  default ear. Caveat: three.js sizes a morphed mesh's bounding box as if the weights summed
+  to at most 1, so for raycasting and frustum culling a client should recompute the bounds
+  (``spica view`` does).
+
+  exact (``quantize=False``): float attributes, target j is keyframe j + 1 minus the base
+  (one-hot weight rows);
 - emergence as a STEP ``scale`` track (1e-6 while absent, 1 once present), the portable
   choice (three.js does not implement ``KHR_node_visibility``);
 - colour by stage, two encodings (``colour_encoding``):
 
-  ``"vertex"`` (default): a ``COLOR_0`` attribute (linear RGB, the organ's colour at the
+  ``"vertex"``: a ``COLOR_0`` attribute (linear RGB, the organ's colour at the
   first keyframe) with ``COLOR_0`` deltas in the same morph targets, under one white
   material. glTF 2.0 allows ``COLOR_n`` in morph targets (support is optional for
   clients); three.js and Unreal apply them with no plugin, so the colours animate with the
-  shapes. Costs 12 bytes per vertex per keyframe (a third more than positions + normals).
+  shapes. Costs 12 bytes (exact) or 4 bytes (quantized) per vertex per keyframe.
   Viewers that ignore colour morphs show the heading colours.
 
-  ``"material"``: one material per distinct colour trajectory whose ``baseColorFactor`` is
-  animated through ``KHR_animation_pointer`` (used, not required) at the keyframes: compact
-  (colours are uniform over an organ), but three.js needs the separately registered
-  ``three-animation-pointer`` plugin. Without the extension an organ shows its colour at
-  the first frame it is present.
+  ``"material"`` (default): one material per distinct colour trajectory whose
+  ``baseColorFactor`` is animated through ``KHR_animation_pointer`` (used, not required) at
+  the keyframes: compact (colours are uniform over an organ). Blender's importer (5.0)
+  plays it, so the ear turns golden there; three.js core does not (``spica view`` applies
+  the tracks itself; other three.js apps need the ``three-animation-pointer`` plugin), and
+  without the extension an organ shows its colour at the first frame it is present.
 
 Keyframes are K frames spread evenly over the run plus every stage frame, so the stage
 shapes are exact. Colours are linear RGB, as glTF expects.
@@ -33,6 +48,8 @@ shapes are exact. Colours are linear RGB, as glTF expects.
 
 from __future__ import annotations
 
+import json
+import struct
 from os import PathLike
 from pathlib import Path
 from typing import Iterable
@@ -45,14 +62,18 @@ from spica._version import __version__
 from spica.run import EarRun
 
 __all__ = ["write_gltf", "build_glb", "keyframe_indices", "vertex_normals", "organ_layout",
-           "HIDDEN_SCALE", "DEFAULT_KEYFRAMES", "FRAMES_PER_SECOND", "COLOUR_ENCODINGS"]
+           "quantization_grid",
+           "HIDDEN_SCALE", "DEFAULT_KEYFRAMES", "FRAMES_PER_SECOND", "COLOUR_ENCODINGS",
+           "DEFAULT_COLOUR_ENCODING"]
 
 #: node scale of an organ that has not emerged (three.js and Blender skip a zero scale badly)
 HIDDEN_SCALE = 1e-6
 DEFAULT_KEYFRAMES = 11
 FRAMES_PER_SECOND = 24.0
 _POINTER = "KHR_animation_pointer"
-COLOUR_ENCODINGS = ("vertex", "material")
+_QUANTIZATION = "KHR_mesh_quantization"
+COLOUR_ENCODINGS = ("material", "vertex")
+DEFAULT_COLOUR_ENCODING = "material"
 
 
 def keyframe_indices(n_frames: int, n_keyframes: int | None = DEFAULT_KEYFRAMES,
@@ -183,9 +204,52 @@ def _floats(values: np.ndarray) -> list[float]:
     return [float(value) for value in np.asarray(values, dtype=np.float32)]
 
 
+class _Packed:
+    """Vertex-attribute blocks of one element stride, packed into one buffer view later."""
+
+    def __init__(self, stride: int) -> None:
+        self.stride = stride
+        self.parts: list[bytes] = []
+        self.size = 0
+
+    def add(self, rows: np.ndarray) -> int:
+        """Append (c, w) rows padded to the stride; returns their byte offset in the view."""
+        rows = np.ascontiguousarray(rows)
+        width = self.stride // rows.dtype.itemsize
+        padded = np.zeros((rows.shape[0], width), dtype=rows.dtype.newbyteorder("<"))
+        padded[:, :rows.shape[1]] = rows
+        offset = self.size
+        self.parts.append(padded.tobytes())
+        self.size += len(self.parts[-1])
+        return offset
+
+
+def quantization_grid(positions: np.ndarray) -> tuple[np.ndarray, float]:
+    """Centre and step of the int16 grid that holds every position of every keyframe.
+
+    Parameters
+    ----------
+    positions : (..., 3) float
+        All positions to encode.
+
+    Returns
+    -------
+    centre : (3,) float64
+        Middle of the bounding box; the root node's translation.
+    step : float
+        Grid spacing (mm), the same on all axes so normals need no correction; the root
+        node's scale. A position is stored as ``round((p - centre) / step)``, within +-32767.
+    """
+    flat = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
+    lo, hi = flat.min(axis=0), flat.max(axis=0)
+    extent = float((hi - lo).max())
+    step = extent / 65532.0 if extent > 0 else 1.0
+    return (lo + hi) / 2.0, step
+
+
 def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
               frames_per_second: float = FRAMES_PER_SECOND,
-              colour_encoding: str = "vertex") -> bytes:
+              colour_encoding: str = DEFAULT_COLOUR_ENCODING, quantize: bool = True) -> bytes:
     """The bytes of ``ear.glb`` (see the module docstring for the encoding).
 
     Parameters
@@ -197,8 +261,11 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
         Evenly spread keyframes; None for one keyframe per frame (large files).
     frames_per_second : float, default: 24
         Animation time of frame f is ``f / frames_per_second`` seconds.
-    colour_encoding : {"vertex", "material"}, default: "vertex"
+    colour_encoding : {"material", "vertex"}, default: "material"
         How stage colours are animated (see the module docstring).
+    quantize : bool, default: True
+        KHR_mesh_quantization with incremental morph targets (small); False writes float
+        attributes with one-hot targets relative to the first keyframe (exact).
 
     Returns
     -------
@@ -221,40 +288,85 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
     base_normals = normals[first, np.arange(positions.shape[1])]
     base_normals[~usable.any(axis=0)] = (0.0, 0.0, 1.0)
     normals = np.where(usable[..., None], normals, base_normals[None])
-    position_deltas = (positions[1:] - positions[:1]).astype(np.float32)
-    normal_deltas = (normals[1:] - base_normals[None]).astype(np.float32)
     n = positions.shape[1]
+    colours = np.clip(run.organ_colour[keyframes], 0.0, 1.0)  # (K, k, 3)
+    by_vertex = colour_encoding == "vertex"
+    vertex_colours = colours[:, run.vertex_organ[order]] if by_vertex else None  # (K, n, 3)
 
     blob = _Blob()
     accessors: list[gltf.Accessor] = []
 
-    def accessor(view: int, offset: int, count: int, component: int, kind: str,
-                 bounds: np.ndarray | None = None) -> int:
+    def accessor(view: int | None, offset: int, count: int, component: int, kind: str,
+                 bounds: np.ndarray | None = None, normalized: bool = False) -> int:
         extra = {} if bounds is None else {"min": _floats(bounds.min(axis=0)),
                                            "max": _floats(bounds.max(axis=0))}
-        accessors.append(gltf.Accessor(bufferView=view, byteOffset=offset, componentType=component,
-                                       count=count, type=kind, **extra))
+        if normalized:
+            extra["normalized"] = True
+        accessors.append(gltf.Accessor(bufferView=view, byteOffset=offset if view is not None else None,
+                                       componentType=component, count=count, type=kind, **extra))
         return len(accessors) - 1
 
-    base_view = blob.view(positions[0], stride=12, target=gltf.ARRAY_BUFFER)
-    normal_view = blob.view(base_normals, stride=12, target=gltf.ARRAY_BUFFER)
-    delta_view = blob.view(position_deltas, stride=12, target=gltf.ARRAY_BUFFER) if K > 1 else None
-    normal_delta_view = blob.view(normal_deltas, stride=12, target=gltf.ARRAY_BUFFER) if K > 1 else None
+    if quantize:
+        # integer grids; targets hold increments between consecutive keyframes, so every
+        # keyframe decodes to its own grid point exactly (no rounding builds up)
+        centre, step = quantization_grid(positions)
+        grid_positions = np.rint((positions - centre) / step).astype(np.int64)  # (K, n, 3)
+        grid_normals = np.rint(normals * 127.0).astype(np.int64)  # normalized int8 grid
+        position_deltas = np.diff(grid_positions, axis=0)
+        normal_deltas = np.diff(grid_normals, axis=0)
+        if by_vertex:
+            grid_colours = np.rint(vertex_colours * 127.0).astype(np.int64)
+            colour_deltas = np.diff(grid_colours, axis=0)
+        packed = {4: _Packed(4), 8: _Packed(8), 12: _Packed(12)}
+        pending: list[tuple[int, int]] = []  # (accessor, stride) whose view is set at the end
+
+        def packed_accessor(rows: np.ndarray, component: int, stride: int, *, bounds: bool,
+                            normalized: bool = False) -> int:
+            index = accessor(None, 0, rows.shape[0], component, gltf.VEC3,
+                             rows if bounds else None, normalized)
+            accessors[index].byteOffset = packed[stride].add(rows)
+            pending.append((index, stride))
+            return index
+
+        def grid_block(rows: np.ndarray, *, bounds: bool) -> int:
+            """Integer grid rows (c, 3) in the smallest exact type; zeros need no data."""
+            largest = int(np.abs(rows).max(initial=0))
+            if largest == 0:
+                return accessor(None, 0, rows.shape[0], gltf.FLOAT, gltf.VEC3,
+                                np.zeros((1, 3)) if bounds else None)
+            if largest <= 127:
+                return packed_accessor(rows.astype(np.int8), gltf.BYTE, 4, bounds=bounds)
+            if largest <= 32767:
+                return packed_accessor(rows.astype(np.int16), gltf.SHORT, 8, bounds=bounds)
+            return packed_accessor(rows.astype(np.float32), gltf.FLOAT, 12, bounds=bounds)
+
+        def unit_block(rows: np.ndarray) -> int:
+            """Rows (c, 3) on the /127 grid: normalized int8 when they fit, else float."""
+            largest = int(np.abs(rows).max(initial=0))
+            if largest == 0:
+                return accessor(None, 0, rows.shape[0], gltf.FLOAT, gltf.VEC3)
+            if largest <= 127:
+                return packed_accessor(rows.astype(np.int8), gltf.BYTE, 4, bounds=False, normalized=True)
+            return packed_accessor((rows / 127.0).astype(np.float32), gltf.FLOAT, 12, bounds=False)
+    else:
+        position_deltas = (positions[1:] - positions[:1]).astype(np.float32)
+        normal_deltas = (normals[1:] - base_normals[None]).astype(np.float32)
+        base_view = blob.view(positions[0], stride=12, target=gltf.ARRAY_BUFFER)
+        normal_view = blob.view(base_normals, stride=12, target=gltf.ARRAY_BUFFER)
+        delta_view = blob.view(position_deltas, stride=12, target=gltf.ARRAY_BUFFER) if K > 1 else None
+        normal_delta_view = blob.view(normal_deltas, stride=12, target=gltf.ARRAY_BUFFER) if K > 1 else None
+        if by_vertex:
+            colour_view = blob.view(vertex_colours[0], stride=12, target=gltf.ARRAY_BUFFER)
+            colour_deltas = (vertex_colours[1:] - vertex_colours[:1]).astype(np.float32)
+            colour_delta_view = blob.view(colour_deltas, stride=12, target=gltf.ARRAY_BUFFER) if K > 1 else None
     local = faces - np.repeat(vertex_start[:-1], np.diff(face_start))[:, None]
     largest = int(np.diff(vertex_start).max(initial=0))
     index_type, index_component = ((np.uint16, gltf.UNSIGNED_SHORT) if largest <= 65535
                                    else (np.uint32, gltf.UNSIGNED_INT))
     index_view = blob.view(local.astype(index_type), target=gltf.ELEMENT_ARRAY_BUFFER)
     index_size = np.dtype(index_type).itemsize
-    colours = np.clip(run.organ_colour[keyframes], 0.0, 1.0)  # (K, k, 3)
-    by_vertex = colour_encoding == "vertex"
-    if by_vertex:
-        vertex_colours = colours[:, run.vertex_organ[order]]  # (K, n, 3)
-        colour_view = blob.view(vertex_colours[0], stride=12, target=gltf.ARRAY_BUFFER)
-        colour_deltas = (vertex_colours[1:] - vertex_colours[:1]).astype(np.float32)
-        colour_delta_view = blob.view(colour_deltas, stride=12, target=gltf.ARRAY_BUFFER) if K > 1 else None
 
-    # animation data: key times, one-hot weight rows, emergence tracks, colour tracks
+    # animation data: key times, weight rows, emergence tracks, colour tracks
     key_times = (keyframes / frames_per_second).astype(np.float32)
     frame_times = (np.arange(T) / frames_per_second).astype(np.float32)
     animation_arrays: list[np.ndarray] = []
@@ -268,8 +380,11 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
         return len(animation_accessors) - 1
 
     key_input = animation_accessor(key_times, "SCALAR", bounds=True)
-    one_hot = np.vstack([np.zeros((1, K - 1)), np.eye(K - 1)]) if K > 1 else None
-    weights_output = animation_accessor(one_hot, "SCALAR") if K > 1 else None
+    if K > 1:
+        # quantized: target j is the step from keyframe j to j + 1, so keyframe j weighs the
+        # first j targets fully; float: target j is keyframe j + 1 itself (one-hot rows)
+        rows = np.tril(np.ones((K, K - 1)), -1) if quantize else np.vstack([np.zeros((1, K - 1)), np.eye(K - 1)])
+        weights_output = animation_accessor(rows, "SCALAR")
     emergence: dict[bytes, tuple[int, int]] = {}
     organ_emergence: list[tuple[int, int] | None] = []
     for organ in range(k):
@@ -326,11 +441,15 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
         animation_index[position] = accessor(animation_view, int(offsets[array]), count, gltf.FLOAT,
                                              kind, bounds)
 
-    nodes: list[gltf.Node] = [gltf.Node(name="ear", children=list(range(1, k + 1)), extras={
+    root = gltf.Node(name="ear", children=list(range(1, k + 1)), extras={
         "generator": f"spica {__version__}", "frames": T, "frames_per_second": frames_per_second,
         "keyframes": keyframes.tolist(), "thermal_time": run.thermal_time.tolist(),
         "zadoks": run.zadoks.tolist(), "stage_frames": {str(s): int(f) for s, f in stage_frames.items()},
-    })]
+    })
+    if quantize:  # the root node turns grid integers back into millimetres
+        root.translation = [float(value) for value in centre]
+        root.scale = [float(step)] * 3
+    nodes: list[gltf.Node] = [root]
     meshes: list[gltf.Mesh] = []
     channels: list[gltf.AnimationChannel] = []
     samplers: list[gltf.AnimationSampler] = []
@@ -355,21 +474,37 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
         nodes.append(node)
         if stop > start and face_hi > face_lo:
             count = stop - start
-            attributes = gltf.Attributes(
-                POSITION=accessor(base_view, start * 12, count, gltf.FLOAT, gltf.VEC3,
-                                  positions[0, start:stop]),
-                NORMAL=accessor(normal_view, start * 12, count, gltf.FLOAT, gltf.VEC3))
-            if by_vertex:
-                attributes.COLOR_0 = accessor(colour_view, start * 12, count, gltf.FLOAT, gltf.VEC3)
             targets = []
-            for target in range(K - 1):
-                offset = (target * n + start) * 12
-                targets.append(gltf.Attributes(
-                    POSITION=accessor(delta_view, offset, count, gltf.FLOAT, gltf.VEC3,
-                                      position_deltas[target, start:stop]),
-                    NORMAL=accessor(normal_delta_view, offset, count, gltf.FLOAT, gltf.VEC3)))
+            if quantize:
+                attributes = gltf.Attributes(
+                    POSITION=packed_accessor(grid_positions[0, start:stop].astype(np.int16), gltf.SHORT, 8,
+                                             bounds=True),
+                    NORMAL=packed_accessor(grid_normals[0, start:stop].astype(np.int8), gltf.BYTE, 4,
+                                           bounds=False, normalized=True))
                 if by_vertex:
-                    targets[-1].COLOR_0 = accessor(colour_delta_view, offset, count, gltf.FLOAT, gltf.VEC3)
+                    attributes.COLOR_0 = packed_accessor(
+                        (grid_colours[0, start:stop] / 127.0).astype(np.float32), gltf.FLOAT, 12, bounds=False)
+                for target in range(K - 1):
+                    targets.append(gltf.Attributes(
+                        POSITION=grid_block(position_deltas[target, start:stop], bounds=True),
+                        NORMAL=unit_block(normal_deltas[target, start:stop])))
+                    if by_vertex:
+                        targets[-1].COLOR_0 = unit_block(colour_deltas[target, start:stop])
+            else:
+                attributes = gltf.Attributes(
+                    POSITION=accessor(base_view, start * 12, count, gltf.FLOAT, gltf.VEC3,
+                                      positions[0, start:stop]),
+                    NORMAL=accessor(normal_view, start * 12, count, gltf.FLOAT, gltf.VEC3))
+                if by_vertex:
+                    attributes.COLOR_0 = accessor(colour_view, start * 12, count, gltf.FLOAT, gltf.VEC3)
+                for target in range(K - 1):
+                    offset = (target * n + start) * 12
+                    targets.append(gltf.Attributes(
+                        POSITION=accessor(delta_view, offset, count, gltf.FLOAT, gltf.VEC3,
+                                          position_deltas[target, start:stop]),
+                        NORMAL=accessor(normal_delta_view, offset, count, gltf.FLOAT, gltf.VEC3)))
+                    if by_vertex:
+                        targets[-1].COLOR_0 = accessor(colour_delta_view, offset, count, gltf.FLOAT, gltf.VEC3)
             indices = accessor(index_view, face_lo * 3 * index_size, (face_hi - face_lo) * 3,
                                index_component, gltf.SCALAR)
             primitive = gltf.Primitive(attributes=attributes, indices=indices, targets=targets,
@@ -400,18 +535,38 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
             sampler=len(samplers) - 1,
             target=gltf.AnimationChannelTarget(path="pointer", extensions={_POINTER: {
                 "pointer": f"/materials/{material}/pbrMetallicRoughness/baseColorFactor"}})))
+    if quantize:
+        views = {stride: blob.view(np.frombuffer(b"".join(part.parts), dtype=np.uint8), stride=stride,
+                                   target=gltf.ARRAY_BUFFER)
+                 for stride, part in packed.items() if part.size}
+        for index, stride in pending:
+            accessors[index].bufferView = views[stride]
 
+    used = ([_QUANTIZATION] if quantize else []) + ([_POINTER] if material_tracks else [])
     document = gltf.GLTF2(
         asset=gltf.Asset(version="2.0", generator=f"spica {__version__}"),
         scene=0, scenes=[gltf.Scene(name="ear", nodes=[0])], nodes=nodes, meshes=meshes,
         materials=materials, accessors=accessors, bufferViews=blob.views,
         animations=[gltf.Animation(name="growth", channels=channels, samplers=samplers)] if channels else [],
-        extensionsUsed=[_POINTER] if material_tracks else [],
+        extensionsUsed=used, extensionsRequired=[_QUANTIZATION] if quantize else [],
     )
     binary = blob.bytes()
     document.buffers = [gltf.Buffer(byteLength=len(binary))]
-    document.set_binary_blob(binary)
-    return b"".join(document.save_to_bytes())
+    return _glb_bytes(document, binary)
+
+
+def _glb_bytes(document: gltf.GLTF2, binary: bytes) -> bytes:
+    """A GLB container (glTF 2.0 section 4.4) with compact JSON: defaults such as
+    ``"normalized": false`` are left out, which saves about a fifth of the JSON chunk."""
+    content = json.loads(document.to_json(separators=(",", ":")))
+    for accessor in content.get("accessors", []):
+        if accessor.get("normalized") is False:
+            del accessor["normalized"]
+    text = json.dumps(content, separators=(",", ":"), ensure_ascii=False).encode("utf-8")
+    text += b" " * (-len(text) % 4)
+    binary += b"\0" * (-len(binary) % 4)
+    chunks = (struct.pack("<I4s", len(text), b"JSON") + text + struct.pack("<I4s", len(binary), b"BIN\0") + binary)
+    return struct.pack("<4sII", b"glTF", 2, 12 + len(chunks)) + chunks
 
 
 def write_gltf(run: EarRun, path: str | PathLike, **options) -> Path:

@@ -19,7 +19,7 @@ from pathlib import Path
 from typing import Callable, Collection
 
 from spica.errors import InputError, SpicaError
-from spica.outputs.gltf import DEFAULT_KEYFRAMES, write_gltf
+from spica.outputs.gltf import DEFAULT_COLOUR_ENCODING, DEFAULT_KEYFRAMES, write_gltf
 from spica.outputs.manifest import GENERATOR, write_manifest
 from spica.outputs.npz import write_ear_frames
 from spica.outputs.obj import write_stage_meshes
@@ -115,7 +115,7 @@ def output_folder(out_dir: str | PathLike) -> Path:
 
 def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, usd: bool = False,
                   progress: Progress | None = None, n_keyframes: int | None = DEFAULT_KEYFRAMES,
-                  colour_encoding: str = "vertex", compress: bool = True,
+                  colour_encoding: str = DEFAULT_COLOUR_ENCODING, compress: bool = True,
                   only: Collection[str] | None = None) -> WrittenOutputs:
     """Write every output file of a run into ``out_dir``, atomically.
 
@@ -139,7 +139,7 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
         ``progress(step, fraction)`` before each step and ``("done", 1.0)`` at the end.
     n_keyframes : int or None, default: 11
         Keyframes of ``ear.glb`` (None: every frame).
-    colour_encoding : {"vertex", "material"}, default: "vertex"
+    colour_encoding : {"material", "vertex"}, default: "material"
         How ``ear.glb`` animates colours (see :mod:`spica.outputs.gltf`).
     compress : bool, default: True
         Deflate ``ear_frames.npz``.

@@ -1,0 +1,80 @@
+"""Which runs a folder holds: one ``spica grow`` output, or a ``spica batch`` output (``runs/*/``)."""
+
+from __future__ import annotations
+
+import json
+import re
+from dataclasses import dataclass
+from os import PathLike
+from pathlib import Path
+
+from spica.errors import InputError
+from spica.outputs.manifest import GENERATOR
+
+__all__ = ["RunEntry", "RunFolder", "find_runs", "is_run", "RUN_NAME"]
+
+#: names a run may have in a URL (a batch run's folder name); others are not served
+RUN_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.+-]*")
+
+
+@dataclass(frozen=True)
+class RunEntry:
+    """One run the page can show: its URL name and its folder (resolved, absolute)."""
+
+    name: str
+    folder: Path
+
+
+@dataclass(frozen=True)
+class RunFolder:
+    """What ``spica view`` was given: ``kind`` is ``"run"`` or ``"batch"``; runs sorted by name."""
+
+    kind: str
+    folder: Path
+    runs: tuple[RunEntry, ...]
+
+    def run(self, name: str) -> RunEntry | None:
+        """The run called ``name``, or None."""
+        return next((entry for entry in self.runs if entry.name == name), None)
+
+
+def is_run(folder: Path) -> bool:
+    """True when ``folder`` holds a ``spica grow`` output (a spica ``run.json`` and ``ear.glb``)."""
+    try:
+        manifest = json.loads((folder / "run.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return False
+    return isinstance(manifest, dict) and manifest.get("generator") == GENERATOR and (folder / "ear.glb").is_file()
+
+
+def _url_name(name: str) -> str:
+    cleaned = re.sub(r"[^A-Za-z0-9_.+-]", "_", name).lstrip(".-+") or "run"
+    return cleaned
+
+
+def find_runs(folder: str | PathLike) -> RunFolder:
+    """The runs under ``folder``: itself if it is a run, else every run in ``folder/runs/*/``.
+
+    Raises
+    ------
+    InputError
+        ``folder`` does not exist, is not a folder, or holds no spica run.
+    """
+    path = Path(folder).expanduser()
+    if not path.is_dir():
+        what = "does not exist" if not path.exists() else "is not a folder"
+        raise InputError(f"{what}; give a folder written by `spica grow` or `spica batch`", path=path,
+                         parameter="RUN_DIR")
+    path = path.resolve()
+    if is_run(path):
+        return RunFolder("run", path, (RunEntry(_url_name(path.name), path),))
+    runs = []
+    batch_runs = path / "runs"
+    if batch_runs.is_dir():
+        for child in sorted(batch_runs.iterdir()):
+            if child.is_dir() and RUN_NAME.fullmatch(child.name) and is_run(child):
+                runs.append(RunEntry(child.name, child.resolve()))
+    if not runs:
+        raise InputError("is not spica output: no run.json and ear.glb from `spica grow`, and no "
+                         "runs/<name>/ of `spica batch`", path=path, parameter="RUN_DIR")
+    return RunFolder("batch", path, tuple(runs))

@@ -1,0 +1,256 @@
+"""`spica view` in a real browser: Debian's chromium, headless, driven by playwright (no browser download).
+
+One grown run (12 frames, draft) and one browser per session. Screenshots are written to the
+folder printed by ``pytest -s`` (``<basetemp>/view-screenshots``) and were looked at.
+"""
+
+import csv
+import io
+import json
+import shutil
+from pathlib import Path
+
+import numpy as np
+import pytest
+from PIL import Image
+
+from spica.view import open_server
+from spica.view.server import serve_in_thread
+
+BACKGROUND = np.array([0xDF, 0xE2, 0xE5])  # the page's scene background (sRGB)
+
+
+@pytest.fixture(scope="module")
+def browser():
+    from playwright.sync_api import sync_playwright
+
+    chromium = shutil.which("chromium") or shutil.which("chromium-browser")
+    if chromium is None:
+        pytest.fail("chromium not found: run `bash tools/setup-test-tools.sh`")
+    with sync_playwright() as playwright:
+        browser = playwright.chromium.launch(executable_path=chromium, headless=True,
+                                             args=["--enable-unsafe-swiftshader", "--no-sandbox"])
+        yield browser
+        browser.close()
+
+
+@pytest.fixture(scope="module")
+def shots(tmp_path_factory) -> Path:
+    folder = tmp_path_factory.getbasetemp() / "view-screenshots"
+    folder.mkdir(exist_ok=True)
+    print(f"\nscreenshots in {folder}")
+    return folder
+
+
+def serve(folder):
+    server = open_server(folder, port=0)
+    serve_in_thread(server)
+    return server
+
+
+class Page:
+    """A loaded viewer page plus what the browser reported while loading it."""
+
+    def __init__(self, browser, url):
+        self.problems = []
+        self.page = browser.new_page(viewport={"width": 1200, "height": 800})
+        self.page.on("console", lambda message: self.problems.append(f"console {message.type}: {message.text}")
+                     if message.type == "error" else None)
+        self.page.on("pageerror", lambda error: self.problems.append(f"page error: {error}"))
+        self.page.on("requestfailed", lambda request: self.problems.append(f"failed: {request.url}"))
+        self.page.on("response", lambda response: self.problems.append(f"HTTP {response.status}: {response.url}")
+                     if response.status >= 400 else None)
+        self.page.goto(url)
+        self.page.evaluate("window.spicaViewer.ready")
+
+    def js(self, expression):
+        return self.page.evaluate(expression)
+
+    def drawn(self):
+        """Wait until the page has rendered (two animation frames)."""
+        self.js("new Promise(done => requestAnimationFrame(() => requestAnimationFrame(done)))")
+
+    def canvas(self, path: Path | None = None) -> np.ndarray:
+        """The canvas as (h, w, 3) uint8 sRGB, from a screenshot (saved to ``path``)."""
+        self.drawn()
+        png = self.page.locator("#canvas").screenshot(path=path)
+        return np.asarray(Image.open(io.BytesIO(png)).convert("RGB"))
+
+    def set_frame(self, frame):
+        self.js(f"window.spicaViewer.setFrame({frame})")
+
+
+@pytest.fixture(scope="module")
+def run(small_grown_run):
+    """The grown run and its facts, read from its own files (never hard-coded)."""
+    frames = np.load(small_grown_run / "ear_frames.npz")
+    with open(small_grown_run / "traits.csv", newline="") as stream:
+        traits = list(csv.DictReader(stream))
+    manifest = json.loads((small_grown_run / "run.json").read_text())
+    return {"folder": small_grown_run, "names": set(frames["organ_name"].tolist()),
+            "types": set(frames["organ_type"].tolist()), "n_frames": len(frames["thermal_time"]),
+            "traits": traits, "stage_frames": manifest["stage_frames"]}
+
+
+@pytest.fixture(scope="module")
+def viewer(browser, run):
+    server = serve(run["folder"])
+    page = Page(browser, server.url)
+    yield page
+    page.page.close()
+    server.shutdown()
+    server.server_close()
+
+
+def foreground(image: np.ndarray) -> np.ndarray:
+    return np.abs(image.astype(int) - BACKGROUND).sum(axis=2) > 24
+
+
+def test_page_loads_without_console_errors_or_failed_requests(viewer):
+    assert viewer.problems == []
+    assert viewer.js("document.querySelector('#status').textContent").startswith("run:")
+
+
+def test_canvas_shows_the_ear(viewer, shots):
+    viewer.set_frame(0)
+    image = viewer.canvas(shots / "heading.png")
+    share = foreground(image).mean()
+    assert 0.01 < share < 0.6, share
+    # the background really is the page's (corners), the ear is not
+    assert not foreground(image)[:5, :5].any()
+
+
+def mean_foreground_colour(image):
+    mask = foreground(image)
+    return image[mask].astype(float).mean(axis=0)
+
+
+def test_heading_is_greener_and_maturity_more_golden(viewer, run, shots):
+    viewer.set_frame(0)
+    heading = mean_foreground_colour(viewer.canvas(shots / "frame-first.png"))
+    viewer.set_frame(run["n_frames"] - 1)
+    mature = mean_foreground_colour(viewer.canvas(shots / "frame-last.png"))
+    # green: G above R; golden: R above G, both well above B, and brighter
+    assert heading[1] - heading[0] > mature[1] - mature[0] + 5, (heading, mature)
+    assert mature[0] > mature[1] > mature[2] + 20, mature
+    assert mature.sum() > heading.sum(), (heading, mature)
+
+
+def test_state_follows_the_slider_and_the_run(viewer, run):
+    last = run["n_frames"] - 1
+    viewer.page.locator("#time").fill(str(last // 2))
+    state = viewer.js("window.spicaViewer.state()")
+    assert state["frame"] == last // 2 and state["n_frames"] == run["n_frames"]
+    row = run["traits"][last // 2]
+    assert state["thermal_time"] == pytest.approx(float(row["thermal_time"]), abs=1e-3)
+    assert state["zadoks"] == pytest.approx(float(row["zadoks"]), abs=1e-3)
+    assert state["stage"] == row["stage"] == viewer.js("document.querySelector('#stage').textContent")
+    # the keyboard moves the real range input too
+    viewer.page.locator("#time").focus()
+    viewer.page.keyboard.press("ArrowRight")
+    assert viewer.js("window.spicaViewer.state().frame") == last // 2 + 1
+
+
+def test_stage_buttons_jump_to_their_stage(viewer, run):
+    for stage, frame in run["stage_frames"].items():
+        viewer.page.locator(f"#stages button[data-stage='{stage}']").click()
+        state = viewer.js("window.spicaViewer.state()")
+        assert state["frame"] == frame and state["stage"] == stage
+
+
+def test_traits_cursor_follows_the_slider(viewer, run):
+    xs = []
+    for frame in (0, run["n_frames"] - 1):
+        viewer.set_frame(frame)
+        xs.append(float(viewer.js("document.querySelector('#cursor').getAttribute('x1')")))
+    assert xs[1] > xs[0] + 100
+    assert viewer.js("document.querySelectorAll('#chart path').length") >= 2
+
+
+def canvas_origin(viewer):
+    box = viewer.page.locator("#canvas").bounding_box()
+    return box["x"], box["y"]
+
+
+def solid_pixel(mask):
+    """A foreground pixel whose 5x5 neighbourhood is all foreground (not an anti-aliased edge)."""
+    inner = mask.copy()
+    for dy in range(-2, 3):
+        for dx in range(-2, 3):
+            inner &= np.roll(np.roll(mask, dy, 0), dx, 1)
+    ys, xs = np.nonzero(inner)
+    middle = np.argsort(np.abs(ys - ys.mean()))[len(ys) // 2]
+    return int(xs[middle]), int(ys[middle])
+
+
+def test_pick_returns_the_organ_drawn_there_or_null(viewer, run, shots):
+    viewer.set_frame(run["n_frames"] - 1)
+    image = viewer.canvas(shots / "pick.png")
+    x, y = solid_pixel(foreground(image))
+    left, top = canvas_origin(viewer)
+    picked = viewer.js(f"window.spicaViewer.pick({left + x + 0.5}, {top + y + 0.5})")
+    assert picked is not None and picked["name"] in run["names"] and picked["type"] in run["types"]
+    assert viewer.js(f"window.spicaViewer.pick({left + 2}, {top + 2})") is None
+    # hiding that organ type changes what is drawn there, and pick never returns a hidden type
+    toggle = viewer.page.locator(f"#toggle-{picked['type']}")
+    toggle.uncheck()
+    after = viewer.canvas(shots / f"pick-without-{picked['type']}.png")
+    assert np.abs(after[y, x].astype(int) - image[y, x]).sum() > 10
+    again = viewer.js(f"window.spicaViewer.pick({left + x + 0.5}, {top + y + 0.5})")
+    assert again is None or again["type"] != picked["type"]
+    toggle.check()
+    # a click shows the organ's panel
+    viewer.page.mouse.click(left + x + 0.5, top + y + 0.5)
+    panel = viewer.js("document.querySelector('#picked').textContent")
+    assert picked["name"] in panel and picked["type"] in panel
+
+
+def test_floret_panel_shows_the_grain_state(viewer, run):
+    viewer.set_frame(run["n_frames"] - 1)
+    viewer.page.locator("#toggle-awn").uncheck() if viewer.js("!!document.querySelector('#toggle-awn')") else None
+    for other in run["types"] - {"floret"}:
+        viewer.page.locator(f"#toggle-{other}").uncheck()
+    image = viewer.canvas()
+    x, y = solid_pixel(foreground(image))
+    left, top = canvas_origin(viewer)
+    viewer.page.mouse.click(left + x + 0.5, top + y + 0.5)
+    panel = viewer.js("document.querySelector('#picked').textContent")
+    for other in run["types"] - {"floret"}:
+        viewer.page.locator(f"#toggle-{other}").check()
+    assert "floret" in panel and "spikelet" in panel and "grain" in panel
+    assert any(word in panel for word in ("ripe grain", "no grain", "aborted", "sterile")), panel
+
+
+def test_save_png_downloads_the_view(viewer, tmp_path):
+    with viewer.page.expect_download() as download:
+        viewer.page.locator("#save").click()
+    path = tmp_path / "saved.png"
+    download.value.save_as(path)
+    with Image.open(path) as image:
+        size = viewer.js("[document.querySelector('#canvas').width, document.querySelector('#canvas').height]")
+        assert image.format == "PNG" and list(image.size) == size
+        assert foreground(np.asarray(image.convert("RGB"))).mean() > 0.01
+
+
+def test_batch_folder_shows_its_run_picker(browser, small_grown_run, tmp_path, shots):
+    for name in ("seed-a", "seed-b"):
+        shutil.copytree(small_grown_run, tmp_path / "runs" / name)
+    (tmp_path / "batch.json").write_text(json.dumps({"runs": ["seed-a", "seed-b"]}))
+    server = serve(tmp_path)
+    try:
+        page = Page(browser, server.url)
+        assert page.js("!document.querySelector('#run-picker').hidden")
+        options = page.js("[...document.querySelectorAll('#run option')].map(o => o.value)")
+        assert options == ["seed-a", "seed-b"]
+        requested = []
+        page.page.on("request", lambda request: requested.append(request.url))
+        page.page.locator("#run").select_option("seed-b")
+        page.js("window.spicaViewer.ready")
+        assert page.js("document.querySelector('#status').textContent").startswith("seed-b:")
+        assert any(url.endswith("/runs/seed-b/ear.glb") for url in requested)
+        page.canvas(shots / "batch.png")
+        assert page.problems == []
+        page.page.close()
+    finally:
+        server.shutdown()
+        server.server_close()

@@ -1,0 +1,521 @@
+// spica view: the growing ear (ear.glb) with a time slider, organ toggles and picking, and the traits
+// chart (traits.csv). Served by `spica view`; everything is local (no CDN).
+//
+// For automation the page exposes window.spicaViewer = { ready, setFrame(i), state(), pick(x, y) }.
+import * as THREE from "three";
+import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
+import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import "./style.css";
+
+const $ = (id) => document.getElementById(id);
+const SVG = "http://www.w3.org/2000/svg";
+const BACKGROUND = 0xdfe2e5;
+const PLAY_FPS = 12;
+const TRAITS = [  // column, label, colour
+  ["spike_length_mm", "spike length (mm)", "#3b6db3"],
+  ["n_grains", "grains", "#b8860b"],
+  ["grain_length_mm", "grain length (mm)", "#2e8b57"],
+  ["grain_volume_mm3", "grain volume (mm³)", "#a0522d"],
+];
+const STAGE_COLOURS = { heading: "#dfe8d0", anthesis: "#f1efc8", milk: "#f4e6c4", dough: "#efd9b0", maturity: "#e6cf9e" };
+
+// ---------------------------------------------------------------- renderer, camera, lights
+const canvas = $("canvas");
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+renderer.setPixelRatio(window.devicePixelRatio || 1);
+const scene = new THREE.Scene();
+scene.background = new THREE.Color(BACKGROUND);
+const camera = new THREE.PerspectiveCamera(30, 1, 1, 5000);
+camera.up.set(0, 0, 1);  // spica's ear grows along +z
+const controls = new OrbitControls(camera, canvas);
+controls.enableDamping = false;
+scene.add(new THREE.HemisphereLight(0xffffff, 0x8a8f94, 2.2));
+const key = new THREE.DirectionalLight(0xffffff, 1.6);
+const fill = new THREE.DirectionalLight(0xffffff, 0.6);
+scene.add(key, fill, key.target, fill.target);
+
+let dirty = true;
+const requestRender = () => { dirty = true; };
+controls.addEventListener("change", requestRender);
+
+function resize() {
+  const { clientWidth: w, clientHeight: h } = canvas.parentElement;
+  if (w === 0 || h === 0) return;
+  renderer.setSize(w, h, false);
+  camera.aspect = w / h;
+  camera.updateProjectionMatrix();
+  requestRender();
+}
+new ResizeObserver(resize).observe(canvas.parentElement);
+
+// ---------------------------------------------------------------- the loaded run
+let run = null;  // { gltf, root, mixer, meshes, nFrames, fps, duration, thermal, zadoks, stages, traits, colourTracks }
+let frame = 0;
+let playing = null;
+let firstDraw = null;  // resolves the current load's promise after its first render
+
+function onFrameDrawn() {
+  if (firstDraw) { const done = firstDraw; firstDraw = null; done(); }
+}
+
+function loop() {
+  if (dirty) {
+    dirty = false;
+    renderer.render(scene, camera);
+    if (run) onFrameDrawn();
+  }
+  requestAnimationFrame(loop);
+}
+requestAnimationFrame(loop);
+
+function parseCsv(text) {
+  const [head, ...lines] = text.trim().split(/\r?\n/);
+  const names = head.split(",");
+  const columns = Object.fromEntries(names.map((name) => [name, []]));
+  for (const line of lines) {
+    const cells = line.split(",");
+    names.forEach((name, i) => {
+      const cell = cells[i] ?? "";
+      columns[name].push(name === "stage" ? cell : (cell === "" ? NaN : Number(cell)));
+    });
+  }
+  return columns;
+}
+
+// Colours animated through KHR_animation_pointer (three.js core does not apply them): evaluate the
+// material tracks ourselves, linear between keys as the file says.
+async function colourTracks(gltf) {
+  const parser = gltf.parser;
+  const json = parser.json;
+  const materialsByIndex = new Map();
+  gltf.scene.traverse((object) => {
+    if (!object.isMesh) return;
+    const index = parser.associations.get(object.material)?.materials;
+    if (index === undefined) return;
+    if (!materialsByIndex.has(index)) materialsByIndex.set(index, new Set());
+    materialsByIndex.get(index).add(object.material);
+  });
+  const tracks = [];
+  for (const animation of json.animations ?? []) {
+    for (const channel of animation.channels) {
+      const pointer = channel.target.extensions?.KHR_animation_pointer?.pointer;
+      const match = pointer && /^\/materials\/(\d+)\/pbrMetallicRoughness\/baseColorFactor$/.exec(pointer);
+      if (!match) continue;
+      const sampler = animation.samplers[channel.sampler];
+      const [input, output] = await Promise.all([parser.getDependency("accessor", sampler.input),
+        parser.getDependency("accessor", sampler.output)]);
+      tracks.push({ materials: [...(materialsByIndex.get(Number(match[1])) ?? [])], times: input.array,
+        values: output.array, step: sampler.interpolation === "STEP" });
+    }
+  }
+  return tracks;
+}
+
+function applyColours(time) {
+  for (const track of run.colourTracks) {
+    const { times, values } = track;
+    let i = 0;
+    while (i < times.length - 1 && times[i + 1] <= time) i++;
+    const next = Math.min(i + 1, times.length - 1);
+    const span = times[next] - times[i];
+    const w = track.step || span <= 0 ? 0 : Math.min(Math.max((time - times[i]) / span, 0), 1);
+    const rgb = [0, 1, 2].map((c) => values[4 * i + c] * (1 - w) + values[4 * next + c] * w);
+    for (const material of track.materials) material.color.setRGB(...rgb, THREE.LinearSRGBColorSpace);
+  }
+}
+
+// three.js sizes a morphed mesh as if its weights summed to at most 1; spica's quantized targets
+// are increments that add up, so measure each organ at every keyframe (for picking and culling).
+function measureBounds(meshes, mixer, keyTimes) {
+  const boxes = meshes.map(() => new THREE.Box3());
+  const point = new THREE.Vector3();
+  for (const time of keyTimes) {
+    mixer.setTime(time);
+    meshes.forEach((mesh, m) => {
+      for (let i = 0, n = mesh.geometry.attributes.position.count; i < n; i++) {
+        boxes[m].expandByPoint(mesh.getVertexPosition(i, point));
+      }
+    });
+  }
+  meshes.forEach((mesh, m) => {
+    mesh.geometry.boundingBox = boxes[m];
+    mesh.geometry.boundingSphere = boxes[m].getBoundingSphere(new THREE.Sphere());
+  });
+}
+
+function frameBox(frames) {
+  const box = new THREE.Box3();
+  for (const f of frames) {
+    showFrame(f);
+    run.root.updateMatrixWorld(true);
+    for (const mesh of run.meshes) if (worldScale(mesh) > 1e-3) box.expandByObject(mesh, true);
+  }
+  return box;
+}
+
+function frameCamera() {
+  const box = frameBox([0, run.nFrames - 1]);
+  const centre = box.getCenter(new THREE.Vector3());
+  const size = box.getSize(new THREE.Vector3());
+  const fov = THREE.MathUtils.degToRad(camera.fov);
+  const across = Math.max(size.x, size.y);
+  const distance = 1.08 * Math.max(size.z / 2 / Math.tan(fov / 2),
+    across / 2 / Math.tan(fov / 2) / Math.max(camera.aspect, 1e-3)) + across / 2;
+  // look at the broad face: along the thinner of the two horizontal axes
+  const direction = size.x <= size.y ? new THREE.Vector3(1, -0.25, 0.12) : new THREE.Vector3(-0.25, -1, 0.12);
+  camera.position.copy(centre).addScaledVector(direction.normalize(), distance);
+  camera.near = distance / 100;
+  camera.far = distance * 10;
+  camera.updateProjectionMatrix();
+  controls.target.copy(centre);
+  controls.update();
+  key.position.copy(centre).add(new THREE.Vector3(distance, -distance, distance));
+  fill.position.copy(centre).add(new THREE.Vector3(-distance, distance * 0.5, -distance * 0.3));
+  key.target.position.copy(centre);
+  fill.target.position.copy(centre);
+}
+
+const scratch = new THREE.Vector3();
+function worldScale(object) {
+  object.getWorldScale(scratch);
+  return scratch.x / run.rootScale;
+}
+
+function frameTime(f) {
+  // LoopRepeat wraps at the clip's end: stay just inside it
+  return Math.min(f / run.fps, run.duration * (1 - 1e-6));
+}
+
+function showFrame(f) {
+  const time = frameTime(f);
+  run.mixer.setTime(time);
+  applyColours(time);
+}
+
+function stageOf(f) {
+  const stage = run.traits?.stage?.[f];
+  if (stage) return stage;
+  let name = "";
+  for (const [stageName, start] of Object.entries(run.stageFrames).sort((a, b) => a[1] - b[1])) {
+    if (f >= start) name = stageName;
+  }
+  return name;
+}
+
+function setFrame(i) {
+  if (!run) throw new Error("no run loaded yet");
+  const f = Math.max(0, Math.min(run.nFrames - 1, Math.round(Number(i))));
+  frame = f;
+  showFrame(f);
+  $("time").value = String(f);
+  $("frame").textContent = `frame ${f + 1}/${run.nFrames}`;
+  $("tt").textContent = run.thermal[f].toFixed(0);
+  $("zadoks").textContent = run.zadoks[f].toFixed(0);
+  $("stage").textContent = stageOf(f);
+  updateCursor();
+  if (pickedMesh) showPicked(pickedMesh);
+  requestRender();
+  return f;
+}
+
+function state() {
+  if (!run) return null;
+  return { frame, n_frames: run.nFrames, thermal_time: run.thermal[frame], zadoks: run.zadoks[frame],
+    stage: stageOf(frame) };
+}
+
+// ---------------------------------------------------------------- picking
+const raycaster = new THREE.Raycaster();
+function meshAt(x, y) {
+  if (!run) return null;
+  const rect = canvas.getBoundingClientRect();
+  if (x < rect.left || x > rect.right || y < rect.top || y > rect.bottom) return null;
+  const ndc = new THREE.Vector2(((x - rect.left) / rect.width) * 2 - 1, -((y - rect.top) / rect.height) * 2 + 1);
+  raycaster.setFromCamera(ndc, camera);
+  run.root.updateMatrixWorld(true);
+  const candidates = run.meshes.filter((mesh) => mesh.visible && worldScale(mesh) > 1e-3);
+  const hit = raycaster.intersectObjects(candidates, false)[0];
+  return hit ? hit.object : null;
+}
+
+function organOf(mesh) {
+  return mesh.userData.name ? mesh.userData : mesh.parent.userData;
+}
+
+function pick(x, y) {
+  const mesh = meshAt(x, y);
+  if (!mesh) return null;
+  const organ = organOf(mesh);
+  return { name: organ.name, type: organ.organ_type };
+}
+
+let pickedMesh = null;
+const box = new THREE.Box3();
+function extentAt(mesh) {
+  mesh.updateMatrixWorld(true);
+  box.makeEmpty().expandByObject(mesh, true);
+  const size = box.getSize(new THREE.Vector3());
+  return [size.x, size.y, size.z].sort((a, b) => b - a);
+}
+
+function grainState(mesh, organ) {
+  if (worldScale(mesh) <= 1e-3) return frame < (organ.first_frame ?? 0) ? "not formed yet" : "aborted (gone)";
+  if (!organ.fertile && organ.fertile !== undefined) return "sterile floret: no grain";
+  if (organ.grain === 0) return "no grain set";
+  const stage = stageOf(frame);
+  const now = extentAt(mesh);
+  const saved = frame;
+  showFrame(run.nFrames - 1);
+  const last = extentAt(mesh);
+  showFrame(saved);
+  mesh.updateMatrixWorld(true);
+  const what = { heading: "floret before flowering", anthesis: "flowering", milk: "grain filling (milk)",
+    dough: "grain filling (dough)", maturity: "ripe grain" }[stage] ?? stage;
+  const share = last[0] > 0 ? ` (${Math.round((100 * now[0]) / last[0])} % of final length)` : "";
+  return `${what}; ${now[0].toFixed(1)} × ${now[1].toFixed(1)} mm${share}`;
+}
+
+function showPicked(mesh) {
+  const organ = organOf(mesh);
+  const rows = [["name", organ.name], ["type", organ.organ_type], ["parent", organ.parent ?? "none"]];
+  if (organ.spikelet !== undefined && organ.spikelet >= 0) rows.push(["spikelet", organ.spikelet]);
+  if (organ.floret !== undefined && organ.floret >= 0) rows.push(["floret", organ.floret]);
+  if (organ.organ_type === "floret") rows.push(["grain", grainState(mesh, organ)]);
+  const list = document.createElement("dl");
+  for (const [term, value] of rows) {
+    const dt = document.createElement("dt");
+    const dd = document.createElement("dd");
+    dt.textContent = term;
+    dd.textContent = String(value);
+    list.append(dt, dd);
+  }
+  $("picked").replaceChildren(list);
+}
+
+let pressed = null;
+canvas.addEventListener("pointerdown", (event) => { pressed = [event.clientX, event.clientY]; });
+canvas.addEventListener("pointerup", (event) => {
+  if (!pressed || Math.hypot(event.clientX - pressed[0], event.clientY - pressed[1]) > 4) return;
+  pressed = null;
+  const mesh = meshAt(event.clientX, event.clientY);
+  pickedMesh = mesh;
+  if (mesh) showPicked(mesh);
+  else $("picked").replaceChildren(Object.assign(document.createElement("p"), { className: "hint", textContent: "Click an organ." }));
+});
+
+// ---------------------------------------------------------------- organ toggles
+function buildToggles() {
+  const counts = new Map();
+  for (const mesh of run.meshes) {
+    const type = organOf(mesh).organ_type;
+    counts.set(type, (counts.get(type) ?? 0) + 1);
+  }
+  const boxes = [...counts].sort().map(([type, count]) => {
+    const label = document.createElement("label");
+    const input = Object.assign(document.createElement("input"), { type: "checkbox", checked: true, id: `toggle-${type}` });
+    input.dataset.type = type;
+    input.addEventListener("change", () => {
+      for (const mesh of run.meshes) if (organOf(mesh).organ_type === type) mesh.visible = input.checked;
+      requestRender();
+    });
+    label.append(input, `${type} (${count})`);
+    return label;
+  });
+  $("organs").replaceChildren(...boxes);
+}
+
+// ---------------------------------------------------------------- traits chart
+const chart = { width: 320, height: 200, left: 26, right: 8, top: 8, bottom: 22 };
+function xOf(tt) {
+  const span = run.thermal[run.nFrames - 1] - run.thermal[0] || 1;
+  return chart.left + ((tt - run.thermal[0]) / span) * (chart.width - chart.left - chart.right);
+}
+function el(name, attributes) {
+  const node = document.createElementNS(SVG, name);
+  for (const [k, v] of Object.entries(attributes)) node.setAttribute(k, String(v));
+  return node;
+}
+
+function buildChart() {
+  const svg = $("chart");
+  svg.replaceChildren();
+  const bottom = chart.height - chart.bottom;
+  const top = chart.top;
+  const entries = Object.entries(run.stageFrames).sort((a, b) => a[1] - b[1]);
+  entries.forEach(([stage, start], i) => {
+    const end = i + 1 < entries.length ? entries[i + 1][1] : run.nFrames - 1;
+    const x0 = xOf(run.thermal[start]);
+    const x1 = xOf(run.thermal[end]);
+    svg.append(el("rect", { class: "band", x: x0, y: top, width: Math.max(x1 - x0, 0.5), height: bottom - top,
+      fill: STAGE_COLOURS[stage] ?? "#eee" }));
+    const label = el("text", { x: x0 + 1, y: top + 7 });
+    label.textContent = stage;
+    svg.append(label);
+  });
+  svg.append(el("line", { class: "axis", x1: chart.left, y1: bottom, x2: chart.width - chart.right, y2: bottom }));
+  svg.append(el("line", { class: "axis", x1: chart.left, y1: top, x2: chart.left, y2: bottom }));
+  const span = run.thermal[run.nFrames - 1] - run.thermal[0];
+  for (let i = 0; i <= 4; i++) {
+    const tt = run.thermal[0] + (span * i) / 4;
+    const tick = el("text", { x: xOf(tt) - 6, y: bottom + 9 });
+    tick.textContent = tt.toFixed(0);
+    svg.append(tick);
+  }
+  const caption = el("text", { x: chart.width - chart.right - 62, y: bottom + 19 });
+  caption.textContent = "thermal time (°Cd)";
+  svg.append(caption);
+  const yLabel = el("text", { x: 2, y: top + 8 });
+  yLabel.textContent = "max";
+  svg.append(yLabel);
+  for (const [column, , colour] of TRAITS) {
+    const values = run.traits?.[column];
+    if (!values) continue;
+    const finite = values.filter(Number.isFinite);
+    const max = Math.max(...finite.map(Math.abs), 0) || 1;
+    let d = "";
+    let pen = "M";
+    values.forEach((value, f) => {
+      if (!Number.isFinite(value)) { pen = "M"; return; }
+      const y = bottom - (value / max) * (bottom - top - 10);
+      d += `${pen}${xOf(run.thermal[f]).toFixed(1)},${y.toFixed(1)}`;
+      pen = "L";
+    });
+    if (d) svg.append(el("path", { d, fill: "none", stroke: colour, "stroke-width": 1.4 }));
+  }
+  svg.append(el("line", { class: "cursor", id: "cursor", x1: 0, y1: top, x2: 0, y2: bottom }));
+}
+
+function updateCursor() {
+  const cursor = $("cursor");
+  if (!cursor) return;
+  const x = xOf(run.thermal[frame]);
+  cursor.setAttribute("x1", x);
+  cursor.setAttribute("x2", x);
+  const rows = TRAITS.filter(([column]) => run.traits?.[column]).map(([column, label, colour]) => {
+    const value = run.traits[column][frame];
+    const row = document.createElement("div");
+    const swatch = document.createElement("span");
+    swatch.className = "swatch";
+    swatch.style.background = colour;
+    row.append(swatch, `${label}: ${Number.isFinite(value) ? (Number.isInteger(value) ? value : value.toFixed(2)) : "–"}`);
+    return row;
+  });
+  $("legend").replaceChildren(...rows);
+}
+
+// ---------------------------------------------------------------- time controls
+$("time").addEventListener("input", (event) => { stop(); setFrame(event.target.value); });
+function stop() {
+  if (playing) { clearInterval(playing); playing = null; $("play").textContent = "Play"; }
+}
+$("play").addEventListener("click", () => {
+  if (!run) return;
+  if (playing) return stop();
+  if (frame >= run.nFrames - 1) setFrame(0);
+  $("play").textContent = "Pause";
+  playing = setInterval(() => {
+    if (frame >= run.nFrames - 1) return stop();
+    setFrame(frame + 1);
+  }, 1000 / PLAY_FPS);
+});
+
+function buildStageButtons() {
+  const buttons = Object.entries(run.stageFrames).sort((a, b) => a[1] - b[1]).map(([stage, f]) => {
+    const button = Object.assign(document.createElement("button"), { type: "button", textContent: stage });
+    button.dataset.frame = f;
+    button.dataset.stage = stage;
+    button.addEventListener("click", () => { stop(); setFrame(f); });
+    return button;
+  });
+  $("stages").replaceChildren(...buttons);
+}
+
+$("save").addEventListener("click", () => {
+  renderer.render(scene, camera);
+  canvas.toBlob((blob) => {
+    const link = document.createElement("a");
+    link.href = URL.createObjectURL(blob);
+    link.download = `spica-${run?.name ?? "ear"}-frame${frame}.png`;
+    link.click();
+    setTimeout(() => URL.revokeObjectURL(link.href), 1000);
+  }, "image/png");
+});
+
+// ---------------------------------------------------------------- loading
+function dispose() {
+  if (!run) return;
+  stop();
+  scene.remove(run.gltf.scene);
+  run.gltf.scene.traverse((object) => {
+    if (object.isMesh) { object.geometry.dispose(); object.material.dispose(); }
+  });
+  run = null;
+  pickedMesh = null;
+}
+
+async function loadRun(entry) {
+  $("status").textContent = `loading ${entry.name}…`;
+  const [gltf, traitsText] = await Promise.all([
+    new GLTFLoader().loadAsync(entry.base + "ear.glb"),
+    fetch(entry.base + "traits.csv").then((response) => (response.ok ? response.text() : null)),
+  ]);
+  dispose();
+  const root = gltf.scene.children[0];
+  const extras = root.userData;
+  const meshes = [];
+  gltf.scene.traverse((object) => { if (object.isMesh) meshes.push(object); });
+  const mixer = new THREE.AnimationMixer(gltf.scene);
+  for (const clip of gltf.animations) mixer.clipAction(clip).play();
+  const nFrames = extras.frames ?? extras.thermal_time.length;
+  const fps = extras.frames_per_second ?? 24;
+  run = {
+    name: entry.name, gltf, root, mixer, meshes, nFrames, fps,
+    duration: Math.max((nFrames - 1) / fps, ...gltf.animations.map((clip) => clip.duration), 1e-6),
+    thermal: extras.thermal_time, zadoks: extras.zadoks, stageFrames: extras.stage_frames ?? {},
+    traits: traitsText ? parseCsv(traitsText) : null, colourTracks: await colourTracks(gltf),
+    rootScale: root.scale.x,
+  };
+  const keyframes = extras.keyframes ?? [...Array(nFrames).keys()];
+  measureBounds(meshes, mixer, keyframes.map((f) => Math.min(f / fps, run.duration * (1 - 1e-6))));
+  scene.add(gltf.scene);
+  $("time").max = String(nFrames - 1);
+  buildToggles();
+  buildStageButtons();
+  buildChart();
+  resize();
+  frameCamera();
+  $("picked").replaceChildren(Object.assign(document.createElement("p"), { className: "hint", textContent: "Click an organ." }));
+  const drawn = new Promise((resolve) => { firstDraw = resolve; });
+  setFrame(0);
+  await drawn;
+  $("status").textContent = `${entry.name}: ${meshes.length} organs, ${nFrames} frames`;
+}
+
+async function start() {
+  const response = await fetch("runs.json");
+  if (!response.ok) throw new Error(`runs.json: HTTP ${response.status}`);
+  const listing = await response.json();
+  const wanted = new URLSearchParams(location.search).get("run");
+  const first = listing.runs.find((entry) => entry.name === wanted) ?? listing.runs[0];
+  const select = $("run");
+  if (listing.kind === "batch" || listing.runs.length > 1) {
+    select.replaceChildren(...listing.runs.map((entry) =>
+      Object.assign(document.createElement("option"), { value: entry.name, textContent: entry.name, selected: entry === first })));
+    $("run-picker").hidden = false;
+    select.addEventListener("change", () => {
+      const entry = listing.runs.find((item) => item.name === select.value);
+      window.spicaViewer.ready = loadRun(entry).then(() => undefined);
+      window.spicaViewer.ready.catch(fail);
+    });
+  }
+  await loadRun(first);
+}
+
+function fail(error) {
+  $("status").textContent = `error: ${error.message ?? error}`;
+  console.error(error);
+}
+
+const ready = start();
+ready.catch(fail);
+window.spicaViewer = { ready: ready.then(() => undefined), setFrame, state, pick };
