@@ -114,6 +114,19 @@ def _build_parser() -> argparse.ArgumentParser:
     view.add_argument("--no-browser", action="store_true", help="only print the URL")
     view.set_defaults(run=_run_view)
 
+    export = commands.add_parser(
+        "export", help="write a run for other tools: a Blender scene (--blend)",
+        description="Write a Blender scene of a run: the growth as shape keys, the stage colours as animated "
+                    "materials, the run's frame range and rate, a camera and a sun. Needs Blender's Python "
+                    "(PyPI bpy, numpy<2, so usually its own venv: --blender-python) or blender on PATH.")
+    export.add_argument("run_dir", nargs="?", default="spica-out", metavar="RUN_DIR",
+                        help="output of spica grow (default spica-out)")
+    export.add_argument("--blend", required=True, metavar="FILE.blend", help="the Blender file to write")
+    export.add_argument("--blender-python", metavar="PYTHON",
+                        help="a Python where `import bpy` works (default: $SPICA_BLENDER_PYTHON, this Python, "
+                             "or blender on PATH)")
+    export.set_defaults(run=_run_export)
+
     config = commands.add_parser("config", help="print the full default configuration (TOML)")
     config.set_defaults(run=_run_config)
     return parser
@@ -264,6 +277,14 @@ def _run_view(args: argparse.Namespace) -> int:
     finally:
         signal.signal(signal.SIGTERM, previous)
         server.server_close()
+    return 0
+
+
+def _run_export(args: argparse.Namespace) -> int:
+    from spica.outputs.blend import export_blend
+
+    path = export_blend(args.run_dir, args.blend, python=args.blender_python)
+    _print(f"wrote {path}")
     return 0
 
 
