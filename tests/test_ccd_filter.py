@@ -270,3 +270,29 @@ def test_min_distance_against_dense_sampling(kind):
             assert toi[0] <= times[closer[0]], "toi after the first sampled contact"
             hits += 1
     assert hits >= 15
+
+
+def test_earliest_toi_of_segments_equals_the_minimum_of_full_answers(shared_sets):
+    # segments_earliest_toi starts each search inside [0, best so far); it must give exactly
+    # the minimum of the complete per-query answers
+    from spica.ccd.narrow_phase import segments_earliest_toi
+
+    for name, query_set in shared_sets:
+        n = query_set.truth.size
+        toi, _ = query_points(query_set.kind, query_set.points)
+        vertices = np.ascontiguousarray(query_set.points.reshape(2, 4, n, 3).transpose(0, 2, 1, 3)).reshape(2, -1, 3)
+        starts = np.r_[np.arange(0, n, 16), n]
+        earliest = segments_earliest_toi(vertices[0], vertices[1], np.arange(4 * n).reshape(n, 4),
+                                         np.full(n, 0 if query_set.kind == "vf" else 1), starts)
+        expected = [toi[a:b].min() for a, b in zip(starts[:-1], starts[1:])]
+        assert np.array_equal(earliest, expected), name
+
+
+def test_detector_earliest_toi_equals_detect(shared_dir):
+    from spica.ccd import CollisionDetector
+
+    scene = belgrod_scenes(shared_dir / "ccd-queries" / "belgrod2023-sample-scalable")[0]  # cloth-funnel
+    detector = CollisionDetector(scene["faces"], len(scene["vertices_t0"]))
+    toi = detector.earliest_toi(scene["vertices_t0"], scene["vertices_t1"])
+    assert toi == detector.detect(scene["vertices_t0"], scene["vertices_t1"]).toi and 0 < toi < 1
+    assert detector.earliest_toi(scene["vertices_t0"], scene["vertices_t0"]) == np.inf  # no motion

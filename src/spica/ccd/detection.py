@@ -37,6 +37,7 @@ __all__ = ["CollisionDetector", "CollisionResult", "GroupCollisions", "find_coll
 
 _MARGIN = 2.0**-40  # relative box enlargement: covers rounding of the box corners and a little more
 BROAD_PHASES = ("auto", "sweep", "grid")
+_EARLIEST_CHUNK = 1024  # candidate rows per independently pruned search of earliest_toi
 
 
 @dataclass(frozen=True)
@@ -289,6 +290,33 @@ class CollisionDetector:
             faces=self.faces,
         )
 
+    def earliest_toi(self, vertices_t0, vertices_t1) -> float:
+        """Earliest conservative time of impact of the step (inf when collision free).
+
+        Equals :meth:`detect`'s ``toi`` with less work: the candidates are cut into chunks
+        and each search stops once it cannot beat its chunk's earliest so far (the
+        analogue of ipctk's ``compute_collision_free_stepsize``, without its rescaling).
+        """
+        v0 = self._positions(vertices_t0, "vertices_t0")
+        v1 = self._positions(vertices_t1, "vertices_t1")
+        vf_pairs, ee_pairs = self._candidates(v0, v1)
+        rows, kinds = self._rows(vf_pairs, ee_pairs)
+        starts = np.r_[np.arange(0, len(rows), _EARLIEST_CHUNK), len(rows)].astype(np.int64)
+        earliest = segments_earliest_toi(v0, v1, rows, kinds, starts, self.min_distance)
+        return float(earliest.min(initial=np.inf))
+
+    def _rows(self, vf_pairs, ee_pairs):
+        """Narrow-phase rows of the candidates (vf first) and their kinds (0 vf, 1 ee)."""
+        rows = np.empty((len(vf_pairs) + len(ee_pairs), 4), dtype=np.int64)
+        n_vf = len(vf_pairs)
+        rows[:n_vf, 0] = vf_pairs[:, 0]
+        rows[:n_vf, 1:] = self.faces[vf_pairs[:, 1]]
+        rows[n_vf:, :2] = self.edges[ee_pairs[:, 0]]
+        rows[n_vf:, 2:] = self.edges[ee_pairs[:, 1]]
+        kinds = np.zeros(len(rows), dtype=np.int64)
+        kinds[n_vf:] = 1
+        return rows, kinds
+
     def group_collisions(self, vertices_t0, vertices_t1) -> GroupCollisions:
         """Which groups collide with which over the step, with the earliest toi per pair.
 
@@ -299,14 +327,7 @@ class CollisionDetector:
         v0 = self._positions(vertices_t0, "vertices_t0")
         v1 = self._positions(vertices_t1, "vertices_t1")
         vf_pairs, ee_pairs = self._candidates(v0, v1)
-        rows = np.empty((len(vf_pairs) + len(ee_pairs), 4), dtype=np.int64)
-        n_vf = len(vf_pairs)
-        rows[:n_vf, 0] = vf_pairs[:, 0]
-        rows[:n_vf, 1:] = self.faces[vf_pairs[:, 1]]
-        rows[n_vf:, :2] = self.edges[ee_pairs[:, 0]]
-        rows[n_vf:, 2:] = self.edges[ee_pairs[:, 1]]
-        kinds = np.zeros(len(rows), dtype=np.int64)
-        kinds[n_vf:] = 1
+        rows, kinds = self._rows(vf_pairs, ee_pairs)
         # group pair of each row as in CollisionResult.group_collisions: first vertex of each element
         first = self.groups[rows[:, 0]]
         second = self.groups[np.where(kinds == 0, rows[:, 1], rows[:, 2])]

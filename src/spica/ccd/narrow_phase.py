@@ -693,6 +693,28 @@ def _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3):
 
 
 @_inline
+def _f_node(a, s, err, coef, kind, n_box, n_conditions, d, level, index, refine, ready, interval_setup,
+            interval_ready, p0, q0, r0, s0, p1, q1, r1, s1):
+    """Interval ``[index, index + 1] * 2**-level`` through the filter, doubtful ones through the
+    interval tests: (survives, ready, interval_setup, interval_ready, interval evaluations)."""
+    h = 2.0 ** (-level - 1)
+    c = (2 * index + 1) * h
+    h2 = h * h
+    h3 = h2 * h
+    state, ready = _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3)
+    if state == 2 and refine:
+        if not interval_setup:
+            if kind == 0:
+                _setup_vertex_face(coef, p0, q0, r0, s0, p1, q1, r1, s1)
+            else:
+                _setup_edge_edge(coef, p0, q0, r0, s0, p1, q1, r1, s1)
+            interval_setup = True
+        maybe, interval_ready = _interval_node(coef, kind, n_box, n_conditions, interval_ready, d, c, h, h2, h3)
+        return maybe, ready, interval_setup, interval_ready, 1
+    return state != 0, ready, interval_setup, interval_ready, 0
+
+
+@_inline
 def _f_search(a, s, err, coef, kind, d, until, refine, p0, q0, r0, s0, p1, q1, r1, s1):
     """The search of :func:`_search` driven by the filter: (toi or inf, filter evaluations,
     interval evaluations).
@@ -701,48 +723,142 @@ def _f_search(a, s, err, coef, kind, d, until, refine, p0, q0, r0, s0, p1, q1, r
     one (a test within its error bound of rejecting) is decided by the interval tests, whose
     coefficients are set up on first need from the end points p0 ... s1 (or kept, when
     ``refine`` is False: the filter alone, for tests).
+
+    With ``until < 1`` only intervals starting before it matter, all inside the smallest
+    dyadic ``[0, 2**-k]`` that holds ``[0, until)``: the search starts there, and only when it
+    finds a contact are the k enclosing intervals ``[0, 2**-j]`` tested (any of them proved
+    free means no contact before ``until``). Same answer as the search from ``[0, 1]``, whose
+    first k steps are those intervals (they are counted first, for the same budget).
     """
     n_box = 3 if kind == 0 else 4
     n_conditions = 3 if kind == 0 else 2
     ready = False
     interval_setup = False
     interval_ready = False
-    level = 0
+    top = 0
+    while top < MAX_DEPTH and 2.0 ** (-top - 1) >= until:
+        top += 1
+    level = top
     index = 0
-    evaluations = 0
+    evaluations = top
     interval_evaluations = 0
     while True:
-        h = 2.0 ** (-level - 1)
-        c = (2 * index + 1) * h
-        h2 = h * h
-        h3 = h2 * h
-        if c - h >= until:
+        start = index * 2.0 ** -level
+        if start >= until:
             return np.inf, evaluations, interval_evaluations
         evaluations += 1
-        state, ready = _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3)
-        if state == 2 and refine:
-            if not interval_setup:
-                if kind == 0:
-                    _setup_vertex_face(coef, p0, q0, r0, s0, p1, q1, r1, s1)
-                else:
-                    _setup_edge_edge(coef, p0, q0, r0, s0, p1, q1, r1, s1)
-                interval_setup = True
-            interval_evaluations += 1
-            maybe, interval_ready = _interval_node(coef, kind, n_box, n_conditions, interval_ready, d, c, h, h2, h3)
-            if not maybe:
-                state = 0
-        if state:
+        survives, ready, interval_setup, interval_ready, more = _f_node(
+            a, s, err, coef, kind, n_box, n_conditions, d, level, index, refine, ready, interval_setup,
+            interval_ready, p0, q0, r0, s0, p1, q1, r1, s1)
+        interval_evaluations += more
+        if survives:
             if level >= MAX_DEPTH or evaluations >= MAX_EVALUATIONS:
-                return c - h, evaluations, interval_evaluations
+                break
             level += 1
             index *= 2
             continue
         while index & 1:
             index >>= 1
             level -= 1
-        if level == 0:
+        if level == top:
             return np.inf, evaluations, interval_evaluations
         index += 1
+    for j in range(top):  # the enclosing intervals, skipped above
+        survives, ready, interval_setup, interval_ready, more = _f_node(
+            a, s, err, coef, kind, n_box, n_conditions, d, j, 0, refine, ready, interval_setup,
+            interval_ready, p0, q0, r0, s0, p1, q1, r1, s1)
+        interval_evaluations += more
+        if not survives:
+            return np.inf, evaluations, interval_evaluations
+    return start, evaluations, interval_evaluations
+
+
+# ---------------------------------------------------------------------------------------
+# Quick rejection on the whole step, in registers (see "Quick rejection" in the docstring).
+# ---------------------------------------------------------------------------------------
+
+_QUICK_K = 2.0**-44
+_QUICK_D = 1.0 + 2.0**-50
+
+
+@_inline
+def _det(x0, x1, x2, y0, y1, y2, z0, z1, z2):
+    return x0 * (y1 * z2 - y2 * z1) + x1 * (y2 * z0 - y0 * z2) + x2 * (y0 * z1 - y1 * z0)
+
+
+@_inline
+def _separated(v0, v1, i, r, j, limit, above, below):
+    """Update the all-above / all-below flags with component j of row i minus row r at both times."""
+    x = v0[i, j] - v0[r, j]
+    y = v1[i, j] - v1[r, j]
+    return above and x > limit and y > limit, below and x < -limit and y < -limit
+
+
+@_inline
+def _bernstein_free(x, y, z):
+    """True when det(x(t), y(t), z(t)) provably keeps one sign on [0, 1].
+
+    x, y, z: 6-tuples (t0 components, then t1 components) of vectors moving linearly; the
+    cubic's Bernstein coefficients times 1, 3, 3, 1 are sums of the 8 end-point determinants.
+    """
+    big = 0.0
+    for q in (x, y, z):
+        for k in range(6):
+            big = max(big, abs(q[k]))
+    if not big <= _FILTER_RANGE:
+        return False
+    d000 = _det(x[0], x[1], x[2], y[0], y[1], y[2], z[0], z[1], z[2])
+    d100 = _det(x[3], x[4], x[5], y[0], y[1], y[2], z[0], z[1], z[2])
+    d010 = _det(x[0], x[1], x[2], y[3], y[4], y[5], z[0], z[1], z[2])
+    d001 = _det(x[0], x[1], x[2], y[0], y[1], y[2], z[3], z[4], z[5])
+    d110 = _det(x[3], x[4], x[5], y[3], y[4], y[5], z[0], z[1], z[2])
+    d101 = _det(x[3], x[4], x[5], y[0], y[1], y[2], z[3], z[4], z[5])
+    d011 = _det(x[0], x[1], x[2], y[3], y[4], y[5], z[3], z[4], z[5])
+    d111 = _det(x[3], x[4], x[5], y[3], y[4], y[5], z[3], z[4], z[5])
+    b1 = (d100 + d010) + d001
+    b2 = (d110 + d101) + d011
+    e = _QUICK_K * (big * big * big) + _FILTER_ETA
+    if d000 > e and b1 > 3.0 * e and b2 > 3.0 * e and d111 > e:
+        return True
+    return d000 < -e and b1 < -3.0 * e and b2 < -3.0 * e and d111 < -e
+
+
+@_inline
+def _quick_free(kind, v0, v1, i0, i1, i2, i3, d):
+    """True when the whole step is provably contact free by the end-point box test or (d = 0)
+    the Bernstein coefficients of the coplanarity cubic; False decides nothing."""
+    limit = d * _QUICK_D
+    for j in range(3):
+        above = True
+        below = True
+        if kind == 0:  # p - a, p - b, p - c
+            above, below = _separated(v0, v1, i0, i1, j, limit, above, below)
+            above, below = _separated(v0, v1, i0, i2, j, limit, above, below)
+            above, below = _separated(v0, v1, i0, i3, j, limit, above, below)
+        else:  # b0 - a0, b1 - a0, b0 - a1, b1 - a1
+            above, below = _separated(v0, v1, i2, i0, j, limit, above, below)
+            above, below = _separated(v0, v1, i3, i0, j, limit, above, below)
+            above, below = _separated(v0, v1, i2, i1, j, limit, above, below)
+            above, below = _separated(v0, v1, i3, i1, j, limit, above, below)
+        if above or below:
+            return True
+    if d != 0.0:
+        return False
+    if kind == 0:  # F = det(b - a, c - a, p - a)
+        x = (v0[i2, 0] - v0[i1, 0], v0[i2, 1] - v0[i1, 1], v0[i2, 2] - v0[i1, 2],
+             v1[i2, 0] - v1[i1, 0], v1[i2, 1] - v1[i1, 1], v1[i2, 2] - v1[i1, 2])
+        y = (v0[i3, 0] - v0[i1, 0], v0[i3, 1] - v0[i1, 1], v0[i3, 2] - v0[i1, 2],
+             v1[i3, 0] - v1[i1, 0], v1[i3, 1] - v1[i1, 1], v1[i3, 2] - v1[i1, 2])
+        z = (v0[i0, 0] - v0[i1, 0], v0[i0, 1] - v0[i1, 1], v0[i0, 2] - v0[i1, 2],
+             v1[i0, 0] - v1[i1, 0], v1[i0, 1] - v1[i1, 1], v1[i0, 2] - v1[i1, 2])
+    else:  # F = det(a1 - a0, b1 - b0, b0 - a0)
+        x = (v0[i1, 0] - v0[i0, 0], v0[i1, 1] - v0[i0, 1], v0[i1, 2] - v0[i0, 2],
+             v1[i1, 0] - v1[i0, 0], v1[i1, 1] - v1[i0, 1], v1[i1, 2] - v1[i0, 2])
+        y = (v0[i3, 0] - v0[i2, 0], v0[i3, 1] - v0[i2, 1], v0[i3, 2] - v0[i2, 2],
+             v1[i3, 0] - v1[i2, 0], v1[i3, 1] - v1[i2, 1], v1[i3, 2] - v1[i2, 2])
+        z = (v0[i2, 0] - v0[i0, 0], v0[i2, 1] - v0[i0, 1], v0[i2, 2] - v0[i0, 2],
+             v1[i2, 0] - v1[i0, 0], v1[i2, 1] - v1[i0, 1], v1[i2, 2] - v1[i0, 2])
+    return _bernstein_free(x, y, z)
 
 
 @_inline
@@ -757,6 +873,8 @@ def _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, until, 
     i1 = pairs[i, 1]
     i2 = pairs[i, 2]
     i3 = pairs[i, 3]
+    if mode != 2 and _quick_free(kind, vertices_t0, vertices_t1, i0, i1, i2, i3, d):
+        return np.inf, 1, 0
     p0, q0, r0, s0 = vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3]
     p1, q1, r1, s1 = vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3]
     if kind == 0:
