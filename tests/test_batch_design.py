@@ -21,25 +21,25 @@ def _write(path: Path, text: str) -> Path:
 
 
 def test_csv_rows_names_types_and_empty_cells(tmp_path):
-    design = read_design(_write(tmp_path / "d.csv", "seed,SPIKELETS,weather.temperature,name\n"
-                                                     "1,16,18.5,first\n\n2,,20,\n"))
+    design = read_design(_write(tmp_path / "d.csv", "seed,SPIKELETS,weather.temperature,name,collisions.enabled\n"
+                                                     "1,16,18.5,first,False\n\n2,,20,,\n"))
     assert [run.name for run in design.runs] == ["first", "run-2"]
-    assert design.columns == ("seed", "SPIKELETS", "weather.temperature")
+    assert design.columns == ("seed", "SPIKELETS", "weather.temperature", "collisions.enabled")
     first, second = design.runs
-    assert first.values == {"seed": 1, "SPIKELETS": 16, "weather.temperature": 18.5}
+    assert first.values == {"seed": 1, "SPIKELETS": 16, "weather.temperature": 18.5, "collisions.enabled": False}
     assert type(first.values["SPIKELETS"]) is int and type(first.values["weather.temperature"]) is float
     assert second.values == {"seed": 2, "weather.temperature": 20}  # an empty cell keeps the default
     assert (first.line, second.line) == (2, 4)
 
 
 def test_plan_maps_columns_to_the_configuration(tmp_path):
-    design = read_design(_write(tmp_path / "d.csv", "name,seed,AWNED,development.base_temperature\n"
-                                                     "a,7,0,2.5\n"))
+    design = read_design(_write(tmp_path / "d.csv", "name,seed,AWNED,development.base_temperature,"
+                                                     "collisions.enabled\na,7,0,2.5,false\n"))
     (task,) = plan_runs(design, tmp_path / "out", frames=6, quality="draft", render=False)
     assert task.folder == str((tmp_path / "out" / "runs" / "a").resolve())
     config = config_from_mapping(task.settings)
     assert config["run.seed"] == 7 and config["run.frames"] == 6 and config["run.quality"] == "draft"
-    assert config["outputs.render"] is False
+    assert config["outputs.render"] is False and config["collisions.enabled"] is False
     assert config.lsystem_parameters == {"AWNED": 0.0}
     assert config.development.base_temperature == 2.5
     # nothing set that the design and options do not set
@@ -158,3 +158,14 @@ def test_bad_options_exit_2(tmp_path, capsys):
     assert main(["batch", str(tmp_path / "d.csv"), "--out", str(tmp_path / "other")]) == 2
     assert "not a spica batch folder" in capsys.readouterr().err
     assert sorted(p.name for p in (tmp_path / "other").iterdir()) == ["notes.txt"]
+
+
+@pytest.mark.parametrize("name", ["batch-seeds.csv", "batch-sobol.toml"])
+def test_the_example_designs_are_valid(name, tmp_path):
+    path = Path(__file__).resolve().parents[1] / "examples" / name
+    design = read_design(path)
+    tasks = plan_runs(design, tmp_path / "out", frames=6, quality="draft", render=False)
+    assert len(tasks) == len(design.runs) >= 6
+    if name.endswith(".toml"):
+        assert all(type(run.values["SPIKELETS"]) is int and 14 <= run.values["SPIKELETS"] <= 24
+                   for run in design.runs)

@@ -12,6 +12,7 @@ from spica.batch.batch import run_design
 from spica.batch.cluster import open_client
 from spica.cli import main
 from spica.commands import grow_command
+from spica.measure.profile import profile_of_file
 
 FRAMES = 6
 OPTIONS = dict(frames=FRAMES, quality="draft", render=False)
@@ -78,6 +79,12 @@ def test_four_runs_give_folders_and_tables(batch, client):
         assert line["status"] == "ok" and line["error"] == ""
         assert all(line[key] == last[key] for key in last if key != "frame")
         assert line["AWNED"] == design[line["name"]]["AWNED"]
+        # profile figures: what spica profile measures on the run's own ear_frames.npz
+        profile = profile_of_file(out / "runs" / line["name"] / "ear_frames.npz")
+        assert float(line["profile_volume_mm3"]) == pytest.approx(profile.volume_mm3, abs=1e-4)
+        assert float(line["profile_peak_pos"]) == pytest.approx(profile.peak_pos, abs=1e-4)
+        assert [float(line[f"profile_p{i:02d}"]) for i in range(20)] == pytest.approx(profile.bins, abs=1e-4)
+        assert max(float(line[f"profile_p{i:02d}"]) for i in range(20)) == 1.0
 
 
 def test_a_batch_run_equals_spica_grow_byte_for_byte(batch, tmp_path):
@@ -103,6 +110,7 @@ def test_resume_recomputes_only_the_missing_run(batch, client):
     changed = {p.relative_to(out / "runs").parts[0] for p in after if after[p] != before[p]}
     assert changed == {"bare-2"}
     assert pq.read_table(out / "traits.parquet").equals(table_before)
+    assert summary.column("profile_volume_mm3").to_pylist()[0] == batch[1].column("profile_volume_mm3").to_pylist()[0]
     # other frames or quality are other runs: nothing is taken as complete
     assert not any(run_design(root / "design.csv", root / "other", client=client, frames=4, quality="draft",
                               render=False).column("resumed").to_pylist())

@@ -11,7 +11,9 @@ Folder layout::
     DIR/runs/<name>/      the files of ``spica grow`` (or the --outputs subset), run.json last
     DIR/traits.parquet    one row per run and frame: name, design columns, traits.csv columns
     DIR/summary.csv       one row per run: name, design columns, status, error, seconds,
-                          then the mature (last-frame) traits
+                          resumed, the mature (last-frame) traits, then the mature ear's
+                          profile figures (length, largest section, volume, peak position,
+                          the 20-bin profile p00..p19: what ``spica profile`` measures)
     DIR/batch.json        design, options, versions, cluster, each run's status/error/time
 """
 
@@ -36,7 +38,8 @@ from typing import Any, Callable, Mapping, Sequence
 
 from spica.batch.cluster import cluster_description, map_completed, open_client
 from spica.batch.design import Design, read_design
-from spica.batch.runs import RunResult, RunTask, is_complete, parse_outputs, plan_runs, run_task
+from spica.batch.runs import (PROFILE_COLUMNS, RunResult, RunTask, is_complete, mature_profile, parse_outputs,
+                              plan_runs, run_task)
 from spica.errors import InputError, SpicaError
 
 __all__ = ["run_design", "BatchProgress", "batch_folder", "BATCH_KIND", "SUMMARY_FIXED_COLUMNS"]
@@ -143,6 +146,8 @@ def _parse_traits(text: str) -> tuple[list[str], list[list[str]]]:
 def _design_cell(value: Any) -> str:
     if value is None:
         return ""
+    if isinstance(value, bool):
+        return "true" if value else "false"
     if isinstance(value, float):
         return repr(value)
     return str(value)
@@ -153,6 +158,8 @@ def _design_array(values: Sequence[Any]):
     import pyarrow as pa
 
     present = [v for v in values if v is not None]
+    if present and all(isinstance(v, bool) for v in present):
+        return pa.array(values, type=pa.bool_())
     if present and all(isinstance(v, int) and not isinstance(v, bool) for v in present):
         return pa.array(values, type=pa.int64())
     if present and all(isinstance(v, (int, float)) and not isinstance(v, bool) for v in present):
@@ -172,9 +179,19 @@ def _cell_array(cells: Sequence[str | None]):
         numbers = [None if v is None else float(v) for v in values]
     except ValueError:
         return pa.array(values, type=pa.string())
-    if not present:
-        return pa.array(numbers, type=pa.float64())
     return pa.array(numbers, type=pa.float64())
+
+
+def _profile_from_folder(folder: Path) -> dict[str, float] | None:
+    """Profile figures of a complete run folder whose batch record is lost (None without its npz)."""
+    import numpy as np
+
+    path = folder / "ear_frames.npz"
+    if not path.is_file():
+        return None
+    with np.load(path) as frames:
+        return mature_profile(frames["vertices"], frames["faces"], frames["vertex_organ"], frames["organ_type"],
+                              frames["present"])
 
 
 class _Batch:
@@ -184,7 +201,7 @@ class _Batch:
         self.design, self.folder, self.tasks, self.options = design, folder, tasks, options
         self.records: dict[str, dict[str, Any]] = {
             task.name: {"name": task.name, "values": dict(run.values), "status": "pending", "error": None,
-                        "seconds": None, "worker": None, "resumed": False}
+                        "seconds": None, "worker": None, "resumed": False, "profile": None}
             for task, run in zip(tasks, design.runs)}
         self.traits: dict[str, str] = {}
         self.cluster: dict[str, Any] | None = None
@@ -247,7 +264,7 @@ class _Batch:
                 mature[task.name] = dict(zip(names, cells[-1]))
                 mature_header.extend(n for n in names if n not in mature_header and n != "frame")
         header = ["name", *columns, *SUMMARY_FIXED_COLUMNS,
-                  *[t for t in mature_header if t not in columns and t != "name"]]
+                  *[t for t in mature_header if t not in columns and t != "name"], *PROFILE_COLUMNS]
         rows = []
         for task in self.tasks:
             record = self.records[task.name]
@@ -255,8 +272,10 @@ class _Batch:
             row.update({c: record["values"].get(c) for c in columns})
             row.update(status=record["status"], error=record["error"], seconds=record["seconds"],
                        resumed=record["resumed"])
-            for trait in header[len(columns) + 1 + len(SUMMARY_FIXED_COLUMNS):]:
+            for trait in header[len(columns) + 1 + len(SUMMARY_FIXED_COLUMNS):-len(PROFILE_COLUMNS)]:
                 row[trait] = mature.get(task.name, {}).get(trait)
+            profile = record["profile"] if record["status"] == "ok" else None
+            row.update({name: (profile or {}).get(name) for name in PROFILE_COLUMNS})
             rows.append(row)
         return header, rows
 
@@ -271,6 +290,8 @@ class _Batch:
                 value = row[column]
                 if column == "seconds":
                     cells.append("" if value is None else f"{value:.3f}")
+                elif column in PROFILE_COLUMNS:
+                    cells.append("" if value is None else f"{value:.4f}")
                 elif column == "resumed":
                     cells.append("true" if value else "false")
                 else:
@@ -294,6 +315,8 @@ class _Batch:
                 data[column] = pa.array(values, type=pa.float64())
             elif column == "resumed":
                 data[column] = pa.array(values, type=pa.bool_())
+            elif column in PROFILE_COLUMNS:
+                data[column] = pa.array(values, type=pa.float64())
             else:
                 data[column] = _cell_array(values)
         return pa.table(data)
@@ -393,7 +416,8 @@ def run_design(design: str | PathLike | Design | Sequence[Mapping[str, Any]], ou
         if is_complete(task):
             record = batch.records[task.name]
             earlier = previous.get(task.name, {})
-            record.update(status="ok", resumed=True, seconds=earlier.get("seconds"), worker=earlier.get("worker"))
+            record.update(status="ok", resumed=True, seconds=earlier.get("seconds"), worker=earlier.get("worker"),
+                          profile=earlier.get("profile") or _profile_from_folder(Path(task.folder)))
             batch.traits[task.name] = (Path(task.folder) / "traits.csv").read_text(encoding="utf-8")
         else:
             todo.append(task)
@@ -409,7 +433,8 @@ def run_design(design: str | PathLike | Design | Sequence[Mapping[str, Any]], ou
         if todo:
             opened = open_client(scheduler, workers) if client is None else contextlib.nullcontext(client)
             with opened as active:
-                batch.cluster = cluster_description(active) | {"local": client is None and scheduler is None}
+                # local: the client started its own cluster in this process (LocalCluster)
+                batch.cluster = cluster_description(active) | {"local": getattr(active, "cluster", None) is not None}
                 batch.write_manifest()
                 threads = batch.cluster["threads"]
                 report(min(len(todo), threads))
@@ -421,7 +446,8 @@ def run_design(design: str | PathLike | Design | Sequence[Mapping[str, Any]], ou
                     if done.ok:
                         result: RunResult = done.value
                         batch.traits[task.name] = result.traits_csv
-                        record.update(status="ok", error=None, seconds=round(done.seconds, 3), worker=done.worker)
+                        record.update(status="ok", error=None, seconds=round(done.seconds, 3), worker=done.worker,
+                                      profile=result.profile)
                     else:
                         record.update(status="failed", error=done.error, seconds=None, worker=done.worker)
                     if time.perf_counter() - batch.last_written > 2.0:

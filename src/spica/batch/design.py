@@ -2,7 +2,8 @@
 
 CSV: one row per run. Columns: ``name`` (optional; default ``run-<row>``, rows counted from 1),
 ``seed``, any L-system ``extern`` parameter (``SPIKELETS``) and any dotted configuration key
-(``development.base_temperature``, ``weather.temperature``). An empty cell keeps the default.
+(``development.base_temperature``, ``weather.temperature``, ``collisions.enabled``). Cells are
+whole numbers, numbers, ``true``/``false`` or text; an empty cell keeps the default.
 
 TOML::
 
@@ -107,10 +108,12 @@ class Design:
 
 
 def _cell(text: str) -> int | float | str | None:
-    """A CSV cell: empty -> None, whole number -> int, number -> float, else the text."""
+    """A CSV cell: empty -> None, true/false -> bool, whole number -> int, number -> float, else the text."""
     text = text.strip()
     if not text:
         return None
+    if text.lower() in ("true", "false"):
+        return text.lower() == "true"
     if _INTEGER.fullmatch(text):
         return int(text)
     try:
@@ -160,8 +163,10 @@ def design_from_rows(rows: Iterable[Mapping[str, Any]], *, path: str | PathLike 
                 continue
             if isinstance(value, (np.integer, np.floating)):
                 value = value.item()
-            if isinstance(value, bool) or not isinstance(value, (int, float, str)):
-                raise InputError(f"expected a number or text, got {value!r} (run {name})", path=path,
+            if isinstance(value, np.bool_):
+                value = bool(value)
+            if not isinstance(value, (int, float, str)):
+                raise InputError(f"expected a number, true/false or text, got {value!r} (run {name})", path=path,
                                  parameter=str(column))
             values[str(column)] = value
             columns.setdefault(str(column))

@@ -9,7 +9,8 @@ them, plus the rows holding each L-system column's lowest and highest value), so
 that cannot run fails before anything starts.
 
 :func:`run_task` is what a Dask worker runs: grow, write the run folder atomically (the writer
-swaps a finished temporary folder into place), return the run's ``traits.csv`` text. The folder
+swaps a finished temporary folder into place), return the run's ``traits.csv`` text and the
+mature ear's profile figures (:mod:`spica.measure.profile`, as ``spica profile`` gives them). The folder
 holds ``run.json`` with a ``batch`` record (name, design values, settings, outputs) that tells a
 later batch whether the folder is this very run (:func:`is_complete`).
 """
@@ -21,11 +22,13 @@ from dataclasses import dataclass, fields, replace
 from pathlib import Path
 from typing import Any, Mapping, Sequence
 
+import numpy as np
+
 from spica.batch.design import Design, DesignRun
 from spica.errors import InputError, did_you_mean
 
 __all__ = ["RunTask", "RunResult", "plan_runs", "run_task", "is_complete", "parse_outputs", "OUTPUTS",
-           "ARCHITECTURE_CHECKS"]
+           "ARCHITECTURE_CHECKS", "PROFILE_COLUMNS", "profile_figures", "mature_profile"]
 
 #: ``--outputs`` names -> the writer's steps (``run.json`` is always written)
 OUTPUTS = {"npz": "ear_frames.npz", "traits": "traits.csv", "glb": "ear.glb", "stages": "stages",
@@ -61,11 +64,38 @@ class RunTask:
 
 @dataclass(frozen=True)
 class RunResult:
-    """What a worker sends back: the run's ``traits.csv`` text and its files."""
+    """What a worker sends back: the run's ``traits.csv`` text, its files and profile figures."""
 
     name: str
     traits_csv: str
     files: tuple[str, ...]
+    profile: Mapping[str, float] | None = None
+
+
+#: the mature ear's profile figures of summary.csv (:class:`spica.measure.profile.SectionProfile`)
+PROFILE_COLUMNS = ("profile_length_mm", "profile_max_section_mm2", "profile_volume_mm3", "profile_peak_pos",
+                   *(f"profile_p{i:02d}" for i in range(20)))
+
+
+def profile_figures(profile) -> dict[str, float]:
+    """:data:`PROFILE_COLUMNS` of a :class:`~spica.measure.profile.SectionProfile`, rounded to 4 decimals."""
+    values = [profile.length_mm, profile.max_section_mm2, profile.volume_mm3, profile.peak_pos,
+              *np.asarray(profile.bins, dtype=float)]
+    return {name: round(float(value), 4) for name, value in zip(PROFILE_COLUMNS, values)}
+
+
+def mature_profile(vertices, faces, vertex_organ, organ_type, present) -> dict[str, float] | None:
+    """Profile figures of the last frame (``spica profile ear_frames.npz``), None without a spike.
+
+    Arrays as in ``ear_frames.npz``: vertices (T, n, 3), faces (m, 3), vertex_organ (n,),
+    organ_type (k,), present (T, k).
+    """
+    from spica.measure.profile import ear_profile
+
+    try:
+        return profile_figures(ear_profile(vertices[-1], faces, vertex_organ, organ_type, present[-1]))
+    except ValueError:  # no floret, glume or rachis at maturity
+        return None
 
 
 def parse_outputs(text: str | Sequence[str] | None) -> tuple[str, ...] | None:
@@ -281,4 +311,5 @@ def run_task(task: RunTask) -> RunResult:
     written = write_outputs(run, task.folder, render=settings["outputs.render"], usd=settings["outputs.usd"],
                             n_keyframes=settings["outputs.keyframes"], only=task.outputs)
     traits = (written.folder / "traits.csv").read_text(encoding="utf-8")
-    return RunResult(task.name, traits, written.files)
+    profile = mature_profile(run.vertices, run.faces, run.vertex_organ, run.organ_type, run.present)
+    return RunResult(task.name, traits, written.files, profile)
