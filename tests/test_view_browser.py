@@ -57,7 +57,7 @@ class Page:
         self.page.on("console", lambda message: self.problems.append(f"console {message.type}: {message.text}")
                      if message.type == "error" else None)
         self.page.on("pageerror", lambda error: self.problems.append(f"page error: {error}"))
-        self.page.on("requestfailed", lambda request: self.problems.append(f"failed: {request.url}"))
+        self.page.on("requestfailed", lambda request: self.problems.append(f"failed: {request.url} ({request.failure})"))
         self.page.on("response", lambda response: self.problems.append(f"HTTP {response.status}: {response.url}")
                      if response.status >= 400 else None)
         self.page.goto(url)
@@ -191,11 +191,18 @@ def test_pick_returns_the_organ_drawn_there_or_null(viewer, run, shots):
     picked = viewer.js(f"window.spicaViewer.pick({left + x + 0.5}, {top + y + 0.5})")
     assert picked is not None and picked["name"] in run["names"] and picked["type"] in run["types"]
     assert viewer.js(f"window.spicaViewer.pick({left + 2}, {top + 2})") is None
-    # hiding that organ type changes what is drawn there, and pick never returns a hidden type
+    # with only the picked type shown, an organ is still drawn there; with it hidden, pick never
+    # returns that type
+    others = [viewer.page.locator(f"#toggle-{kind}") for kind in run["types"] - {picked["type"]}]
+    for toggle in others:
+        toggle.uncheck()
+    alone = viewer.canvas(shots / f"pick-only-{picked['type']}.png")
+    assert foreground(alone)[y, x]
+    assert foreground(alone).sum() < foreground(image).sum()
+    for toggle in others:
+        toggle.check()
     toggle = viewer.page.locator(f"#toggle-{picked['type']}")
     toggle.uncheck()
-    after = viewer.canvas(shots / f"pick-without-{picked['type']}.png")
-    assert np.abs(after[y, x].astype(int) - image[y, x]).sum() > 10
     again = viewer.js(f"window.spicaViewer.pick({left + x + 0.5}, {top + y + 0.5})")
     assert again is None or again["type"] != picked["type"]
     toggle.check()

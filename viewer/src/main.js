@@ -21,7 +21,24 @@ const STAGE_COLOURS = { heading: "#dfe8d0", anthesis: "#f1efc8", milk: "#f4e6c4"
 
 // ---------------------------------------------------------------- renderer, camera, lights
 const canvas = $("canvas");
-const renderer = new THREE.WebGLRenderer({ canvas, antialias: true, preserveDrawingBuffer: true });
+// Multisampling costs a software rasterizer (SwiftShader, llvmpipe) half its frame rate; GPUs keep it.
+function softwareRenderer() {
+  try {
+    const gl = document.createElement("canvas").getContext("webgl2");
+    if (!gl) return false;
+    let name = String(gl.getParameter(gl.RENDERER));
+    if (/^WebKit/.test(name)) {  // masked (Chromium, Safari): ask for the real name
+      const info = gl.getExtension("WEBGL_debug_renderer_info");
+      if (info) name = String(gl.getParameter(info.UNMASKED_RENDERER_WEBGL));
+    }
+    gl.getExtension("WEBGL_lose_context")?.loseContext();
+    return /swiftshader|llvmpipe|softpipe|software/i.test(name);
+  } catch {
+    return false;
+  }
+}
+const software = softwareRenderer();
+const renderer = new THREE.WebGLRenderer({ canvas, antialias: !software, preserveDrawingBuffer: true });
 renderer.setPixelRatio(window.devicePixelRatio || 1);
 const scene = new THREE.Scene();
 scene.background = new THREE.Color(BACKGROUND);
@@ -143,23 +160,26 @@ function measureBounds(meshes, mixer, keyTimes) {
   });
 }
 
-function frameBox(frames) {
+function frameBox(frames, meshes) {
   const box = new THREE.Box3();
   for (const f of frames) {
     showFrame(f);
     run.root.updateMatrixWorld(true);
-    for (const mesh of run.meshes) if (worldScale(mesh) > 1e-3) box.expandByObject(mesh, true);
+    for (const mesh of meshes) if (worldScale(mesh) > 1e-3) box.expandByObject(mesh, true);
   }
   return box;
 }
 
+// the spike (florets, glumes, awns, rachis) fills the view; the peduncle and leaf may run out of it
+const FRAMED_OUT = new Set(["peduncle", "leaf"]);
 function frameCamera() {
-  const box = frameBox([0, run.nFrames - 1]);
+  const spike = run.meshes.filter((mesh) => !FRAMED_OUT.has(organOf(mesh).organ_type));
+  const box = frameBox([0, run.nFrames - 1], spike.length ? spike : run.meshes);
   const centre = box.getCenter(new THREE.Vector3());
   const size = box.getSize(new THREE.Vector3());
   const fov = THREE.MathUtils.degToRad(camera.fov);
   const across = Math.max(size.x, size.y);
-  const distance = 1.08 * Math.max(size.z / 2 / Math.tan(fov / 2),
+  const distance = 1.15 * Math.max(size.z / 2 / Math.tan(fov / 2),
     across / 2 / Math.tan(fov / 2) / Math.max(camera.aspect, 1e-3)) + across / 2;
   // look at the broad face: along the thinner of the two horizontal axes
   const direction = size.x <= size.y ? new THREE.Vector3(1, -0.25, 0.12) : new THREE.Vector3(-0.25, -1, 0.12);
@@ -348,6 +368,7 @@ function buildChart() {
     const x1 = xOf(run.thermal[end]);
     svg.append(el("rect", { class: "band", x: x0, y: top, width: Math.max(x1 - x0, 0.5), height: bottom - top,
       fill: STAGE_COLOURS[stage] ?? "#eee" }));
+    if (x1 - x0 < 4.2 * stage.length) return;  // no room for the name
     const label = el("text", { x: x0 + 1, y: top + 7 });
     label.textContent = stage;
     svg.append(label);
@@ -455,10 +476,14 @@ function dispose() {
 
 async function loadRun(entry) {
   $("status").textContent = `loading ${entry.name}…`;
-  const [gltf, traitsText] = await Promise.all([
-    new GLTFLoader().loadAsync(entry.base + "ear.glb"),
+  const [glb, traitsText] = await Promise.all([
+    fetch(entry.base + "ear.glb").then((response) => {
+      if (!response.ok) throw new Error(`${entry.base}ear.glb: HTTP ${response.status}`);
+      return response.arrayBuffer();
+    }),
     fetch(entry.base + "traits.csv").then((response) => (response.ok ? response.text() : null)),
   ]);
+  const gltf = await new GLTFLoader().parseAsync(glb, entry.base);
   dispose();
   const root = gltf.scene.children[0];
   const extras = root.userData;

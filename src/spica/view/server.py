@@ -93,6 +93,10 @@ class _Handler(BaseHTTPRequestHandler):
     server: "ViewServer"
     server_version = "spica-view"
     sys_version = ""
+    # keep-alive: every answer has a Content-Length; browsers reuse connections instead of
+    # racing new ones against closed ones (which chromium reports as aborted requests)
+    protocol_version = "HTTP/1.1"
+    timeout = 30  # seconds an idle connection is kept
 
     def log_message(self, format, *args):  # noqa: A002 - library code never prints
         pass
