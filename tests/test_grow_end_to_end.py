@@ -56,6 +56,25 @@ def test_every_output_exists_and_parses(default_run):
     assert (out / "growth.png").stat().st_size > 10_000
 
 
+def test_profile_csv_and_the_section_traits(default_run, tmp_path, capsys):
+    """profile.csv is `spica profile` of the maturity frame; traits.csv's section columns agree with it."""
+    maturity = json.loads((default_run / "run.json").read_text())["stage_frames"]["maturity"]
+    out = tmp_path / "profile.csv"
+    assert main(["profile", str(default_run / "ear_frames.npz"), "--frame", str(maturity), "--out", str(out)]) == 0
+    assert out.read_bytes() == (default_run / "profile.csv").read_bytes()
+    profile = [{k: float(v) for k, v in row.items()} for row in read_traits(out)]
+    assert [row["slice"] for row in profile] == list(range(100))
+    rows = read_traits(default_run / "traits.csv")
+    mature = rows[maturity]
+    largest = max(row["area_mm2"] for row in profile)
+    # the per-frame setting (25 planes, 0.2 mm grid) against the 100-plane profile (README: its accuracy)
+    assert float(mature["max_section_mm2"]) == pytest.approx(largest, rel=0.08)
+    for name in ("spike_width_mm", "spike_thickness_mm", "max_section_mm2", "spike_volume_mm3"):
+        values = np.array([float(row[name]) for row in rows])
+        assert np.all(values > 0), name
+    assert float(mature["spike_width_mm"]) < float(mature["spike_length_mm"])
+
+
 def test_no_two_unattached_organs_intersect_at_any_frame(default_run):
     report = check_frames(default_run / "ear_frames.npz")
     assert report.ok, report.format()

@@ -11,6 +11,7 @@ from PIL import Image
 
 import spica.outputs.writer as writer
 from spica.errors import InputError, SpicaError
+from spica.measure.profile import format_profile_csv, profile_of_file
 from spica.outputs._synthetic import synthetic_ear_run
 from spica.outputs.npz import read_ear_frames
 from spica.outputs.writer import write_outputs
@@ -45,6 +46,10 @@ def test_every_spec_file_exists_and_parses(run, full):
     assert read_ear_frames(folder / "ear_frames.npz").n_frames == run.n_frames
     rows = list(csv.reader((folder / "traits.csv").read_text().splitlines()))
     assert rows[0] == list(TRAIT_COLUMNS) and len(rows) == run.n_frames + 1
+    # profile.csv is what `spica profile ear_frames.npz --frame <maturity>` measures
+    maturity = json.loads((folder / "run.json").read_text())["stage_frames"]["maturity"]
+    mature = profile_of_file(folder / "ear_frames.npz", frame=maturity)
+    assert (folder / "profile.csv").read_text() == format_profile_csv(mature)
     scene = trimesh.load(folder / "ear.glb", force="scene")
     assert sorted(scene.geometry) == sorted(run.organ_name.tolist())
     for stage in STAGES:
@@ -79,7 +84,8 @@ def test_same_run_same_bytes(run, tmp_path):
     first = snapshot(write_outputs(run, tmp_path / "a", render=False).folder)
     again = synthetic_ear_run(n_frames=10, n_spikelets=4)
     second = snapshot(write_outputs(again, tmp_path / "b", render=False).folder)
-    for name in ("ear_frames.npz", "traits.csv", "ear.glb", "stages/maturity.obj", "stages/maturity.mtl"):
+    for name in ("ear_frames.npz", "traits.csv", "profile.csv", "ear.glb", "stages/maturity.obj",
+                 "stages/maturity.mtl"):
         assert first[name] == second[name], name
     assert set(first) == set(second)
 

@@ -144,8 +144,8 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
                                      schedule.parameters.ear_bend_zone)
     with timed("traits"):
         stage_frames = stage_frames_of(schedule.zadoks)
-        traits = ear_traits(vertices, geometry.vertex_organ, ear.types, ear.spikelets, development, schedule,
-                            stats, ear_axis)
+        traits = ear_traits(vertices, geometry.faces, geometry.vertex_organ, ear.types, ear.spikelets, development,
+                            schedule, stats, ear_axis)
 
     metadata = {
         "version": __version__, "seed": seed, "config": config.as_dict(), "lsystem": ear.lsystem_path,
@@ -196,8 +196,8 @@ def grow_mature(config: Config | None = None, *, seed: int | None = None, qualit
         mature = corrections.apply(mature)
     timings["separation"] = time.perf_counter() - start
     vertices = mature[None].astype(np.float32)
-    traits = ear_traits(vertices, geometry.vertex_organ, ear.types, ear.spikelets, development, schedule, stats,
-                        np.array([[0.0, 0.0, 1.0]]))
+    traits = ear_traits(vertices, geometry.faces, geometry.vertex_organ, ear.types, ear.spikelets, development,
+                        schedule, stats, np.array([[0.0, 0.0, 1.0]]))
     metadata = {"version": __version__, "seed": seed, "config": config.as_dict(), "lsystem": ear.lsystem_path,
                 "lsystem_sha256": ear.lsystem_sha256, "frames": 1, "n_vertices": int(vertices.shape[1]),
                 "n_faces": int(len(geometry.faces)), "organs_by_type": ear.counts, "collisions": stats.as_dict(),

@@ -48,6 +48,7 @@ def stage_frames_of(zadoks: np.ndarray) -> dict[str, int]:
 TRAIT_COLUMNS = (
     "frame", "thermal_time", "zadoks", "stage", "spike_length_mm", "n_spikelets", "n_florets",
     "n_grains", "grain_length_mm", "grain_width_mm", "grain_volume_mm3", "collisions_resolved",
+    "spike_width_mm", "spike_thickness_mm", "max_section_mm2", "spike_volume_mm3",
 )
 
 

@@ -40,7 +40,7 @@ from spica.errors import InputError
 from spica.measure.sections import enclosed_areas, section_segments
 
 __all__ = ["SectionProfile", "enclosed_profile", "spike_mesh", "spike_axis", "ear_profile", "spike_measures",
-           "profile_of_file", "FRAME_SLICES", "FRAME_RESOLUTION_MM", "MEASURE_COLUMNS",
+           "profile_of_file", "PROFILE_COLUMNS", "FRAME_SLICES", "FRAME_RESOLUTION_MM", "MEASURE_COLUMNS",
            "format_profile_csv", "write_profile_csv", "SPIKE_ORGANS", "CT_VOLUME_RATIO", "N_BINS",
            "AWN_CLIP_MM2", "RESOLUTION_MM", "MESH_SUFFIXES"]
 
@@ -59,6 +59,8 @@ MESH_SUFFIXES = (".stl", ".ply", ".obj")
 #: the per-frame setting of traits.csv (:func:`spike_measures`): fewer planes, a coarser grid
 FRAME_SLICES = 25
 FRAME_RESOLUTION_MM = 0.2
+#: columns of profile.csv and of ``spica profile --out``
+PROFILE_COLUMNS = ("slice", "u", "z_mm", "area_mm2")
 #: columns :func:`spike_measures` adds to traits.csv
 MEASURE_COLUMNS = ("spike_width_mm", "spike_thickness_mm", "max_section_mm2", "spike_volume_mm3")
 _EDGE = 0.01  # planes start 1 % of the extent inside each end
@@ -500,7 +502,7 @@ def _mesh_file(path: Path):
 def format_profile_csv(profile: SectionProfile) -> str:
     """The text of ``profile.csv``: ``slice,u,z_mm,area_mm2``, one row per slice, fixed decimals."""
     buffer = io.StringIO()
-    buffer.write("slice,u,z_mm,area_mm2\n")
+    buffer.write(",".join(PROFILE_COLUMNS) + "\n")
     for k, u, z, area in profile.rows():
         buffer.write(f"{k},{u:.6f},{z:.4f},{area:.4f}\n")
     return buffer.getvalue()

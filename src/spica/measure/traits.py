@@ -5,21 +5,23 @@ from __future__ import annotations
 import numpy as np
 from numpy.typing import NDArray
 
+from spica.measure.profile import spike_measures
 from spica.phenology.frames import FrameSchedule, OrganDevelopment
 from spica.resolution import CollisionStats
 
 __all__ = ["ear_traits"]
 
 
-def ear_traits(vertices: NDArray[np.float32], vertex_organ: NDArray[np.int64], types: NDArray[np.str_],
-               spikelets: NDArray[np.int64], development: OrganDevelopment, schedule: FrameSchedule,
-               stats: CollisionStats, ear_axis: NDArray[np.float64]) -> dict:
+def ear_traits(vertices: NDArray[np.float32], faces: NDArray[np.int64], vertex_organ: NDArray[np.int64],
+               types: NDArray[np.str_], spikelets: NDArray[np.int64], development: OrganDevelopment,
+               schedule: FrameSchedule, stats: CollisionStats, ear_axis: NDArray[np.float64]) -> dict:
     """The traits.csv columns: geometry for the spike (measured along the ear's axis), the development
     model for grains.
 
     Parameters
     ----------
     vertices : (T, n, 3) float32
+    faces : (m, 3) int
     vertex_organ : (n,) int
     types : (k,) str
     spikelets : (k,) int
@@ -67,4 +69,6 @@ def ear_traits(vertices: NDArray[np.float32], vertex_organ: NDArray[np.int64], t
         "grain_width_mm": mean(development.grain_width),
         "grain_volume_mm3": mean(development.grain_volume),
         "collisions_resolved": stats.resolved_per_frame.astype(np.int64),
+        # width, thickness, largest enclosed section and volume, as the CT spikes were measured
+        **spike_measures(vertices, faces, vertex_organ, types, present),
     }

@@ -11,6 +11,7 @@ from __future__ import annotations
 
 import numpy as np
 
+from spica.measure.profile import spike_measures
 from spica.run import STAGES, TRAIT_COLUMNS, EarRun
 
 __all__ = ["synthetic_ear_run", "ellipsoid_mesh", "cylinder_mesh"]
@@ -198,6 +199,9 @@ def synthetic_ear_run(n_frames: int = 12, n_spikelets: int = 6, *, seed: int = 0
                                      np.pi / 6.0 * grain_length * grain_width * grain_width * 0.9,
                                      np.nan),
         "collisions_resolved": np.minimum(np.arange(T), 3),
+        # measured on the geometry, as the pipeline measures its ears
+        **spike_measures(vertices, np.concatenate(face_blocks), np.concatenate(vertex_organ),
+                         np.array([organ[0] for organ in organs]), present),
     }
     assert tuple(traits) == TRAIT_COLUMNS
     stage_frames = {name: int(np.argmax(zadoks >= code - 1e-9)) for name, code in STAGES.items()}

@@ -24,6 +24,7 @@ COLUMN_FORMATS = {
     "frame": "int", "thermal_time": 3, "zadoks": 3, "stage": "str", "spike_length_mm": 4,
     "n_spikelets": "int", "n_florets": "int", "n_grains": "int", "grain_length_mm": 4,
     "grain_width_mm": 4, "grain_volume_mm3": 4, "collisions_resolved": "int",
+    "spike_width_mm": 4, "spike_thickness_mm": 4, "max_section_mm2": 4, "spike_volume_mm3": 3,
 }
 
 

@@ -24,6 +24,7 @@ from spica.outputs.manifest import GENERATOR, write_manifest
 from spica.outputs.npz import write_ear_frames
 from spica.outputs.obj import write_stage_meshes
 from spica.outputs.plots import plot_growth
+from spica.outputs.profile import write_maturity_profile
 from spica.outputs.stages import stage_frames
 from spica.outputs.traits import write_traits
 from spica.run import EarRun
@@ -34,7 +35,7 @@ __all__ = ["write_outputs", "output_folder", "WrittenOutputs", "Progress", "STEP
 Progress = Callable[[str, float], None]
 
 # rough relative cost of each step, for the progress fraction
-_COST = {"ear_frames.npz": 3.0, "traits.csv": 0.1, "ear.glb": 2.0, "stages": 1.0,
+_COST = {"ear_frames.npz": 3.0, "traits.csv": 0.1, "profile.csv": 0.2, "ear.glb": 2.0, "stages": 1.0,
          "growth.png": 1.0, "renders": 4.0, "ear.usdc": 4.0, "run.json": 0.1}
 #: the steps ``write_outputs(only=...)`` can pick (run.json is always written)
 STEPS = tuple(name for name in _COST if name != "run.json")
@@ -119,7 +120,7 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
                   only: Collection[str] | None = None) -> WrittenOutputs:
     """Write every output file of a run into ``out_dir``, atomically.
 
-    Writes ``ear_frames.npz``, ``traits.csv``, ``ear.glb``, ``stages/<stage>.obj`` + ``.mtl``,
+    Writes ``ear_frames.npz``, ``traits.csv``, ``profile.csv``, ``ear.glb``, ``stages/<stage>.obj`` + ``.mtl``,
     ``growth.png``, ``renders/<stage>_<view>.png`` (with ``render``), ``ear.usdc`` (with
     ``usd``) and last ``run.json``, which lists the files and adds the writing times.
 
@@ -144,7 +145,7 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
     compress : bool, default: True
         Deflate ``ear_frames.npz``.
     only : collection of str, optional
-        Write only these steps (:data:`STEPS`: ``ear_frames.npz``, ``traits.csv``, ``ear.glb``,
+        Write only these steps (:data:`STEPS`: ``ear_frames.npz``, ``traits.csv``, ``profile.csv``, ``ear.glb``,
         ``stages``, ``growth.png``, ``renders``, ``ear.usdc``; the last two also need ``render``
         / ``usd``). ``run.json`` is always written. None: every step.
 
@@ -182,6 +183,7 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
     steps: list[tuple[str, Callable[[Path], object]]] = [
         ("ear_frames.npz", lambda folder: write_ear_frames(run, folder / "ear_frames.npz", compress=compress)),
         ("traits.csv", lambda folder: write_traits(run.traits, folder / "traits.csv")),
+        ("profile.csv", lambda folder: write_maturity_profile(run, folder / "profile.csv")),
         ("ear.glb", lambda folder: write_gltf(run, folder / "ear.glb", n_keyframes=n_keyframes,
                                                   colour_encoding=colour_encoding)),
         ("stages", lambda folder: write_stage_meshes(run, folder / "stages")),
