@@ -1,5 +1,6 @@
 """ear_frames.npz: exact round trip, reproducible bytes, and clear errors for bad files."""
 
+import dataclasses
 import zipfile
 
 import numpy as np
@@ -174,3 +175,18 @@ def test_not_an_npz(tmp_path, content):
 def test_missing_file(tmp_path):
     with pytest.raises(InputError, match="no such file"):
         read_ear_frames(tmp_path / "absent.npz")
+
+
+def test_members_that_barely_deflate_are_stored(tmp_path):
+    # random float32 coordinates shrink by about 10 % under deflate: stored as is; the
+    # repetitive faces are deflated; both read back exactly
+    run = synthetic_ear_run(n_frames=7, n_spikelets=4)
+    rng = np.random.default_rng(0)
+    noisy = run.vertices + rng.uniform(-1e-3, 1e-3, size=run.vertices.shape).astype(np.float32)
+    run = dataclasses.replace(run, vertices=noisy.astype(np.float32))
+    path = write_ear_frames(run, tmp_path / "ear_frames.npz")
+    with zipfile.ZipFile(path) as archive:
+        methods = {info.filename: info.compress_type for info in archive.infolist()}
+    assert methods["vertices.npy"] == zipfile.ZIP_STORED
+    assert methods["faces.npy"] == zipfile.ZIP_DEFLATED
+    _arrays_equal(run, read_ear_frames(path))

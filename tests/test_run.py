@@ -1,6 +1,6 @@
 import numpy as np
 
-from spica.pipeline import grow
+from spica.phenology.frames import frame_schedule
 from spica.run import STAGES, stage_frames_of
 
 
@@ -9,8 +9,9 @@ def test_a_stage_is_the_first_frame_that_reaches_its_code():
     assert stage_frames_of(zadoks) == {"heading": 0, "anthesis": 2, "milk": 5, "dough": 7}  # Z92 never reached
 
 
-def test_the_pipeline_and_the_writers_use_the_same_stage_frames():
-    run = grow(frames=7, collisions=False)
-    assert run.metadata["stage_frames"] == stage_frames_of(run.zadoks)
-    assert list(run.metadata["stage_frames"]) == list(STAGES)
-    assert run.metadata["stage_frames"]["maturity"] == 6 and run.metadata["stage_frames"]["heading"] == 0
+def test_every_stage_has_a_frame_even_in_a_short_run():
+    # the pipeline's stage frames are stage_frames_of(frame_schedule(n).zadoks); that the written
+    # files follow them is tested on the default run (test_grow_end_to_end)
+    stages = stage_frames_of(frame_schedule(7).zadoks)
+    assert list(stages) == list(STAGES)
+    assert stages["maturity"] == 6 and stages["heading"] == 0

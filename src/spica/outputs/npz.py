@@ -10,6 +10,7 @@ is an :class:`~spica.errors.InputError` naming the file and the array.
 from __future__ import annotations
 
 import zipfile
+import zlib
 from os import PathLike
 from pathlib import Path
 
@@ -41,7 +42,10 @@ def write_ear_frames(run: EarRun, path: str | PathLike, *, compress: bool = True
     path : str or PathLike
         Destination file (overwritten).
     compress : bool, default: True
-        Deflate the members (level 1: most of the gain at a fraction of the time).
+        Deflate the members (level 1: most of the gain at a fraction of the time) that
+        deflate well: a member whose first 256 KiB shrink by less than 1/8 is stored as is
+        (the float32 vertex coordinates shrink by about 10 %, and deflating them took most
+        of the writing time).
 
     Returns
     -------
@@ -53,12 +57,23 @@ def write_ear_frames(run: EarRun, path: str | PathLike, *, compress: bool = True
     with zipfile.ZipFile(path, "w", compression=method, compresslevel=1 if compress else None,
                          allowZip64=True) as archive:
         for name, array in run.npz_arrays().items():
+            array = np.ascontiguousarray(array)
             info = zipfile.ZipInfo(f"{name}.npy", date_time=_ZIP_TIME)
-            info.compress_type = method
+            info.compress_type = method if compress and _deflates(array) else zipfile.ZIP_STORED
             info.external_attr = 0o644 << 16
             with archive.open(info, "w", force_zip64=True) as member:
-                np.lib.format.write_array(member, np.ascontiguousarray(array), allow_pickle=False)
+                np.lib.format.write_array(member, array, allow_pickle=False)
     return path
+
+
+_SAMPLE = 256 * 1024
+
+
+def _deflates(array: np.ndarray) -> bool:
+    """True when the array's first bytes deflate (level 1) by at least 1/8: a function of the
+    data alone, so the same run still gives the same bytes."""
+    sample = array.reshape(-1).view(np.uint8)[:_SAMPLE].tobytes() if array.size else b""
+    return len(sample) < 64 or len(zlib.compress(sample, 1)) <= 0.875 * len(sample)
 
 
 def read_ear_frames(path: str | PathLike) -> EarRun:
