@@ -550,3 +550,24 @@ def test_spike_measures_without_spike_organs_are_empty():
     assert set(columns) == set(MEASURE_COLUMNS)
     assert all(np.isnan(columns[name][0]) for name in MEASURE_COLUMNS)
     assert all(np.isfinite(columns[name][1]) for name in MEASURE_COLUMNS)
+
+
+def test_npz_base_is_where_the_rachis_starts_even_upside_down(tmp_path):
+    """An ear that hangs (turned 150 degrees) is measured base first, like the upright one."""
+    spike = EAR_LIKE  # big body low, small one high: the profile is not symmetric
+    organs = [("floret", spike), ("rachis", shifted(cylinder(0.8, 52.0, sides=32), (0, 0, -20.0))),
+              ("peduncle", shifted(cylinder(1.0, 20.0, sides=32), (0, 0, -40.0)))]
+    vertices, faces = merged(*(mesh for _, mesh in organs))
+    k = len(organs)
+    hanging = vertices @ _rotation((np.radians(150.0), 0.0, 0.0)).T
+    run = EarRun(vertices=np.stack([vertices, hanging]), faces=faces,
+                 vertex_organ=np.repeat(np.arange(k), [len(mesh[0]) for _, mesh in organs]),
+                 organ_type=np.array([t for t, _ in organs]), organ_name=np.array([t for t, _ in organs]),
+                 organ_parent=np.full(k, -1), thermal_time=np.array([0.0, 1.0]), zadoks=np.array([55.0, 92.0]),
+                 present=np.ones((2, k), bool), organ_colour=np.full((2, k, 3), 0.5, np.float32))
+    write_ear_frames(run, tmp_path / "ear_frames.npz")
+    upright = profile_of_file(tmp_path / "ear_frames.npz", frame=0)
+    hung = profile_of_file(tmp_path / "ear_frames.npz", frame=1)
+    assert upright.peak_pos < 0.5  # the big body is at the base
+    assert hung.peak_pos == pytest.approx(upright.peak_pos, abs=0.01)
+    np.testing.assert_allclose(hung.area_mm2, upright.area_mm2, rtol=0.01, atol=0.05)
