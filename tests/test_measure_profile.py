@@ -571,3 +571,19 @@ def test_npz_base_is_where_the_rachis_starts_even_upside_down(tmp_path):
     assert upright.peak_pos < 0.5  # the big body is at the base
     assert hung.peak_pos == pytest.approx(upright.peak_pos, abs=0.01)
     np.testing.assert_allclose(hung.area_mm2, upright.area_mm2, rtol=0.01, atol=0.05)
+
+
+@pytest.mark.parametrize("resolution", [0.05, 0.2])
+def test_touching_ring_encloses_its_centre_and_an_open_ring_does_not(resolution):
+    """Eight rods round a space: touching, they wall it in; 0.5 mm apart (wider than the grid), they do not."""
+    r = 2.0
+    areas = {}
+    for gap in (0.0, 0.5):
+        ring = (2 * r + gap) / (2 * math.sin(math.pi / 8))
+        rods = [cylinder(r, 40.0, sides=128, centre=(ring * math.cos(k * math.pi / 4), ring * math.sin(k * math.pi / 4)))
+                for k in range(8)]
+        areas[gap] = enclosed_profile(*merged(*rods), axis=np.array([0.0, 0.0, 1.0]), n_slices=10,
+                                      resolution_mm=resolution).area_mm2
+    rods_alone = 8 * 64 * r * r * math.sin(2 * math.pi / 128)  # eight 128-gons
+    np.testing.assert_allclose(areas[0.5], rods_alone, rtol=0.01)
+    assert np.all(areas[0.0] > rods_alone + 35.0)  # the walled-in space between them (about 39.5 mm²)
