@@ -11,6 +11,10 @@ $(STAMP): pyproject.toml Makefile
 	$(PYTHON) -m venv $(VENV)
 	$(BIN)/pip install --quiet --upgrade pip
 	$(BIN)/pip install --quiet -e '.[test,usd]'
+	# compile the numba kernels now, for both cache locations used (beside the sources for a
+	# plain `spica`, $(VENV)/numba-cache for test and bench): the first run then loads them
+	$(BIN)/python -m spica.ccd.warm > /dev/null || echo "numba warm-up failed: kernels compile on first use"
+	NUMBA_CACHE_DIR=$(VENV)/numba-cache $(BIN)/python -m spica.ccd.warm > /dev/null || echo "numba warm-up failed"
 	touch $(STAMP)
 
 demo: $(STAMP)
