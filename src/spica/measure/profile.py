@@ -230,8 +230,12 @@ def enclosed_profile(vertices: NDArray[np.floating], faces: NDArray[np.integer],
     if direction.shape != (3,) or not np.linalg.norm(direction) > 0:
         raise ValueError(f"axis must be a non-zero (3,) vector, got {direction}")
     renumber = np.cumsum(mask) - 1
-    aligned = (used - used.mean(axis=0)) @ _frame(direction, _FILE_X).T
-    return _aligned_profile(aligned, renumber[faces], n_slices, resolution_mm, awn_clip_mm2)
+    return _aligned_profile(_aligned(used, direction), renumber[faces], n_slices, resolution_mm, awn_clip_mm2)
+
+
+def _aligned(points: NDArray[np.float64], axis: NDArray[np.float64]) -> NDArray[np.float64]:
+    """(n, 3) ``points`` about their centroid in the frame (file x made perpendicular, y, axis)."""
+    return (points - points.mean(axis=0)) @ _frame(axis, _FILE_X).T
 
 
 def _aligned_profile(aligned: NDArray[np.float64], faces: NDArray[np.int64], n_slices: int, resolution_mm: float,
@@ -405,10 +409,11 @@ def spike_measures(vertices: NDArray[np.floating], faces: NDArray[np.integer], v
         frame = np.asarray(vertices[t], dtype=np.float64)
         points = frame[parts.keep]
         axis = _base_to_tip(_principal_axis(points), points.mean(axis=0), frame, parts)
-        profile = enclosed_profile(points, parts.faces, n_slices=n_slices, axis=axis, resolution_mm=resolution_mm)
-        across, along = _frame(axis, _FILE_X)[:2] @ points.T
-        columns["spike_width_mm"][t] = np.ptp(across)
-        columns["spike_thickness_mm"][t] = np.ptp(along)
+        # enclosed_profile's steps without its input checks: the kept vertices are all used
+        aligned = _aligned(points, axis)
+        profile = _aligned_profile(aligned, parts.faces, n_slices, resolution_mm, AWN_CLIP_MM2)
+        columns["spike_width_mm"][t] = np.ptp(aligned[:, 0])
+        columns["spike_thickness_mm"][t] = np.ptp(aligned[:, 1])
         columns["max_section_mm2"][t] = profile.max_section_mm2
         columns["spike_volume_mm3"][t] = profile.volume_mm3
     return columns

@@ -181,6 +181,46 @@ def _block_column_crossings(ends, nx, ny, along):
 
 
 @_jit
+def _fill_outside(right, up, nx, ny):
+    """(nx ny,) 1 where a centre is reached from centre 0; right[c] blocks c - c + ny, up[c] blocks c - c + 1.
+
+    Scanline fill: each seed grows to its whole run along j, and seeds the runs beside it in the
+    rows i - 1 and i + 1, one seed per stretch of open links not split by a wall along j.
+    """
+    outside = np.zeros(nx * ny, dtype=np.uint8)
+    stack = np.empty(2 * nx * ny + 1, dtype=np.int64)
+    stack[0] = 0
+    top = 1
+    while top:
+        top -= 1
+        cell = stack[top]
+        if outside[cell]:
+            continue
+        row = (cell // ny) * ny
+        lo = hi = cell - row
+        while lo > 0 and not up[row + lo - 1] and not outside[row + lo - 1]:
+            lo -= 1
+        while hi + 1 < ny and not up[row + hi] and not outside[row + hi + 1]:
+            hi += 1
+        for side in (-ny, ny):
+            if not 0 <= row + side < nx * ny:
+                continue
+            seeded = False
+            for j in range(lo, hi + 1):
+                here, there = row + j, row + side + j
+                link = right[here] if side > 0 else right[there]
+                open_ = not link and not outside[there]
+                # a new stretch starts after a closed link or a wall along j in the row beside
+                if open_ and (not seeded or up[there - 1]):
+                    stack[top] = there
+                    top += 1
+                seeded = open_
+        for j in range(lo, hi + 1):
+            outside[row + j] = 1
+    return outside
+
+
+@_jit
 def _enclosed_area(segments, h_wanted, offset, max_cells):
     if segments.shape[0] == 0:
         return 0.0, h_wanted
@@ -208,33 +248,8 @@ def _enclosed_area(segments, h_wanted, offset, max_cells):
     along = np.zeros((nx, ny), dtype=np.uint8)  # along[i, j]: link (i, j) - (i, j + 1) blocked
     _block_row_crossings(ends, nx, ny, across)
     _block_column_crossings(ends, nx, ny, along)
-    # flood fill from a corner over the flat cell index c = i ny + j
-    right, up = across.ravel(), along.ravel()
-    outside = np.zeros(nx * ny, dtype=np.uint8)
-    stack = np.empty(nx * ny, dtype=np.int64)
-    stack[0] = 0
-    outside[0] = 1
-    top = 1
-    while top:
-        top -= 1
-        cell = stack[top]
-        j = cell % ny
-        if cell + ny < nx * ny and not right[cell] and not outside[cell + ny]:
-            outside[cell + ny] = 1
-            stack[top] = cell + ny
-            top += 1
-        if cell >= ny and not right[cell - ny] and not outside[cell - ny]:
-            outside[cell - ny] = 1
-            stack[top] = cell - ny
-            top += 1
-        if j + 1 < ny and not up[cell] and not outside[cell + 1]:
-            outside[cell + 1] = 1
-            stack[top] = cell + 1
-            top += 1
-        if j > 0 and not up[cell - 1] and not outside[cell - 1]:
-            outside[cell - 1] = 1
-            stack[top] = cell - 1
-            top += 1
+    # flood fill from a corner over the flat cell index c = i ny + j, a run of j at a time
+    outside = _fill_outside(across.ravel(), along.ravel(), nx, ny)
     return (nx * ny - int(outside.sum())) * h * h, h
 
 
