@@ -7,6 +7,7 @@ installed, and it computes the same region). Both run in this process on identic
 so they see the same machine load; the command's wall time (a fresh interpreter) is given too.
 """
 
+import resource
 import subprocess
 import sys
 import tempfile
@@ -30,6 +31,17 @@ def _best(function, repeat=3):
         result = function()
         times.append(time.perf_counter() - start)
     return min(times), result
+
+
+def _cpu(function):
+    """CPU seconds of this process and its children for one call (less sensitive to a busy machine)."""
+    def used():
+        own, children = resource.getrusage(resource.RUSAGE_SELF), resource.getrusage(resource.RUSAGE_CHILDREN)
+        return own.ru_utime + own.ru_stime + children.ru_utime + children.ru_stime
+
+    start = used()
+    function()
+    return used() - start
 
 
 def _anchor_areas(aligned, faces, n_slices):
@@ -61,10 +73,11 @@ def main() -> None:
 
         command = [sys.executable, "-m", "spica", "profile", str(npz), "--out", f"{folder}/p.csv"]
         wall, _ = _best(lambda: subprocess.run(command, check=True, capture_output=True))
+        cpu = _cpu(lambda: subprocess.run(command, check=True, capture_output=True))
         read, loaded = _best(lambda: read_ear_frames(npz))
         measured, profile = _best(lambda: ear_profile(*arrays))
         print(f"spica profile, default ear, last frame ({len(profile.z_mm)} slices, grid {RESOLUTION_MM} mm):")
-        print(f"  command {wall:.2f} s wall (fresh interpreter, imports, npz read, measure)")
+        print(f"  command {wall:.2f} s wall, {cpu:.2f} s CPU (fresh interpreter, imports, npz read, measure)")
         print(f"  in process: read npz {read:.3f} s + measure {measured:.3f} s")
         print(f"  length {profile.length_mm:.1f} mm, largest section {profile.max_section_mm2:.1f} mm², "
               f"volume {profile.volume_mm3:.0f} mm³, peak {profile.peak_pos:.3f}, awns clipped {profile.clipped}")
@@ -88,9 +101,10 @@ def main() -> None:
         # per-frame trait measures: the whole run, against the same measures at the fine setting
         args = (run.vertices, run.faces, run.vertex_organ, run.organ_type, run.present)
         per_frame, coarse = _best(lambda: spike_measures(*args), repeat=2)
+        per_frame_cpu = _cpu(lambda: spike_measures(*args))
         fine = spike_measures(*args, n_slices=100, resolution_mm=RESOLUTION_MM)
         print(f"traits.csv section columns, {run.n_frames} frames at {FRAME_SLICES} planes / {FRAME_RESOLUTION_MM} mm: "
-              f"{per_frame:.2f} s (the run's other stages: "
+              f"{per_frame:.2f} s wall, {per_frame_cpu:.2f} s CPU (the run's other stages: "
               f"{sum(v for k, v in run.metadata['timings'].items() if k != 'traits'):.1f} s)")
         for name in ("max_section_mm2", "spike_volume_mm3"):
             error = (coarse[name] - fine[name]) / fine[name] * 100
