@@ -11,8 +11,8 @@ import numpy as np
 import pytest
 import trimesh
 
-from spica.ccd.check import check_frames
 from spica.cli import main
+from spica.run import stage_frames_of
 
 TOOLS = Path(__file__).resolve().parents[1] / "tools"
 STAGES = ("heading", "anthesis", "milk", "dough", "maturity")
@@ -75,10 +75,20 @@ def test_profile_csv_and_the_section_traits(default_run, tmp_path, capsys):
     assert float(mature["spike_width_mm"]) < float(mature["spike_length_mm"])
 
 
-def test_no_two_unattached_organs_intersect_at_any_frame(default_run):
-    report = check_frames(default_run / "ear_frames.npz")
-    assert report.ok, report.format()
-    assert main(["check", str(default_run / "ear_frames.npz")]) == 0
+def test_no_two_unattached_organs_intersect_at_any_frame(default_run, capsys):
+    # one pass of the 100-frame check, through the command (exit 0: no intersection at any frame)
+    capsys.readouterr()
+    assert main(["check", str(default_run / "ear_frames.npz")]) == 0, capsys.readouterr().out
+
+
+def test_the_written_stages_follow_the_pipeline_stage_frames(default_run):
+    manifest = json.loads((default_run / "run.json").read_text())
+    rows = read_traits(default_run / "traits.csv")
+    stage_frames = manifest["stage_frames"]
+    assert list(stage_frames) == list(STAGES)
+    assert stage_frames == stage_frames_of(np.array([float(r["zadoks"]) for r in rows]))
+    for stage, frame in stage_frames.items():
+        assert rows[frame]["stage"] == stage
 
 
 def test_gltf_validates_and_loads(default_run):
