@@ -140,3 +140,23 @@ def test_sweep_without_groups_equals_grid_on_organs_as_one_mesh():
     assert sweep.n_candidates == grid.n_candidates > 1000
     assert np.array_equal(sweep.vertex_face, grid.vertex_face) and np.array_equal(sweep.edge_edge, grid.edge_edge)
     assert np.array_equal(sweep.vertex_face_toi, grid.vertex_face_toi) and sweep.toi == grid.toi
+
+
+@pytest.mark.parametrize("same_set", [True, False])
+def test_parallel_hash_grid_equals_brute_force(monkeypatch, same_set):
+    # the parallel grid pass (large visiting sets) on small sets: chunks, full blocks redone
+    # serially (dense boxes overflow the first guess), same pairs as brute force, and the same
+    # order as a second pass
+    import spica.ccd.broad_phase as broad_phase
+
+    monkeypatch.setattr(broad_phase, "PARALLEL_GRID_MIN", 0)
+    rng = np.random.default_rng(7)
+    for spread in (3, 12):
+        first = _random_set(rng, 300, 2, 5, spread)
+        second = () if same_set else _random_set(rng, 200, 3, 5, spread)
+        grid = HashGrid()
+        got = grid.pairs(*first, *second)
+        want = brute_force_pairs(*first, *second)
+        assert len(got) == len(want) > 100
+        assert np.array_equal(np.unique(np.sort(got, axis=1) if same_set else got, axis=0), want)
+        assert np.array_equal(grid.pairs(*first, *second), got)  # deterministic, now with a larger block

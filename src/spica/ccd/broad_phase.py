@@ -109,7 +109,8 @@ def _insert(a, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, it
 
 @numba.njit
 def _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b, group_parent,
-           origin, inverse, stamps, heads, stamp, item_next, item_element, item_cell, pairs, count):
+           origin, inverse, stamps, heads, stamp, item_next, item_element, item_cell, pairs, count, limit):
+    """Append the pairs (a, b) with a < limit whose boxes overlap (reported in one cell)."""
     size = stamps.shape[0]
     i0, j0, k0, i1, j1, k1 = _cell_range(lower_b, upper_b, b, origin, inverse)
     for i in range(i0, i1 + 1):
@@ -121,7 +122,7 @@ def _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_
                 it = heads[h]
                 while it >= 0:
                     a = item_element[it]
-                    if item_cell[it, 0] == i and item_cell[it, 1] == j and item_cell[it, 2] == k:
+                    if a < limit and item_cell[it, 0] == i and item_cell[it, 1] == j and item_cell[it, 2] == k:
                         overlap = True
                         for d in range(3):
                             if lower_a[a, d] > upper_b[b, d] or lower_b[b, d] > upper_a[a, d]:
@@ -158,7 +159,7 @@ def _grid_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, element
         for b in range(lower_b.shape[0]):
             pairs, count = _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
                                   group_parent, origin, inverse, stamps, heads, stamp, item_next, item_element,
-                                  item_cell, pairs, count)
+                                  item_cell, pairs, count, lower_a.shape[0])
             item = _insert(b, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, item_next,
                            item_element, item_cell)
     else:
@@ -168,8 +169,66 @@ def _grid_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, element
         for b in range(lower_b.shape[0]):
             pairs, count = _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
                                   group_parent, origin, inverse, stamps, heads, stamp, item_next, item_element,
-                                  item_cell, pairs, count)
+                                  item_cell, pairs, count, lower_a.shape[0])
     return pairs[:count].copy()
+
+
+#: visiting sets from this size are split into _CHUNKS parts visited in parallel
+PARALLEL_GRID_MIN = 20000
+_CHUNKS = 32  # fixed, so the output order does not depend on the number of threads
+
+
+@numba.njit(cache=True, nogil=True, parallel=True)
+def _grid_pairs_parallel(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
+                         same_set, group_parent, origin, inverse, stamps, heads, stamp, n_items, capacity):
+    """:func:`_grid_pairs` with every element inserted first, then the visiting set in chunks in
+    parallel (a chunk's pairs in its own block of ``capacity`` rows; a full block is redone
+    serially). Pairs come out chunk by chunk: the same order for any number of threads."""
+    item_next = np.empty(n_items, dtype=np.int64)
+    item_element = np.empty(n_items, dtype=np.int64)
+    item_cell = np.empty((n_items, 3), dtype=np.int64)
+    item = 0
+    for a in range(lower_a.shape[0]):
+        item = _insert(a, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, item_next,
+                       item_element, item_cell)
+    nb = lower_b.shape[0]
+    size = (nb + _CHUNKS - 1) // _CHUNKS
+    blocks = np.empty((_CHUNKS, capacity, 2), dtype=np.int64)
+    counts = np.zeros(_CHUNKS, dtype=np.int64)
+    for chunk in numba.prange(_CHUNKS):
+        block = blocks[chunk]
+        count = 0
+        for b in range(chunk * size, min(nb, (chunk + 1) * size)):
+            limit = b if same_set else lower_a.shape[0]
+            block, count = _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
+                                  group_parent, origin, inverse, stamps, heads, stamp, item_next, item_element,
+                                  item_cell, block, count, limit)
+            if block.shape[0] > capacity:  # grew beyond its block: redone below
+                count = -1
+                break
+        counts[chunk] = count
+    pieces = []
+    for chunk in range(_CHUNKS):
+        if counts[chunk] >= 0:
+            pieces.append(blocks[chunk, :counts[chunk]].copy())
+        else:
+            pairs = np.empty((capacity, 2), dtype=np.int64)
+            count = 0
+            for b in range(chunk * size, min(nb, (chunk + 1) * size)):
+                limit = b if same_set else lower_a.shape[0]
+                pairs, count = _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b,
+                                      group_b, group_parent, origin, inverse, stamps, heads, stamp, item_next,
+                                      item_element, item_cell, pairs, count, limit)
+            pieces.append(pairs[:count].copy())
+    total = 0
+    for piece in pieces:
+        total += piece.shape[0]
+    out = np.empty((total, 2), dtype=np.int64)
+    start = 0
+    for piece in pieces:
+        out[start:start + piece.shape[0]] = piece
+        start += piece.shape[0]
+    return out
 
 
 @_jit
@@ -222,6 +281,7 @@ class HashGrid:
         self._stamps = np.zeros(0, dtype=np.int64)
         self._heads = np.zeros(0, dtype=np.int64)
         self._stamp = 0
+        self._last_pairs = 0
         self.passes = 0
         self.reallocations = 0
 
@@ -279,6 +339,14 @@ class HashGrid:
             self.reallocations += 1
         self._stamp += 1
         self.passes += 1
+        if len(lower_b) >= PARALLEL_GRID_MIN and numba.get_num_threads() > 1:
+            # room for twice the pairs per chunk of the previous parallel pass (or 8 a box)
+            capacity = max(64, 2 * self._last_pairs // _CHUNKS, 8 * len(lower_b) // _CHUNKS)
+            pairs = _grid_pairs_parallel(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b,
+                                         group_b, same_set, group_parent, origin, inverse, self._stamps,
+                                         self._heads, self._stamp, n_items, capacity)
+            self._last_pairs = len(pairs)
+            return pairs
         return _grid_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
                            same_set, group_parent, origin, inverse, self._stamps, self._heads,
                            self._stamp, n_items)

@@ -121,6 +121,30 @@ search alone. The sign conditions' second members are written without cancellati
 (``P - n_j`` becomes ``(wb x e2)_j``, see :func:`_f_conditions`): the same polynomials, so
 (2) holds, but exact zeros of degenerate inputs stay exact zeros.
 
+Quick rejection
+---------------
+Most broad-phase candidates are far from touching. Before any polynomial is built, two
+tests on the whole step [0, 1] run in registers: (a) along some axis every end-point
+difference of the box vectors exceeds d (or is below -d) at both times, compared against
+``d (1 + 2**-50)`` (the sign of a rounded difference is exact; the factor covers its
+relative error); (b) for d = 0, the coplanarity cubic keeps one sign: it is the
+determinant ``det(x(t), y(t), z(t))`` of three linearly moving vectors, so its Bernstein
+coefficients on [0, 1] are ``d000``, ``(d100 + d010 + d001) / 3``, ``(d110 + d101 + d011) / 3``,
+``d111`` (``dijk`` the determinant of the end-point vectors), and the cubic lies between the
+smallest and the largest. Each computed determinant errs by at most ``gamma_8 * 6 M**3``
+(M the largest |component|), a sum of three by ``gamma_10 * 18 M**3``; the test demands
+``2**-44 M**3 + ETA`` per determinant (three times that for a sum), well above both. Both
+tests only drop intervals that are provably free, so consequence (2) still holds.
+
+Earliest time only
+------------------
+:func:`segments_earliest_toi` asks each row for a contact before the best time ``b`` found
+so far. The depth-first search visits intervals by increasing start and would first walk
+down ``[0, 1], [0, 1/2], ..., [0, 2**-k]`` (``2**-k >= b > 2**-k-1``); it starts at
+``[0, 2**-k]`` instead and tests those k enclosing intervals only when it finds a contact
+(any of them proved free means: none before b). The answer is the same, with k fewer
+evaluations for every row that cannot beat b.
+
 In practice the filter decides well over 90 % of the queries of the shared sets on its
 own. Kernels are compiled for explicit signatures (``cache=True``): batches below
 ``PARALLEL_MIN`` queries run on one thread, which keeps the fixed cost of a call to the
