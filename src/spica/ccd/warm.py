@@ -23,14 +23,13 @@ import numpy as np
 def _ccd_entry_points() -> None:
     from spica.ccd import CollisionDetector, edge_edge_ccd, find_collisions, vertex_face_ccd
     from spica.ccd.datasets import packed_organs
-    from spica.ccd.narrow_phase import PARALLEL_MIN, query_points
+    from spica.ccd import narrow_phase
 
     zero, x, y = np.zeros(3), np.array([1.0, 0, 0]), np.array([0, 1.0, 0])
     vertex_face_ccd(zero, zero, x, y, zero, zero, x, y)
     edge_edge_ccd(zero, x, zero, y, zero, x, zero, y)
-    # the parallel kernels (batches from PARALLEL_MIN queries)
-    points = np.repeat(np.stack([zero, zero, x, y, zero, zero, x, y])[:, None], PARALLEL_MIN, axis=1)
-    query_points("vf", points)
+    points = np.repeat(np.stack([zero, zero, x, y, zero, zero, x, y])[:, None], 8, axis=1)
+    narrow_phase.query_points("vf", points)
     vertices, faces, groups = packed_organs(8, rings=5, segments=6, n_frames=2, growth=0.5)
     for group in (groups, None):
         detector = CollisionDetector(faces, vertices.shape[1], groups=group)
@@ -51,6 +50,16 @@ def _tiny_run() -> None:
 
 
 def main() -> int:
+    from spica.ccd import broad_phase, narrow_phase
+
+    thresholds = narrow_phase.PARALLEL_MIN, broad_phase.PARALLEL_GRID_MIN
+    try:
+        # first with the parallel kernels for every size (a real run uses both kinds)
+        narrow_phase.PARALLEL_MIN, broad_phase.PARALLEL_GRID_MIN = 1, 0
+        _ccd_entry_points()
+        _tiny_run()
+    finally:
+        narrow_phase.PARALLEL_MIN, broad_phase.PARALLEL_GRID_MIN = thresholds
     _ccd_entry_points()
     _tiny_run()
     return 0
