@@ -16,8 +16,9 @@ Prints ms per step for
 - ``sweep + earliest``: the default ``group_collisions`` (group-box sweep broad phase, searches
   stopped once they cannot beat an organ pair's earliest toi);
 - the broad phase alone for both, and ipctk's ``is_step_collision_free`` and
-  ``compute_collision_free_stepsize`` (HashGrid, Tight Inclusion) on the same steps (ipctk knows no
-  organs: it also tests pairs inside one organ and between attached organs);
+  ``compute_collision_free_stepsize`` (LBVH and HashGrid, Tight Inclusion and AdditiveCCD) on the
+  same steps (ipctk knows no organs: it also tests pairs inside one organ and between attached
+  organs, so its figures are an upper bound of what it would spend on the ear's question);
 
 and checks on every step that the two spica paths give identical organ pairs and tois.
 """
@@ -107,10 +108,12 @@ def _ipctk_steps() -> None:
         print(f"  ipctk is_step_collision_free ({broad:8s})          {ms:8.1f} ms a step "
               f"({len(chosen)} steps, {sum(map(bool, free))} free)", flush=True)
     for broad in ("LBVH", "HashGrid"):
-        ms, size = _per_step(lambda s: ipctk.compute_collision_free_stepsize(
-            mesh, frames[s], frames[s + 1], broad_phase=getattr(ipctk, broad)()), chosen)
-        print(f"  ipctk compute_collision_free_stepsize ({broad:8s}) {ms:8.1f} ms a step "
-              f"(min step {min(size):.3g})", flush=True)
+        for narrow in ("TightInclusionCCD", "AdditiveCCD"):
+            ms, size = _per_step(lambda s: ipctk.compute_collision_free_stepsize(
+                mesh, frames[s], frames[s + 1], broad_phase=getattr(ipctk, broad)(),
+                narrow_phase_ccd=getattr(ipctk, narrow)()), chosen)
+            print(f"  ipctk compute_collision_free_stepsize ({broad:8s}, {narrow:17s}) {ms:8.1f} ms a step "
+                  f"(min step {min(size):.3g})", flush=True)
 
 
 def _ipctk_in_child() -> str:
