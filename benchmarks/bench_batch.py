@@ -1,24 +1,27 @@
 """spica batch: runs per minute with 1 and 2 local workers, scaling efficiency, overhead per run.
 
 The anchor is ``spica grow`` alone: the same runs grown and written one after another in this
-process (the pipeline's ``grow`` + ``write_outputs``, what ``grow_command`` does), timed twice,
-before and after the batches, so that both see the same machine load. The batches use
+process (``grow_command``), in rounds interleaved with the batches, best of the rounds, so that
+both see the same machine load. CPU seconds (this process; the workers' own process time read
+through ``client.run``) are printed beside wall time: on a machine shared with other work the CPU
+overhead per run is the steadier number. The batches use
 ``run_design`` with a client opened before the clock starts and warmed up (every worker has
 grown a small ear), so the times are the steady state of a batch: task dispatch, pickling,
 atomic folders, resume checks and the batch tables. Cluster start-up is reported apart.
 
 Long (minutes): not run by default; ``python -m benchmarks batch``.
-``SPICA_BENCH_BATCH_RUNS`` (default 8) and ``SPICA_BENCH_BATCH_FRAMES`` (default 20) size it.
+``SPICA_BENCH_BATCH_RUNS`` (default 6), ``SPICA_BENCH_BATCH_FRAMES`` (default 12) and
+``SPICA_BENCH_BATCH_ROUNDS`` (default 2) size it.
 """
 
 import os
-import statistics
 import tempfile
 import time
 from pathlib import Path
 
-RUNS = int(os.environ.get("SPICA_BENCH_BATCH_RUNS", "8"))
-FRAMES = int(os.environ.get("SPICA_BENCH_BATCH_FRAMES", "20"))
+RUNS = int(os.environ.get("SPICA_BENCH_BATCH_RUNS", "6"))
+FRAMES = int(os.environ.get("SPICA_BENCH_BATCH_FRAMES", "12"))
+ROUNDS = int(os.environ.get("SPICA_BENCH_BATCH_ROUNDS", "2"))
 QUALITY = "draft"
 
 
@@ -37,52 +40,59 @@ def _warm_up() -> None:
         write_outputs(run, Path(folder) / "out", render=False)
 
 
-def _alone(folder: Path) -> float:
-    """Seconds per run of ``spica grow`` alone, the same runs one after another."""
+def _alone(folder: Path) -> tuple[float, float]:
+    """(wall, CPU) seconds per run of ``spica grow`` alone, the same runs one after another."""
     from spica.commands import grow_command
 
-    start = time.perf_counter()
+    start, cpu = time.perf_counter(), time.process_time()
     for row in _rows():
         grow_command(seed=row["seed"], frames=FRAMES, quality=QUALITY, render=False,
                      out=str(folder / row["name"]))
-    return (time.perf_counter() - start) / RUNS
+    return (time.perf_counter() - start) / RUNS, (time.process_time() - cpu) / RUNS
 
 
-def _batch(workers: int, folder: Path) -> tuple[float, float]:
-    """(cluster start-up seconds, batch seconds) of the design on ``workers`` local workers."""
+def _batch(workers: int, folder: Path) -> tuple[float, float, float, float]:
+    """Cluster start-up seconds, then wall, worker CPU and client CPU seconds per run of the design."""
     from spica.batch.batch import run_design
     from spica.batch.cluster import open_client
 
     start = time.perf_counter()
     with open_client(workers=workers) as client:
-        client.wait_for_workers(workers, timeout=120)
+        client.wait_for_workers(workers, timeout=300)
         client.run(_warm_up)  # on every worker
         started = time.perf_counter() - start
-        start = time.perf_counter()
+        worker_cpu = client.run(time.process_time)
+        start, cpu = time.perf_counter(), time.process_time()
         summary = run_design(_rows(), folder, client=client, frames=FRAMES, quality=QUALITY, render=False)
-        seconds = time.perf_counter() - start
+        wall, client_cpu = time.perf_counter() - start, time.process_time() - cpu
+        worker_cpu = sum(after - worker_cpu[address] for address, after in client.run(time.process_time).items())
     failed = [s for s in summary.column("status").to_pylist() if s != "ok"]
     if failed:
         raise RuntimeError(f"{len(failed)} benchmark runs failed")
-    return started, seconds
+    return started, wall / RUNS, worker_cpu / RUNS, client_cpu / RUNS
 
 
 def main() -> None:
     _warm_up()
     print(f"{RUNS} runs of the default ear, {FRAMES} frames, quality {QUALITY}, collisions on, no renders, "
-          f"every other output; {os.cpu_count()} cores")
+          f"every other output; {os.cpu_count()} cores; {ROUNDS} interleaved rounds, best of each; "
+          f"load average {os.getloadavg()[0]:.1f}", flush=True)
+    alone, one, two = [], [], []
     with tempfile.TemporaryDirectory() as root:
         root = Path(root)
-        alone = [_alone(root / "alone-1")]
-        one_start, one = _batch(1, root / "batch-1")
-        two_start, two = _batch(2, root / "batch-2")
-        alone.append(_alone(root / "alone-2"))
-    per_run = statistics.mean(alone)
-    rate_alone, rate_1, rate_2 = 60 / per_run, 60 * RUNS / one, 60 * RUNS / two
-    print(f"spica grow alone      {per_run:6.2f} s/run  {rate_alone:6.1f} runs/min  "
-          f"(before {alone[0]:.2f}, after {alone[1]:.2f} s/run)")
-    print(f"batch, 1 worker       {one / RUNS:6.2f} s/run  {rate_1:6.1f} runs/min  (cluster start {one_start:.1f} s)")
-    print(f"batch, 2 workers      {two / RUNS:6.2f} s/run  {rate_2:6.1f} runs/min  (cluster start {two_start:.1f} s)")
-    print(f"scaling efficiency 1 -> 2 workers: {rate_2 / (2 * rate_1):.2f} (1.00 = perfect)")
-    print(f"overhead per run, 1 worker vs alone: {one / RUNS - per_run:+.2f} s "
-          f"({100 * (one / RUNS - per_run) / per_run:+.0f} %)")
+        for round_ in range(ROUNDS):
+            alone.append(_alone(root / f"alone-{round_}"))
+            one.append(_batch(1, root / f"one-{round_}"))
+            two.append(_batch(2, root / f"two-{round_}"))
+            print(f"round {round_ + 1}: s/run alone {alone[-1][0]:.2f}, 1 worker {one[-1][1]:.2f}, "
+                  f"2 workers {two[-1][1]:.2f}; cluster start {one[-1][0]:.1f} / {two[-1][0]:.1f} s; "
+                  f"load average {os.getloadavg()[0]:.1f}", flush=True)
+    wall_alone, cpu_alone = min(a[0] for a in alone), min(a[1] for a in alone)
+    wall_1, wall_2 = min(b[1] for b in one), min(b[1] for b in two)
+    cpu_1 = min(b[2] + b[3] for b in one)  # worker + client CPU per run
+    print(f"runs/minute: spica grow alone {60 / wall_alone:.1f}, batch 1 worker {60 / wall_1:.1f}, "
+          f"batch 2 workers {60 / wall_2:.1f}")
+    print(f"scaling efficiency 1 -> 2 workers: {wall_1 / (2 * wall_2):.2f} (1.00 = perfect)")
+    print(f"overhead per run, 1 worker vs alone: wall {wall_1 - wall_alone:+.2f} s "
+          f"({100 * (wall_1 - wall_alone) / wall_alone:+.0f} %), CPU {cpu_1 - cpu_alone:+.2f} s "
+          f"({100 * (cpu_1 - cpu_alone) / cpu_alone:+.0f} %; {cpu_alone:.2f} s CPU per run alone)")
