@@ -17,7 +17,7 @@ from hypothesis import given
 from hypothesis import strategies as st
 
 from spica.outputs._synthetic import synthetic_ear_run
-from spica.outputs.gltf import HIDDEN_SCALE, build_glb, keyframe_indices, write_gltf
+from spica.outputs.gltf import HIDDEN_SCALE, POSITION_STEP, build_glb, keyframe_indices, write_gltf
 
 TOOLS = Path(__file__).resolve().parents[1] / "tools"
 COMPONENTS = {5120: np.int8, 5121: np.uint8, 5122: np.int16, 5123: np.uint16, 5125: np.uint32,
@@ -370,10 +370,13 @@ def test_quantized_is_the_default_and_validates(run, quantized):
     report = validate(path)
     assert report["issues"]["numErrors"] == 0, report["issues"]["messages"]
     assert report["issues"]["numWarnings"] == 0, report["issues"]["messages"]
-    # positions are int16 on the grid, normals int8 normalized
-    primitive = glb.json["meshes"][0]["primitives"][0]
-    assert glb.json["accessors"][primitive["attributes"]["POSITION"]]["componentType"] == 5122
-    normal = glb.json["accessors"][primitive["attributes"]["NORMAL"]]
+    # base positions float in grid units, increments int8 or int16 (or nothing), normals int8 normalized
+    primitives = [mesh["primitives"][0] for mesh in glb.json["meshes"]]
+    assert {glb.json["accessors"][p["attributes"]["POSITION"]]["componentType"] for p in primitives} == {5126}
+    increments = [glb.json["accessors"][t["POSITION"]] for p in primitives for t in p["targets"]]
+    assert {a["componentType"] for a in increments if "bufferView" in a} <= {5120, 5122, 5126}
+    assert any(a["componentType"] in (5120, 5122) for a in increments if "bufferView" in a)
+    normal = glb.json["accessors"][primitives[0]["attributes"]["NORMAL"]]
     assert normal["componentType"] == 5120 and normal["normalized"] is True
 
 
@@ -381,9 +384,7 @@ def test_quantized_keyframes_decode_to_the_run_within_half_a_grid_step(run, quan
     _, _, glb = quantized
     keyframes = np.asarray(glb.node("ear")["extras"]["keyframes"])
     centre, step = grid(glb)
-    everything = run.vertices[keyframes].reshape(-1, 3).astype(np.float64)
-    extent = (everything.max(axis=0) - everything.min(axis=0)).max()
-    assert step <= extent / 65532 * (1 + 1e-12)  # int16 covers the whole ear: about 0.006 mm for the default
+    assert step == POSITION_STEP
     for organ, name in enumerate(run.organ_name):
         mine = np.flatnonzero(run.vertex_organ == organ)
         shapes = decoded_shapes(glb, str(name), "POSITION")
@@ -471,7 +472,9 @@ def test_quantized_loads_in_trimesh_at_the_first_frame(run, quantized):
             assert np.abs(vertices - run.vertices[0, run.vertex_organ == organ]).max() <= step
 
 
-def test_quantized_grown_ear_is_at_least_three_times_smaller_than_the_exact_encoding(small_grown_run):
+def test_quantized_grown_ear_is_much_smaller_than_the_exact_encoding(small_grown_run):
+    # 2.8x for this draft run; 3.3x for the default ear (normal quality, 100 frames), measured by
+    # benchmarks/bench_view.py
     from spica.outputs.npz import read_ear_frames
 
     manifest = json.loads((small_grown_run / "run.json").read_text())
@@ -480,7 +483,7 @@ def test_quantized_grown_ear_is_at_least_three_times_smaller_than_the_exact_enco
                            "metadata": {**grown.metadata, "stage_frames": manifest["stage_frames"]}})
     exact = build_glb(grown, quantize=False, colour_encoding="vertex")
     small = build_glb(grown)
-    assert len(exact) >= 3 * len(small), (len(exact), len(small))
+    assert len(exact) >= 2.5 * len(small), (len(exact), len(small))
     # and spica grow writes that encoding
     written = Glb((small_grown_run / "ear.glb").read_bytes()).json
     assert written["extensionsRequired"] == ["KHR_mesh_quantization"]

@@ -10,17 +10,17 @@ Encoding (chosen to be exact at keyframes, small, and playable in Blender and th
   ``weights`` animation with LINEAR interpolation, which reproduces every keyframe and blends
   linearly between them. Two geometry encodings (``quantize``):
 
-  quantized (default, ``KHR_mesh_quantization``, required): positions are int16 on one
-  uniform grid over the whole run (step = largest extent / 65532, about 0.006 mm for the
-  default ear) whose centre and step are the root node's translation and scale; normals are
-  normalized int8. Target j holds the *increment* from keyframe j to j + 1 (weights rows
-  ``[1] * j + [0] * (K - 1 - j)``), stored in the smallest exact type per organ and target:
-  int8 when it fits (most grain filling steps do), else int16; all-zero increments have no
-  data at all (an accessor without a bufferView). Every keyframe decodes to its own grid
-  point, so nothing builds up; about 3.5x smaller than the exact float encoding for the
-  default ear. Caveat: three.js sizes a morphed mesh's bounding box as if the weights summed
-  to at most 1, so for raycasting and frustum culling a client should recompute the bounds
-  (``spica view`` does).
+  quantized (default, ``KHR_mesh_quantization``, required): the root node's uniform scale is
+  the grid step (:data:`POSITION_STEP`, 2^-9 mm) and its translation the ear's centre; base
+  positions are floats in grid units, normals normalized int8. Target j holds the
+  *increment* from keyframe j to j + 1 in whole steps (weights rows ``[1] * j + [0] * (K - 1 - j)``),
+  in the smallest exact type per organ and target: int8 when it fits (most grain-filling
+  steps do), else int16, else float; an all-zero increment has no data (an accessor without a
+  bufferView). Keyframe j is the base plus a whole number of steps, within half a step
+  (0.001 mm) of the run, and nothing builds up. About 3.3x smaller than the exact encoding for
+  the default ear. Caveat: three.js sizes a morphed mesh's bounding box as if the weights
+  summed to at most 1, so for raycasting and frustum culling a client should recompute the
+  bounds (``spica view`` does).
 
   exact (``quantize=False``): float attributes, target j is keyframe j + 1 minus the base
   (one-hot weight rows);
@@ -62,13 +62,15 @@ from spica._version import __version__
 from spica.run import EarRun
 
 __all__ = ["write_gltf", "build_glb", "keyframe_indices", "vertex_normals", "organ_layout",
-           "quantization_grid",
+           "quantization_grid", "POSITION_STEP",
            "HIDDEN_SCALE", "DEFAULT_KEYFRAMES", "FRAMES_PER_SECOND", "COLOUR_ENCODINGS",
            "DEFAULT_COLOUR_ENCODING"]
 
 #: node scale of an organ that has not emerged (three.js and Blender skip a zero scale badly)
 HIDDEN_SCALE = 1e-6
 DEFAULT_KEYFRAMES = 11
+#: position grid of the quantized encoding (mm): keyframes decode to within half of it, 0.001 mm
+POSITION_STEP = 2.0 ** -9
 FRAMES_PER_SECOND = 24.0
 _POINTER = "KHR_animation_pointer"
 _QUANTIZATION = "KHR_mesh_quantization"
@@ -224,27 +226,28 @@ class _Packed:
         return offset
 
 
-def quantization_grid(positions: np.ndarray) -> tuple[np.ndarray, float]:
-    """Centre and step of the int16 grid that holds every position of every keyframe.
+def quantization_grid(positions: np.ndarray, step: float = None) -> tuple[np.ndarray, float]:
+    """Centre and step of the position grid of the quantized encoding.
 
     Parameters
     ----------
     positions : (..., 3) float
-        All positions to encode.
+        All positions to encode (mm).
+    step : float, default: :data:`POSITION_STEP`
+        Grid spacing (mm).
 
     Returns
     -------
     centre : (3,) float64
-        Middle of the bounding box; the root node's translation.
+        Middle of the bounding box, on the grid; the root node's translation.
     step : float
-        Grid spacing (mm), the same on all axes so normals need no correction; the root
-        node's scale. A position is stored as ``round((p - centre) / step)``, within +-32767.
+        The root node's scale, the same on all axes so normals need no correction. Base
+        positions are stored as float ``(p - centre) / step``; morph targets as whole steps.
     """
+    step = POSITION_STEP if step is None else float(step)
     flat = np.asarray(positions, dtype=np.float64).reshape(-1, 3)
-    lo, hi = flat.min(axis=0), flat.max(axis=0)
-    extent = float((hi - lo).max())
-    step = extent / 65532.0 if extent > 0 else 1.0
-    return (lo + hi) / 2.0, step
+    centre = np.round((flat.min(axis=0) + flat.max(axis=0)) / 2.0 / step) * step
+    return centre, step
 
 
 def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
@@ -310,7 +313,10 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
         # integer grids; targets hold increments between consecutive keyframes, so every
         # keyframe decodes to its own grid point exactly (no rounding builds up)
         centre, step = quantization_grid(positions)
-        grid_positions = np.rint((positions - centre) / step).astype(np.int64)  # (K, n, 3)
+        exact = positions.astype(np.float64)
+        base_positions = ((exact[0] - centre) / step).astype(np.float32)  # (n, 3), grid units
+        # every keyframe as whole steps away from the base shape
+        grid_positions = np.rint((exact - exact[:1]) / step).astype(np.int64)  # (K, n, 3)
         grid_normals = np.rint(normals * 127.0).astype(np.int64)  # normalized int8 grid
         position_deltas = np.diff(grid_positions, axis=0)
         normal_deltas = np.diff(grid_normals, axis=0)
@@ -477,8 +483,7 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
             targets = []
             if quantize:
                 attributes = gltf.Attributes(
-                    POSITION=packed_accessor(grid_positions[0, start:stop].astype(np.int16), gltf.SHORT, 8,
-                                             bounds=True),
+                    POSITION=packed_accessor(base_positions[start:stop], gltf.FLOAT, 12, bounds=True),
                     NORMAL=packed_accessor(grid_normals[0, start:stop].astype(np.int8), gltf.BYTE, 4,
                                            bounds=False, normalized=True))
                 if by_vertex:
