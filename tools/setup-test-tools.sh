@@ -42,11 +42,11 @@ fi
 
 bpy_venv="$here/bpy-venv"
 if [ "${SPICA_SKIP_BPY:-0}" != "1" ] && ! "$bpy_venv/bin/python" -c "import bpy" >/dev/null 2>&1; then
-  python="${PYTHON:-python3}"
+  # bpy 5.0.1 has wheels for CPython 3.11 only
+  python="${PYTHON_BPY:-$(command -v python3.11 || command -v python3)}"
   echo "setup-test-tools: installing bpy $BPY_VERSION into tools/bpy-venv (about 1 GB, a minute)" >&2
   "$python" -m venv "$bpy_venv"
   "$bpy_venv/bin/pip" install --quiet --upgrade pip
-  # bpy pins numpy<2; spica itself is installed without dependencies, only its pure-Python
-  # modules that spica.outputs.blend needs run there
+  # bpy pins numpy<2, hence its own venv; spica runs its Blender script there (spica.outputs.blend)
   "$bpy_venv/bin/pip" install --quiet "bpy==$BPY_VERSION" "numpy>=1.26,<2"
 fi
