@@ -127,6 +127,27 @@ def _build_parser() -> argparse.ArgumentParser:
                              "or blender on PATH)")
     export.set_defaults(run=_run_export)
 
+    fit = commands.add_parser(
+        "fit", help="calibrate the ear's parameters to a measured spike (CT profiles or a mesh)",
+        description="Fit the free L-system parameters with CMA-ES (evaluations on Dask) so that the mature ear "
+                    "reproduces a measured spike: a CSV of CT profiles (the ct-profiles format; the mean of the "
+                    "rows of --genotype) or a surface mesh (STL, PLY, OBJ). Writes DIR/fitted.toml, fit.json, "
+                    "fit.png and fitted-run/ (one full spica grow of the best parameters).")
+    fit.add_argument("target", metavar="TARGET", help="profile table (.csv) or spike mesh (.stl, .ply, .obj)")
+    fit.add_argument("--out", required=True, metavar="DIR", help="output folder (new, empty, or an earlier fit)")
+    fit.add_argument("--genotype", metavar="NAME", help="fit the mean of the rows of this genotype")
+    fit.add_argument("--budget", type=int, default=None, metavar="N", help="evaluations (default 300)")
+    fit.add_argument("--workers", type=int, default=None, metavar="N",
+                     help="local worker processes (default: the cores); with --scheduler, wait for N workers")
+    fit.add_argument("--scheduler", metavar="ADDRESS",
+                     help="a running Dask scheduler, e.g. tcp://host:8786 (default: a local cluster)")
+    fit.add_argument("--parameters", metavar="A,B=LOW:HIGH,...",
+                     help="free parameters instead of the default set; bounds as NAME=LOW:HIGH")
+    fit.add_argument("--seed", type=int, default=0, help="seed of the search and of every ear (default 0)")
+    fit.add_argument("--spikelets", type=int, default=None, metavar="N", help="known spikelet count (joins the objective)")
+    fit.add_argument("--grains", type=int, default=None, metavar="N", help="known grain count (joins the objective)")
+    fit.set_defaults(run=_run_fit)
+
     config = commands.add_parser("config", help="print the full default configuration (TOML)")
     config.set_defaults(run=_run_config)
     return parser
@@ -218,6 +239,47 @@ def _run_batch(args: argparse.Namespace) -> int:
            + (f" ({resumed} resumed)" if resumed else "") + (f", {len(failed)} failed" if failed else "")
            + f" in {time.perf_counter() - start:.1f} s")
     return 1 if failed else 0
+
+
+def _run_fit(args: argparse.Namespace) -> int:
+    import time
+
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from spica.fit.command import fit_command
+    from spica.fit.search import DEFAULT_BUDGET
+
+    console = Console(stderr=True)
+    start = time.perf_counter()
+    budget = DEFAULT_BUDGET if args.budget is None else args.budget
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+                  TextColumn("best loss {task.fields[best]}"), TimeElapsedColumn(), console=console,
+                  transient=not console.is_terminal) as progress:
+        bar = progress.add_task("evaluations", total=budget, best="-")
+
+        def report(done: int, total: int, best: float) -> None:
+            progress.update(bar, completed=done, total=total, best=f"{best:.4g}")
+
+        def cluster(description: dict) -> None:
+            if description.get("dashboard"):
+                progress.console.print(f"dashboard: {description['dashboard']}")
+
+        def step(name: str) -> None:
+            progress.update(bar, description=name)
+
+        result = fit_command(args.target, out=args.out, genotype=args.genotype, budget=budget,
+                             workers=args.workers, scheduler=args.scheduler, parameters=args.parameters,
+                             seed=args.seed, spikelets=args.spikelets, grains=args.grains, progress=report,
+                             step=step, cluster=cluster)
+    best, check = result.result.best, result.check
+    _print(f"wrote {result.out}: loss {best.loss:.4g} (start {result.result.start.loss:.4g}) after "
+           f"{len(result.result.evaluations)} evaluations; full run: loss {check.loss:.4g}, "
+           f"profile correlation {check.correlation:.3f} in {time.perf_counter() - start:.1f} s")
+    if not check.intersection_free:
+        sys.stderr.write(f"spica: failed: the fitted run has intersecting organs ({result.out}/fitted-run)\n")
+        return 1
+    return 0
 
 
 def _run_check(args: argparse.Namespace) -> int:

@@ -1,0 +1,348 @@
+"""The files of ``spica fit --out DIR``, written all at once or not at all.
+
+- ``fitted.toml``: a configuration for ``spica grow --config`` (``run.seed`` and the fitted
+  ``[lsystem.parameters]``);
+- ``fit.json``: the target, the objective, the free parameters with their bounds, start and
+  best values, the check of the full run against the target, and every evaluation;
+- ``fit.png``: measured against fitted profile, the two ears side by side, loss over evaluations;
+- ``fitted-run/``: one full ``spica grow`` of the best parameters
+  (:func:`spica.commands.grow_command`), checked for intersections with
+  :func:`spica.ccd.check.check_frames`.
+
+Everything is written into a hidden folder beside ``DIR`` and renamed into place at the end.
+An existing ``DIR`` is replaced only when it is empty or an earlier fit (its ``fit.json`` says
+``"generator": "spica"``).
+"""
+
+from __future__ import annotations
+
+import csv
+import json
+import math
+import os
+import shutil
+import tempfile
+from dataclasses import dataclass
+from os import PathLike
+from pathlib import Path
+from typing import Any, Callable
+
+import numpy as np
+
+from spica._version import __version__
+from spica.errors import InputError
+from spica.fit.objective import SCALES, EarMeasurement, loss, loss_terms, measure_mesh, profile_correlation
+from spica.fit.parameters import DECIMALS
+from spica.fit.search import FitResult
+from spica.fit.target import FitTarget
+
+__all__ = ["fit_output_folder", "write_fit_outputs", "fitted_toml", "RunCheck", "TOLERANCES", "GENERATOR"]
+
+GENERATOR = "spica"
+#: acceptance of a fitted ear against its target: relative tolerances and the least correlation
+TOLERANCES = {"length": 0.05, "max_section": 0.10, "volume": 0.15, "correlation": 0.95}
+
+
+@dataclass(frozen=True)
+class RunCheck:
+    """The full fitted run measured like the target, and whether it is intersection-free."""
+
+    measurement: EarMeasurement
+    loss: float
+    terms: dict[str, float]
+    correlation: float
+    intersection_free: bool
+    intersections: str
+
+    def errors(self, target: FitTarget) -> dict[str, float]:
+        """Relative errors of length, largest section and volume (signed)."""
+        m = self.measurement
+        return {"length": m.length_mm / target.length_mm - 1, "max_section": m.max_section_mm2 / target.max_section_mm2 - 1,
+                "volume": m.volume_mm3 / target.volume_mm3 - 1}
+
+    def within(self, target: FitTarget) -> dict[str, bool]:
+        """Each acceptance criterion of :data:`TOLERANCES`: met or not."""
+        out = {name: abs(error) <= TOLERANCES[name] for name, error in self.errors(target).items()}
+        out["correlation"] = self.correlation >= TOLERANCES["correlation"]
+        return out
+
+
+def _is_fit_folder(folder: Path) -> bool:
+    try:
+        entries = list(folder.iterdir())
+    except OSError:
+        return False
+    if not entries:
+        return True
+    try:
+        return json.loads((folder / "fit.json").read_text(encoding="utf-8")).get("generator") == GENERATOR
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
+def fit_output_folder(out_dir: str | PathLike) -> Path:
+    """The absolute ``--out`` folder, checked before any work.
+
+    Raises
+    ------
+    InputError
+        It is a file, the current folder, or a folder that is neither empty nor an earlier fit.
+    """
+    out = Path(out_dir).expanduser()
+    target = out.resolve() if out.name in ("", ".", "..") else out.parent.resolve() / out.name
+    here = Path.cwd().resolve()
+    if target == here or target in here.parents:
+        raise InputError("is the current folder or contains it; choose a folder inside it", path=target,
+                         parameter="--out")
+    if target.exists() or target.is_symlink():
+        if not target.is_dir():
+            raise InputError("exists and is not a folder; choose another output folder", path=target,
+                             parameter="--out")
+        if not _is_fit_folder(target):
+            raise InputError("exists and is not an earlier spica fit (no fit.json of spica); refusing to "
+                             "replace it: choose another or empty it", path=target, parameter="--out")
+    if not target.parent.is_dir():
+        raise InputError("folder does not exist", path=target.parent, parameter="--out")
+    return target
+
+
+def _value_text(value: float, integer: bool) -> str:
+    return str(int(round(value))) if integer else repr(round(float(value), DECIMALS))
+
+
+def fitted_toml(result: FitResult) -> str:
+    """The text of ``fitted.toml``: comments, ``[run] seed`` and the fitted ``[lsystem.parameters]``."""
+    target, best = result.target, result.best
+    what = f"genotype {target.genotype}, mean of {target.n_ears} ears" if target.genotype else \
+        f"{target.n_ears} spike{'s' if target.n_ears != 1 else ''}"
+    integer = {p.name: p.integer for p in result.free.items}
+    parameters = {**result.config.lsystem_parameters, **best.values}
+    lines = [f"# spica fit: fitted to {Path(target.source).name} ({what})",
+             f"# loss {best.loss:.4g} (start {result.start.loss:.4g}) after {len(result.evaluations)} evaluations, "
+             f"seed {result.settings['seed']}",
+             "# grow it with: spica grow --config fitted.toml", "",
+             "[run]", f"seed = {result.config['run.seed']}", "",
+             "[lsystem.parameters]"]
+    for name in sorted(parameters):
+        bounds = next((p for p in result.free.items if p.name == name), None)
+        note = f"  # fitted in [{bounds.low:g}, {bounds.high:g}], default {bounds.default:g}" if bounds else ""
+        lines.append(f"{name} = {_value_text(parameters[name], integer.get(name, False))}{note}")
+    return "\n".join(lines) + "\n"
+
+
+def _json_safe(value: Any) -> Any:
+    if isinstance(value, float) and not math.isfinite(value):
+        return None
+    if isinstance(value, dict):
+        return {k: _json_safe(v) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_json_safe(v) for v in value]
+    if isinstance(value, np.generic):
+        return value.item()
+    return value
+
+
+def _fit_record(result: FitResult, check: RunCheck, timing: dict[str, float]) -> dict[str, Any]:
+    target, best, start = result.target, result.best, result.start
+    return _json_safe({
+        "generator": GENERATOR, "version": __version__,
+        "target": target.as_dict(),
+        "objective": {"loss": "sum over terms of (error / scale)^2", "scales": dict(SCALES),
+                      "weights": {k: 1.0 / s ** 2 for k, s in SCALES.items()},
+                      "terms": sorted(best.terms)},
+        "parameters": [{**p.as_dict(), "best": best.values[p.name]} for p in result.free.items],
+        "settings": dict(result.settings), "stop": result.stop,
+        "start": {"loss": start.loss, "values": dict(start.values), "terms": dict(start.terms),
+                  "measurement": None if start.measurement is None else start.measurement.as_dict()},
+        "best": {"index": best.index, "loss": best.loss, "values": dict(best.values), "terms": dict(best.terms),
+                 "correlation": profile_correlation(best.measurement, target),
+                 "measurement": best.measurement.as_dict(slices=True)},
+        "fitted_run": {"folder": "fitted-run", "loss": check.loss, "terms": check.terms,
+                       "correlation": check.correlation, "relative_errors": check.errors(target),
+                       "tolerances": TOLERANCES, "within": check.within(target),
+                       "intersection_free": check.intersection_free, "intersections": check.intersections,
+                       "measurement": check.measurement.as_dict(slices=True)},
+        "evaluations": [e.as_dict() for e in result.evaluations],
+        # wall times vary between runs; everything above this key is the same for the same seed
+        "timing": timing,
+    })
+
+
+def _last_counts(traits_csv: Path) -> tuple[int, int]:
+    with traits_csv.open(newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    last = rows[-1]
+    return int(float(last["n_spikelets"] or 0)), int(float(last["n_grains"] or 0))
+
+
+def _check_run(run_folder: Path, target: FitTarget) -> RunCheck:
+    from spica.ccd.check import check_frames
+    from spica.measure.profile import profile_of_file
+
+    npz = run_folder / "ear_frames.npz"
+    spikelets, grains = _last_counts(run_folder / "traits.csv")
+    measurement = measure_mesh(profile_of_file(npz), spikelets, grains)
+    report = check_frames(npz)
+    return RunCheck(measurement, loss(measurement, target), loss_terms(measurement, target),
+                    profile_correlation(measurement, target), report.ok, "" if report.ok else report.format())
+
+
+def _mesh_run(path: Path):
+    """A scanned mesh as a one-organ :class:`EarRun`, its first principal axis turned to +z (for renders)."""
+    import trimesh
+
+    from spica.run import EarRun
+
+    mesh = trimesh.load(path, force="mesh", process=False)
+    points = np.asarray(mesh.vertices, dtype=np.float64)
+    centred = points - points.mean(axis=0)
+    _, vectors = np.linalg.eigh(centred.T @ centred)
+    axis = vectors[:, -1] if vectors[2, -1] >= 0 else -vectors[:, -1]
+    helper = np.eye(3)[int(np.argmin(np.abs(axis)))]
+    first = np.cross(axis, helper)
+    first /= np.linalg.norm(first)
+    rotation = np.stack([first, np.cross(axis, first), axis])
+    vertices = (centred @ rotation.T)[None]
+    return EarRun(vertices=vertices, faces=np.asarray(mesh.faces), vertex_organ=np.zeros(len(points), np.int32),
+                  organ_type=np.array(["floret"]), organ_name=np.array(["floret.scan"]),
+                  organ_parent=np.array([-1]), thermal_time=np.zeros(1), zadoks=np.array([92.0]),
+                  present=np.ones((1, 1), bool), organ_colour=np.full((1, 1, 3), 0.45, np.float32))
+
+
+def _plot(result: FitResult, check: RunCheck, left_png: Path, left_label: str, right_png: Path, path: Path) -> None:
+    from matplotlib.backends.backend_agg import FigureCanvasAgg
+    from matplotlib.figure import Figure
+    from matplotlib.image import imread
+
+    target = result.target
+    figure = Figure(figsize=(15.0, 8.0), dpi=100, layout="constrained")
+    FigureCanvasAgg(figure)
+    grid = figure.add_gridspec(2, 3, width_ratios=[1.5, 1.0, 1.0])
+    profile = figure.add_subplot(grid[0, 0])
+    centres = (np.arange(len(target.bins)) + 0.5) / len(target.bins)
+    label = f"measured ({target.genotype}, mean of {target.n_ears})" if target.genotype else "measured"
+    profile.plot(centres, target.bins * target.bin_max_mm2, "o-", color="#303030", label=label)
+    start = result.start.measurement
+    if start is not None:
+        profile.plot(start.u, start.area_mm2, color="#9a9a9a", lw=1.2, label="start (defaults)")
+    fitted = check.measurement
+    profile.plot(fitted.u, fitted.area_mm2, color="#4a7a2a", lw=2.0,
+                 label=f"fitted (full run): r = {check.correlation:.3f}")
+    profile.set_xlabel("relative position along the spike (0 base, 1 tip)")
+    profile.set_ylabel("enclosed section (mm\N{SUPERSCRIPT TWO})")
+    errors = check.errors(target)
+    profile.set_title(f"length {fitted.length_mm:.1f} / {target.length_mm:.1f} mm ({100 * errors['length']:+.1f} %), "
+                      f"largest section {fitted.max_section_mm2:.0f} / {target.max_section_mm2:.0f} mm\N{SUPERSCRIPT TWO} "
+                      f"({100 * errors['max_section']:+.1f} %),\nvolume {fitted.volume_mm3:.0f} / "
+                      f"{target.volume_mm3:.0f} mm\N{SUPERSCRIPT THREE} ({100 * errors['volume']:+.1f} %)", fontsize=10)
+    profile.legend(fontsize=9)
+    profile.grid(alpha=0.3)
+    losses = figure.add_subplot(grid[1, 0])
+    values = np.maximum(result.losses, 1e-6)
+    failed = np.array([e.error is not None for e in result.evaluations])
+    index = np.arange(len(values))
+    losses.scatter(index[~failed], values[~failed], s=8, color="#9aa88a", label="evaluation")
+    grown = np.where(failed, np.inf, values)
+    losses.plot(index, np.minimum.accumulate(grown), color="#4a7a2a", lw=2, label="best so far")
+    if failed.any() and (~failed).any():  # drawn at the top edge, not at their penalty loss
+        top = 2.0 * values[~failed].max()
+        losses.scatter(index[failed], np.full(int(failed.sum()), top), marker="x", s=14, color="#b04030",
+                       label=f"cannot be grown ({int(failed.sum())})")
+    losses.set_yscale("log")
+    losses.set_xlabel("evaluation")
+    losses.set_ylabel("loss")
+    losses.legend(fontsize=9)
+    losses.grid(alpha=0.3, which="both")
+    for column, (png, caption) in enumerate(((left_png, left_label), (right_png, "fitted (full run, maturity)")),
+                                            start=1):
+        axes = figure.add_subplot(grid[:, column])
+        axes.imshow(imread(png))
+        axes.set_title(caption, fontsize=11)
+        axes.axis("off")
+    figure.savefig(path)
+
+
+def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
+                      progress: Callable[[str], None] | None = None, frames: int | None = None,
+                      quality: str | None = None) -> tuple[Path, RunCheck]:
+    """Write ``fitted.toml``, the full run, ``fit.json`` and ``fit.png`` into ``out_dir`` atomically.
+
+    Parameters
+    ----------
+    result : FitResult
+    out_dir : path
+    progress : callable (step) -> None, optional
+    frames, quality : optional
+        Of the full run (default: the configuration's, 100 frames at normal quality). Only tests
+        make it shorter.
+
+    Returns
+    -------
+    folder : Path
+    check : RunCheck
+        The full run against the target.
+    """
+    import time
+
+    from spica.commands import grow_command
+    from spica.outputs.renders import render_views
+    from spica.outputs.npz import read_ear_frames
+
+    report = progress or (lambda step: None)
+    target_folder = fit_output_folder(out_dir)
+    temporary = Path(tempfile.mkdtemp(prefix=f".{target_folder.name}.tmp-", dir=target_folder.parent))
+    timing: dict[str, float] = {"search": result.seconds, "evaluations": len(result.evaluations),
+                                "evaluations_per_second": len(result.evaluations) / max(result.seconds, 1e-9)}
+    try:
+        (temporary / "fitted.toml").write_text(fitted_toml(result), encoding="utf-8")
+        report("fitted-run")
+        started = time.perf_counter()
+        grow_command(config=str(temporary / "fitted.toml"), out=str(temporary / "fitted-run"), frames=frames,
+                     quality=quality)
+        timing["fitted_run"] = time.perf_counter() - started
+        report("check")
+        started = time.perf_counter()
+        check = _check_run(temporary / "fitted-run", result.target)
+        timing["check"] = time.perf_counter() - started
+        report("fit.png")
+        started = time.perf_counter()
+        pieces = Path(tempfile.mkdtemp(prefix="renders-", dir=temporary))
+        if result.target.kind == "mesh" and Path(result.target.source).suffix.lower() != ".npz":
+            left_run, left_label = _mesh_run(Path(result.target.source)), "measured (the scanned mesh)"
+        elif result.target.kind == "mesh":
+            left_run, left_label = read_ear_frames(result.target.source), "measured (the target run)"
+        else:
+            from spica.pipeline import grow_mature
+
+            left_run = grow_mature(result.config.with_lsystem_parameters(result.start.values))
+            left_label = "start: the default ear (a table target has no geometry)"
+        fitted_run = read_ear_frames(temporary / "fitted-run" / "ear_frames.npz")
+        size = (600, 900)
+        render_views(left_run, [(left_run.n_frames - 1, "front", pieces / "left.png", "")], size=size)
+        render_views(fitted_run, [(fitted_run.n_frames - 1, "front", pieces / "right.png", "")], size=size)
+        _plot(result, check, pieces / "left.png", left_label, pieces / "right.png", temporary / "fit.png")
+        shutil.rmtree(pieces)
+        timing["plot"] = time.perf_counter() - started
+        (temporary / "fit.json").write_text(json.dumps(_fit_record(result, check, timing), indent=1) + "\n",
+                                            encoding="utf-8")
+        _swap(temporary, target_folder)
+    except BaseException:
+        shutil.rmtree(temporary, ignore_errors=True)
+        raise
+    return target_folder, check
+
+
+def _swap(temporary: Path, target: Path) -> None:
+    """Rename ``temporary`` to ``target``; an earlier ``target`` is removed only once the new one is in place."""
+    if not (target.exists() or target.is_symlink()):
+        os.rename(temporary, target)
+        return
+    previous = Path(tempfile.mkdtemp(prefix=f".{target.name}.previous-", dir=target.parent))
+    os.rmdir(previous)
+    os.rename(target, previous)
+    try:
+        os.rename(temporary, target)
+    except BaseException:
+        os.rename(previous, target)
+        raise
+    shutil.rmtree(previous, ignore_errors=True)

@@ -1,0 +1,103 @@
+"""spica fit end to end: parameter recovery, a small Watkins fit on Dask, the same seed gives the same fit.
+
+Lean on purpose (a few dozen mature-ear evaluations in all): the default-budget fits of every
+Watkins accession are in ``python -m benchmarks fit``.
+"""
+
+from __future__ import annotations
+
+import json
+import tomllib
+
+import numpy as np
+import pytest
+
+from spica.config import Config, load_config
+from spica.fit.command import fit_command
+from spica.fit.outputs import fitted_toml
+from spica.fit.parameters import free_parameters, model_defaults
+from spica.fit.search import fit_parameters
+from spica.fit.target import read_profile_table, target_from_profile
+from spica.measure.profile import profile_of_file
+from spica.pipeline import grow_mature
+
+
+def test_parameters_that_made_a_target_are_recovered():
+    """A target grown by spica from a known internode length is fitted back from the default."""
+    default = model_defaults()["INTERNODE_MEAN"]
+    truth = round(default + 0.8, 3)
+    run = grow_mature(Config().with_lsystem_parameters({"INTERNODE_MEAN": truth}), quality="draft")
+    from spica.measure.profile import enclosed_profile, spike_axis, spike_mesh
+
+    arrays = (run.vertices[0], run.faces, run.vertex_organ, run.organ_type, run.present[0])
+    target = target_from_profile(enclosed_profile(*spike_mesh(*arrays), axis=spike_axis(*arrays)), "known")
+    free = free_parameters({"INTERNODE_MEAN": (default - 1.5, default + 1.5)})
+    result = fit_parameters(target, free, budget=13, population=4, seed=0)
+    assert result.start.values == {"INTERNODE_MEAN": default}
+    best = result.best.measurement
+    figures = np.array([best.length_mm / target.length_mm, best.max_section_mm2 / target.max_section_mm2,
+                        best.volume_mm3 / target.volume_mm3]) - 1
+    recovered = abs(result.best.values["INTERNODE_MEAN"] - truth) <= 0.02 * truth
+    profile_within = np.abs(figures).max() <= 0.02 and np.abs(best.bins - target.bins).max() <= 0.02
+    assert recovered or profile_within, (result.best.values, figures)
+    assert result.best.loss < result.start.loss
+
+
+@pytest.fixture(scope="module")
+def small_fit(shared_dir, tmp_path_factory):
+    """WATDE0323 (short and dense), two free parameters, 13 evaluations on a 2-worker LocalCluster."""
+    out = tmp_path_factory.mktemp("fit") / "dense"
+    table = shared_dir / "data" / "ct-profiles" / "watkins.csv"
+    report = fit_command(str(table), out=str(out), genotype="WATDE0323", budget=13, workers=2,
+                         parameters="SPIKELETS,INTERNODE_MEAN", seed=0, run_frames=10, run_quality="draft")
+    return table, out, report
+
+
+def test_small_watkins_fit_improves_on_the_default_start(small_fit):
+    table, out, report = small_fit
+    result = report.result
+    defaults = model_defaults()
+    assert result.start.values == {"SPIKELETS": defaults["SPIKELETS"], "INTERNODE_MEAN": defaults["INTERNODE_MEAN"]}
+    assert len(result.evaluations) == 13
+    assert result.best.loss < result.start.loss
+    record = json.loads((out / "fit.json").read_text())
+    assert record["best"]["loss"] == result.best.loss and len(record["evaluations"]) == 13
+    assert [p["name"] for p in record["parameters"]] == ["SPIKELETS", "INTERNODE_MEAN"]
+    for p in record["parameters"]:
+        assert p["low"] <= p["default"] <= p["high"] and p["low"] <= p["best"] <= p["high"]
+    assert (out / "fit.png").stat().st_size > 10_000
+
+
+def test_fitted_run_is_checked_against_the_same_measurement(small_fit):
+    """fitted.toml grows the best values; the full run is intersection-free and measured like the target."""
+    from spica.ccd.check import check_frames
+
+    table, out, report = small_fit
+    best = report.result.best
+    config = load_config(out / "fitted.toml")
+    assert {k: config.lsystem_parameters[k] for k in best.values} == best.values
+    manifest = json.loads((out / "fitted-run" / "run.json").read_text())
+    assert {k: manifest["config"]["lsystem"]["parameters"][k] for k in best.values} == best.values
+    assert check_frames(out / "fitted-run" / "ear_frames.npz").ok
+    # the same measurement as the CT table: spica profile of the run, against the table's mean
+    profile = profile_of_file(out / "fitted-run" / "ear_frames.npz")
+    record = json.loads((out / "fit.json").read_text())["fitted_run"]
+    assert record["intersection_free"] is True
+    assert record["measurement"]["length_mm"] == pytest.approx(profile.length_mm, rel=1e-12)
+    assert record["measurement"]["max_section_mm2"] == pytest.approx(profile.max_section_mm2, rel=1e-12)
+    target = read_profile_table(table, "WATDE0323")
+    assert record["relative_errors"]["length"] == pytest.approx(profile.length_mm / target.length_mm - 1)
+    assert record["correlation"] == pytest.approx(np.corrcoef(profile.bins / profile.bins.max(), target.bins)[0, 1])
+    # the full run follows the evaluation path: same spike within a few percent
+    assert profile.length_mm == pytest.approx(best.measurement.length_mm, rel=0.05)
+
+
+def test_same_seed_gives_the_same_fit_on_dask_and_in_process(small_fit):
+    table, out, report = small_fit
+    target = read_profile_table(table, "WATDE0323")
+    again = fit_parameters(target, free_parameters(["SPIKELETS", "INTERNODE_MEAN"]), budget=13, seed=0)
+    first = report.result
+    assert [e.values for e in again.evaluations] == [e.values for e in first.evaluations]
+    assert [e.loss for e in again.evaluations] == [e.loss for e in first.evaluations]
+    assert fitted_toml(again) == (out / "fitted.toml").read_text()
+    assert tomllib.loads((out / "fitted.toml").read_text())["run"]["seed"] == 0
