@@ -270,29 +270,51 @@ function pick(x, y) {
 }
 
 let pickedMesh = null;
-const box = new THREE.Box3();
+// length and width of an organ as drawn now, independent of how the ear is turned: the two
+// farthest vertices (a double sweep) give the length, twice the farthest vertex from their line the width
 function extentAt(mesh) {
-  mesh.updateMatrixWorld(true);
-  box.makeEmpty().expandByObject(mesh, true);
-  const size = box.getSize(new THREE.Vector3());
-  return [size.x, size.y, size.z].sort((a, b) => b - a);
+  const points = [];
+  for (let i = 0, n = mesh.geometry.attributes.position.count; i < n; i++) {
+    points.push(mesh.getVertexPosition(i, new THREE.Vector3()).applyMatrix4(mesh.matrixWorld));
+  }
+  if (points.length < 2) return [0, 0];
+  const centre = points.reduce((sum, point) => sum.add(point), new THREE.Vector3()).divideScalar(points.length);
+  const farthest = (from) => points.reduce((best, point) => (point.distanceTo(from) > best.distanceTo(from) ? point : best));
+  const a = farthest(centre);
+  const b = farthest(a);
+  const axis = new THREE.Vector3().subVectors(b, a);
+  const length = axis.length();
+  if (length === 0) return [0, 0];
+  axis.divideScalar(length);
+  const offset = new THREE.Vector3();
+  let width = 0;
+  for (const point of points) {
+    offset.subVectors(point, a);
+    width = Math.max(width, offset.addScaledVector(axis, -offset.dot(axis)).length());
+  }
+  return [length, 2 * width];
 }
 
+// spica writes grain sizes per ear (traits.csv), not per floret: a floret shows its own state and
+// size, and the ear's mean grain at this frame
 function grainState(mesh, organ) {
   if (worldScale(mesh) <= 1e-3) return frame < (organ.first_frame ?? 0) ? "not formed yet" : "aborted (gone)";
-  if (!organ.fertile && organ.fertile !== undefined) return "sterile floret: no grain";
+  if (organ.fertile === 0) return "sterile floret: no grain";
   if (organ.grain === 0) return "no grain set";
   const stage = stageOf(frame);
-  const now = extentAt(mesh);
-  const saved = frame;
-  showFrame(run.nFrames - 1);
-  const last = extentAt(mesh);
-  showFrame(saved);
-  mesh.updateMatrixWorld(true);
   const what = { heading: "floret before flowering", anthesis: "flowering", milk: "grain filling (milk)",
     dough: "grain filling (dough)", maturity: "ripe grain" }[stage] ?? stage;
-  const share = last[0] > 0 ? ` (${Math.round((100 * now[0]) / last[0])} % of final length)` : "";
-  return `${what}; ${now[0].toFixed(1)} × ${now[1].toFixed(1)} mm${share}`;
+  const value = (column) => run.traits?.[column]?.[frame];
+  const [length, width, volume] = ["grain_length_mm", "grain_width_mm", "grain_volume_mm3"].map(value);
+  if (!Number.isFinite(length)) return `${what}; no grain yet`;
+  const size = `${length.toFixed(1)} × ${(width ?? NaN).toFixed(1)} mm` + (Number.isFinite(volume) ? `, ${volume.toFixed(1)} mm³` : "");
+  return `${what}; the ear's grains now average ${size}`;
+}
+
+function floretSize(mesh) {
+  mesh.updateMatrixWorld(true);
+  const [length, width] = extentAt(mesh);
+  return `${length.toFixed(1)} × ${width.toFixed(1)} mm`;
 }
 
 function showPicked(mesh) {
@@ -300,7 +322,10 @@ function showPicked(mesh) {
   const rows = [["name", organ.name], ["type", organ.organ_type], ["parent", organ.parent ?? "none"]];
   if (organ.spikelet !== undefined && organ.spikelet >= 0) rows.push(["spikelet", organ.spikelet]);
   if (organ.floret !== undefined && organ.floret >= 0) rows.push(["floret", organ.floret]);
-  if (organ.organ_type === "floret") rows.push(["grain", grainState(mesh, organ)]);
+  if (organ.organ_type === "floret") {
+    rows.push(["grain", grainState(mesh, organ)]);
+    if (worldScale(mesh) > 1e-3) rows.push(["floret size", floretSize(mesh)]);
+  }
   const list = document.createElement("dl");
   for (const [term, value] of rows) {
     const dt = document.createElement("dt");
