@@ -5,11 +5,15 @@ the belgrod2023 query sets), every query answered by every method:
 
 - ``spica``: one :func:`spica.ccd.narrow_phase.query_points` call per set (numba threads as
   configured; sets of ``PARALLEL_MIN`` queries or more run on all threads, smaller ones on one),
-  best of 3 after a warm-up;
-- ``1 thr``: the same with ``numba.set_num_threads(1)`` (only differs on the big sets);
-- ``before``: the interval search alone (the narrow phase before the filter), one call;
+  wall time, best of 3 after a warm-up;
+- ``1 thr``: the same with ``numba.set_num_threads(1)``, CPU time of the calling thread
+  (``time.thread_time``: on a shared machine it does not count the time other processes
+  hold the core), best of 3;
+- ``before``: the interval search alone (the narrow phase before the filter), one thread, CPU
+  time, one call;
 - ``additive``: ``ipctk.AdditiveCCD().point_triangle_ccd`` / ``edge_edge_ccd``, one Python call
-  per query (binding overhead included). ipctk 1.6.1's Python API has no call that answers many
+  per query (binding overhead included), CPU time of the calling thread (the calls run on it),
+  best of 3, interleaved with spica's repeats. ipctk 1.6.1's Python API has no call that answers many
   queries at once: the ``NarrowPhaseCCD`` methods take one query, and the batched
   ``Candidates.compute_collision_free_stepsize`` returns only the earliest time of the whole set.
   Per-query calls are therefore ipctk's fastest path to per-query answers; the batched call is
@@ -19,8 +23,9 @@ the belgrod2023 query sets), every query answered by every method:
   few queries of erleben-cube-cliff-edges and unit-tests take seconds each; at the cap TI
   answers a conservative hit).
 
-``ratio`` = spica throughput / additive throughput on that set (> 1: spica faster). ``overall``
-is total queries / total time over all sets. FP = false hits, FN = misses (ground truth of
+``ratio`` = spica one-thread throughput / additive throughput, both CPU time of one thread
+(> 1: spica faster); ``wall`` = spica with all its threads / additive, both wall time.
+``overall`` is total queries / total time over all sets. FP = false hits, FN = misses (ground truth of
 the sets).
 
 Earliest toi of each set ("batched"): spica's ``segments_earliest_toi`` over the set's queries
@@ -73,20 +78,20 @@ def _query_sets():
     return sets, scenes
 
 
-def _best(function, repeat):
+def _best(function, repeat, clock=time.perf_counter):
     best = np.inf
     for _ in range(repeat):
-        start = time.perf_counter()
+        start = clock()
         out = function()
-        best = min(best, time.perf_counter() - start)
+        best = min(best, clock() - start)
     return best, out
 
 
-def _per_query(function, points, **keywords):
+def _per_query(function, points, clock=time.perf_counter, **keywords):
     arguments = [tuple(points[k, i] for k in range(8)) for i in range(points.shape[1])]
-    start = time.perf_counter()
+    start = clock()
     hits = np.array([function(*a, **keywords)[0] for a in arguments], dtype=bool)
-    return time.perf_counter() - start, hits
+    return clock() - start, hits
 
 
 def _query_mesh(kind, points):
@@ -123,32 +128,44 @@ def _narrow_phase(sets):
     threads = numba.get_num_threads()
     print(f"narrow phase, queries/s (spica: {threads} numba threads; ipctk per-query calls)")
     print(f"{'set':34s} {'n':>5s} {'pos':>4s} {'spica':>10s} {'1 thr':>10s} {'before':>10s} {'additive':>10s} "
-          f"{'TI':>10s} {'ratio':>6s}  FP spica/before/add/TI  FN")
-    totals = np.zeros(5)
+          f"{'TI':>10s} {'ratio':>6s} {'wall':>6s}  FP spica/before/add/TI  FN")
+    totals = np.zeros(6)
+    cpu = time.thread_time
     for name, q in sets:
         n = q.truth.size
-        t_spica, (toi, _) = _best(lambda: query_points(q.kind, q.points), 3)
+        f_add = additive.point_triangle_ccd if q.kind == "vf" else additive.edge_edge_ccd
+        t_spica = t_one = t_add = t_add_wall = np.inf
+        for _ in range(3):  # interleaved, so that both see the same load
+            t, (toi, _) = _best(lambda: query_points(q.kind, q.points), 1)
+            t_spica = min(t_spica, t)
+            numba.set_num_threads(1)
+            try:
+                t_one = min(t_one, _best(lambda: query_points(q.kind, q.points), 1, cpu)[0])
+            finally:
+                numba.set_num_threads(threads)
+            start = time.perf_counter()
+            t, hit_add = _per_query(f_add, q.points, cpu)
+            t_add_wall = min(t_add_wall, time.perf_counter() - start)
+            t_add = min(t_add, t)
         numba.set_num_threads(1)
         try:
-            t_one, _ = _best(lambda: query_points(q.kind, q.points), 3)
+            t_before, (toi_before, _) = _best(lambda: query_points(q.kind, q.points, method="interval only"), 1,
+                                              cpu)
         finally:
             numba.set_num_threads(threads)
-        t_before, (toi_before, _) = _best(lambda: query_points(q.kind, q.points, method="interval only"), 1)
-        f_add = additive.point_triangle_ccd if q.kind == "vf" else additive.edge_edge_ccd
-        t_add, hit_add = min(_per_query(f_add, q.points), _per_query(f_add, q.points), key=lambda r: r[0])
         f_ti = (ipctk.tight_inclusion.point_triangle_ccd if q.kind == "vf"
                 else ipctk.tight_inclusion.edge_edge_ccd)
-        t_ti, hit_ti = _per_query(f_ti, q.points, tolerance=1e-6, max_iterations=TI_MAX_ITERATIONS)
-        totals += [t_spica, t_one, t_before, t_add, t_ti]
+        t_ti, hit_ti = _per_query(f_ti, q.points, cpu, tolerance=1e-6, max_iterations=TI_MAX_ITERATIONS)
+        totals += [t_spica, t_one, t_before, t_add, t_ti, t_add_wall]
         hits = [np.isfinite(toi), np.isfinite(toi_before), hit_add, hit_ti]
         fp = "/".join(str(int((~q.truth & h).sum())) for h in hits)
         fn = "/".join(str(int((q.truth & ~h).sum())) for h in hits)
         print(f"{name:34s} {n:5d} {int(q.truth.sum()):4d} " + " ".join(
             f"{n / t:10,.0f}" for t in (t_spica, t_one, t_before, t_add, t_ti))
-            + f" {t_add / t_spica:6.2f}  {fp:>22s}  {fn}", flush=True)
+            + f" {t_add / t_one:6.2f} {t_add_wall / t_spica:6.2f}  {fp:>22s}  {fn}", flush=True)
     n_all = sum(q.truth.size for _, q in sets)
-    print(f"{'overall':34s} {n_all:5d} {'':4s} " + " ".join(f"{n_all / t:10,.0f}" for t in totals)
-          + f" {totals[3] / totals[0]:6.2f}  (1 thread: {totals[3] / totals[1]:.2f})")
+    print(f"{'overall':34s} {n_all:5d} {'':4s} " + " ".join(f"{n_all / t:10,.0f}" for t in totals[:5])
+          + f" {totals[3] / totals[1]:6.2f} {totals[5] / totals[0]:6.2f}")
 
     print("earliest toi of each set (batched): spica segments_earliest_toi vs ipctk "
           "Candidates.compute_collision_free_stepsize (AdditiveCCD)")

@@ -174,7 +174,7 @@ def _grid_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, element
 
 
 #: visiting sets from this size are split into _CHUNKS parts visited in parallel
-PARALLEL_GRID_MIN = 20000
+PARALLEL_GRID_MIN = 8192
 _CHUNKS = 32  # fixed, so the output order does not depend on the number of threads
 
 
