@@ -7,9 +7,14 @@ import pytest
 from spica.lsystem import AWNLESS_PRESET, LSystemError, default_ear_model, default_ear_path
 
 
+#: the structural tests below count on a 20-spikelet ear with the documented bell (wheat-data
+#: 2.3 and 5); the shipped default's own values are checked against the CT data elsewhere
+TWENTY = {"SPIKELETS": 20, "INTERNODE_MEAN": 4.5, "INTERNODE_BELL": 0.3, "TERMINAL_LIFT": 6}
+
+
 @pytest.fixture(scope="module")
 def ear():
-    return default_ear_model().architecture(seed=0)
+    return default_ear_model(TWENTY).architecture(seed=0)
 
 
 def spikelet_indices(architecture):
@@ -74,7 +79,8 @@ def test_terminal_spikelet_is_turned_90_degrees(ear):
     lateral = [organ for organ in ear.of_type("floret") if organ.spikelet == 10]
     # terminal florets lean within the plane of distichy (y-z); lateral ones across it (along x)
     assert max(abs(organ.heading[0]) for organ in terminal) < 1e-9
-    assert max(abs(organ.heading[0]) for organ in lateral if organ.floret < 2) > 0.4
+    lean = np.radians(default_ear_model().parameters["FLORET_ANGLE"])
+    assert max(abs(organ.heading[0]) for organ in lateral if organ.floret < 2) > 0.9 * np.sin(lean)
 
 
 def test_frames_are_orthonormal(ear):
@@ -101,7 +107,7 @@ def expected_grains(spikelets=20, central=2.85, end=1.0, rudimentary=0.4, termin
 def test_grain_set_matches_the_documented_profile_on_average():
     mean, variance = expected_grains()
     assert 42 <= mean <= 46                           # wheat-data 2.4: about 44 grains
-    lsystem = default_ear_model()
+    lsystem = default_ear_model(TWENTY)
     seeds = range(40)
     totals = [sum(organ.attributes["grain"] for organ in lsystem.architecture(seed=seed).of_type("floret"))
               for seed in seeds]
@@ -146,7 +152,7 @@ def test_awn_lengths_by_position_and_awnless_preset(ear):
     means = [np.mean(by_third[third]) for third in range(3)]
     assert means[0] < means[1] < means[2]
     assert 30 <= means[0] <= 45 and 50 <= means[1] <= 62 and 60 <= means[2] <= 67
-    awnless = default_ear_model(awnless=True).architecture(seed=0)
+    awnless = default_ear_model(TWENTY, awnless=True).architecture(seed=0)
     assert AWNLESS_PRESET == {"AWNED": 0}
     lengths = {organ.spikelet: organ.attributes["awn_length"] for organ in awnless.of_type("floret")
                if organ.attributes["awn_length"] > 0}

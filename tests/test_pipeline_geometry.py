@@ -6,6 +6,7 @@ import pytest
 import spica.pipeline as pipeline
 from spica.resolution import intersecting_organs
 from spica.config import Config
+from spica.lsystem import default_ear_model
 from spica.resolution import ResolutionSettings
 
 
@@ -42,7 +43,9 @@ def test_default_ear_is_free_at_heading_before_any_correction(parameters, seed):
 
 def test_the_check_would_see_an_intersection():
     # the same test on a deliberately overlapping ear: turn every inner floret onto its basal neighbour
-    run, captured = targets_of({"FLORET_ANGLE_INNER": 0, "FLORET_ANGLE": 5}, 0)
+    params = default_ear_model().parameters
+    run, captured = targets_of({"FLORET_FRONT": 0, "FLORET_FRONT_STEP": 0, "FLORET_OFFSET_INNER": params["FLORET_OFFSET"],
+                                "FLORET_ANGLE_INNER": params["FLORET_ANGLE"]}, 0)
     pairs = intersecting_organs(captured["targets"][0], captured["faces"], captured["rig"],
                                           captured["present"][0])
     assert len(pairs) > 0

@@ -11,8 +11,8 @@ Built-in poses (:func:`builtin_key_poses`), derived from the templates of
 ========  ===========  =======================================================================
 organ     pose times   poses
 ========  ===========  =======================================================================
-floret    -100, 0, 400 Table 1 hull: young (7.5 x 2.6 x 2.4 mm, length x width x depth), full
-                       length and narrow at anthesis (10.5 x 3.0 x 2.8), filled and slightly opened
+floret    -100, 0, 400 Table 1 hull: at heading nearly full length and slim (10.0 x 3.0 x 2.8 mm,
+                       length x width x depth; the lemma is grown), full length at anthesis (10.5 x 3.4 x 3.1), filled and slightly opened
                        when the grain is full (10.8 x 4.6 x 4.2, upper third flared by 10 %)
 glume     -100, 0, 720 keeled boat: 85 % size, full size (9 x 4 mm), gaping (tip bent 10 degrees
                        away from the florets)
@@ -179,8 +179,8 @@ def floret_key_poses() -> KeyPoses:
 
     hull = floret_surface().local_patches()
     extent = _hull_extent()
-    young = _scaled(hull, 2.6, 2.4, 7.5, extent)
-    anthesis = _scaled(hull, 3.0, 2.8, 10.5, extent)
+    young = _scaled(hull, 3.0, 2.8, 10.0, extent)
+    anthesis = _scaled(hull, 3.4, 3.1, 10.5, extent)
     filled = _flare(_scaled(hull, 4.6, 4.2, 10.8, extent), 0.10, 0.6, 0.9)
     return KeyPoses("floret", [HEADING_POSE_TIME, 0.0, FILLED_POSE_TIME], np.stack([young, anthesis, filled]),
                     names=("floret young hull (heading)", "floret hull at anthesis", "floret filled hull"))

@@ -6,7 +6,9 @@ linear RGB, converted to sRGB for the screen), are lit by a soft light kit with 
 ambient light, and stand on a neutral grey background. The camera is orthographic, looks at
 the flat (distichous) face of the spike for ``front`` and along the spikelet rows for
 ``side``; the spike (florets, glumes, awns, rachis) fills the frame, so a long peduncle or a
-leaf may run out of it. Front views of all stages share one scale, so growth is visible.
+leaf may run out of it. Every shot is centred on the spike it shows; front views of all stages
+share one scale, so growth is visible. The top view leaves out the flag leaf and the peduncle,
+which lie below the ear and would hide it.
 """
 
 from __future__ import annotations
@@ -32,6 +34,8 @@ BACKGROUND = ("#f2f2ef", "#d9d9d4")
 DEFAULT_SIZE = (800, 1000)
 #: organs the camera frames; the others may leave the picture
 _FRAMED = ("floret", "glume", "awn", "rachis")
+#: organs left out of the top view (they lie below the ear and would hide it)
+_HIDDEN_FROM_TOP = ("leaf", "peduncle")
 _MARGIN = 1.05
 
 
@@ -136,7 +140,10 @@ def render_views(run: EarRun, shots: Sequence[tuple[int, str, Path, str]], *,
     last = max((frame for frame, *_ in shots), default=0)
     directions = view_directions(run, last)
     shared = sorted(set(shared_scale))
-    shared_points = np.vstack([_framed_points(run, frame) for frame in shared]) if shared else None
+    front = directions["front"]
+    # the largest of the stages' own half extents: one scale that fits each of them
+    shared_half = np.max([_extent(_framed_points(run, frame), *front)[1:] for frame in shared], axis=0) \
+        if shared else None
     written = []
     plotter = pyvista.Plotter(off_screen=True, window_size=[width, height], lighting="light kit")
     try:
@@ -147,6 +154,9 @@ def render_views(run: EarRun, shots: Sequence[tuple[int, str, Path, str]], *,
                 raise ValueError(f"unknown view {view!r} (expected one of {', '.join(VIEWS)})")
             plotter.clear_actors()
             keep = run.present[frame, run.vertex_organ[run.faces[:, 0]]]
+            if view == "top":
+                # seen from above, the flag leaf below the ear would fill the picture
+                keep &= ~np.isin(run.organ_type, _HIDDEN_FROM_TOP)[run.vertex_organ[run.faces[:, 0]]]
             faces = run.faces[keep]
             points = run.vertices[frame].astype(np.float64)
             mesh = pyvista.PolyData(points, np.hstack([np.full((len(faces), 1), 3), faces]).ravel())
@@ -157,8 +167,10 @@ def render_views(run: EarRun, shots: Sequence[tuple[int, str, Path, str]], *,
             plotter.add_mesh(mesh, scalars="colour", rgb=True, ambient=0.22, diffuse=0.85,
                              specular=0.12, specular_power=18.0, interpolation="gouraud", render=False)
             direction, up = directions[view]
-            fit = shared_points if (view == "front" and frame in shared) else _framed_points(run, frame)
-            centre, half_right, half_up = _extent(fit, direction, up)
+            # every shot is centred on its own ear; front views of the stages share one scale
+            centre, half_right, half_up = _extent(_framed_points(run, frame), direction, up)
+            if view == "front" and frame in shared:
+                half_right, half_up = shared_half
             camera = plotter.camera
             camera.parallel_projection = True
             distance = 4.0 * (half_right + half_up + 1.0)
