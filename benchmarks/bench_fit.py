@@ -14,7 +14,8 @@
 
 Environment: ``SPICA_BENCH_FIT_ACCESSIONS`` (comma-separated, default all eleven, the three of
 the issue first), ``SPICA_BENCH_FIT_BUDGET`` (default: the default budget),
-``SPICA_BENCH_FIT_OUT`` (keep the fit folders there instead of a temporary folder).
+``SPICA_BENCH_FIT_OUT`` (keep the fit folders there instead of a temporary folder),
+``SPICA_BENCH_FIT_SPEED=0`` (skip part 1).
 """
 
 from __future__ import annotations
@@ -121,7 +122,8 @@ def main() -> None:
 
     table = _table()
     budget = int(os.environ.get("SPICA_BENCH_FIT_BUDGET", DEFAULT_BUDGET))
-    _speed(table)
+    if os.environ.get("SPICA_BENCH_FIT_SPEED", "1") != "0":
+        _speed(table)
     kept = os.environ.get("SPICA_BENCH_FIT_OUT")
     if kept:
         Path(kept).mkdir(parents=True, exist_ok=True)

@@ -73,7 +73,7 @@ def test_fitted_run_is_checked_against_the_same_measurement(small_fit):
     from spica.ccd.check import check_frames
 
     table, out, report = small_fit
-    best = report.result.best
+    best = report.fitted  # the best candidate whose full run is intersection-free
     config = load_config(out / "fitted.toml")
     assert {k: config.lsystem_parameters[k] for k in best.values} == best.values
     manifest = json.loads((out / "fitted-run" / "run.json").read_text())
@@ -83,6 +83,11 @@ def test_fitted_run_is_checked_against_the_same_measurement(small_fit):
     profile = profile_of_file(out / "fitted-run" / "ear_frames.npz")
     record = json.loads((out / "fit.json").read_text())["fitted_run"]
     assert record["intersection_free"] is True
+    # the full runs tried: best candidates first, all but the last with intersections
+    attempts = record["attempts"]
+    assert attempts[-1]["intersection_free"] and not any(a["intersection_free"] for a in attempts[:-1])
+    assert [a["search_loss"] for a in attempts] == sorted(a["search_loss"] for a in attempts)
+    assert attempts[0]["search_loss"] == report.result.best.loss and record["evaluation"] == best.index
     assert record["measurement"]["length_mm"] == pytest.approx(profile.length_mm, rel=1e-12)
     assert record["measurement"]["max_section_mm2"] == pytest.approx(profile.max_section_mm2, rel=1e-12)
     target = read_profile_table(table, "WATDE0323")
@@ -99,5 +104,5 @@ def test_same_seed_gives_the_same_fit_on_dask_and_in_process(small_fit):
     first = report.result
     assert [e.values for e in again.evaluations] == [e.values for e in first.evaluations]
     assert [e.loss for e in again.evaluations] == [e.loss for e in first.evaluations]
-    assert fitted_toml(again) == (out / "fitted.toml").read_text()
+    assert fitted_toml(again, again.evaluations[report.fitted.index]) == (out / "fitted.toml").read_text()
     assert tomllib.loads((out / "fitted.toml").read_text())["run"]["seed"] == 0

@@ -272,7 +272,7 @@ def _run_fit(args: argparse.Namespace) -> int:
                              workers=args.workers, scheduler=args.scheduler, parameters=args.parameters,
                              seed=args.seed, spikelets=args.spikelets, grains=args.grains, progress=report,
                              step=step, cluster=cluster)
-    best, check = result.result.best, result.check
+    best, check = result.fitted, result.check
     _print(f"wrote {result.out}: loss {best.loss:.4g} (start {result.result.start.loss:.4g}) after "
            f"{len(result.result.evaluations)} evaluations; full run: loss {check.loss:.4g}, "
            f"profile correlation {check.correlation:.3f} in {time.perf_counter() - start:.1f} s")

@@ -9,7 +9,7 @@ from typing import Callable
 from spica.errors import InputError
 from spica.fit.outputs import RunCheck, fit_output_folder, write_fit_outputs
 from spica.fit.parameters import free_parameters, parse_parameter_list
-from spica.fit.search import DEFAULT_BUDGET, FitResult, fit_parameters
+from spica.fit.search import DEFAULT_BUDGET, Evaluation, FitResult, fit_parameters
 from spica.fit.target import read_target
 
 __all__ = ["FitReport", "fit_command"]
@@ -23,6 +23,7 @@ class FitReport:
     result: FitResult
     check: RunCheck
     cluster: dict
+    fitted: Evaluation
 
 
 def fit_command(target: str, *, out: str, genotype: str | None = None, budget: int = DEFAULT_BUDGET,
@@ -51,5 +52,5 @@ def fit_command(target: str, *, out: str, genotype: str | None = None, budget: i
         if cluster is not None:
             cluster(description)
         result = fit_parameters(goal, free, budget=budget, seed=seed, client=client, progress=progress)
-    folder, check = write_fit_outputs(result, out, progress=step, frames=run_frames, quality=run_quality)
-    return FitReport(folder, result, check, description)
+    folder, check, fitted = write_fit_outputs(result, out, progress=step, frames=run_frames, quality=run_quality)
+    return FitReport(folder, result, check, description, fitted)

@@ -1,13 +1,14 @@
 """The files of ``spica fit --out DIR``, written all at once or not at all.
 
-- ``fitted.toml``: a configuration for ``spica grow --config`` (``run.seed`` and the fitted
-  ``[lsystem.parameters]``);
+- ``fitted.toml``: a configuration for ``spica grow --config`` (``run.seed``, ``collisions.awns``
+  on, and the fitted ``[lsystem.parameters]``);
 - ``fit.json``: the target, the objective, the free parameters with their bounds, start and
   best values, the check of the full run against the target, and every evaluation;
 - ``fit.png``: measured against fitted profile, the two ears side by side, loss over evaluations;
 - ``fitted-run/``: one full ``spica grow`` of the best parameters
   (:func:`spica.commands.grow_command`), checked for intersections with
-  :func:`spica.ccd.check.check_frames`.
+  :func:`spica.ccd.check.check_frames`; if it has some, the next best candidate is grown instead
+  (up to :data:`MAX_FULL_RUNS`), and ``fitted.toml`` holds the one that is intersection-free.
 
 Everything is written into a hidden folder beside ``DIR`` and renamed into place at the end.
 An existing ``DIR`` is replaced only when it is empty or an earlier fit (its ``fit.json`` says
@@ -33,14 +34,17 @@ from spica._version import __version__
 from spica.errors import InputError
 from spica.fit.objective import SCALES, EarMeasurement, loss, loss_terms, measure_mesh, profile_correlation
 from spica.fit.parameters import DECIMALS
-from spica.fit.search import FitResult
+from spica.fit.search import Evaluation, FitResult
 from spica.fit.target import FitTarget
 
-__all__ = ["fit_output_folder", "write_fit_outputs", "fitted_toml", "RunCheck", "TOLERANCES", "GENERATOR"]
+__all__ = ["fit_output_folder", "write_fit_outputs", "fitted_toml", "RunCheck", "TOLERANCES", "GENERATOR",
+           "MAX_FULL_RUNS"]
 
 GENERATOR = "spica"
 #: acceptance of a fitted ear against its target: relative tolerances and the least correlation
 TOLERANCES = {"length": 0.05, "max_section": 0.10, "volume": 0.15, "correlation": 0.95}
+#: full runs tried, best candidates first, until one is intersection-free
+MAX_FULL_RUNS = 4
 
 
 @dataclass(frozen=True)
@@ -110,9 +114,12 @@ def _value_text(value: float, integer: bool) -> str:
     return str(int(round(value))) if integer else repr(round(float(value), DECIMALS))
 
 
-def fitted_toml(result: FitResult) -> str:
-    """The text of ``fitted.toml``: comments, ``[run] seed`` and the fitted ``[lsystem.parameters]``."""
-    target, best = result.target, result.best
+def fitted_toml(result: FitResult, fitted: Evaluation | None = None) -> str:
+    """The text of ``fitted.toml``: comments, ``[run] seed`` and the ``[lsystem.parameters]`` of ``fitted``.
+
+    ``fitted`` is the evaluation whose values are written (default: the best of the search).
+    """
+    target, best = result.target, fitted or result.best
     what = f"genotype {target.genotype}, mean of {target.n_ears} ears" if target.genotype else \
         f"{target.n_ears} spike{'s' if target.n_ears != 1 else ''}"
     integer = {p.name: p.integer for p in result.free.items}
@@ -122,6 +129,9 @@ def fitted_toml(result: FitResult) -> str:
              f"seed {result.settings['seed']}",
              "# grow it with: spica grow --config fitted.toml", "",
              "[run]", f"seed = {result.config['run.seed']}", "",
+             "[collisions]",
+             "# awns take part in the collision response: without it a packed ear's awns cross glumes",
+             "awns = true", "",
              "[lsystem.parameters]"]
     for name in sorted(parameters):
         bounds = next((p for p in result.free.items if p.name == name), None)
@@ -142,7 +152,8 @@ def _json_safe(value: Any) -> Any:
     return value
 
 
-def _fit_record(result: FitResult, check: RunCheck, timing: dict[str, float]) -> dict[str, Any]:
+def _fit_record(result: FitResult, fitted: Evaluation, check: RunCheck, attempts: list[dict],
+                timing: dict[str, float]) -> dict[str, Any]:
     target, best, start = result.target, result.best, result.start
     return _json_safe({
         "generator": GENERATOR, "version": __version__,
@@ -150,14 +161,16 @@ def _fit_record(result: FitResult, check: RunCheck, timing: dict[str, float]) ->
         "objective": {"loss": "sum over terms of (error / scale)^2", "scales": dict(SCALES),
                       "weights": {k: 1.0 / s ** 2 for k, s in SCALES.items()},
                       "terms": sorted(best.terms)},
-        "parameters": [{**p.as_dict(), "best": best.values[p.name]} for p in result.free.items],
+        "parameters": [{**p.as_dict(), "best": best.values[p.name], "fitted": fitted.values[p.name]}
+                       for p in result.free.items],
         "settings": dict(result.settings), "stop": result.stop,
         "start": {"loss": start.loss, "values": dict(start.values), "terms": dict(start.terms),
                   "measurement": None if start.measurement is None else start.measurement.as_dict()},
         "best": {"index": best.index, "loss": best.loss, "values": dict(best.values), "terms": dict(best.terms),
                  "correlation": profile_correlation(best.measurement, target),
                  "measurement": best.measurement.as_dict(slices=True)},
-        "fitted_run": {"folder": "fitted-run", "loss": check.loss, "terms": check.terms,
+        "fitted_run": {"folder": "fitted-run", "evaluation": fitted.index, "values": dict(fitted.values),
+                       "search_loss": fitted.loss, "attempts": attempts, "loss": check.loss, "terms": check.terms,
                        "correlation": check.correlation, "relative_errors": check.errors(target),
                        "tolerances": TOLERANCES, "within": check.within(target),
                        "intersection_free": check.intersection_free, "intersections": check.intersections,
@@ -173,6 +186,13 @@ def _last_counts(traits_csv: Path) -> tuple[int, int]:
         rows = list(csv.DictReader(handle))
     last = rows[-1]
     return int(float(last["n_spikelets"] or 0)), int(float(last["n_grains"] or 0))
+
+
+def _candidates(result: FitResult) -> list[Evaluation]:
+    """Grown evaluations with distinct values, lowest loss first (the earliest of equal losses)."""
+    ranked = sorted((e for e in result.evaluations if e.error is None and e.repeat_of is None),
+                    key=lambda e: (e.loss, e.index))
+    return ranked[:MAX_FULL_RUNS]
 
 
 def _check_run(run_folder: Path, target: FitTarget) -> RunCheck:
@@ -264,8 +284,11 @@ def _plot(result: FitResult, check: RunCheck, left_png: Path, left_label: str, r
 
 def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
                       progress: Callable[[str], None] | None = None, frames: int | None = None,
-                      quality: str | None = None) -> tuple[Path, RunCheck]:
+                      quality: str | None = None) -> tuple[Path, RunCheck, Evaluation]:
     """Write ``fitted.toml``, the full run, ``fit.json`` and ``fit.png`` into ``out_dir`` atomically.
+
+    The full run grows the best candidate; when it is not intersection-free, the next best
+    (up to :data:`MAX_FULL_RUNS` in all) until one is, and that one is ``fitted.toml``.
 
     Parameters
     ----------
@@ -281,6 +304,8 @@ def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
     folder : Path
     check : RunCheck
         The full run against the target.
+    fitted : Evaluation
+        The candidate in ``fitted.toml`` and ``fitted-run/``.
     """
     import time
 
@@ -294,16 +319,23 @@ def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
     timing: dict[str, float] = {"search": result.seconds, "evaluations": len(result.evaluations),
                                 "evaluations_per_second": len(result.evaluations) / max(result.seconds, 1e-9)}
     try:
-        (temporary / "fitted.toml").write_text(fitted_toml(result), encoding="utf-8")
-        report("fitted-run")
+        # the best candidate whose full run is intersection-free (awns do not take part in the
+        # collision response by default, so a splayed floret's awn may cross a glume)
+        attempts: list[dict] = []
         started = time.perf_counter()
-        grow_command(config=str(temporary / "fitted.toml"), out=str(temporary / "fitted-run"), frames=frames,
-                     quality=quality)
+        for fitted in _candidates(result):
+            report("fitted-run")
+            shutil.rmtree(temporary / "fitted-run", ignore_errors=True)
+            (temporary / "fitted.toml").write_text(fitted_toml(result, fitted), encoding="utf-8")
+            grow_command(config=str(temporary / "fitted.toml"), out=str(temporary / "fitted-run"), frames=frames,
+                         quality=quality)
+            report("check")
+            check = _check_run(temporary / "fitted-run", result.target)
+            attempts.append({"evaluation": fitted.index, "search_loss": fitted.loss, "loss": check.loss,
+                             "intersection_free": check.intersection_free})
+            if check.intersection_free:
+                break
         timing["fitted_run"] = time.perf_counter() - started
-        report("check")
-        started = time.perf_counter()
-        check = _check_run(temporary / "fitted-run", result.target)
-        timing["check"] = time.perf_counter() - started
         report("fit.png")
         started = time.perf_counter()
         pieces = Path(tempfile.mkdtemp(prefix="renders-", dir=temporary))
@@ -323,13 +355,14 @@ def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
         _plot(result, check, pieces / "left.png", left_label, pieces / "right.png", temporary / "fit.png")
         shutil.rmtree(pieces)
         timing["plot"] = time.perf_counter() - started
-        (temporary / "fit.json").write_text(json.dumps(_fit_record(result, check, timing), indent=1) + "\n",
+        (temporary / "fit.json").write_text(json.dumps(_fit_record(result, fitted, check, attempts, timing),
+                                                       indent=1) + "\n",
                                             encoding="utf-8")
         _swap(temporary, target_folder)
     except BaseException:
         shutil.rmtree(temporary, ignore_errors=True)
         raise
-    return target_folder, check
+    return target_folder, check, fitted
 
 
 def _swap(temporary: Path, target: Path) -> None:

@@ -53,6 +53,10 @@ KNOWN_BOUNDS: Mapping[str, tuple[float, float]] = {
     "FLORETS_CENTRAL": (2, 6),
     "RACHILLA_INTERNODE": (0.5, 2.5),
     "RACHIS_DIAMETER_BASE": (1.5, 4.0),
+    "FLORET_OFFSET": (0.5, 3.0),
+    "FLORET_OFFSET_INNER": (0.2, 2.0),
+    "FLORET_FRONT": (0.5, 4.5),
+    "GLUME_OFFSET": (2.0, 5.5),
 }
 
 #: the default free set of ``spica fit``
