@@ -97,7 +97,7 @@ def test_parameter_list_with_bounds():
 
 def _bad_csv(tmp_path, watkins, edit):
     lines = watkins.read_text().splitlines()
-    path = tmp_path / "profiles.csv"
+    path = tmp_path / f"profiles-{edit.__name__}.csv"
     path.write_text("\n".join(edit(lines)) + "\n")
     return path
 
@@ -125,7 +125,7 @@ def test_bad_inputs_exit_2_with_one_line_and_write_nothing(tmp_path, watkins, ca
     cases = [
         ([str(_bad_csv(tmp_path, watkins, drop_column)), "--genotype", "WATDE0354"], ("missing column length_mm",)),
         ([str(_bad_csv(tmp_path, watkins, letters)), "--genotype", "WATDE0020"],
-         ("profiles.csv:4", "volume_mm3", "expected a number", "'abc'")),
+         ("profiles-letters.csv:4", "volume_mm3", "expected a number", "'abc'")),
         ([str(watkins), "--genotype", "WATDE9999"], ("no rows of genotype 'WATDE9999'",)),
         ([str(watkins)], ("11 genotypes", "--genotype")),
         ([str(watkins), "--genotype", "WATDE0354", "--parameters", "SPIKELETS=24:30"],

@@ -253,25 +253,31 @@ def _run_fit(args: argparse.Namespace) -> int:
     console = Console(stderr=True)
     start = time.perf_counter()
     budget = DEFAULT_BUDGET if args.budget is None else args.budget
-    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
-                  TextColumn("best loss {task.fields[best]}"), TimeElapsedColumn(), console=console,
-                  transient=not console.is_terminal) as progress:
-        bar = progress.add_task("evaluations", total=budget, best="-")
+    # started with the first evaluation, so that bad input gets its one line and nothing else
+    progress = Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(),
+                        TextColumn("best loss {task.fields[best]}"), TimeElapsedColumn(), console=console,
+                        transient=not console.is_terminal)
+    bar = progress.add_task("evaluations", total=budget, best="-")
 
-        def report(done: int, total: int, best: float) -> None:
-            progress.update(bar, completed=done, total=total, best=f"{best:.4g}")
+    def report(done: int, total: int, best: float) -> None:
+        progress.start()
+        progress.update(bar, completed=done, total=total, best=f"{best:.4g}")
 
-        def cluster(description: dict) -> None:
-            if description.get("dashboard"):
-                progress.console.print(f"dashboard: {description['dashboard']}")
+    def cluster(description: dict) -> None:
+        if description.get("dashboard"):
+            console.print(f"dashboard: {description['dashboard']}")
 
-        def step(name: str) -> None:
-            progress.update(bar, description=name)
+    def step(name: str) -> None:
+        progress.update(bar, description=name)
 
+    try:
         result = fit_command(args.target, out=args.out, genotype=args.genotype, budget=budget,
                              workers=args.workers, scheduler=args.scheduler, parameters=args.parameters,
                              seed=args.seed, spikelets=args.spikelets, grains=args.grains, progress=report,
                              step=step, cluster=cluster)
+    finally:
+        if progress.live.is_started:
+            progress.stop()
     best, check = result.fitted, result.check
     _print(f"wrote {result.out}: loss {best.loss:.4g} (start {result.result.start.loss:.4g}) after "
            f"{len(result.result.evaluations)} evaluations; full run: loss {check.loss:.4g}, "
