@@ -156,7 +156,8 @@ def test_awn_lengths_by_position_and_awnless_preset(ear):
     assert AWNLESS_PRESET == {"AWNED": 0}
     lengths = {organ.spikelet: organ.attributes["awn_length"] for organ in awnless.of_type("floret")
                if organ.attributes["awn_length"] > 0}
-    assert set(lengths) == {18, 19, 20} and set(lengths.values()) <= {5.0, 5.0 * 0.85, 5.0 * 0.7}
+    # the top AWNLET_SPIKELETS spikelets but the top lateral, whose awnlet would run into the terminal glumes
+    assert set(lengths) == {18, 20} and set(lengths.values()) <= {5.0, 5.0 * 0.85, 5.0 * 0.7}
 
 
 def test_organ_ids_are_stable_between_derivation_steps():

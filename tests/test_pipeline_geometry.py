@@ -1,5 +1,7 @@
 """The default ear's geometry on the real meshes: free of intersections where the pipeline needs it."""
 
+import dataclasses
+
 import numpy as np
 import pytest
 
@@ -34,9 +36,11 @@ def targets_of(parameters, seed, frames=8):
 def test_default_ear_is_free_at_heading_before_any_correction(parameters, seed):
     # resolution needs a free start; later frames are its job (see the next test)
     run, captured = targets_of(parameters, seed)
+    # awns (thin, yielding to everything) are turned clear by the start separation, as before
+    # this check: it covers the organs that must not need it
+    rig = dataclasses.replace(captured["rig"], participates=captured["rig"].participates & (run.organ_type != "awn"))
     for frame in (0,):
-        pairs = intersecting_organs(captured["targets"][frame], captured["faces"], captured["rig"],
-                                              captured["present"][frame])
+        pairs = intersecting_organs(captured["targets"][frame], captured["faces"], rig, captured["present"][frame])
         names = [(run.organ_name[a], run.organ_name[b]) for a, b in pairs[:5]]
         assert len(pairs) == 0, (frame, names)
 
@@ -46,8 +50,8 @@ def test_the_check_would_see_an_intersection():
     params = default_ear_model().parameters
     run, captured = targets_of({"FLORET_FRONT": 0, "FLORET_FRONT_STEP": 0, "FLORET_OFFSET_INNER": params["FLORET_OFFSET"],
                                 "FLORET_ANGLE_INNER": params["FLORET_ANGLE"]}, 0)
-    pairs = intersecting_organs(captured["targets"][0], captured["faces"], captured["rig"],
-                                          captured["present"][0])
+    rig = dataclasses.replace(captured["rig"], participates=captured["rig"].participates & (run.organ_type != "awn"))
+    pairs = intersecting_organs(captured["targets"][0], captured["faces"], rig, captured["present"][0])
     assert len(pairs) > 0
     assert np.all(run.organ_type[pairs[:, 0]] == "floret")
 

@@ -81,7 +81,7 @@ SETTINGS = (
     Setting("collisions", "min_distance", 0.0, "mm", "gap kept between organs (CCD thickness)", 0, 1),
     Setting("collisions", "max_iterations", 12, "-", "correction rounds per step before an organ is held", 1, 200),
     Setting("collisions", "step_angle", 1.5, "deg", "rotation of a yielding organ per correction round", 0.01, 30),
-    Setting("collisions", "awns", False, "-", "also keep awns from passing through other organs"),
+    Setting("collisions", "awns", True, "-", "also keep awns from passing through other organs (they yield to all)"),
     Setting("outputs", "render", True, "-", "write the PNG renders (pyvista, off-screen)"),
     Setting("outputs", "usd", False, "-", "also write ear.usdc (needs the usd-core extra)"),
     Setting("outputs", "keyframes", 11, "-", "morph-target keyframes in ear.glb", 2, 200),

@@ -21,9 +21,10 @@ and the pipeline refuses a start it cannot free. For each step:
 Who takes part and who yields (``ORGAN_STIFFNESS``): the rachis, peduncle and leaf never yield;
 glumes yield to the rachis; florets yield to the rachis and glumes, and between two florets the
 one that flowers later (younger) yields -- the grain that fills later finds its room among the
-older ones. Awns take part only when asked (``awns = true``): they are thin, long and flexible,
-and their crossings do not change the ear's shape; when they do take part they yield to
-everything. Attached organs (a floret and its awn) are never tested against each other.
+older ones. Awns take part by default (``awns = true``) and yield to everything: on a compact ear
+an awn leaving its floret's tip runs past the glumes of the spikelets above, and a turn of the
+thin awn is what keeps it out of them; ``awns = false`` skips them (faster, and their crossings
+do not change the ear's shape, but ``spica check`` then reports them). Attached organs (a floret and its awn) are never tested against each other.
 """
 
 from __future__ import annotations
@@ -51,7 +52,7 @@ class ResolutionSettings:
     min_distance: float = 0.0
     max_iterations: int = 12
     step_angle: float = 1.5
-    awns: bool = False
+    awns: bool = True
 
 
 @dataclass

@@ -1,0 +1,102 @@
+"""The ear's shape against the micro-CT spikes (issue 9): measured as the scanners measured them.
+
+The default ear and ``examples/lax.toml`` are grown whole (100 frames, collisions on) and measured
+with ``spica profile``'s definition; the CT table is the independent yardstick. What the default
+does not yet reach (the modern cultivar's largest section and volume) is stated in the README, not
+asserted here.
+"""
+
+import csv
+from pathlib import Path
+
+import numpy as np
+import pytest
+
+from spica.ccd.check import check_arrays
+from spica.config import Config, load_config
+from spica.measure.profile import ear_profile
+from spica.pipeline import grow
+from spica.run import stage_frames_of
+
+ROOT = Path(__file__).resolve().parents[1]
+CT_TABLE = ROOT.parent / "shared" / "data" / "ct-profiles" / "watkins.csv"
+
+
+def ct_rows(genotype=None):
+    if not CT_TABLE.exists():
+        pytest.skip("the shared CT table is not beside this checkout")
+    with CT_TABLE.open(newline="") as handle:
+        rows = list(csv.DictReader(handle))
+    return [row for row in rows if genotype is None or row["genotype"] == genotype]
+
+
+def mean_profile(rows):
+    return np.mean([[float(row[f"p{i:02d}"]) for i in range(20)] for row in rows], axis=0)
+
+
+def mature_profile(run):
+    last = run.n_frames - 1
+    return ear_profile(run.vertices[last], run.faces, run.vertex_organ, run.organ_type, run.present[last])
+
+
+@pytest.fixture(scope="module")
+def default_run():
+    return grow()
+
+
+@pytest.fixture(scope="module")
+def lax_run():
+    return grow(load_config(ROOT / "examples" / "lax.toml"))
+
+
+@pytest.mark.slow
+def test_default_ear_is_a_spike_of_the_ct_shape(default_run):
+    profile = mature_profile(default_run)
+    assert 90 <= profile.length_mm <= 115                      # issue 9 item 4
+    correlation = np.corrcoef(profile.bins, mean_profile(ct_rows()))[0, 1]
+    assert correlation >= 0.9                                   # basal low zone, rise, broad maximum, decline
+    # compact, not a skeleton: the widest section encloses far more than the old loose ear's 33 mm²,
+    # and lies within the landraces' range (28-169 mm²)
+    assert 45 <= profile.max_section_mm2 <= 169
+
+
+@pytest.mark.slow
+def test_the_ear_thickens_during_grain_filling(default_run):
+    stages = stage_frames_of(default_run.zadoks)
+    section = default_run.traits["max_section_mm2"]
+    volume = default_run.traits["spike_volume_mm3"]
+    anthesis, maturity = stages["anthesis"], stages["maturity"]
+    assert section[maturity] > 1.3 * section[anthesis]
+    assert volume[maturity] > 1.3 * volume[anthesis]
+    # ... because filling grains press their neighbours and resolution turns them outward
+    assert default_run.metadata["collisions"]["resolved"] > 0
+
+
+@pytest.mark.slow
+def test_lax_example_reproduces_watde0354(lax_run):
+    rows = ct_rows("WATDE0354")
+    profile = mature_profile(lax_run)
+    length = np.mean([float(row["length_mm"]) for row in rows])
+    section = np.mean([float(row["max_value"]) for row in rows])
+    assert profile.length_mm == pytest.approx(length, rel=0.15)
+    assert profile.max_section_mm2 == pytest.approx(section, rel=0.15)
+    assert np.corrcoef(profile.bins, mean_profile(rows))[0, 1] >= 0.85
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("name", ["default", "lax"])
+def test_no_unattached_organs_intersect_at_any_frame(name, default_run, lax_run):
+    run = {"default": default_run, "lax": lax_run}[name]
+    report = check_arrays(run.vertices, run.faces, run.vertex_organ, run.organ_name, run.organ_parent, run.present)
+    assert report.ok, report.format()
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed, parameters", [(seed, {}) for seed in range(1, 10)] + [(0, {"AWNED": 0})])
+def test_no_intersections_for_other_seeds_and_the_awnless_preset(seed, parameters):
+    # shorter runs (the same model, coarser in time and mesh) keep the suite within its budget
+    base = Config()
+    config = Config(base.values, base.development, parameters)
+    run = grow(config, seed=seed, frames=24, quality="draft")
+    report = check_arrays(run.vertices, run.faces, run.vertex_organ, run.organ_name, run.organ_parent, run.present)
+    assert report.ok, report.format()
