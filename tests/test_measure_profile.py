@@ -348,6 +348,9 @@ def _ear_like():
 
 
 EAR_LIKE = _ear_like()
+#: what moving the 0.1 mm grid can change on the smallest (tip) sections: boundary cells that flip,
+#: a quarter cell along the ~8 mm boundary of a 4 mm² tip slice (1 % covers the larger ones)
+SAMPLING_MM2 = 0.25 * COARSE["resolution_mm"] * 8.0
 
 
 @settings(max_examples=12)
@@ -361,7 +364,7 @@ def test_profile_is_invariant_under_rigid_motion(angles, shift):
     reference = enclosed_profile(vertices, faces, axis=np.array([0.0, 0.0, 1.0]), **options)
     profile = enclosed_profile(moved, faces, axis=rotation @ np.array([0.0, 0.0, 1.0]), **options)
     assert profile.length_mm == pytest.approx(reference.length_mm, rel=1e-9)
-    np.testing.assert_allclose(profile.area_mm2, reference.area_mm2, rtol=0.01, atol=0.05)
+    np.testing.assert_allclose(profile.area_mm2, reference.area_mm2, rtol=0.01, atol=SAMPLING_MM2)
     assert profile.volume_mm3 == pytest.approx(reference.volume_mm3, rel=0.005)
     # the principal axis turns with the mesh (its sign is the file's z: one of the two directions)
     centred = vertices - vertices.mean(axis=0)
@@ -371,7 +374,7 @@ def test_profile_is_invariant_under_rigid_motion(angles, shift):
     errors = [np.abs(found.area_mm2 - way.area_mm2).max() for way in ways]
     way = ways[int(np.argmin(errors))]
     assert found.length_mm == pytest.approx(way.length_mm, rel=1e-9)
-    np.testing.assert_allclose(found.area_mm2, way.area_mm2, rtol=0.01, atol=0.05)
+    np.testing.assert_allclose(found.area_mm2, way.area_mm2, rtol=0.01, atol=SAMPLING_MM2)
 
 
 # --- files: npz and mesh give the same numbers -------------------------------------------------------
