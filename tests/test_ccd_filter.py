@@ -296,3 +296,23 @@ def test_detector_earliest_toi_equals_detect(shared_dir):
     toi = detector.earliest_toi(scene["vertices_t0"], scene["vertices_t1"])
     assert toi == detector.detect(scene["vertices_t0"], scene["vertices_t1"]).toi and 0 < toi < 1
     assert detector.earliest_toi(scene["vertices_t0"], scene["vertices_t0"]) == np.inf  # no motion
+
+
+def test_skipping_dead_tests_changes_no_answer(shared_sets):
+    # tests that cannot reject anywhere in an interval are skipped below it: the search must
+    # visit the same intervals (same evaluation counts) and give bit-identical answers, also
+    # with a thickness and on random near contacts
+    rng = np.random.default_rng(41)
+    cases = [(query_set.kind, query_set.points) for _, query_set in shared_sets]
+    for kind in ("vf", "ee"):
+        points = rng.uniform(-1, 1, size=(8, 400, 3))
+        points[4:] = points[:4] + rng.uniform(-0.5, 0.5, size=(4, 400, 3))
+        cases.append((kind, points))
+    skipped = 0
+    for kind, points in cases:
+        for d in (0.0, 0.01):
+            toi, evaluations = query_points(kind, points, min_distance=d)
+            toi_all, evaluations_all = query_points(kind, points, min_distance=d, method="filter, all tests")
+            assert np.array_equal(toi, toi_all) and np.array_equal(evaluations, evaluations_all)
+            skipped += int(np.isfinite(toi).sum())
+    assert skipped > 10000  # many contacts, where dead tests are skipped

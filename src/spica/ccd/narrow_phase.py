@@ -145,6 +145,38 @@ down ``[0, 1], [0, 1/2], ..., [0, 2**-k]`` (``2**-k >= b > 2**-k-1``); it starts
 (any of them proved free means: none before b). The answer is the same, with k fewer
 evaluations for every row that cannot beat b.
 
+Dead tests
+----------
+A true contact costs a descent of ``MAX_DEPTH`` levels, and deep down most tests can no
+longer reject anything: the point is inside the triangle with some margin, so the box and sign
+conditions hold on the whole interval and only the coplanarity cubic still decides. A test is
+*dead* on an interval T when it cannot reject any interval S inside T:
+
+- box axis j: some difference is ``<= d`` throughout T (so "every difference > d on S" is
+  impossible) and some difference is ``>= -d`` throughout T;
+- sign condition (P, Q) of component j: [P <= 0 throughout T or Q <= 0 throughout T] and
+  [P >= 0 throughout T or Q >= 0 throughout T] (the slack is >= 0, so neither "P and Q both
+  above the slack on S" nor "both below minus the slack" is possible);
+- the cubic is never marked.
+
+"Throughout T" is proved with the filter's bounds: the exact polynomial's Taylor range lies
+within E of the computed one, and contains the exact range, so a computed ``hi + E <= 0``
+proves P <= 0 on T. Why skipping is exact: a test rejects S only if its enclosure of the exact
+range over S lies beyond the threshold, but every enclosure (the filter's by at least E, the
+interval tests', the exact Taylor range) contains the exact range over S, which has a value on
+the other side. So a dead test rejects nothing in T's subtree, in the filter or in the interval
+tests; a doubtful flag raised only by dead tests would send S to interval tests that keep it.
+The search therefore drops and keeps exactly the same intervals with dead tests skipped: the
+answers (toi, hits) are bit-identical to evaluating every test (``method="filter, all tests"``,
+compared in the tests), and all of the above (conservativeness, consequence (2)) carries over.
+Each interval passes the dead set of its parent to its children (``masks[level]`` in
+:func:`_f_search`); on the shared hit-heavy sets about 85 % of all interval evaluations are
+the cubic alone.
+
+The hot loop is kept small: the filter's tests are inlined into it, and the interval tests on a
+doubtful interval are one out-of-line call (:func:`_refine`), so that the loop passes no arrays
+to calls (numba counts references of every array passed to a call).
+
 In practice the filter decides well over 90 % of the queries of the shared sets on its
 own. Kernels are compiled for explicit signatures (``cache=True``): batches below
 ``PARALLEL_MIN`` queries run on one thread, which keeps the fixed cost of a call to the
@@ -170,6 +202,7 @@ _REL = 2.0**-50
 _TINY = 2.0**-1020
 
 _inline = numba.njit(fastmath=False, error_model="numpy")
+_hot = numba.njit(fastmath=False, error_model="numpy", inline="always")  # no call (nor reference counting) per use
 
 
 def _jit_signature(signature, parallel=False):
@@ -622,7 +655,7 @@ def _f_conditions(a, s, err, kind):
         _f_cross(a, s, err, _CONDITIONS + 9, 15, 6, -1, 1.0)
 
 
-@_inline
+@_hot
 def _f_range(a, k, degree, c, h, h2, h3):
     """Taylor form of poly k over [c - h, c + h] in plain float64 (error: see _f_error)."""
     q0 = a[k, 0]
@@ -648,7 +681,7 @@ def _f_range(a, k, degree, c, h, h2, h3):
     return (v - r) + min(0.0, cu), (v + r) + max(0.0, cu)
 
 
-@_inline
+@_hot
 def _f_slack(a, err, first, degree, d, c, h, h2, h3):
     """Bounds (upper, lower) of the interval search's slack d * |v| (L1 norm) on the interval."""
     if d == 0.0:
@@ -664,16 +697,32 @@ def _f_slack(a, err, first, degree, d, c, h, h2, h3):
     return d * upper * _SLACK_UP, d * lower * _SLACK_DOWN
 
 
-@_inline
-def _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3):
-    """One interval: returns (state, ready); state 0 = proved free, 1 = survives, 2 = survives
-    but some test came within its error bound of rejecting (the interval search might reject)."""
+#: bit of each test in a dead-test mask: box axis j is bit j, sign condition i, component j
+#: bit 3 + 3 i + j (Provot's cubic has none: it is never skipped)
+_DEAD_CONDITION = 3
+#: 2**-(level + 1), the half-width of an interval at each level (dyadic, exact)
+_HALF_WIDTH = np.array([2.0 ** (-level - 1) for level in range(MAX_DEPTH + 2)])
+
+
+@_hot
+def _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3, dead):
+    """One interval: returns (state, ready, dead); state 0 = proved free, 1 = survives, 2 = survives
+    but some test came within its error bound of rejecting (the interval search might reject).
+
+    ``dead`` (in) marks the tests that cannot reject anywhere in an enclosing interval: they are
+    skipped. ``dead`` (out) adds those that cannot reject anywhere in this one (see "Dead tests"
+    in the module docstring), for the intervals inside it.
+    """
     doubtful = False
     for j in range(3):
+        if dead & (1 << j):
+            continue
         above = True
         above_maybe = True
         below = True
         below_maybe = True
+        above_never = False
+        below_never = False
         for q in range(n_box):
             k = 3 * q + j
             lo, hi = _f_range(a, k, 1, c, h, h2, h3)
@@ -686,60 +735,82 @@ def _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3):
                 below = False
             if not hi - e < -d:
                 below_maybe = False
-            if not (above_maybe or below_maybe):
-                break
+            if hi + e <= d:  # this difference is <= d all over the interval
+                above_never = True
+            if lo - e >= -d:
+                below_never = True
         if above or below:
-            return 0, ready
+            return 0, ready, dead
         doubtful = doubtful or above_maybe or below_maybe
+        if above_never and below_never:
+            dead |= 1 << j
     upper, lower = _f_slack(a, err, _NORMAL, 2, d, c, h, h2, h3)
     lo, hi = _f_range(a, _CUBIC, 3, c, h, h2, h3)
     e = err[_CUBIC]
     if lo - e > upper or hi + e < -upper:
-        return 0, ready
+        return 0, ready, dead
     doubtful = doubtful or lo + e > lower or hi - e < -lower
     if not ready:
         _f_conditions(a, s, err, kind)
         ready = True
     for i in range(n_conditions):
-        upper, lower = _f_slack(a, err, 3 * n_box + 3 * i, 1, d, c, h, h2, h3)
+        upper, lower = -1.0, -1.0
         base = _CONDITIONS + 6 * i
         for j in range(3):
+            bit = 1 << (_DEAD_CONDITION + 3 * i + j)
+            if dead & bit:
+                continue
+            if upper < 0.0:
+                upper, lower = _f_slack(a, err, 3 * n_box + 3 * i, 1, d, c, h, h2, h3)
             lo, hi = _f_range(a, base + j, 2, c, h, h2, h3)
             e = err[base + j]
-            if lo + e > lower or hi - e < -lower:
+            p_never_above = hi + e <= 0.0  # P <= 0 all over the interval
+            p_never_below = lo - e >= 0.0
+            if p_never_above and p_never_below:
+                dead |= bit
+                continue
+            if lo + e > lower or hi - e < -lower or p_never_above or p_never_below:
                 lo_q, hi_q = _f_range(a, base + 3 + j, 2, c, h, h2, h3)
                 e_q = err[base + 3 + j]
                 if (lo - e > upper and lo_q - e_q > upper) or (hi + e < -upper and hi_q + e_q < -upper):
-                    return 0, ready
+                    return 0, ready, dead
                 if (lo + e > lower and lo_q + e_q > lower) or (hi - e < -lower and hi_q - e_q < -lower):
                     doubtful = True
-    return (2 if doubtful else 1), ready
+                # the pair cannot be > slack together (one is <= 0 throughout), nor < -slack together
+                if (p_never_above or hi_q + e_q <= 0.0) and (p_never_below or lo_q - e_q >= 0.0):
+                    dead |= bit
+    return (2 if doubtful else 1), ready, dead
 
 
 @_inline
-def _f_node(a, s, err, coef, kind, n_box, n_conditions, d, level, index, refine, ready, interval_setup,
-            interval_ready, p0, q0, r0, s0, p1, q1, r1, s1):
-    """Interval ``[index, index + 1] * 2**-level`` through the filter, doubtful ones through the
-    interval tests: (survives, ready, interval_setup, interval_ready, interval evaluations)."""
-    h = 2.0 ** (-level - 1)
+def _refine(coef, kind, n_box, n_conditions, d, level, index, interval_setup, interval_ready, p0, q0, r0, s0, p1,
+            q1, r1, s1):
+    """Interval tests on a doubtful interval (a call of its own: rare, and kept out of the hot loop);
+    their coefficients are set up on first need: (survives, interval_setup, interval_ready)."""
+    h = _HALF_WIDTH[level]
+    c = (2 * index + 1) * h
+    if not interval_setup:
+        if kind == 0:
+            _setup_vertex_face(coef, p0, q0, r0, s0, p1, q1, r1, s1)
+        else:
+            _setup_edge_edge(coef, p0, q0, r0, s0, p1, q1, r1, s1)
+        interval_setup = True
+    maybe, interval_ready = _interval_node(coef, kind, n_box, n_conditions, interval_ready, d, c, h, h * h,
+                                           h * h * h)
+    return maybe, interval_setup, interval_ready
+
+
+@_hot
+def _f_node(a, s, err, kind, n_box, n_conditions, d, level, index, ready, dead):
+    """Interval ``[index, index + 1] * 2**-level`` through the filter: (state, ready, dead)."""
+    h = _HALF_WIDTH[level]
     c = (2 * index + 1) * h
     h2 = h * h
-    h3 = h2 * h
-    state, ready = _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3)
-    if state == 2 and refine:
-        if not interval_setup:
-            if kind == 0:
-                _setup_vertex_face(coef, p0, q0, r0, s0, p1, q1, r1, s1)
-            else:
-                _setup_edge_edge(coef, p0, q0, r0, s0, p1, q1, r1, s1)
-            interval_setup = True
-        maybe, interval_ready = _interval_node(coef, kind, n_box, n_conditions, interval_ready, d, c, h, h2, h3)
-        return maybe, ready, interval_setup, interval_ready, 1
-    return state != 0, ready, interval_setup, interval_ready, 0
+    return _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h2 * h, dead)
 
 
 @_inline
-def _f_search(a, s, err, coef, kind, d, until, refine, p0, q0, r0, s0, p1, q1, r1, s1):
+def _f_search(a, s, err, coef, masks, kind, d, until, refine, skip_dead, p0, q0, r0, s0, p1, q1, r1, s1):
     """The search of :func:`_search` driven by the filter: (toi or inf, filter evaluations,
     interval evaluations).
 
@@ -747,6 +818,10 @@ def _f_search(a, s, err, coef, kind, d, until, refine, p0, q0, r0, s0, p1, q1, r
     one (a test within its error bound of rejecting) is decided by the interval tests, whose
     coefficients are set up on first need from the end points p0 ... s1 (or kept, when
     ``refine`` is False: the filter alone, for tests).
+
+    ``masks[level]`` holds the dead tests of the current interval's parent (``masks[top] = 0``):
+    the tests that cannot reject anywhere inside it are skipped below it (unless ``skip_dead`` is
+    False: every test on every interval, for tests; the answers are the same).
 
     With ``until < 1`` only intervals starting before it matter, all inside the smallest
     dyadic ``[0, 2**-k]`` that holds ``[0, until)``: the search starts there, and only when it
@@ -760,26 +835,31 @@ def _f_search(a, s, err, coef, kind, d, until, refine, p0, q0, r0, s0, p1, q1, r
     interval_setup = False
     interval_ready = False
     top = 0
-    while top < MAX_DEPTH and 2.0 ** (-top - 1) >= until:
+    while top < MAX_DEPTH and _HALF_WIDTH[top] >= until:
         top += 1
     level = top
     index = 0
     evaluations = top
     interval_evaluations = 0
+    masks[top] = 0
     while True:
-        start = index * 2.0 ** -level
+        start = index * (2.0 * _HALF_WIDTH[level])
         if start >= until:
             return np.inf, evaluations, interval_evaluations
         evaluations += 1
-        survives, ready, interval_setup, interval_ready, more = _f_node(
-            a, s, err, coef, kind, n_box, n_conditions, d, level, index, refine, ready, interval_setup,
-            interval_ready, p0, q0, r0, s0, p1, q1, r1, s1)
-        interval_evaluations += more
+        state, ready, dead = _f_node(a, s, err, kind, n_box, n_conditions, d, level, index, ready, masks[level])
+        survives = state != 0
+        if state == 2 and refine:
+            survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, level, index,
+                                                               interval_setup, interval_ready, p0, q0, r0, s0,
+                                                               p1, q1, r1, s1)
+            interval_evaluations += 1
         if survives:
             if level >= MAX_DEPTH or evaluations >= MAX_EVALUATIONS:
                 break
             level += 1
             index *= 2
+            masks[level] = dead if skip_dead else 0
             continue
         while index & 1:
             index >>= 1
@@ -788,10 +868,13 @@ def _f_search(a, s, err, coef, kind, d, until, refine, p0, q0, r0, s0, p1, q1, r
             return np.inf, evaluations, interval_evaluations
         index += 1
     for j in range(top):  # the enclosing intervals, skipped above
-        survives, ready, interval_setup, interval_ready, more = _f_node(
-            a, s, err, coef, kind, n_box, n_conditions, d, j, 0, refine, ready, interval_setup,
-            interval_ready, p0, q0, r0, s0, p1, q1, r1, s1)
-        interval_evaluations += more
+        state, ready, dead = _f_node(a, s, err, kind, n_box, n_conditions, d, j, 0, ready, 0)
+        survives = state != 0
+        if state == 2 and refine:
+            survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, j, 0,
+                                                               interval_setup, interval_ready, p0, q0, r0, s0,
+                                                               p1, q1, r1, s1)
+            interval_evaluations += 1
         if not survives:
             return np.inf, evaluations, interval_evaluations
     return start, evaluations, interval_evaluations
@@ -886,12 +969,13 @@ def _quick_free(kind, v0, v1, i0, i1, i2, i3, d):
 
 
 @_inline
-def _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, until, mode):
+def _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, masks, until, mode):
     """One query on mesh row i (4 vertex indices): (toi or inf, filter and interval evaluations).
 
     ``mode`` 0: the filter-driven search, or the interval search alone where the filter's
     range condition fails (coordinate differences beyond 2**101, or not finite); 1: the
-    filter alone (doubtful intervals kept; for tests); 2: the interval search alone.
+    filter alone (doubtful intervals kept; for tests); 2: the interval search alone; 3: mode 0
+    without skipping dead tests (same answers; for tests and benchmarks).
     """
     i0 = pairs[i, 0]
     i1 = pairs[i, 1]
@@ -906,7 +990,8 @@ def _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, until, 
     else:
         usable = _f_setup_edge_edge(a, s, err, p0, q0, r0, s0, p1, q1, r1, s1)
     if usable and mode != 2:
-        return _f_search(a, s, err, coef, kind, d, until, mode == 0, p0, q0, r0, s0, p1, q1, r1, s1)
+        return _f_search(a, s, err, coef, masks, kind, d, until, mode != 1, mode != 3, p0, q0, r0, s0, p1, q1, r1,
+                         s1)
     if kind == 0:
         _setup_vertex_face(coef, p0, q0, r0, s0, p1, q1, r1, s1)
     else:
@@ -931,9 +1016,10 @@ def _pairs_range(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, sta
     a = np.empty((_SLOTS, 4))
     s = np.empty((_SLOTS, 4))
     err = np.empty(_SLOTS)
+    masks = np.empty(MAX_DEPTH + 2, dtype=np.int64)
     for i in range(start, stop):
         toi[i], evaluations[i, 0], evaluations[i, 1] = _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, a,
-                                                              s, err, np.inf, mode)
+                                                              s, err, masks, np.inf, mode)
 
 
 @_jit_signature(_PAIRS_SIGNATURE)
@@ -952,12 +1038,13 @@ def _pairs_parallel(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, 
 
 
 @_inline
-def _earliest_segment(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest, segment, coef, a, s, err):
+def _earliest_segment(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest, segment, coef, a, s, err,
+                      masks):
     best = np.inf
     for i in range(starts[segment], starts[segment + 1]):
         if best <= 0.0:
             break
-        toi, _, _ = _query(kinds[i], vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, best, 0)
+        toi, _, _ = _query(kinds[i], vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, masks, best, 0)
         best = min(best, toi)
     earliest[segment] = best
 
@@ -975,7 +1062,9 @@ def _earliest_parallel(vertices_t0, vertices_t1, pairs, kinds, starts, d, earlie
         a = np.empty((_SLOTS, 4))
         s = np.empty((_SLOTS, 4))
         err = np.empty(_SLOTS)
-        _earliest_segment(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest, segment, coef, a, s, err)
+        masks = np.empty(MAX_DEPTH + 2, dtype=np.int64)
+        _earliest_segment(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest, segment, coef, a, s, err,
+                          masks)
 
 
 @_jit_signature(_EARLIEST_SIGNATURE)
@@ -985,11 +1074,13 @@ def _earliest_serial(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest
     a = np.empty((_SLOTS, 4))
     s = np.empty((_SLOTS, 4))
     err = np.empty(_SLOTS)
+    masks = np.empty(MAX_DEPTH + 2, dtype=np.int64)
     for segment in range(starts.shape[0] - 1):
-        _earliest_segment(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest, segment, coef, a, s, err)
+        _earliest_segment(vertices_t0, vertices_t1, pairs, kinds, starts, d, earliest, segment, coef, a, s, err,
+                          masks)
 
 
-MODES = {"filter": 0, "filter only": 1, "interval only": 2}
+MODES = {"filter": 0, "filter only": 1, "interval only": 2, "filter, all tests": 3}
 
 
 def _run_pairs(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, mode=0):
@@ -1043,11 +1134,12 @@ def query_points(kind: str, points: np.ndarray, min_distance: float = 0.0,
     points : (8, N, 3) float64
         The 8 arguments of :func:`vertex_face_ccd` or :func:`edge_edge_ccd`, stacked.
     min_distance : float
-    method : {"filter", "filter only", "interval only"}
+    method : {"filter", "filter only", "interval only", "filter, all tests"}
         ``"filter"`` (the narrow phase); ``"filter only"`` keeps the intervals the filter
         cannot decide instead of asking the interval tests (conservative, for tests);
         ``"interval only"`` is the interval search without the filter (the slower method
-        the filter refines; for tests and benchmarks).
+        the filter refines; for tests and benchmarks); ``"filter, all tests"`` is ``"filter"``
+        evaluating every test on every interval, dead ones included (same answers, slower).
 
     Returns
     -------
