@@ -144,9 +144,9 @@ def test_sweep_without_groups_equals_grid_on_organs_as_one_mesh():
 
 @pytest.mark.parametrize("same_set", [True, False])
 def test_parallel_hash_grid_equals_brute_force(monkeypatch, same_set):
-    # the parallel grid pass (large visiting sets) on small sets: chunks, full blocks redone
-    # serially (dense boxes overflow the first guess), same pairs as brute force, and the same
-    # order as a second pass
+    # the parallel grid pass (large visiting sets) on small sets: chunks, full blocks continued
+    # in further rounds (dense boxes overflow the first guess), same pairs as brute force, and
+    # the same order as a second pass
     import spica.ccd.broad_phase as broad_phase
 
     monkeypatch.setattr(broad_phase, "PARALLEL_GRID_MIN", 0)

@@ -12,20 +12,28 @@ Both return exactly the brute-force set of overlapping pairs after the same filt
   close but separate this never touches the (many) overlapping pairs inside one organ.
 - :class:`HashGrid`: the time-stamped voxel grid of the paper, described below.
 
-Hash grid: boxes of one set are inserted into every grid cell they overlap; boxes of the other set
-then visit their cells and test the boxes found there. The grid is a hash table
-(Teschner, Heidelberger, Mueller, Pomeranets, Gross, "Optimized spatial hashing for
-collision detection of deformable objects", VMV 2003): cell (i, j, k) goes to bucket
-``(73856093 i xor 19349663 j xor 83492791 k) mod T``. Each bucket carries the stamp of the
-pass that last wrote it; a pass starts by taking a new stamp, so buckets left from earlier
-passes count as empty and are reset when first written. No clearing pass is needed and the
-table is reused between calls (keep the :class:`HashGrid` alive).
+Hash grid: every box of both sets is inserted into every grid cell it overlaps (one *item* per
+box and cell); boxes that share a cell are then tested against each other, cell by cell. The
+grid is a hash table (Teschner, Heidelberger, Mueller, Pomeranets, Gross, "Optimized spatial
+hashing for collision detection of deformable objects", VMV 2003): cell (i, j, k), packed into
+one integer key, goes to a bucket by multiplicative (Fibonacci) hashing into a power-of-two
+table. Items are counting-sorted by bucket, so a bucket's items lie side by side. Each bucket
+carries the stamp of the pass that last wrote it; a pass starts by taking a new stamp, so
+buckets left from earlier passes count as empty and are reset when first written. No clearing
+pass is needed and the table is reused between calls (keep the :class:`HashGrid` alive).
 
 Exactness: a pair is reported once, in the cell holding the lower corner of the two boxes'
-intersection; items remember their cell, so hash collisions never duplicate or lose a
-pair. Cell indices ``floor((x - origin) / cell)`` are monotone in x, so every overlapping
-pair shares that reference cell and the output equals the brute-force set of overlapping
-pairs (after the vertex and group filters).
+intersection. Cell indices ``floor((x - origin) / cell)`` are monotone in x, so along each
+axis that cell's index is ``max(i0_a, i0_b)`` of the boxes' lowest cells: it is the cell where,
+along every axis, one of the two boxes starts. Each item carries three flags (is its cell its
+box's lowest along x, y, z) and a pair is reported where the two items' flags together cover
+all three axes, and their keys are equal (two cells can share a bucket). Every overlapping pair
+shares that cell, so the output equals the brute-force set of overlapping pairs (after the
+vertex and group filters), each pair once.
+
+Large sets are paired in 32 fixed chunks of the used buckets in parallel; a chunk whose block
+of rows fills up continues where it stopped in a further round. The output order (chunk by
+chunk) does not depend on the number of threads.
 """
 
 from __future__ import annotations
@@ -43,16 +51,22 @@ def _cell(x, origin, inverse):
     return np.int64(np.floor((x - origin) * inverse))
 
 
-@numba.njit
-def _bucket(i, j, k, size):
-    h = (i * np.int64(73856093)) ^ (j * np.int64(19349663)) ^ (k * np.int64(83492791))
-    h = h % size
-    if h < 0:
-        h += size
-    return h
+#: cell indices are packed 21 bits an axis into one key (the cell size floor keeps them below 2**21)
+_AXIS_BITS = 21
+_FIBONACCI = np.uint64(11400714819323198485)  # 2**64 / golden ratio: multiplicative hashing
 
 
-@numba.njit
+@numba.njit(inline="always")
+def _key(i, j, k):
+    return (i << (2 * _AXIS_BITS)) | (j << _AXIS_BITS) | k
+
+
+@numba.njit(inline="always")
+def _bucket(key, shift):
+    return np.int64((np.uint64(key) * _FIBONACCI) >> np.uint64(shift))
+
+
+@numba.njit(inline="always")  # no call (nor reference counting of its arrays) per pair
 def _filtered(a, b, elements_a, elements_b, group_a, group_b, group_parent):
     """True when the pair is skipped: a shared vertex, or the same or attached groups."""
     for p in range(elements_a.shape[1]):
@@ -68,167 +82,165 @@ def _filtered(a, b, elements_a, elements_b, group_a, group_b, group_parent):
 
 
 @_jit
-def _count_items(lower, upper, origin, inverse):
+def _cell_ranges(lower, upper, origin, inverse):
+    """Grid cells (i0, j0, k0, i1, j1, k1) covered by each box, inclusive; and their total count."""
+    cells = np.empty((lower.shape[0], 6), dtype=np.int64)
     total = 0
     for a in range(lower.shape[0]):
-        cells = 1
-        for j in range(3):
-            cells *= _cell(upper[a, j], origin[j], inverse) - _cell(lower[a, j], origin[j], inverse) + 1
-        total += cells
-    return total
-
-
-@numba.njit
-def _cell_range(lower, upper, index, origin, inverse):
-    """Grid cells (i0, j0, k0, i1, j1, k1) covered by box ``index``, inclusive."""
-    return (_cell(lower[index, 0], origin[0], inverse), _cell(lower[index, 1], origin[1], inverse),
-            _cell(lower[index, 2], origin[2], inverse), _cell(upper[index, 0], origin[0], inverse),
-            _cell(upper[index, 1], origin[1], inverse), _cell(upper[index, 2], origin[2], inverse))
-
-
-@numba.njit
-def _insert(a, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, item_next, item_element, item_cell):
-    size = stamps.shape[0]
-    i0, j0, k0, i1, j1, k1 = _cell_range(lower_a, upper_a, a, origin, inverse)
-    for i in range(i0, i1 + 1):
-        for j in range(j0, j1 + 1):
-            for k in range(k0, k1 + 1):
-                h = _bucket(i, j, k, size)
-                if stamps[h] != stamp:  # stale bucket from an earlier pass: reuse it
-                    stamps[h] = stamp
-                    heads[h] = -1
-                item_next[item] = heads[h]
-                item_element[item] = a
-                item_cell[item, 0] = i
-                item_cell[item, 1] = j
-                item_cell[item, 2] = k
-                heads[h] = item
-                item += 1
-    return item
-
-
-@numba.njit
-def _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b, group_parent,
-           origin, inverse, stamps, heads, stamp, item_next, item_element, item_cell, pairs, count, limit):
-    """Append the pairs (a, b) with a < limit whose boxes overlap (reported in one cell)."""
-    size = stamps.shape[0]
-    i0, j0, k0, i1, j1, k1 = _cell_range(lower_b, upper_b, b, origin, inverse)
-    for i in range(i0, i1 + 1):
-        for j in range(j0, j1 + 1):
-            for k in range(k0, k1 + 1):
-                h = _bucket(i, j, k, size)
-                if stamps[h] != stamp:
-                    continue
-                it = heads[h]
-                while it >= 0:
-                    a = item_element[it]
-                    if a < limit and item_cell[it, 0] == i and item_cell[it, 1] == j and item_cell[it, 2] == k:
-                        overlap = True
-                        for d in range(3):
-                            if lower_a[a, d] > upper_b[b, d] or lower_b[b, d] > upper_a[a, d]:
-                                overlap = False
-                                break
-                        # report once: in the cell of the intersection's lower corner
-                        if (overlap
-                                and _cell(max(lower_a[a, 0], lower_b[b, 0]), origin[0], inverse) == i
-                                and _cell(max(lower_a[a, 1], lower_b[b, 1]), origin[1], inverse) == j
-                                and _cell(max(lower_a[a, 2], lower_b[b, 2]), origin[2], inverse) == k
-                                and not _filtered(a, b, elements_a, elements_b, group_a, group_b, group_parent)):
-                            if count == pairs.shape[0]:
-                                grown = np.empty((2 * pairs.shape[0], 2), dtype=np.int64)
-                                grown[:count] = pairs[:count]
-                                pairs = grown
-                            pairs[count, 0] = a
-                            pairs[count, 1] = b
-                            count += 1
-                    it = item_next[it]
-    return pairs, count
+        n = 1
+        for d in range(3):
+            lo = _cell(lower[a, d], origin[d], inverse)
+            hi = _cell(upper[a, d], origin[d], inverse)
+            cells[a, d] = lo
+            cells[a, 3 + d] = hi
+            n *= hi - lo + 1
+        total += n
+    return cells, total
 
 
 @_jit
-def _grid_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
-                same_set, group_parent, origin, inverse, stamps, heads, stamp, n_items):
-    item_next = np.empty(n_items, dtype=np.int64)
-    item_element = np.empty(n_items, dtype=np.int64)
-    item_cell = np.empty((n_items, 3), dtype=np.int64)
-    pairs = np.empty((1024, 2), dtype=np.int64)
-    count = 0
+def _build(cells_a, cells_b, n_items, shift, stamps, counts, starts, stamp):
+    """Items (one per box and covered cell; the boxes of a, then those of b) sorted by bucket.
+
+    Returns the items' cell keys, owners (a box of a as its index, a box of b as ``-1 - index``)
+    and corner flags (bit d set when the item's cell is its box's lowest along axis d), the used
+    buckets in order of first use and the largest bucket's size. ``stamps[h] == stamp`` marks a
+    bucket used in this pass, with items ``starts[h] : starts[h] + counts[h]``; buckets of earlier
+    passes count as empty, so the table needs no clearing. Within a bucket items keep their
+    order: a's before b's.
+    """
+    keys = np.empty(n_items, dtype=np.int64)
+    buckets = np.empty(n_items, dtype=np.int64)
+    owners = np.empty(n_items, dtype=np.int64)
+    flags = np.empty(n_items, dtype=np.int8)
+    used = np.empty(n_items, dtype=np.int64)
+    n_used = 0
     item = 0
-    if same_set:
-        # one sweep: each element meets the earlier ones already in the grid, then joins it
-        for b in range(lower_b.shape[0]):
-            pairs, count = _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
-                                  group_parent, origin, inverse, stamps, heads, stamp, item_next, item_element,
-                                  item_cell, pairs, count, lower_a.shape[0])
-            item = _insert(b, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, item_next,
-                           item_element, item_cell)
-    else:
-        for a in range(lower_a.shape[0]):
-            item = _insert(a, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, item_next,
-                           item_element, item_cell)
-        for b in range(lower_b.shape[0]):
-            pairs, count = _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
-                                  group_parent, origin, inverse, stamps, heads, stamp, item_next, item_element,
-                                  item_cell, pairs, count, lower_a.shape[0])
-    return pairs[:count].copy()
+    for which in range(2):
+        cells = cells_a if which == 0 else cells_b
+        for e in range(cells.shape[0]):
+            owner = e if which == 0 else -1 - e
+            for i in range(cells[e, 0], cells[e, 3] + 1):
+                for j in range(cells[e, 1], cells[e, 4] + 1):
+                    for k in range(cells[e, 2], cells[e, 5] + 1):
+                        key = _key(i, j, k)
+                        h = _bucket(key, shift)
+                        if stamps[h] != stamp:
+                            stamps[h] = stamp
+                            counts[h] = 0
+                            used[n_used] = h
+                            n_used += 1
+                        counts[h] += 1
+                        keys[item] = key
+                        buckets[item] = h
+                        owners[item] = owner
+                        flags[item] = ((1 if i == cells[e, 0] else 0) | (2 if j == cells[e, 1] else 0)
+                                       | (4 if k == cells[e, 2] else 0))
+                        item += 1
+    running = 0
+    largest = 0
+    for u in range(n_used):
+        h = used[u]
+        starts[h] = running
+        running += counts[h]
+        largest = max(largest, counts[h])
+    item_key = np.empty(n_items, dtype=np.int64)
+    item_owner = np.empty(n_items, dtype=np.int64)
+    item_flag = np.empty(n_items, dtype=np.int8)
+    for it in range(n_items):
+        h = buckets[it]
+        at = starts[h]
+        starts[h] = at + 1
+        item_key[at] = keys[it]
+        item_owner[at] = owners[it]
+        item_flag[at] = flags[it]
+    for u in range(n_used):
+        h = used[u]
+        starts[h] -= counts[h]
+    return item_key, item_owner, item_flag, used[:n_used].copy(), largest
+
+
+@numba.njit
+def _bucket_pairs(first, last, used, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
+                  group_parent, same_set, counts, starts, item_key, item_owner, item_flag, largest, out, count):
+    """Pairs (a, b) of the used buckets ``used[first:last]`` into ``out`` from row ``count``.
+
+    Returns (count, u): u < last when ``out`` filled up before bucket ``used[u]`` (none of its
+    pairs are in ``out``). Two boxes meet in every cell of their intersection; the pair is
+    reported only in the cell of the intersection's lower corner. Along each axis that cell's
+    index is ``max(i0_a, i0_b)`` (cell indices are monotone in the coordinate), so it is the
+    cell where, along every axis, one of the two boxes starts: the ORed corner flags of the two
+    items have all three bits.
+    """
+    capacity = out.shape[0]
+    lo = np.empty((largest, 3))
+    hi = np.empty((largest, 3))
+    for u in range(first, last):
+        start_count = count
+        h = used[u]
+        begin = starts[h]
+        n = counts[h]
+        n_a = 0
+        for x in range(n):  # the boxes of the bucket's items (a's come first), in one sequence
+            owner = item_owner[begin + x]
+            if owner >= 0:
+                n_a += 1
+                for d in range(3):
+                    lo[x, d] = lower_a[owner, d]
+                    hi[x, d] = upper_a[owner, d]
+            else:
+                for d in range(3):
+                    lo[x, d] = lower_b[-1 - owner, d]
+                    hi[x, d] = upper_b[-1 - owner, d]
+        for x in range(n_a):
+            key = item_key[begin + x]
+            need = 7 ^ item_flag[begin + x]
+            a = item_owner[begin + x]
+            lo0, lo1, lo2 = lo[x, 0], lo[x, 1], lo[x, 2]
+            hi0, hi1, hi2 = hi[x, 0], hi[x, 1], hi[x, 2]
+            for y in range(x + 1 if same_set else n_a, n):
+                if (item_flag[begin + y] & need) != need or item_key[begin + y] != key:
+                    continue
+                if (lo0 > hi[y, 0] or lo1 > hi[y, 1] or lo2 > hi[y, 2]
+                        or lo[y, 0] > hi0 or lo[y, 1] > hi1 or lo[y, 2] > hi2):
+                    continue
+                if same_set:
+                    b = item_owner[begin + y]
+                    first_one, second_one = min(a, b), max(a, b)
+                else:
+                    first_one, second_one = a, -1 - item_owner[begin + y]
+                if _filtered(first_one, second_one, elements_a, elements_b, group_a, group_b, group_parent):
+                    continue
+                if count == capacity:
+                    return start_count, u
+                out[count, 0] = first_one
+                out[count, 1] = second_one
+                count += 1
+    return count, last
+
+
+@numba.njit(cache=True, nogil=True)
+def _pairs_serial(first, last, used, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
+                  group_parent, same_set, counts, starts, item_key, item_owner, item_flag, largest, out, count):
+    return _bucket_pairs(first, last, used, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b,
+                         group_b, group_parent, same_set, counts, starts, item_key, item_owner, item_flag, largest,
+                         out, count)
+
+
+@numba.njit(cache=True, nogil=True, parallel=True)
+def _pairs_chunks(firsts, lasts, used, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
+                  group_parent, same_set, counts, starts, item_key, item_owner, item_flag, largest, blocks, filled,
+                  resume):
+    """:func:`_bucket_pairs` on chunks of the used buckets in parallel, chunk c into ``blocks[c]``."""
+    for c in numba.prange(firsts.shape[0]):
+        filled[c], resume[c] = _bucket_pairs(firsts[c], lasts[c], used, lower_a, upper_a, elements_a, group_a,
+                                             lower_b, upper_b, elements_b, group_b, group_parent, same_set, counts,
+                                             starts, item_key, item_owner, item_flag, largest, blocks[c], 0)
 
 
 #: visiting sets from this size are split into _CHUNKS parts visited in parallel
 PARALLEL_GRID_MIN = 8192
 _CHUNKS = 32  # fixed, so the output order does not depend on the number of threads
-
-
-@numba.njit(cache=True, nogil=True, parallel=True)
-def _grid_pairs_parallel(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
-                         same_set, group_parent, origin, inverse, stamps, heads, stamp, n_items, capacity):
-    """:func:`_grid_pairs` with every element inserted first, then the visiting set in chunks in
-    parallel (a chunk's pairs in its own block of ``capacity`` rows; a full block is redone
-    serially). Pairs come out chunk by chunk: the same order for any number of threads."""
-    item_next = np.empty(n_items, dtype=np.int64)
-    item_element = np.empty(n_items, dtype=np.int64)
-    item_cell = np.empty((n_items, 3), dtype=np.int64)
-    item = 0
-    for a in range(lower_a.shape[0]):
-        item = _insert(a, lower_a, upper_a, origin, inverse, stamps, heads, stamp, item, item_next,
-                       item_element, item_cell)
-    nb = lower_b.shape[0]
-    size = (nb + _CHUNKS - 1) // _CHUNKS
-    blocks = np.empty((_CHUNKS, capacity, 2), dtype=np.int64)
-    counts = np.zeros(_CHUNKS, dtype=np.int64)
-    for chunk in numba.prange(_CHUNKS):
-        block = blocks[chunk]
-        count = 0
-        for b in range(chunk * size, min(nb, (chunk + 1) * size)):
-            limit = b if same_set else lower_a.shape[0]
-            block, count = _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
-                                  group_parent, origin, inverse, stamps, heads, stamp, item_next, item_element,
-                                  item_cell, block, count, limit)
-            if block.shape[0] > capacity:  # grew beyond its block: redone below
-                count = -1
-                break
-        counts[chunk] = count
-    pieces = []
-    for chunk in range(_CHUNKS):
-        if counts[chunk] >= 0:
-            pieces.append(blocks[chunk, :counts[chunk]].copy())
-        else:
-            pairs = np.empty((capacity, 2), dtype=np.int64)
-            count = 0
-            for b in range(chunk * size, min(nb, (chunk + 1) * size)):
-                limit = b if same_set else lower_a.shape[0]
-                pairs, count = _visit(b, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b,
-                                      group_b, group_parent, origin, inverse, stamps, heads, stamp, item_next,
-                                      item_element, item_cell, pairs, count, limit)
-            pieces.append(pairs[:count].copy())
-    total = 0
-    for piece in pieces:
-        total += piece.shape[0]
-    out = np.empty((total, 2), dtype=np.int64)
-    start = 0
-    for piece in pieces:
-        out[start:start + piece.shape[0]] = piece
-        start += piece.shape[0]
-    return out
 
 
 @_jit
@@ -263,13 +275,6 @@ def element_boxes(vertices_t0, vertices_t1, elements, enlarge, margin):
     return lower, upper
 
 
-def _next_prime(n: int) -> int:
-    n = max(int(n), 11) | 1
-    while any(n % p == 0 for p in range(3, int(n**0.5) + 1, 2)):
-        n += 2
-    return n
-
-
 class HashGrid:
     """Spatial hash of boxes with time-stamped buckets, reused across passes.
 
@@ -279,9 +284,10 @@ class HashGrid:
 
     def __init__(self) -> None:
         self._stamps = np.zeros(0, dtype=np.int64)
-        self._heads = np.zeros(0, dtype=np.int64)
+        self._counts = np.zeros(0, dtype=np.int64)
+        self._starts = np.zeros(0, dtype=np.int64)
         self._stamp = 0
-        self._last_pairs = 0
+        self._last_pairs = {}
         self.passes = 0
         self.reallocations = 0
 
@@ -313,7 +319,7 @@ class HashGrid:
         Returns
         -------
         (P, 2) int64
-            Indices into set a and set b, in no particular order.
+            Indices into set a and set b, ordered by b (the same order for any number of threads).
         """
         same_set = lower_b is None
         if same_set:
@@ -327,29 +333,78 @@ class HashGrid:
         if cell_size is None:
             cell_size = float(np.mean(np.max(upper_b - lower_b, axis=1)))
         extent = float(np.max(np.maximum(upper_a.max(axis=0), upper_b.max(axis=0)) - origin))
-        # a floor keeps the cell count per box bounded for degenerate (flat, static) input
+        # a floor keeps the cell count per box bounded for degenerate (flat, static) input, and
+        # every cell index below 2**21 (they are packed into one key)
         cell_size = max(cell_size, extent * 1e-6, np.finfo(float).tiny)
         inverse = 1.0 / cell_size
-        n_items = int(_count_items(lower_a, upper_a, origin, inverse))
-        wanted = 2 * n_items
-        if self.table_size < wanted:
-            size = _next_prime(wanted)
-            self._stamps = np.zeros(size, dtype=np.int64)
-            self._heads = np.full(size, -1, dtype=np.int64)
+        cells_a, n_items = _cell_ranges(lower_a, upper_a, origin, inverse)
+        if same_set:
+            cells_b = np.zeros((0, 6), dtype=np.int64)
+        else:
+            cells_b, n_items_b = _cell_ranges(lower_b, upper_b, origin, inverse)
+            n_items += n_items_b
+        bits = max(4, int(2 * n_items).bit_length())
+        if self.table_size < 1 << bits:
+            self._stamps = np.zeros(1 << bits, dtype=np.int64)
+            self._counts = np.zeros(1 << bits, dtype=np.int64)
+            self._starts = np.zeros(1 << bits, dtype=np.int64)
             self.reallocations += 1
+        shift = 64 - (self.table_size.bit_length() - 1)
         self._stamp += 1
         self.passes += 1
-        if len(lower_b) >= PARALLEL_GRID_MIN and numba.get_num_threads() > 1:
-            # room for twice the pairs per chunk of the previous parallel pass (or 8 a box)
-            capacity = max(64, 2 * self._last_pairs // _CHUNKS, 8 * len(lower_b) // _CHUNKS)
-            pairs = _grid_pairs_parallel(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b,
-                                         group_b, same_set, group_parent, origin, inverse, self._stamps,
-                                         self._heads, self._stamp, n_items, capacity)
-            self._last_pairs = len(pairs)
-            return pairs
-        return _grid_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
-                           same_set, group_parent, origin, inverse, self._stamps, self._heads,
-                           self._stamp, n_items)
+        item_key, item_owner, item_flag, used, largest = _build(cells_a, cells_b, n_items, shift, self._stamps,
+                                                                self._counts, self._starts, self._stamp)
+        arguments = (used, lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
+                     group_parent, same_set, self._counts, self._starts, item_key, item_owner, item_flag, largest)
+        # room for what the last pass of the same sizes found (the most in one chunk), or 4 a box
+        signature = (len(lower_a), len(lower_b), same_set)
+        parallel = len(lower_b) >= PARALLEL_GRID_MIN and numba.get_num_threads() > 1
+        expected = self._last_pairs.get((signature, parallel), 4 * len(lower_b) // (_CHUNKS if parallel else 1))
+        capacity = max(64, expected + expected // 4 + 64)
+        if parallel:
+            pairs, most = _pairs_in_chunks(arguments, len(used), capacity)
+        else:
+            out = np.empty((capacity, 2), dtype=np.int64)
+            count, first = 0, 0
+            while True:
+                count, first = _pairs_serial(first, len(used), *arguments, out, count)
+                if first == len(used):
+                    break
+                grown = np.empty((2 * len(out), 2), dtype=np.int64)
+                grown[:count] = out[:count]
+                out = grown
+            pairs, most = out[:count].copy(), count
+        self._last_pairs[(signature, parallel)] = most
+        return pairs
+
+
+def _pairs_in_chunks(arguments, n_used, capacity):
+    """The pairs of _CHUNKS fixed chunks of the used buckets, in parallel, each into a block of
+    ``capacity`` rows; a chunk whose block fills up continues in a further round with blocks
+    twice as large. Returns the pairs in chunk order and the most pairs of one chunk."""
+    size = (n_used + _CHUNKS - 1) // _CHUNKS
+    firsts = np.minimum(np.arange(_CHUNKS, dtype=np.int64) * size, n_used)
+    lasts = np.minimum(firsts + size, n_used)
+    pieces = [[] for _ in range(_CHUNKS)]
+    totals = np.zeros(_CHUNKS, dtype=np.int64)
+    active = np.arange(_CHUNKS)
+    while len(active):
+        blocks = np.empty((len(active), capacity, 2), dtype=np.int64)
+        filled = np.empty(len(active), dtype=np.int64)
+        resume = np.empty(len(active), dtype=np.int64)
+        previous = numba.set_parallel_chunksize(1)  # chunks handed out one at a time: a busy core slows
+        try:                                         # only the chunks it takes
+            _pairs_chunks(firsts[active], lasts[active], *arguments, blocks, filled, resume)
+        finally:
+            numba.set_parallel_chunksize(previous)
+        for row, chunk in enumerate(active):
+            pieces[chunk].append(blocks[row, :filled[row]])
+        totals[active] += filled
+        firsts[active] = resume
+        active = active[resume < lasts[active]]
+        capacity *= 2
+    pairs = np.concatenate([piece for chunk in pieces for piece in chunk]).astype(np.int64, copy=False)
+    return pairs, int(totals.max())
 
 
 @numba.njit
