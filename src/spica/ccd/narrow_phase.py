@@ -106,7 +106,8 @@ Taylor range, hence the exact polynomial: the interval is free. A test that fail
 by at least E (``lo + E <= threshold``) cannot be passed by the exact Taylor bounds, nor by
 the interval enclosure, which contains them. Anything else is *doubtful*; an interval that
 survives with a doubtful test is decided by the interval tests (coefficients built on
-first need). With a thickness d > 0 the slack d |v| is bounded above and below in the same
+first need), on its doubtful tests only: the others cannot reject in interval arithmetic
+either, so the decision is that of all interval tests. With a thickness d > 0 the slack d |v| is bounded above and below in the same
 way (its own errors, then a relative margin 2**-48 for the last roundings).
 
 *Consequences.* (1) Every interval dropped is provably free: the filter-driven search is
@@ -697,23 +698,25 @@ def _f_slack(a, err, first, degree, d, c, h, h2, h3):
     return d * upper * _SLACK_UP, d * lower * _SLACK_DOWN
 
 
-#: bit of each test in a dead-test mask: box axis j is bit j, sign condition i, component j
-#: bit 3 + 3 i + j (Provot's cubic has none: it is never skipped)
+#: bit of each test in a dead-test or doubtful-test mask: box axis j is bit j, sign condition
+#: i, component j bit 3 + 3 i + j, Provot's cubic bit 12 (never dead: it is never skipped)
 _DEAD_CONDITION = 3
+_CUBIC_BIT = 1 << 12
 #: 2**-(level + 1), the half-width of an interval at each level (dyadic, exact)
 _HALF_WIDTH = np.array([2.0 ** (-level - 1) for level in range(MAX_DEPTH + 2)])
 
 
 @_hot
 def _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3, dead):
-    """One interval: returns (state, ready, dead); state 0 = proved free, 1 = survives, 2 = survives
-    but some test came within its error bound of rejecting (the interval search might reject).
+    """One interval: returns (state, ready, dead, doubtful); state 0 = proved free, 1 = survives,
+    2 = survives but some test came within its error bound of rejecting (the interval search
+    might reject): ``doubtful`` marks those tests (bits as for ``dead``).
 
     ``dead`` (in) marks the tests that cannot reject anywhere in an enclosing interval: they are
     skipped. ``dead`` (out) adds those that cannot reject anywhere in this one (see "Dead tests"
     in the module docstring), for the intervals inside it.
     """
-    doubtful = False
+    doubtful = 0
     for j in range(3):
         if dead & (1 << j):
             continue
@@ -740,16 +743,18 @@ def _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3, de
             if lo - e >= -d:
                 below_never = True
         if above or below:
-            return 0, ready, dead
-        doubtful = doubtful or above_maybe or below_maybe
+            return 0, ready, dead, 0
+        if above_maybe or below_maybe:
+            doubtful |= 1 << j
         if above_never and below_never:
             dead |= 1 << j
     upper, lower = _f_slack(a, err, _NORMAL, 2, d, c, h, h2, h3)
     lo, hi = _f_range(a, _CUBIC, 3, c, h, h2, h3)
     e = err[_CUBIC]
     if lo - e > upper or hi + e < -upper:
-        return 0, ready, dead
-    doubtful = doubtful or lo + e > lower or hi - e < -lower
+        return 0, ready, dead, 0
+    if lo + e > lower or hi - e < -lower:
+        doubtful |= _CUBIC_BIT
     if not ready:
         _f_conditions(a, s, err, kind)
         ready = True
@@ -773,18 +778,62 @@ def _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h3, de
                 lo_q, hi_q = _f_range(a, base + 3 + j, 2, c, h, h2, h3)
                 e_q = err[base + 3 + j]
                 if (lo - e > upper and lo_q - e_q > upper) or (hi + e < -upper and hi_q + e_q < -upper):
-                    return 0, ready, dead
+                    return 0, ready, dead, 0
                 if (lo + e > lower and lo_q + e_q > lower) or (hi - e < -lower and hi_q - e_q < -lower):
-                    doubtful = True
+                    doubtful |= bit
                 # the pair cannot be > slack together (one is <= 0 throughout), nor < -slack together
                 if (p_never_above or hi_q + e_q <= 0.0) and (p_never_below or lo_q - e_q >= 0.0):
                     dead |= bit
-    return (2 if doubtful else 1), ready, dead
+    return (2 if doubtful else 1), ready, dead, doubtful
 
 
 @_inline
-def _refine(coef, kind, n_box, n_conditions, d, level, index, interval_setup, interval_ready, p0, q0, r0, s0, p1,
-            q1, r1, s1):
+def _interval_doubtful(coef, kind, n_box, n_conditions, ready, d, c, h, h2, h3, doubtful):
+    """The interval tests of :func:`_interval_node`, on the tests marked ``doubtful`` only:
+    (False when the interval is proved free, ready). The same decision as all of them: a test
+    the filter keeps for sure (it fails to reject by at least its error bound) cannot reject
+    in interval arithmetic either, whose enclosure contains the exact Taylor range."""
+    for j in range(3):
+        if doubtful & (1 << j):
+            above = True
+            below = True
+            for q in range(n_box):
+                lo, hi = _range(coef, 3 * q + j, 1, c, h, h2, h3)
+                if not lo > d:
+                    above = False
+                if not hi < -d:
+                    below = False
+            if above or below:
+                return False, ready
+    if doubtful & _CUBIC_BIT:
+        slack = _norm_slack(coef, _NORMAL, 2, d, c, h, h2, h3)
+        lo, hi = _range(coef, _CUBIC, 3, c, h, h2, h3)
+        if lo > slack or hi < -slack:
+            return False, ready
+    if doubtful >> _DEAD_CONDITION & ((1 << (3 * n_conditions)) - 1):
+        if not ready:
+            if kind == 0:
+                _conditions_vertex_face(coef)
+            else:
+                _conditions_edge_edge(coef)
+            ready = True
+        for i in range(n_conditions):
+            if not doubtful >> (_DEAD_CONDITION + 3 * i) & 7:
+                continue
+            slack = _norm_slack(coef, 3 * n_box + 3 * i, 1, d, c, h, h2, h3)
+            base = _CONDITIONS + 6 * i
+            for j in range(3):
+                if doubtful & (1 << (_DEAD_CONDITION + 3 * i + j)):
+                    lo, hi = _range(coef, base + j, 2, c, h, h2, h3)
+                    lo_q, hi_q = _range(coef, base + 3 + j, 2, c, h, h2, h3)
+                    if (lo > slack and lo_q > slack) or (hi < -slack and hi_q < -slack):
+                        return False, ready
+    return True, ready
+
+
+@_inline
+def _refine(coef, kind, n_box, n_conditions, d, level, index, interval_setup, interval_ready, doubtful, p0, q0, r0,
+            s0, p1, q1, r1, s1):
     """Interval tests on a doubtful interval (a call of its own: rare, and kept out of the hot loop);
     their coefficients are set up on first need: (survives, interval_setup, interval_ready)."""
     h = _HALF_WIDTH[level]
@@ -795,14 +844,14 @@ def _refine(coef, kind, n_box, n_conditions, d, level, index, interval_setup, in
         else:
             _setup_edge_edge(coef, p0, q0, r0, s0, p1, q1, r1, s1)
         interval_setup = True
-    maybe, interval_ready = _interval_node(coef, kind, n_box, n_conditions, interval_ready, d, c, h, h * h,
-                                           h * h * h)
+    maybe, interval_ready = _interval_doubtful(coef, kind, n_box, n_conditions, interval_ready, d, c, h, h * h,
+                                               h * h * h, doubtful)
     return maybe, interval_setup, interval_ready
 
 
 @_hot
 def _f_node(a, s, err, kind, n_box, n_conditions, d, level, index, ready, dead):
-    """Interval ``[index, index + 1] * 2**-level`` through the filter: (state, ready, dead)."""
+    """Interval ``[index, index + 1] * 2**-level`` through the filter: (state, ready, dead, doubtful)."""
     h = _HALF_WIDTH[level]
     c = (2 * index + 1) * h
     h2 = h * h
@@ -847,12 +896,13 @@ def _f_search(a, s, err, coef, masks, kind, d, until, refine, skip_dead, p0, q0,
         if start >= until:
             return np.inf, evaluations, interval_evaluations
         evaluations += 1
-        state, ready, dead = _f_node(a, s, err, kind, n_box, n_conditions, d, level, index, ready, masks[level])
+        state, ready, dead, doubtful = _f_node(a, s, err, kind, n_box, n_conditions, d, level, index, ready,
+                                               masks[level])
         survives = state != 0
         if state == 2 and refine:
             survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, level, index,
-                                                               interval_setup, interval_ready, p0, q0, r0, s0,
-                                                               p1, q1, r1, s1)
+                                                               interval_setup, interval_ready, doubtful, p0, q0,
+                                                               r0, s0, p1, q1, r1, s1)
             interval_evaluations += 1
         if survives:
             if level >= MAX_DEPTH or evaluations >= MAX_EVALUATIONS:
@@ -868,12 +918,12 @@ def _f_search(a, s, err, coef, masks, kind, d, until, refine, skip_dead, p0, q0,
             return np.inf, evaluations, interval_evaluations
         index += 1
     for j in range(top):  # the enclosing intervals, skipped above
-        state, ready, dead = _f_node(a, s, err, kind, n_box, n_conditions, d, j, 0, ready, 0)
+        state, ready, dead, doubtful = _f_node(a, s, err, kind, n_box, n_conditions, d, j, 0, ready, 0)
         survives = state != 0
         if state == 2 and refine:
             survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, j, 0,
-                                                               interval_setup, interval_ready, p0, q0, r0, s0,
-                                                               p1, q1, r1, s1)
+                                                               interval_setup, interval_ready, doubtful, p0, q0,
+                                                               r0, s0, p1, q1, r1, s1)
             interval_evaluations += 1
         if not survives:
             return np.inf, evaluations, interval_evaluations
