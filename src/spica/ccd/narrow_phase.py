@@ -430,21 +430,27 @@ def _norm_slack(coef, first, degree, d, c, h, h2, h3):
 
 
 @_inline
+def _box_axis_free(coef, n_box, j, d, c, h, h2, h3):
+    """True when along axis j every (point - corner) difference is beyond d (or below -d)."""
+    above = True
+    below = True
+    for q in range(n_box):
+        lo, hi = _range(coef, 3 * q + j, 1, c, h, h2, h3)
+        if not lo > d:
+            above = False
+        if not hi < -d:
+            below = False
+        if not (above or below):
+            break
+    return above or below
+
+
+@_inline
 def _maybe_box_cubic(coef, n_box, d, c, h, h2, h3):
     """False when the boxes or the cubic prove there is no contact for t in [c - h, c + h]."""
     # boxes: some coordinate with every (point - corner) difference beyond +-d
     for j in range(3):
-        above = True
-        below = True
-        for q in range(n_box):
-            lo, hi = _range(coef, 3 * q + j, 1, c, h, h2, h3)
-            if not lo > d:
-                above = False
-            if not hi < -d:
-                below = False
-            if not (above or below):
-                break
-        if above or below:
+        if _box_axis_free(coef, n_box, j, d, c, h, h2, h3):
             return False
     # Provot's coplanarity cubic, enlarged by the thickness
     slack = _norm_slack(coef, _NORMAL, 2, d, c, h, h2, h3)
@@ -794,17 +800,8 @@ def _interval_doubtful(coef, kind, n_box, n_conditions, ready, d, c, h, h2, h3, 
     the filter keeps for sure (it fails to reject by at least its error bound) cannot reject
     in interval arithmetic either, whose enclosure contains the exact Taylor range."""
     for j in range(3):
-        if doubtful & (1 << j):
-            above = True
-            below = True
-            for q in range(n_box):
-                lo, hi = _range(coef, 3 * q + j, 1, c, h, h2, h3)
-                if not lo > d:
-                    above = False
-                if not hi < -d:
-                    below = False
-            if above or below:
-                return False, ready
+        if doubtful & (1 << j) and _box_axis_free(coef, n_box, j, d, c, h, h2, h3):
+            return False, ready
     if doubtful & _CUBIC_BIT:
         slack = _norm_slack(coef, _NORMAL, 2, d, c, h, h2, h3)
         lo, hi = _range(coef, _CUBIC, 3, c, h, h2, h3)
