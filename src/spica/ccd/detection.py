@@ -27,6 +27,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 
 from spica.ccd.broad_phase import HashGrid, element_boxes, sweep_pairs
@@ -145,6 +146,31 @@ def _element_groups(groups, elements):
         return np.full(len(elements), -1, dtype=np.int64)
     g = groups[elements]
     return np.where(np.all(g == g[:, :1], axis=1), g[:, 0], -1).astype(np.int64)
+
+
+@numba.njit(cache=True, nogil=True)
+def _candidate_rows(vf_pairs, faces, ee_pairs, edges):
+    """Narrow-phase rows of the candidates, vertex-face first: ``(vertex, a, b, c)`` and
+    ``(a0, a1, b0, b1)``; and their kinds (0 vf, 1 ee)."""
+    n_vf = vf_pairs.shape[0]
+    rows = np.empty((n_vf + ee_pairs.shape[0], 4), dtype=np.int64)
+    kinds = np.empty(rows.shape[0], dtype=np.int64)
+    for i in range(n_vf):
+        f = vf_pairs[i, 1]
+        rows[i, 0] = vf_pairs[i, 0]
+        rows[i, 1] = faces[f, 0]
+        rows[i, 2] = faces[f, 1]
+        rows[i, 3] = faces[f, 2]
+        kinds[i] = 0
+    for i in range(ee_pairs.shape[0]):
+        a = ee_pairs[i, 0]
+        b = ee_pairs[i, 1]
+        rows[n_vf + i, 0] = edges[a, 0]
+        rows[n_vf + i, 1] = edges[a, 1]
+        rows[n_vf + i, 2] = edges[b, 0]
+        rows[n_vf + i, 3] = edges[b, 1]
+        kinds[n_vf + i] = 1
+    return rows, kinds
 
 
 def _boxes(positions_t0, positions_t1, elements, enlarge):
@@ -271,8 +297,8 @@ class CollisionDetector:
         v0 = self._positions(vertices_t0, "vertices_t0")
         v1 = self._positions(vertices_t1, "vertices_t1")
         vf_pairs, ee_pairs = self._candidates(v0, v1)
-        vf_rows = np.concatenate([vf_pairs[:, :1], self.faces[vf_pairs[:, 1]]], axis=1)
-        ee_rows = np.concatenate([self.edges[ee_pairs[:, 0]], self.edges[ee_pairs[:, 1]]], axis=1)
+        rows, _ = self._rows(vf_pairs, ee_pairs)
+        vf_rows, ee_rows = rows[:len(vf_pairs)], rows[len(vf_pairs):]
         vf_toi = pairs_ccd("vf", v0, v1, vf_rows, self.min_distance)
         ee_toi = pairs_ccd("ee", v0, v1, ee_rows, self.min_distance)
         vf_hit = np.isfinite(vf_toi)
@@ -307,15 +333,8 @@ class CollisionDetector:
 
     def _rows(self, vf_pairs, ee_pairs):
         """Narrow-phase rows of the candidates (vf first) and their kinds (0 vf, 1 ee)."""
-        rows = np.empty((len(vf_pairs) + len(ee_pairs), 4), dtype=np.int64)
-        n_vf = len(vf_pairs)
-        rows[:n_vf, 0] = vf_pairs[:, 0]
-        rows[:n_vf, 1:] = self.faces[vf_pairs[:, 1]]
-        rows[n_vf:, :2] = self.edges[ee_pairs[:, 0]]
-        rows[n_vf:, 2:] = self.edges[ee_pairs[:, 1]]
-        kinds = np.zeros(len(rows), dtype=np.int64)
-        kinds[n_vf:] = 1
-        return rows, kinds
+        return _candidate_rows(np.ascontiguousarray(vf_pairs, dtype=np.int64), self.faces,
+                               np.ascontiguousarray(ee_pairs, dtype=np.int64), self.edges)
 
     def group_collisions(self, vertices_t0, vertices_t1) -> GroupCollisions:
         """Which groups collide with which over the step, with the earliest toi per pair.

@@ -935,12 +935,12 @@ _QUICK_K = 2.0**-44
 _QUICK_D = 1.0 + 2.0**-50
 
 
-@_inline
+@_hot
 def _det(x0, x1, x2, y0, y1, y2, z0, z1, z2):
     return x0 * (y1 * z2 - y2 * z1) + x1 * (y2 * z0 - y0 * z2) + x2 * (y0 * z1 - y1 * z0)
 
 
-@_inline
+@_hot
 def _separated(v0, v1, i, r, j, limit, above, below):
     """Update the all-above / all-below flags with component j of row i minus row r at both times."""
     x = v0[i, j] - v0[r, j]
@@ -948,7 +948,7 @@ def _separated(v0, v1, i, r, j, limit, above, below):
     return above and x > limit and y > limit, below and x < -limit and y < -limit
 
 
-@_inline
+@_hot
 def _bernstein_free(x, y, z):
     """True when det(x(t), y(t), z(t)) provably keeps one sign on [0, 1].
 
@@ -977,7 +977,7 @@ def _bernstein_free(x, y, z):
     return d000 < -e and b1 < -3.0 * e and b2 < -3.0 * e and d111 < -e
 
 
-@_inline
+@_hot
 def _quick_free(kind, v0, v1, i0, i1, i2, i3, d):
     """True when the whole step is provably contact free by the end-point box test or (d = 0)
     the Bernstein coefficients of the coplanarity cubic; False decides nothing."""
@@ -1015,9 +1015,18 @@ def _quick_free(kind, v0, v1, i0, i1, i2, i3, d):
     return _bernstein_free(x, y, z)
 
 
+@_hot
+def _quick(kind, vertices_t0, vertices_t1, pairs, i, d, mode):
+    """The quick rejection of mesh row i (not in mode 2); inlined into the loops over rows,
+    which call :func:`_query` only for the rows it does not settle."""
+    return mode != 2 and _quick_free(kind, vertices_t0, vertices_t1, pairs[i, 0], pairs[i, 1], pairs[i, 2],
+                                     pairs[i, 3], d)
+
+
 @_inline
 def _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, masks, until, mode):
-    """One query on mesh row i (4 vertex indices): (toi or inf, filter and interval evaluations).
+    """One query on mesh row i (4 vertex indices) that :func:`_quick` did not settle: (toi or inf,
+    filter and interval evaluations).
 
     ``mode`` 0: the filter-driven search, or the interval search alone where the filter's
     range condition fails (coordinate differences beyond 2**101, or not finite); 1: the
@@ -1028,8 +1037,6 @@ def _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, masks, 
     i1 = pairs[i, 1]
     i2 = pairs[i, 2]
     i3 = pairs[i, 3]
-    if mode != 2 and _quick_free(kind, vertices_t0, vertices_t1, i0, i1, i2, i3, d):
-        return np.inf, 1, 0
     p0, q0, r0, s0 = vertices_t0[i0], vertices_t0[i1], vertices_t0[i2], vertices_t0[i3]
     p1, q1, r1, s1 = vertices_t1[i0], vertices_t1[i1], vertices_t1[i2], vertices_t1[i3]
     if kind == 0:
@@ -1064,7 +1071,19 @@ def _pairs_range(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, sta
     s = np.empty((_SLOTS, 4))
     err = np.empty(_SLOTS)
     masks = np.empty(MAX_DEPTH + 2, dtype=np.int64)
+    # first the quick rejection of every row in one tight loop, then the searches
+    rest = np.empty(stop - start, dtype=np.int64)
+    n_rest = 0
     for i in range(start, stop):
+        if _quick(kind, vertices_t0, vertices_t1, pairs, i, d, mode):
+            toi[i] = np.inf
+            evaluations[i, 0] = 1
+            evaluations[i, 1] = 0
+        else:
+            rest[n_rest] = i
+            n_rest += 1
+    for r in range(n_rest):
+        i = rest[r]
         toi[i], evaluations[i, 0], evaluations[i, 1] = _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, a,
                                                               s, err, masks, np.inf, mode)
 
@@ -1091,6 +1110,8 @@ def _earliest_segment(vertices_t0, vertices_t1, pairs, kinds, starts, d, earlies
     for i in range(starts[segment], starts[segment + 1]):
         if best <= 0.0:
             break
+        if _quick(kinds[i], vertices_t0, vertices_t1, pairs, i, d, 0):
+            continue
         toi, _, _ = _query(kinds[i], vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, masks, best, 0)
         best = min(best, toi)
     earliest[segment] = best
@@ -1131,8 +1152,15 @@ MODES = {"filter": 0, "filter only": 1, "interval only": 2, "filter, all tests":
 
 
 def _run_pairs(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, mode=0):
-    kernel = _pairs_parallel if len(pairs) >= PARALLEL_MIN and numba.get_num_threads() > 1 else _pairs_serial
-    kernel(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, mode)
+    if len(pairs) < PARALLEL_MIN or numba.get_num_threads() < 2:
+        _pairs_serial(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, mode)
+        return
+    # blocks handed out a few at a time: contacts cluster, and a core busy elsewhere takes fewer
+    previous = numba.set_parallel_chunksize(4)
+    try:
+        _pairs_parallel(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, mode)
+    finally:
+        numba.set_parallel_chunksize(previous)
 
 
 def _gather(arguments, names):
