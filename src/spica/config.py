@@ -28,7 +28,7 @@ from typing import Any, Mapping
 from spica.errors import InputError, did_you_mean
 from spica.phenology.parameters import DevelopmentParameters
 
-__all__ = ["Config", "Setting", "SETTINGS", "UserKeyPoses", "KEY_POSE_ORGANS", "load_config", "config_from_mapping",
+__all__ = ["Config", "Setting", "SETTINGS", "UserKeyPoses", "KEY_POSE_ORGANS", "load_config", "parse_toml", "config_from_mapping",
            "default_config_text"]
 
 
@@ -82,6 +82,8 @@ SETTINGS = (
     Setting("collisions", "max_iterations", 12, "-", "correction rounds per step before an organ is held", 1, 200),
     Setting("collisions", "step_angle", 1.5, "deg", "rotation of a yielding organ per correction round", 0.01, 30),
     Setting("collisions", "awns", True, "-", "also keep awns from passing through other organs (they yield to all)"),
+    Setting("collisions", "press", True, "-", "florets and glumes of one spikelet flatten where they press (else they turn apart)"),
+    Setting("collisions", "press_gap", 0.02, "mm", "slab left between pressed organs", 0.001, 0.5),
     Setting("outputs", "render", True, "-", "write the PNG renders (pyvista, off-screen)"),
     Setting("outputs", "usd", False, "-", "also write ear.usdc (needs the usd-core extra)"),
     Setting("outputs", "keyframes", 11, "-", "morph-target keyframes in ear.glb", 2, 200),
@@ -270,14 +272,18 @@ def load_config(path: str | PathLike) -> Config:
         text = path.read_text()
     except OSError as error:
         raise InputError(f"cannot read config file ({error.strerror})", path=path) from None
+    return config_from_mapping(parse_toml(text, path), path=path, text=text)
+
+
+def parse_toml(text: str, path: str | PathLike | None = None) -> dict:
+    """Parse TOML text; a syntax error becomes an :class:`InputError` naming the file, line and column."""
     try:
-        data = tomllib.loads(text)
+        return tomllib.loads(text)
     except tomllib.TOMLDecodeError as error:
         match = re.search(r"line (\d+), column (\d+)", str(error))
         line, column = (int(match.group(1)), int(match.group(2))) if match else (None, None)
         message = re.sub(r"\s*\(at line \d+, column \d+\)", "", str(error))
         raise InputError(f"malformed TOML: {message}", path=path, line=line, column=column) from None
-    return config_from_mapping(data, path=path, text=text)
 
 
 def _toml_value(value: Any) -> str:

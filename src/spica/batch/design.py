@@ -34,7 +34,6 @@ import io
 import itertools
 import math
 import re
-import tomllib
 import warnings
 from dataclasses import dataclass, field
 from os import PathLike
@@ -43,6 +42,7 @@ from typing import Any, Iterable, Mapping, Sequence
 
 import numpy as np
 
+from spica.config import parse_toml
 from spica.errors import InputError, did_you_mean
 
 __all__ = ["Design", "DesignRun", "read_design", "design_from_rows", "sample_design", "SAMPLE_METHODS",
@@ -269,13 +269,7 @@ def _is_number(value: Any) -> bool:
 def read_toml_design(path: str | PathLike) -> Design:
     """A design sampled from the ``[sample]`` of a TOML file (see the module notes)."""
     text = _read_text(path)
-    try:
-        data = tomllib.loads(text)
-    except tomllib.TOMLDecodeError as error:
-        match = re.search(r"line (\d+), column (\d+)", str(error))
-        line, column = (int(match.group(1)), int(match.group(2))) if match else (None, None)
-        message = re.sub(r"\s*\(at line \d+, column \d+\)", "", str(error))
-        raise InputError(f"malformed TOML: {message}", path=path, line=line, column=column) from None
+    data = parse_toml(text, path)
 
     def header_line(table: str) -> int | None:
         for number, line in enumerate(text.splitlines(), start=1):

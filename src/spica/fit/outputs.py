@@ -36,11 +36,12 @@ from spica.fit.objective import SCALES, EarMeasurement, loss, loss_terms, measur
 from spica.fit.parameters import DECIMALS
 from spica.fit.search import Evaluation, FitResult
 from spica.fit.target import FitTarget
+from spica.outputs.manifest import GENERATOR
+from spica.outputs.writer import is_replaceable_folder
 
 __all__ = ["fit_output_folder", "write_fit_outputs", "fitted_toml", "RunCheck", "TOLERANCES", "GENERATOR",
            "MAX_FULL_RUNS"]
 
-GENERATOR = "spica"
 #: acceptance of a fitted ear against its target: relative tolerances and the least correlation
 TOLERANCES = {"length": 0.05, "max_section": 0.10, "volume": 0.15, "correlation": 0.95}
 #: full runs tried, best candidates first, until one is intersection-free
@@ -71,19 +72,6 @@ class RunCheck:
         return out
 
 
-def _is_fit_folder(folder: Path) -> bool:
-    try:
-        entries = list(folder.iterdir())
-    except OSError:
-        return False
-    if not entries:
-        return True
-    try:
-        return json.loads((folder / "fit.json").read_text(encoding="utf-8")).get("generator") == GENERATOR
-    except (OSError, ValueError, AttributeError):
-        return False
-
-
 def fit_output_folder(out_dir: str | PathLike) -> Path:
     """The absolute ``--out`` folder, checked before any work.
 
@@ -102,7 +90,7 @@ def fit_output_folder(out_dir: str | PathLike) -> Path:
         if not target.is_dir():
             raise InputError("exists and is not a folder; choose another output folder", path=target,
                              parameter="--out")
-        if not _is_fit_folder(target):
+        if not is_replaceable_folder(target, "fit.json"):
             raise InputError("exists and is not an earlier spica fit (no fit.json of spica); refusing to "
                              "replace it: choose another or empty it", path=target, parameter="--out")
     if not target.parent.is_dir():

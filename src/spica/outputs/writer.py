@@ -60,16 +60,17 @@ class WrittenOutputs:
     timings: dict[str, float] = field(default_factory=dict)
 
 
-def _is_replaceable(folder: Path) -> bool:
+def is_replaceable_folder(folder: Path, manifest: str = "run.json") -> bool:
+    """Whether an existing output folder may be replaced: empty, or written by spica (its
+    ``manifest`` JSON names spica as ``generator``)."""
     try:
         entries = list(folder.iterdir())
     except OSError:
         return False
     if not entries:
         return True
-    manifest = folder / "run.json"
     try:
-        return json.loads(manifest.read_text(encoding="utf-8")).get("generator") == GENERATOR
+        return json.loads((folder / manifest).read_text(encoding="utf-8")).get("generator") == GENERATOR
     except (OSError, ValueError, AttributeError):
         return False
 
@@ -107,7 +108,7 @@ def output_folder(out_dir: str | PathLike) -> Path:
         if not target.is_dir():
             raise InputError("exists and is not a folder; choose another output folder",
                              path=target, parameter="out")
-        if not _is_replaceable(target):
+        if not is_replaceable_folder(target):
             raise InputError("exists and is not a spica output folder (no spica run.json); "
                              "refusing to replace it: choose another or empty it", path=target,
                              parameter="out")
