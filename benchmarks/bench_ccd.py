@@ -1,52 +1,57 @@
-"""CCD against IPC Toolkit (ipctk) on identical queries and frames, all in one run.
+"""CCD against IPC Toolkit (ipctk 1.6.1) on identical queries and frames, all in one run.
+
+Every ratio is ipctk time / spica time on the same inputs, timed back to back in this process
+(> 1: spica faster). The machine is shared, so the primary figures are *CPU time of one
+thread* (``time.thread_time``: time other processes hold the core is not counted), with
+``numba.set_num_threads(1)`` and ``ipctk.set_num_threads(1)``; wall-time figures with all
+threads of both are printed beside them.
+
+Fixed cost: one call on one query (``vertex_face_ccd``, ``pairs_ccd``) and on 125 queries
+(``query_points``), microseconds a call.
 
 Narrow phase, per shared query set (``shared/ccd-queries``: the wang2021 handcrafted sets and
 the belgrod2023 query sets), every query answered by every method:
 
-- ``spica``: one :func:`spica.ccd.narrow_phase.query_points` call per set (numba threads as
-  configured; sets of ``PARALLEL_MIN`` queries or more run on all threads, smaller ones on one),
-  wall time, best of 3 after a warm-up;
-- ``1 thr``: the same with ``numba.set_num_threads(1)``, CPU time of the calling thread
-  (``time.thread_time``: on a shared machine it does not count the time other processes
-  hold the core), best of 3;
-- ``before``: the interval search alone (the narrow phase before the filter), one thread, CPU
-  time, one call;
-- ``additive``: ``ipctk.AdditiveCCD().point_triangle_ccd`` / ``edge_edge_ccd``, one Python call
-  per query (binding overhead included), CPU time of the calling thread (the calls run on it),
-  best of 3, interleaved with spica's repeats. ipctk 1.6.1's Python API has no call that answers many
-  queries at once: the ``NarrowPhaseCCD`` methods take one query, and the batched
-  ``Candidates.compute_collision_free_stepsize`` returns only the earliest time of the whole set.
-  Per-query calls are therefore ipctk's fastest path to per-query answers; the batched call is
-  timed separately below against spica's equivalent;
+- ``spica``: one :func:`spica.ccd.narrow_phase.query_points` call per set, one thread, CPU time,
+  best of 3 (``wall``: all numba threads, wall time, best of 3);
+- ``additive``: ``ipctk.AdditiveCCD()`` (defaults: max_iterations 10**7, conservative rescaling
+  0.9), ``point_triangle_ccd`` / ``edge_edge_ccd`` one Python call per query (binding overhead
+  included), CPU time, best of 3, interleaved with spica's repeats. ipctk's Python API has no call
+  that answers many queries at once (``NarrowPhaseCCD`` methods take one query; the batched
+  ``Candidates.compute_collision_free_stepsize`` returns only the earliest time of a whole set,
+  timed separately below), so per-query calls are its fastest path to per-query answers;
+- ``tuned``: the same with ``AdditiveCCD(max_iterations=100, conservative_rescaling=0.5)``, the
+  fastest setting found (over rescaling 0.1/0.5/0.9 and iteration caps 100/10**7) that keeps 0
+  false negatives on these sets; it answers a conservative hit at the cap, so it has more false
+  hits than the default;
 - ``TI``: ``ipctk.tight_inclusion.point_triangle_ccd`` / ``edge_edge_ccd`` per query
-  (tolerance 1e-6) with ``max_iterations`` capped at 10**5 so that the run ends (uncapped, a
-  few queries of erleben-cube-cliff-edges and unit-tests take seconds each; at the cap TI
-  answers a conservative hit).
+  (tolerance 1e-6, ``max_iterations`` capped at 10**5 so that the run ends; at the cap TI answers
+  a conservative hit), CPU time, one run.
 
-``ratio`` = spica one-thread throughput / additive throughput, both CPU time of one thread
-(> 1: spica faster); ``wall`` = spica with all its threads / additive, both wall time.
-``overall`` is total queries / total time over all sets. FP = false hits, FN = misses (ground truth of
-the sets).
+``ratio`` = additive time / spica time, ``r tuned`` = tuned time / spica time (both one thread,
+CPU), ``wall`` = additive wall time / spica wall time with all threads. ``overall`` is total
+queries / total time over all sets (the ratio of the total times). FP = false hits, FN = misses
+(ground truth of the sets), for spica / additive / tuned / TI.
 
 Earliest toi of each set ("batched"): spica's ``segments_earliest_toi`` over the set's queries
 (chunks of 1024, each search stopped once it cannot beat its chunk's best) against ipctk's
 ``Candidates.compute_collision_free_stepsize`` with AdditiveCCD on a mesh made of the same
-queries (4 vertices each). ipctk rescales its result (conservative rescaling 0.9), so the two
-times differ by that factor; the ratio is ipctk time / spica time.
+queries (4 vertices each), all threads, wall time. ipctk rescales its result (conservative
+rescaling 0.9), so the two times differ by that factor; the ratio is ipctk time / spica time.
 
 Whole step on the two shared Belgrod frame pairs (18k and 80k triangles, one mesh in
-self-contact), broad and narrow phase separately:
+self-contact), broad and narrow phase separately, one thread CPU time and all threads wall time:
 
-- spica broad: ``CollisionDetector.candidates`` (hash grid); ipctk broad: ``Candidates.build``
-  with ``HashGrid`` (same candidate set, checked);
-- spica narrow: every candidate answered (``pairs_ccd``, what ``detect`` / ``find_collisions``
-  return) and the earliest toi only (``CollisionDetector.earliest_toi``); ipctk narrow:
-  ``Candidates.compute_collision_free_stepsize`` with AdditiveCCD (earliest only);
-- whole: ``CollisionDetector.detect`` and ``earliest_toi`` against
-  ``ipctk.compute_collision_free_stepsize(HashGrid, AdditiveCCD)``.
+- broad: spica ``CollisionDetector.candidates`` (hash grid) against ipctk ``Candidates.build``
+  with ``HashGrid`` (the same candidate set, checked by count);
+- narrow: spica ``pairs_ccd`` on every candidate (what ``detect`` / ``find_collisions`` answer:
+  every contact with its toi) against ipctk ``Candidates.compute_collision_free_stepsize`` with
+  AdditiveCCD (the earliest time only, less work);
+- whole: spica ``CollisionDetector.detect`` (broad + narrow + the result arrays) and
+  ``earliest_toi`` against ``ipctk.compute_collision_free_stepsize(HashGrid, AdditiveCCD)``.
 
-ipctk runs its own TBB threads; spica its numba threads. On a shared machine the figures are
-noisy: every ratio compares two timings taken back to back in this one process.
+Last, ``spica check`` speed on a synthetic ear (static intersection test of every frame; no
+ipctk counterpart).
 """
 
 from __future__ import annotations
@@ -125,16 +130,18 @@ def _narrow_phase(sets):
     for kind in ("vf", "ee"):  # load the compiled kernels
         query_points(kind, sets[0][1].points[:, :1])
     additive = ipctk.AdditiveCCD()
+    tuned = ipctk.AdditiveCCD(max_iterations=100, conservative_rescaling=0.5)
     threads = numba.get_num_threads()
-    print(f"narrow phase, queries/s (spica: {threads} numba threads; ipctk per-query calls)")
-    print(f"{'set':34s} {'n':>5s} {'pos':>4s} {'spica':>10s} {'1 thr':>10s} {'before':>10s} {'additive':>10s} "
-          f"{'TI':>10s} {'ratio':>6s} {'wall':>6s}  FP spica/before/add/TI  FN")
+    print(f"narrow phase, queries/s (one thread, CPU time; wall: {threads} numba threads)")
+    print(f"{'set':34s} {'n':>5s} {'pos':>4s} {'spica':>10s} {'additive':>10s} {'tuned':>10s} {'TI':>10s} "
+          f"{'ratio':>6s} {'r tuned':>7s} {'wall':>6s}  FP spica/add/tuned/TI  FN")
     totals = np.zeros(6)
     cpu = time.thread_time
     for name, q in sets:
         n = q.truth.size
         f_add = additive.point_triangle_ccd if q.kind == "vf" else additive.edge_edge_ccd
-        t_spica = t_one = t_add = t_add_wall = np.inf
+        f_tuned = tuned.point_triangle_ccd if q.kind == "vf" else tuned.edge_edge_ccd
+        t_spica = t_one = t_add = t_add_wall = t_tuned = np.inf
         for _ in range(3):  # interleaved, so that both see the same load
             t, (toi, _) = _best(lambda: query_points(q.kind, q.points), 1)
             t_spica = min(t_spica, t)
@@ -147,25 +154,24 @@ def _narrow_phase(sets):
             t, hit_add = _per_query(f_add, q.points, cpu)
             t_add_wall = min(t_add_wall, time.perf_counter() - start)
             t_add = min(t_add, t)
-        numba.set_num_threads(1)
-        try:
-            t_before, (toi_before, _) = _best(lambda: query_points(q.kind, q.points, method="interval only"), 1,
-                                              cpu)
-        finally:
-            numba.set_num_threads(threads)
+            t, hit_tuned = _per_query(f_tuned, q.points, cpu)
+            t_tuned = min(t_tuned, t)
         f_ti = (ipctk.tight_inclusion.point_triangle_ccd if q.kind == "vf"
                 else ipctk.tight_inclusion.edge_edge_ccd)
         t_ti, hit_ti = _per_query(f_ti, q.points, cpu, tolerance=1e-6, max_iterations=TI_MAX_ITERATIONS)
-        totals += [t_spica, t_one, t_before, t_add, t_ti, t_add_wall]
-        hits = [np.isfinite(toi), np.isfinite(toi_before), hit_add, hit_ti]
+        totals += [t_one, t_add, t_tuned, t_ti, t_spica, t_add_wall]
+        hits = [np.isfinite(toi), hit_add, hit_tuned, hit_ti]
         fp = "/".join(str(int((~q.truth & h).sum())) for h in hits)
         fn = "/".join(str(int((q.truth & ~h).sum())) for h in hits)
         print(f"{name:34s} {n:5d} {int(q.truth.sum()):4d} " + " ".join(
-            f"{n / t:10,.0f}" for t in (t_spica, t_one, t_before, t_add, t_ti))
-            + f" {t_add / t_one:6.2f} {t_add_wall / t_spica:6.2f}  {fp:>22s}  {fn}", flush=True)
+            f"{n / t:10,.0f}" for t in (t_one, t_add, t_tuned, t_ti))
+            + f" {t_add / t_one:6.2f} {t_tuned / t_one:7.2f} {t_add_wall / t_spica:6.2f}  {fp:>20s}  {fn}",
+            flush=True)
     n_all = sum(q.truth.size for _, q in sets)
-    print(f"{'overall':34s} {n_all:5d} {'':4s} " + " ".join(f"{n_all / t:10,.0f}" for t in totals[:5])
-          + f" {totals[3] / totals[1]:6.2f} {totals[5] / totals[0]:6.2f}")
+    print(f"{'overall':34s} {n_all:5d} {'':4s} " + " ".join(f"{n_all / t:10,.0f}" for t in totals[:4])
+          + f" {totals[1] / totals[0]:6.2f} {totals[2] / totals[0]:7.2f} {totals[5] / totals[4]:6.2f}")
+    big = [(name, q) for name, q in sets if q.truth.size >= 1000]
+    print(f"sets of 1000 queries or more: {', '.join(name for name, _ in big)}")
 
     print("earliest toi of each set (batched): spica segments_earliest_toi vs ipctk "
           "Candidates.compute_collision_free_stepsize (AdditiveCCD)")
@@ -190,23 +196,22 @@ def _narrow_phase(sets):
 
 def _whole_step(scenes):
     import ipctk
+    import numba
 
     from spica.ccd import CollisionDetector
     from spica.ccd.narrow_phase import pairs_ccd
 
     additive = ipctk.AdditiveCCD()
-    print("whole step on the Belgrod frames (ms; best of 3; ratio = ipctk / spica)")
+    spica_threads, ipctk_threads = numba.get_num_threads(), ipctk.get_num_threads()
+    print(f"whole step on the Belgrod frames (ms, best of 3; ratio = ipctk / spica); one thread CPU time, "
+          f"then wall time with all threads (numba {spica_threads}, ipctk {ipctk_threads})")
     for scene in scenes:
         v0, v1, faces = scene["vertices_t0"], scene["vertices_t1"], scene["faces"]
         detector = CollisionDetector(faces, len(v0))
-        detector.detect(v0, v1)  # warm
-        t_broad, (vf, ee) = _best(lambda: detector.candidates(v0, v1), 3)
+        result = detector.detect(v0, v1)  # warm
+        vf, ee = detector.candidates(v0, v1)
         vf_rows = np.concatenate([vf[:, :1], faces[vf[:, 1]]], axis=1)
         ee_rows = np.concatenate([detector.edges[ee[:, 0]], detector.edges[ee[:, 1]]], axis=1)
-        t_all, _ = _best(lambda: (pairs_ccd("vf", v0, v1, vf_rows), pairs_ccd("ee", v0, v1, ee_rows)), 3)
-        t_detect, result = _best(lambda: detector.detect(v0, v1), 3)
-        t_earliest, toi = _best(lambda: detector.earliest_toi(v0, v1), 3)
-
         faces32 = faces.astype(np.int32)
         mesh = ipctk.CollisionMesh(np.asfortranarray(v0), np.asfortranarray(ipctk.edges(faces32)),
                                    np.asfortranarray(faces32))
@@ -217,23 +222,40 @@ def _whole_step(scenes):
             candidates.build(mesh, f0, f1, broad_phase=ipctk.HashGrid())
             return candidates
 
-        t_ipc_broad, candidates = _best(build, 3)
-        t_ipc_narrow, step = _best(lambda: candidates.compute_collision_free_stepsize(
-            mesh, f0, f1, narrow_phase_ccd=additive), 3)
-        t_ipc_step, _ = _best(lambda: ipctk.compute_collision_free_stepsize(
-            mesh, f0, f1, broad_phase=ipctk.HashGrid(), narrow_phase_ccd=additive), 3)
+        candidates = build()
+        step = candidates.compute_collision_free_stepsize(mesh, f0, f1, narrow_phase_ccd=additive)
         same = (len(candidates.fv_candidates) == len(vf) and len(candidates.ee_candidates) == len(ee))
         print(f"  {scene['name']} ({len(v0)} vertices, {len(faces)} faces; {len(vf) + len(ee)} candidates, "
               f"same count as ipctk: {same}; contacts vf {len(result.vertex_face)} ee {len(result.edge_edge)}; "
-              f"toi {toi:.4g}, ipctk step {step:.4g})")
-        print(f"    broad   spica {1e3 * t_broad:9.1f}   ipctk HashGrid {1e3 * t_ipc_broad:9.1f}   "
-              f"ratio {t_ipc_broad / t_broad:5.2f}")
-        print(f"    narrow  spica all {1e3 * t_all:9.1f}, earliest {1e3 * (t_earliest - t_broad):9.1f} (earliest_toi "
-              f"minus broad)   ipctk AdditiveCCD stepsize {1e3 * t_ipc_narrow:9.1f}   ratio (all) "
-              f"{t_ipc_narrow / t_all:5.2f}")
-        print(f"    whole   spica detect {1e3 * t_detect:9.1f}, earliest_toi {1e3 * t_earliest:9.1f}   "
-              f"ipctk compute_collision_free_stepsize {1e3 * t_ipc_step:9.1f}   ratio (detect) "
-              f"{t_ipc_step / t_detect:5.2f}, (earliest) {t_ipc_step / t_earliest:5.2f}", flush=True)
+              f"toi {result.toi:.4g}, ipctk step {step:.4g})")
+        measures = {
+            "broad": (lambda: detector.candidates(v0, v1), build),
+            "narrow": (lambda: (pairs_ccd("vf", v0, v1, vf_rows), pairs_ccd("ee", v0, v1, ee_rows)),
+                       lambda: candidates.compute_collision_free_stepsize(mesh, f0, f1, narrow_phase_ccd=additive)),
+            "detect": (lambda: detector.detect(v0, v1),
+                       lambda: ipctk.compute_collision_free_stepsize(mesh, f0, f1, broad_phase=ipctk.HashGrid(),
+                                                                     narrow_phase_ccd=additive)),
+            "earliest": (lambda: detector.earliest_toi(v0, v1), None),
+        }
+        for label, threads, clock in (("1 thread", 1, time.thread_time), ("all", None, time.perf_counter)):
+            numba.set_num_threads(threads or spica_threads)
+            ipctk.set_num_threads(threads or ipctk_threads)
+            try:
+                times = {}
+                for name, (ours, theirs) in measures.items():
+                    times[name] = [np.inf, np.inf]
+                    for _ in range(3):  # interleaved
+                        times[name][0] = min(times[name][0], _best(ours, 1, clock)[0])
+                        if theirs is not None:
+                            times[name][1] = min(times[name][1], _best(theirs, 1, clock)[0])
+                times["earliest"][1] = times["detect"][1]
+            finally:
+                numba.set_num_threads(spica_threads)
+                ipctk.set_num_threads(ipctk_threads)
+            line = "   ".join(f"{name} {1e3 * a:7.1f} / {1e3 * b:7.1f} ({b / a:4.2f}x)" for name, (a, b) in times.items())
+            print(f"    {label:8s} spica / ipctk: {line}", flush=True)
+    print("  (narrow: spica answers every candidate, ipctk only the earliest time; detect: ipctk "
+          "compute_collision_free_stepsize(HashGrid, AdditiveCCD); earliest: spica earliest_toi against the same)")
 
 
 def _synthetic_ear(n_organs=100, rings=16, segments=16, n_frames=5, seed=0):
@@ -277,17 +299,19 @@ def _check_speed():
 def _fixed_cost():
     """Cost of one call on a single query (the fixed part of every call)."""
     from spica.ccd import vertex_face_ccd
-    from spica.ccd.narrow_phase import pairs_ccd
+    from spica.ccd.narrow_phase import pairs_ccd, query_points
 
     zero, x, y = np.zeros(3), np.array([1.0, 0, 0]), np.array([0, 1.0, 0])
     p0, p1 = np.array([0.2, 0.2, 1.0]), np.array([0.2, 0.2, 2.0])
     vertices_t0, vertices_t1 = np.stack([p0, zero, x, y]), np.stack([p1, zero, x, y])
     rows = np.array([[0, 1, 2, 3]])
-    for label, call in (("vertex_face_ccd", lambda: vertex_face_ccd(p0, zero, x, y, p1, zero, x, y)),
-                        ("pairs_ccd", lambda: pairs_ccd("vf", vertices_t0, vertices_t1, rows))):
+    batch = np.repeat(np.stack([p0, zero, x, y, p1, zero, x, y])[:, None], 125, axis=1)
+    for label, call in (("vertex_face_ccd, 1 query", lambda: vertex_face_ccd(p0, zero, x, y, p1, zero, x, y)),
+                        ("pairs_ccd, 1 query", lambda: pairs_ccd("vf", vertices_t0, vertices_t1, rows)),
+                        ("query_points, 125 queries", lambda: query_points("vf", batch))):
         call()
         seconds, _ = _best(lambda: [call() for _ in range(1000)], 3)
-        print(f"fixed cost of a call ({label}, 1 query): {1e3 * seconds:.1f} us")
+        print(f"fixed cost of a call ({label}): {1e3 * seconds:.1f} us")
 
 
 def main() -> None:
