@@ -450,15 +450,46 @@ def _meets(lower, upper, e, box_lower, box_upper):
     return True
 
 
+_RUN = 16  # elements of a group's list bounded together (consecutive in mesh order: close in space)
+
+
 @numba.njit
-def _restrict(lower, upper, start, order, g, box_lower, box_upper, out):
-    """Elements of group g whose boxes meet the box; written to out, returns their count."""
+def _run_boxes(lower, upper, start, order, k):
+    """Boxes of runs of _RUN consecutive elements of each group's list: run r of group g covers
+    list positions ``start[g] + _RUN (r - first[g])`` on (up to ``start[g + 1]``)."""
+    first = np.empty(k + 2, dtype=np.int64)
     n = 0
-    for i in range(start[g], start[g + 1]):
-        e = order[i]
-        if _meets(lower, upper, e, box_lower, box_upper):
-            out[n] = e
-            n += 1
+    for g in range(k + 1):
+        first[g] = n
+        n += (start[g + 1] - start[g] + _RUN - 1) // _RUN
+    first[k + 1] = n
+    run_lower = np.full((n, 3), np.inf)
+    run_upper = np.full((n, 3), -np.inf)
+    for g in range(k + 1):
+        for i in range(start[g], start[g + 1]):
+            r = first[g] + (i - start[g]) // _RUN
+            e = order[i]
+            for d in range(3):
+                run_lower[r, d] = min(run_lower[r, d], lower[e, d])
+                run_upper[r, d] = max(run_upper[r, d], upper[e, d])
+    return first, run_lower, run_upper
+
+
+@numba.njit
+def _restrict(lower, upper, start, order, g, box_lower, box_upper, out, runs):
+    """Elements of group g whose boxes meet the box; written to out (in list order), returns their
+    count. Runs whose box misses it are skipped whole."""
+    first, run_lower, run_upper = runs
+    n = 0
+    for r in range(first[g], first[g + 1]):
+        if not _meets(run_lower, run_upper, r, box_lower, box_upper):
+            continue
+        begin = start[g] + (r - first[g]) * _RUN
+        for i in range(begin, min(begin + _RUN, start[g + 1])):
+            e = order[i]
+            if _meets(lower, upper, e, box_lower, box_upper):
+                out[n] = e
+                n += 1
     return n
 
 
@@ -550,11 +581,14 @@ def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elemen
     k = group_parent.shape[0]
     start_a, order_a = _group_lists(group_a, k)
     box_lower_a, box_upper_a, sides_a = _group_boxes(lower_a, upper_a, start_a, order_a, k)
+    runs_a = _run_boxes(lower_a, upper_a, start_a, order_a, k)
     if same_set:
         start_b, order_b, box_lower_b, box_upper_b, sides_b = start_a, order_a, box_lower_a, box_upper_a, sides_a
+        runs_b = runs_a
     else:
         start_b, order_b = _group_lists(group_b, k)
         box_lower_b, box_upper_b, sides_b = _group_boxes(lower_b, upper_b, start_b, order_b, k)
+        runs_b = _run_boxes(lower_b, upper_b, start_b, order_b, k)
     list_a = np.empty(lower_a.shape[0], dtype=np.int64)
     list_b = np.empty(lower_b.shape[0], dtype=np.int64)
     key_a = np.empty(lower_a.shape[0])
@@ -593,7 +627,7 @@ def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elemen
                     best = score
                     longest = d
             # every overlapping pair (a in g, b in h) meets inside the intersection of the group boxes
-            na = _restrict(lower_a, upper_a, start_a, order_a, g, meet_lower, meet_upper, list_a)
+            na = _restrict(lower_a, upper_a, start_a, order_a, g, meet_lower, meet_upper, list_a, runs_a)
             if na == 0:
                 continue
             if same_set and g == h:
@@ -612,7 +646,7 @@ def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elemen
                             pairs, count = _emit(a, b, elements_a, group_a, elements_a, group_a, group_parent,
                                                  same_set, pairs, count)
                 continue
-            nb = _restrict(lower_b, upper_b, start_b, order_b, h, meet_lower, meet_upper, list_b)
+            nb = _restrict(lower_b, upper_b, start_b, order_b, h, meet_lower, meet_upper, list_b, runs_b)
             if nb == 0:
                 continue
             for i in range(na):
