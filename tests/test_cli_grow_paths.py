@@ -33,8 +33,10 @@ def test_check_exits_1_and_names_the_organs_when_they_intersect(tmp_path, capsys
     assert main(["check", str(loose / "ear_frames.npz")]) == 1
     frames = dict(np.load(out / "ear_frames.npz"))
     names = list(frames["organ_name"])
-    a, b = names.index(next(n for n in names if n.startswith("floret."))), names.index(
-        [n for n in names if n.startswith("floret.")][5])
+    # two florets of the middle of the ear, of about one size (a small rudimentary floret would
+    # fit inside the other without any surface crossing)
+    florets = [n for n in names if n.startswith("floret.")]
+    a, b = names.index(florets[len(florets) // 2]), names.index(florets[len(florets) // 2 + 5])
     # move floret b onto floret a in the last frame
     vertices = frames["vertices"].copy()
     mask_a, mask_b = frames["vertex_organ"] == a, frames["vertex_organ"] == b

@@ -128,7 +128,7 @@ def test_bad_inputs_exit_2_with_one_line_and_write_nothing(tmp_path, watkins, ca
          ("profiles-letters.csv:4", "volume_mm3", "expected a number", "'abc'")),
         ([str(watkins), "--genotype", "WATDE9999"], ("no rows of genotype 'WATDE9999'",)),
         ([str(watkins)], ("11 genotypes", "--genotype")),
-        ([str(watkins), "--genotype", "WATDE0354", "--parameters", "SPIKELETS=24:30"],
+        ([str(watkins), "--genotype", "WATDE0354", "--parameters", "SPIKELETS=25:30"],
          ("SPIKELETS", "exclude its default")),
         ([str(watkins), "--genotype", "WATDE0354", "--parameters", "SPIKELETS", "--budget", "1"], ("--budget",)),
     ]

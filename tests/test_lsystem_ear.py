@@ -9,7 +9,7 @@ from spica.lsystem import AWNLESS_PRESET, LSystemError, default_ear_model, defau
 
 #: the structural tests below count on a 20-spikelet ear with the documented bell (wheat-data
 #: 2.3 and 5); the shipped default's own values are checked against the CT data elsewhere
-TWENTY = {"SPIKELETS": 20, "INTERNODE_MEAN": 4.5, "INTERNODE_BELL": 0.3, "TERMINAL_LIFT": 6}
+TWENTY = {"SPIKELETS": 20, "INTERNODE_MEAN": 4.5, "INTERNODE_BELL": 0.3, "INTERNODE_PEAK": -0.1, "TERMINAL_LIFT": 6}
 
 
 @pytest.fixture(scope="module")

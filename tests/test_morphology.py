@@ -1,9 +1,9 @@
 """The ear's shape against the micro-CT spikes (issue 9): measured as the scanners measured them.
 
-The default ear and ``examples/lax.toml`` are grown whole (100 frames, collisions on) and measured
+The default ear, ``examples/lax.toml`` and ``examples/dense.toml`` are grown whole (100 frames, collisions on) and measured
 with ``spica profile``'s definition; the CT table is the independent yardstick. What the default
-does not yet reach (the modern cultivar's largest section and volume) is stated in the README, not
-asserted here.
+does not yet reach (the modern cultivar's largest section: 75 mm² against 80-116) is stated in
+the README; the test asserts what it does reach.
 """
 
 import csv
@@ -49,15 +49,41 @@ def lax_run():
     return grow(load_config(ROOT / "examples" / "lax.toml"))
 
 
+@pytest.fixture(scope="module")
+def dense_run():
+    return grow(load_config(ROOT / "examples" / "dense.toml"))
+
+
 @pytest.mark.slow
 def test_default_ear_is_a_spike_of_the_ct_shape(default_run):
     profile = mature_profile(default_run)
-    assert 90 <= profile.length_mm <= 115                      # issue 9 item 4
+    # issue 9 item 4, a modern bread wheat
+    assert 90 <= profile.length_mm <= 115
+    assert 4500 <= profile.volume_mm3 <= 6500
+    assert 0.25 <= profile.peak_pos <= 0.45
     correlation = np.corrcoef(profile.bins, mean_profile(ct_rows()))[0, 1]
     assert correlation >= 0.9                                   # basal low zone, rise, broad maximum, decline
-    # compact, not a skeleton: the widest section encloses far more than the old loose ear's 33 mm²,
-    # and lies within the landraces' range (28-169 mm²)
-    assert 45 <= profile.max_section_mm2 <= 169
+    # compact, not a skeleton: the widest section encloses more than twice the old loose ear's
+    # 33 mm² and is near the modern cultivar's 80-116 mm² (README: the remaining shortfall)
+    assert 70 <= profile.max_section_mm2 <= 120
+
+
+@pytest.mark.slow
+def test_pressing_keeps_the_default_ear_apart_and_fills_it():
+    # florets and glumes of a spikelet press instead of turning apart: drawn overlapping, pressed
+    # flat at every frame, and then free of intersections (the exact check, independent of it)
+    pressed = grow(frames=6, quality="draft")
+    counts = pressed.metadata["collisions"]
+    assert counts["pressed"] > 0 and counts["press_unresolved"] == 0
+    report = check_arrays(pressed.vertices, pressed.faces, pressed.vertex_organ, pressed.organ_name,
+                          pressed.organ_parent, pressed.present)
+    assert report.ok, report.format()
+    # without pressing the same drawing is resolved by rigid turns alone: organs get held at
+    # their contacts, and the ear, turned apart, encloses less
+    loose = grow(Config().with_values(collisions__press=False), frames=6, quality="draft")
+    assert counts["held"] == 0
+    assert loose.metadata["collisions"]["held"] > 0
+    assert mature_profile(loose).volume_mm3 < 0.85 * mature_profile(pressed).volume_mm3
 
 
 @pytest.mark.slow
@@ -73,9 +99,10 @@ def test_the_ear_thickens_during_grain_filling(default_run):
 
 
 @pytest.mark.slow
-def test_lax_example_reproduces_watde0354(lax_run):
-    rows = ct_rows("WATDE0354")
-    profile = mature_profile(lax_run)
+@pytest.mark.parametrize("name, genotype", [("lax", "WATDE0354"), ("dense", "WATDE0323")])
+def test_examples_reproduce_their_accessions(name, genotype, lax_run, dense_run):
+    rows = ct_rows(genotype)
+    profile = mature_profile({"lax": lax_run, "dense": dense_run}[name])
     length = np.mean([float(row["length_mm"]) for row in rows])
     section = np.mean([float(row["max_value"]) for row in rows])
     assert profile.length_mm == pytest.approx(length, rel=0.15)
@@ -84,9 +111,9 @@ def test_lax_example_reproduces_watde0354(lax_run):
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["default", "lax"])
-def test_no_unattached_organs_intersect_at_any_frame(name, default_run, lax_run):
-    run = {"default": default_run, "lax": lax_run}[name]
+@pytest.mark.parametrize("name", ["default", "lax", "dense"])
+def test_no_unattached_organs_intersect_at_any_frame(name, default_run, lax_run, dense_run):
+    run = {"default": default_run, "lax": lax_run, "dense": dense_run}[name]
     report = check_arrays(run.vertices, run.faces, run.vertex_organ, run.organ_name, run.organ_parent, run.present)
     assert report.ok, report.format()
 

@@ -6,6 +6,7 @@ import numpy as np
 import pytest
 
 import spica.pipeline as pipeline
+from spica.contact import presses
 from spica.resolution import intersecting_organs
 from spica.config import Config
 from spica.lsystem import default_ear_model
@@ -39,10 +40,12 @@ def test_default_ear_is_free_at_heading_before_any_correction(parameters, seed):
     # awns (thin, yielding to everything) are turned clear by the start separation, as before
     # this check: it covers the organs that must not need it
     rig = dataclasses.replace(captured["rig"], participates=captured["rig"].participates & (run.organ_type != "awn"))
-    for frame in (0,):
-        pairs = intersecting_organs(captured["targets"][frame], captured["faces"], rig, captured["present"][frame])
-        names = [(run.organ_name[a], run.organ_name[b]) for a, b in pairs[:5]]
-        assert len(pairs) == 0, (frame, names)
+    # florets and glumes of one spikelet are drawn pressing on each other and on the rachis: the
+    # pressing makes them meet (tests/test_contact.py); every other pair must be free already
+    pairs = intersecting_organs(captured["targets"][0], captured["faces"], rig, captured["present"][0])
+    pairs = pairs[~presses(rig.press_group, pairs[:, 0], pairs[:, 1])]
+    names = [(run.organ_name[a], run.organ_name[b]) for a, b in pairs[:5]]
+    assert len(pairs) == 0, names
 
 
 def test_the_check_would_see_an_intersection():

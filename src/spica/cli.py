@@ -7,6 +7,7 @@ This is the only module that writes to the terminal. Exit codes (SPEC 4.1): 0 su
 from __future__ import annotations
 
 import argparse
+import os
 import sys
 from typing import Sequence
 
@@ -401,3 +402,8 @@ def main(argv: Sequence[str] | None = None) -> int:
     except KeyboardInterrupt:
         sys.stderr.write("spica: interrupted\n")
         return 130
+    except BrokenPipeError:
+        # the reader of our output went away (``spica profile x | head``): the work is done and
+        # written; stop quietly, as command-line tools do
+        os.dup2(os.open(os.devnull, os.O_WRONLY), sys.stdout.fileno())
+        return 141

@@ -84,6 +84,8 @@ SETTINGS = (
     Setting("collisions", "awns", True, "-", "also keep awns from passing through other organs (they yield to all)"),
     Setting("collisions", "press", True, "-", "florets and glumes of one spikelet flatten where they press (else they turn apart)"),
     Setting("collisions", "press_gap", 0.02, "mm", "slab left between pressed organs", 0.001, 0.5),
+    Setting("collisions", "press_scope", "side", "-", "florets and glumes press on those of their side of the ear (imbricate spikelets), or of their spikelet only",
+            choices=("spikelet", "side")),
     Setting("outputs", "render", True, "-", "write the PNG renders (pyvista, off-screen)"),
     Setting("outputs", "usd", False, "-", "also write ear.usdc (needs the usd-core extra)"),
     Setting("outputs", "keyframes", 11, "-", "morph-target keyframes in ear.glb", 2, 200),

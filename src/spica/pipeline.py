@@ -27,6 +27,7 @@ import numpy as np
 
 from spica._version import __version__
 from spica.config import Config
+from spica.contact import press_contacts, press_groups
 from spica.measure.traits import ear_traits
 from spica.organs import (CYLINDER_ORGANS, SURFACE_ORGANS, EarArchitecture, default_lsystem_path, derive_ear,
                           nod_angles, nod_ear, organ_geometry, organ_templates)
@@ -66,7 +67,9 @@ def _owner_is_floret(ear: EarArchitecture) -> np.ndarray:
 def _settings(config: Config) -> ResolutionSettings:
     return ResolutionSettings(enabled=config["collisions.enabled"], min_distance=config["collisions.min_distance"],
                               max_iterations=config["collisions.max_iterations"],
-                              step_angle=config["collisions.step_angle"], awns=config["collisions.awns"])
+                              step_angle=config["collisions.step_angle"], awns=config["collisions.awns"],
+                              press=config["collisions.press"], press_gap=config["collisions.press_gap"],
+                              press_scope=config["collisions.press_scope"])
 
 
 def _rig(ear: EarArchitecture, vertex_organ: np.ndarray, development: OrganDevelopment,
@@ -78,7 +81,24 @@ def _rig(ear: EarArchitecture, vertex_organ: np.ndarray, development: OrganDevel
         stiffness=np.array([ORGAN_STIFFNESS[t] for t in ear.types]),
         clock=-development.clock[0],  # larger: flowers later
         participates=(ear.types != "awn") | settings.awns,
+        press_group=press_groups(ear.types, ear.spikelets, settings.press_scope) if settings.press else None,
     )
+
+
+def _pressed(vertices: np.ndarray, ear: EarArchitecture, faces: np.ndarray, vertex_organ: np.ndarray, present: np.ndarray,
+             settings: ResolutionSettings, stats: CollisionStats) -> np.ndarray:
+    """(T, n, 3) float32: every frame with the florets and glumes of each spikelet pressed (:mod:`spica.contact`)."""
+    if not (settings.enabled and settings.press):
+        return vertices
+    groups = press_groups(ear.types, ear.spikelets, settings.press_scope)
+    out = np.empty_like(vertices)
+    for frame in range(len(vertices)):
+        pressed, contacts, unresolved = press_contacts(vertices[frame], faces, vertex_organ, groups,
+                                                       settings.press_gap, parent=ear.parent, present=present[frame])
+        out[frame] = pressed
+        stats.pressed += contacts
+        stats.press_unresolved += unresolved
+    return out
 
 
 def _run(ear: EarArchitecture, schedule: FrameSchedule, development: OrganDevelopment, vertices, faces,
@@ -140,6 +160,7 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
                                          corrections=corrections,
                                          progress=lambda fraction: report("collisions", fraction))
         stats.separated = separated
+        vertices = _pressed(vertices, ear, geometry.faces, geometry.vertex_organ, development.present, settings, stats)
         vertices, ear_axis = nod_ear(vertices, geometry.vertex_organ, ear.types, ear.organs, nod_angles(schedule),
                                      schedule.parameters.ear_bend_zone)
     with timed("traits"):
@@ -194,6 +215,7 @@ def grow_mature(config: Config | None = None, *, seed: int | None = None, qualit
         corrections, stats.separated = free_start(mature, geometry.faces, rig, development.present[0], settings,
                                                   ear.names)
         mature = corrections.apply(mature)
+    mature = _pressed(mature[None], ear, geometry.faces, geometry.vertex_organ, development.present, settings, stats)[0]
     timings["separation"] = time.perf_counter() - start
     vertices = mature[None].astype(np.float32)
     traits = ear_traits(vertices, geometry.faces, geometry.vertex_organ, ear.types, ear.spikelets, development,

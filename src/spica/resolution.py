@@ -25,6 +25,12 @@ older ones. Awns take part by default (``awns = true``) and yield to everything:
 an awn leaving its floret's tip runs past the glumes of the spikelets above, and a turn of the
 thin awn is what keeps it out of them; ``awns = false`` skips them (faster, and their crossings
 do not change the ear's shape, but ``spica check`` then reports them). Attached organs (a floret and its awn) are never tested against each other.
+
+Pressing pairs (``press_group`` of the rig, :mod:`spica.contact`): the florets and glumes of one
+side of the ear (by default; or of one spikelet), and each of them with the rachis, are left out
+here too. They do not turn apart: after
+resolution the pipeline flattens them against each other where they meet, which keeps them apart
+exactly at every frame.
 """
 
 from __future__ import annotations
@@ -53,6 +59,9 @@ class ResolutionSettings:
     max_iterations: int = 12
     step_angle: float = 1.5
     awns: bool = True
+    press: bool = True
+    press_gap: float = 0.02
+    press_scope: str = "side"
 
 
 @dataclass
@@ -65,12 +74,15 @@ class CollisionStats:
     held: int = 0
     detections: int = 0
     separated: int = 0
+    pressed: int = 0
+    press_unresolved: int = 0
     resolved_per_frame: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
 
     def as_dict(self) -> dict:
         return {"candidates": int(self.candidates), "contacts": int(self.contacts),
                 "resolved": int(self.resolved), "held": int(self.held), "detections": int(self.detections),
-                "separated_at_start": int(self.separated)}
+                "separated_at_start": int(self.separated), "pressed": int(self.pressed),
+                "press_unresolved": int(self.press_unresolved)}
 
 
 @dataclass(frozen=True, eq=False)
@@ -93,6 +105,9 @@ class OrganRig:
         Developmental order (anthesis time); between equals, the later yields.
     participates : (k,) bool
         Whether an organ is tested at all.
+    press_group : (k,) int64, optional
+        Organs of one group >= 0 (the florets and glumes of a spikelet) press on each other
+        instead of turning apart (:mod:`spica.contact`): rigid resolution leaves their pairs out.
     """
 
     vertex_organ: NDArray[np.int64]
@@ -102,6 +117,7 @@ class OrganRig:
     stiffness: NDArray[np.float64]
     clock: NDArray[np.float64]
     participates: NDArray[np.bool_]
+    press_group: NDArray[np.int64] | None = None
 
     @property
     def n_organs(self) -> int:
@@ -193,6 +209,10 @@ def _centroids(vertices: NDArray[np.float64], vertex_organ: NDArray[np.int64], k
 def _relevant(pairs: NDArray[np.int64], rig: OrganRig, present: NDArray[np.bool_]) -> NDArray[np.bool_]:
     a, b = pairs[:, 0], pairs[:, 1]
     attached = (rig.parent[a] == b) | (rig.parent[b] == a) | (rig.carrier[a] == b) | (rig.carrier[b] == a)
+    if rig.press_group is not None:
+        from spica.contact import presses
+
+        attached |= presses(rig.press_group, a, b)
     return ~attached & rig.participates[a] & rig.participates[b] & present[a] & present[b]
 
 
@@ -399,6 +419,7 @@ def free_start(vertices: NDArray[np.float64], faces: NDArray[np.int64], rig: Org
     corrections, _, moved = separate_start(vertices, rig, present, settings,
                                            lambda current: intersecting_organs(current, faces, rig, present))
     pairs = intersecting_organs(corrections.apply(vertices), faces, rig, present)
+    pairs = pairs[_relevant(pairs, rig, present)] if len(pairs) else pairs
     if len(pairs):
         first = ", ".join(f"{names[a]} and {names[b]}" for a, b in pairs[:3])
         raise SpicaError(f"the ear intersects itself at heading ({len(pairs)} organ pairs: {first}"
