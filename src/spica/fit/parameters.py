@@ -45,7 +45,7 @@ KNOWN_BOUNDS: Mapping[str, tuple[float, float]] = {
     "GLUME_LENGTH": (6.0, 11.0),
     "GLUME_WIDTH": (2.5, 7.0),
     "GLUME_DEPTH": (1.0, 3.5),
-    "SPIKELET_ANGLE": (0.0, 45.0),
+    "SPIKELET_ANGLE": (0.0, 70.0),  # club wheats: spikelets stand out nearly square (examples/dense.toml: 60)
     "FLORET_ANGLE": (0.0, 50.0),
     "FLORET_ANGLE_INNER": (0.0, 35.0),
     "GLUME_ANGLE": (0.0, 45.0),
