@@ -82,7 +82,7 @@ SETTINGS = (
     Setting("collisions", "max_iterations", 12, "-", "correction rounds per step before an organ is held", 1, 200),
     Setting("collisions", "step_angle", 1.5, "deg", "rotation of a yielding organ per correction round", 0.01, 30),
     Setting("collisions", "awns", True, "-", "also keep awns from passing through other organs (they yield to all)"),
-    Setting("collisions", "press", True, "-", "florets and glumes of one spikelet flatten where they press (else they turn apart)"),
+    Setting("collisions", "press", True, "-", "florets and glumes flatten where they press on each other and on the rachis (else they turn apart)"),
     Setting("collisions", "press_gap", 0.02, "mm", "slab left between pressed organs", 0.001, 0.5),
     Setting("collisions", "press_scope", "side", "-", "florets and glumes press on those of their side of the ear (imbricate spikelets), or of their spikelet only",
             choices=("spikelet", "side")),
