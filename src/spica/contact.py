@@ -135,17 +135,16 @@ def contact_plane(points_a: NDArray[np.float64], points_b: NDArray[np.float64], 
 
 
 def _project(points: NDArray[np.float64], normals: NDArray[np.float64], limits: NDArray[np.float64],
-             tolerance: float) -> bool:
+             tolerance: float) -> None:
     """Move ``points`` (p, 3) in place into every half-space ``normals[j] . x <= limits[j]`` (alternating
-    projections); True when all hold within ``tolerance``."""
+    projections, until all hold within ``tolerance`` or the rounds run out: the caller's exact test decides)."""
     for _ in range(_ROUNDS):
         for normal, limit in zip(normals, limits):
             excess = points @ normal - limit
             over = excess > 0
             points[over] -= excess[over, None] * normal
         if (points @ normals.T - limits).max() <= tolerance:
-            return True
-    return False
+            return
 
 
 def _intersecting_pressing(vertices, faces, face_organ, groups, parent) -> NDArray[np.int64]:

@@ -85,16 +85,15 @@ def _rig(ear: EarArchitecture, vertex_organ: np.ndarray, development: OrganDevel
     )
 
 
-def _pressed(vertices: np.ndarray, ear: EarArchitecture, faces: np.ndarray, vertex_organ: np.ndarray, present: np.ndarray,
+def _pressed(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present: np.ndarray,
              settings: ResolutionSettings, stats: CollisionStats) -> np.ndarray:
-    """(T, n, 3) float32: every frame with the florets and glumes of each spikelet pressed (:mod:`spica.contact`)."""
-    if not (settings.enabled and settings.press):
+    """(T, n, 3): every frame with the organs of each press group of the rig pressed (:mod:`spica.contact`)."""
+    if not settings.enabled or rig.press_group is None:
         return vertices
-    groups = press_groups(ear.types, ear.spikelets, settings.press_scope)
     out = np.empty_like(vertices)
     for frame in range(len(vertices)):
-        pressed, contacts, unresolved = press_contacts(vertices[frame], faces, vertex_organ, groups,
-                                                       settings.press_gap, parent=ear.parent, present=present[frame])
+        pressed, contacts, unresolved = press_contacts(vertices[frame], faces, rig.vertex_organ, rig.press_group,
+                                                       settings.press_gap, parent=rig.parent, present=present[frame])
         out[frame] = pressed
         stats.pressed += contacts
         stats.press_unresolved += unresolved
@@ -160,7 +159,7 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
                                          corrections=corrections,
                                          progress=lambda fraction: report("collisions", fraction))
         stats.separated = separated
-        vertices = _pressed(vertices, ear, geometry.faces, geometry.vertex_organ, development.present, settings, stats)
+        vertices = _pressed(vertices, rig, geometry.faces, development.present, settings, stats)
         vertices, ear_axis = nod_ear(vertices, geometry.vertex_organ, ear.types, ear.organs, nod_angles(schedule),
                                      schedule.parameters.ear_bend_zone)
     with timed("traits"):
@@ -215,7 +214,7 @@ def grow_mature(config: Config | None = None, *, seed: int | None = None, qualit
         corrections, stats.separated = free_start(mature, geometry.faces, rig, development.present[0], settings,
                                                   ear.names)
         mature = corrections.apply(mature)
-    mature = _pressed(mature[None], ear, geometry.faces, geometry.vertex_organ, development.present, settings, stats)[0]
+    mature = _pressed(mature[None], rig, geometry.faces, development.present, settings, stats)[0]
     timings["separation"] = time.perf_counter() - start
     vertices = mature[None].astype(np.float32)
     traits = ear_traits(vertices, geometry.faces, geometry.vertex_organ, ear.types, ear.spikelets, development,

@@ -41,6 +41,7 @@ import numpy as np
 from numpy.typing import NDArray
 
 from spica.ccd import CollisionDetector
+from spica.contact import presses
 from spica.errors import SpicaError
 
 __all__ = ["ORGAN_STIFFNESS", "ResolutionSettings", "CollisionStats", "OrganRig", "resolve_growth",
@@ -210,8 +211,6 @@ def _relevant(pairs: NDArray[np.int64], rig: OrganRig, present: NDArray[np.bool_
     a, b = pairs[:, 0], pairs[:, 1]
     attached = (rig.parent[a] == b) | (rig.parent[b] == a) | (rig.carrier[a] == b) | (rig.carrier[b] == a)
     if rig.press_group is not None:
-        from spica.contact import presses
-
         attached |= presses(rig.press_group, a, b)
     return ~attached & rig.participates[a] & rig.participates[b] & present[a] & present[b]
 
