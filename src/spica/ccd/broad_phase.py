@@ -1,7 +1,7 @@
 """Broad phase: overlapping pairs of axis-aligned boxes, two interchangeable methods.
 
 Both return exactly the brute-force set of overlapping pairs after the same filters
-(shared vertex; same or attached groups); only their cost differs.
+(shared vertex; same or attached groups; group pairs the caller skips); only their cost differs.
 
 - :func:`sweep_pairs` (default of :class:`~spica.ccd.CollisionDetector` with groups): two levels. The
   boxes of each group (organ) are bounded first; only group pairs that may collide (not
@@ -297,7 +297,7 @@ class HashGrid:
         return int(self._stamps.shape[0])
 
     def pairs(self, lower_a, upper_a, elements_a, group_a, lower_b=None, upper_b=None, elements_b=None,
-              group_b=None, *, group_parent=None, cell_size=None) -> np.ndarray:
+              group_b=None, *, group_parent=None, group_skip=None, cell_size=None) -> np.ndarray:
         """Overlapping box pairs (a, b) between set a and set b (or within set a, a < b).
 
         Parameters
@@ -313,6 +313,9 @@ class HashGrid:
         group_parent : (k,) int64, optional
             Parent group of each group (-1 for none): pairs in the same group or in a
             parent and child group are skipped. Default: only the same group.
+        group_skip : (k, k) bool, optional
+            Group pairs skipped too (``group_skip[g, h] or group_skip[h, g]``), as in
+            :func:`sweep_pairs` (here removed from the grid's pairs, same order otherwise).
         cell_size : float, optional
             Grid spacing; default the mean largest side of the visiting boxes.
 
@@ -375,7 +378,7 @@ class HashGrid:
                 out = grown
             pairs, most = out[:count].copy(), count
         self._last_pairs[(signature, parallel)] = most
-        return pairs
+        return _drop_skipped(pairs, group_a, group_b, _skip_matrix(group_skip, len(group_parent)))
 
 
 def _pairs_in_chunks(arguments, n_used, capacity):
@@ -575,10 +578,12 @@ def _sort_by_key(keys, items, n):
         right = stack[top + 1]
 
 
+
 @_jit
 def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b, same_set,
-                 group_parent):
+                 group_parent, group_skip):
     k = group_parent.shape[0]
+    skipping = group_skip.shape[0] > 0
     start_a, order_a = _group_lists(group_a, k)
     box_lower_a, box_upper_a, sides_a = _group_boxes(lower_a, upper_a, start_a, order_a, k)
     runs_a = _run_boxes(lower_a, upper_a, start_a, order_a, k)
@@ -607,6 +612,8 @@ def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elemen
                 continue  # one group
             if g < k and h < k and (group_parent[g] == h or group_parent[h] == g):
                 continue  # attached groups
+            if skipping and g < k and h < k and (group_skip[g, h] or group_skip[h, g]):
+                continue  # a pair the caller does not ask about
             overlap = True
             for d in range(3):
                 meet_lower[d] = max(box_lower_a[g, d], box_lower_b[h, d])
@@ -687,6 +694,26 @@ def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elemen
     return pairs[:count].copy()
 
 
+def _skip_matrix(group_skip, k):
+    """(k, k) bool of the caller's group pairs to skip, or (0, 0) for none."""
+    if group_skip is None:
+        return np.zeros((0, 0), dtype=np.bool_)
+    group_skip = np.asarray(group_skip, dtype=bool)
+    if group_skip.ndim != 2 or group_skip.shape[0] != group_skip.shape[1] or group_skip.shape[0] < k:
+        raise ValueError(f"group_skip: a square boolean matrix of at least ({k}, {k}) expected, got {group_skip.shape}")
+    return np.ascontiguousarray(group_skip[:k, :k])
+
+
+def _drop_skipped(pairs, group_a, group_b, group_skip):
+    """Rows of pairs whose two groups are not skipped (elements of group -1 never are)."""
+    if group_skip.shape[0] == 0 or len(pairs) == 0:
+        return pairs
+    ga, gb = group_a[pairs[:, 0]], group_b[pairs[:, 1]]
+    both = (ga >= 0) & (gb >= 0)
+    a, b = np.maximum(ga, 0), np.maximum(gb, 0)
+    return np.ascontiguousarray(pairs[~(both & (group_skip[a, b] | group_skip[b, a]))])
+
+
 def _default_parent(group_a, group_b):
     n_groups = int(max(group_a.max(initial=-1), group_b.max(initial=-1))) + 1
     return np.full(max(n_groups, 1), -1, dtype=np.int64)
@@ -699,7 +726,7 @@ def _sorted_rows(pairs, n_b):
 
 
 def sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper_b=None, elements_b=None,
-                group_b=None, *, group_parent=None) -> np.ndarray:
+                group_b=None, *, group_parent=None, group_skip=None) -> np.ndarray:
     """Overlapping box pairs by group boxes, then sort and sweep inside each group pair.
 
     Same arguments, filters and answer as :meth:`HashGrid.pairs` and
@@ -719,6 +746,10 @@ def sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper_b=Non
         Parent group of each group (-1 for none), covering every group id used: pairs in
         the same group or in a parent and child group are skipped. Default: only the
         same group.
+    group_skip : (k, k) bool, optional
+        Group pairs the caller does not ask about: pairs of elements of groups ``g`` and ``h``
+        with ``group_skip[g, h] or group_skip[h, g]`` are skipped too (never examined: their
+        group boxes are not even compared). Default: none.
 
     Returns
     -------
@@ -741,12 +772,12 @@ def sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper_b=Non
         group_parent = _default_parent(group_a, group_b)
     group_parent = np.ascontiguousarray(group_parent, dtype=np.int64)
     pairs = _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
-                         same_set, group_parent)
+                         same_set, group_parent, _skip_matrix(group_skip, len(group_parent)))
     return _sorted_rows(pairs, len(lower_b))
 
 
 def brute_force_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper_b=None, elements_b=None,
-                      group_b=None, *, group_parent=None) -> np.ndarray:
+                      group_b=None, *, group_parent=None, group_skip=None) -> np.ndarray:
     """All overlapping box pairs by exhaustive comparison (reference for tests), same filters.
 
     Returns
@@ -772,5 +803,8 @@ def brute_force_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper
     gb = group_b[None, :]
     both = (ga >= 0) & (gb >= 0)
     related = both & ((ga == gb) | (group_parent[np.maximum(ga, 0)] == gb) | (group_parent[np.maximum(gb, 0)] == ga))
+    if group_skip is not None:
+        skip = np.asarray(group_skip, dtype=bool)
+        related |= both & (skip[np.maximum(ga, 0), np.maximum(gb, 0)] | skip[np.maximum(gb, 0), np.maximum(ga, 0)])
     a, b = np.nonzero(overlap & ~shared & ~related)
     return np.stack([a, b], axis=1).astype(np.int64)

@@ -7,7 +7,8 @@ For a step from ``vertices_t0`` to ``vertices_t1`` (linear motion of every verte
 - edge-edge: boxes of each unique edge's 4 positions, the first set enlarged likewise;
 - pairs sharing a vertex are skipped; with ``groups`` (one id per vertex) pairs whose
   vertices all lie in one group are skipped (an element whose vertices span several
-  groups is never skipped);
+  groups is never skipped), and so are pairs of attached groups (``group_parent``) and
+  the group pairs the caller leaves out (``group_skip``: never examined, in either phase);
 - overlapping boxes are paired by one of two broad phases with the same answer (the
   brute-force set of overlapping pairs): ``"sweep"`` (:func:`sweep_pairs`: group
   boxes first, then sort and sweep where two groups meet; several times faster on
@@ -198,10 +199,15 @@ class CollisionDetector:
     group_parent : (G,) int, optional
         Parent group of each group (-1 none): pairs between a group and its parent are skipped too
         (organs attached to each other). Needs ``groups``.
+    group_skip : (G, G) bool, optional
+        Group pairs the caller does not ask about (e.g. organs that press instead of turning apart):
+        elements of groups ``g`` and ``h`` with ``group_skip[g, h] or group_skip[h, g]`` are never
+        paired, so neither phase spends time on them. Every result is then the one without it, less
+        the rows (and group pairs) of those pairs. Needs ``groups``; G as for ``group_parent``.
     """
 
     def __init__(self, faces, n_vertices: int, *, groups=None, min_distance: float = 0.0,
-                 broad_phase: str = "auto", group_parent=None) -> None:
+                 broad_phase: str = "auto", group_parent=None, group_skip=None) -> None:
         if broad_phase not in BROAD_PHASES:
             raise InputError(f"expected one of {BROAD_PHASES}, got {broad_phase!r}", parameter="broad_phase")
         if broad_phase == "auto":
@@ -239,6 +245,13 @@ class CollisionDetector:
             if groups is None or parent.ndim != 1 or len(parent) < n_groups or not np.issubdtype(parent.dtype, np.integer):
                 raise InputError(f"expected ({n_groups},) integers with groups given", parameter="group_parent")
             self._group_parent = np.ascontiguousarray(parent, dtype=np.int64)
+        self._group_skip = None
+        if group_skip is not None:
+            skip = np.asarray(group_skip)
+            k = len(self._group_parent)
+            if groups is None or skip.ndim != 2 or skip.shape[0] != skip.shape[1] or skip.shape[0] < k:
+                raise InputError(f"expected a ({k}, {k}) boolean matrix with groups given", parameter="group_skip")
+            self._group_skip = np.ascontiguousarray(skip[:k, :k], dtype=bool)
         self.grid = HashGrid()
 
     def _positions(self, vertices, name):
@@ -272,15 +285,15 @@ class CollisionDetector:
         if self.broad_phase == "grid":
             vertex_face = self.grid.pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
                                           face_lower, face_upper, self.faces, self._face_groups,
-                                          group_parent=self._group_parent)
+                                          group_parent=self._group_parent, group_skip=self._group_skip)
             edge_edge = self.grid.pairs(edge_lower, edge_upper, self.edges, self._edge_groups,
-                                        group_parent=self._group_parent)
+                                        group_parent=self._group_parent, group_skip=self._group_skip)
         else:
             vertex_face = sweep_pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
                                       face_lower, face_upper, self.faces, self._face_groups,
-                                      group_parent=self._group_parent)
+                                      group_parent=self._group_parent, group_skip=self._group_skip)
             edge_edge = sweep_pairs(edge_lower, edge_upper, self.edges, self._edge_groups,
-                                    group_parent=self._group_parent)
+                                    group_parent=self._group_parent, group_skip=self._group_skip)
         return vertex_face, edge_edge
 
     def detect(self, vertices_t0, vertices_t1) -> CollisionResult:

@@ -15,6 +15,14 @@ non-degenerate triangles. Pairs of triangles are first paired by their boxes in
 :mod:`spica.ccd.broad_phase`: by group boxes and sweep when faces belong to groups (organs:
 pairs inside one never enumerated, 4-5x faster on the ear), else in the time-stamped hash
 grid; both give the same pairs.
+
+:func:`intersecting_groups` answers the coarser question of which groups intersect (the
+pressing stage's), by the same predicate without listing face pairs: each overlapping group-box
+pair is examined on the faces that meet the intersection of the two boxes; a separating plane
+(GJK on their vertices, proven with forward error bounds on the dot products) settles it as apart,
+else its faces are swept and tested at once up to the first sure hit, and only a pair without one
+has its uncertain face pairs decided exactly. On the default ear's pressing questions it is about
+10x faster than :func:`intersecting_triangle_pairs` (``python -m benchmarks press``).
 """
 
 from __future__ import annotations
@@ -24,10 +32,11 @@ from fractions import Fraction
 import numba
 import numpy as np
 
-from spica.ccd.broad_phase import HashGrid, sweep_pairs
+from spica.ccd.broad_phase import (HashGrid, _group_boxes, _group_lists, _overlap, _restrict, _run_boxes,
+                                   _sort_by_key, sweep_pairs)
 from spica.ccd.exact import triangles_intersect
 
-__all__ = ["triangle_pairs_intersect", "intersecting_triangle_pairs"]
+__all__ = ["triangle_pairs_intersect", "intersecting_triangle_pairs", "intersecting_groups"]
 
 _UNCERTAIN = 2
 _ORIENT3D_BOUND = 1e-15
@@ -237,3 +246,502 @@ def intersecting_triangle_pairs(vertices, faces, face_groups, group_parent, *, g
     hits = candidates[triangle_pairs_intersect(vertices, faces, candidates)]
     hits = np.sort(hits, axis=1)
     return hits[np.lexsort((hits[:, 1], hits[:, 0]))] if len(hits) else hits
+
+
+# ---------------------------------------------------------------------------------------------
+# Which groups intersect: group-box pairs, a separating-plane certificate, early exit
+# ---------------------------------------------------------------------------------------------
+
+#: relative rounding bound of a three-term dot product evaluated in float64 with its bound added
+#: (gamma_3 = 3.3e-16 for the dot product, 1.1e-16 for adding the bound; 1e-15 covers both)
+_DOT_BOUND = 1e-15
+#: absolute term covering underflow of the products (far below any mesh coordinate's rounding)
+_DOT_TINY = 1e-290
+_GJK_ITERATIONS = 48
+
+
+@_jit
+def _face_boxes(vertices, faces):
+    lower = np.empty((faces.shape[0], 3))
+    upper = np.empty((faces.shape[0], 3))
+    for f in range(faces.shape[0]):
+        for d in range(3):
+            a, b, c = vertices[faces[f, 0], d], vertices[faces[f, 1], d], vertices[faces[f, 2], d]
+            lower[f, d] = min(a, b, c)
+            upper[f, d] = max(a, b, c)
+    return lower, upper
+
+
+@_jit
+def _group_box_pairs(lower, upper, face_groups, group_parent):
+    """Group lists and boxes, and the (g, h) pairs, g < h, of non-empty, not attached groups
+    whose boxes overlap (closed boxes)."""
+    k = group_parent.shape[0]
+    start, order = _group_lists(face_groups, k)
+    box_lower, box_upper, sides = _group_boxes(lower, upper, start, order, k)
+    pairs = np.empty((1024, 2), dtype=np.int64)
+    count = 0
+    for g in range(k):
+        if start[g + 1] == start[g]:
+            continue
+        for h in range(g + 1, k):
+            if start[h + 1] == start[h] or group_parent[g] == h or group_parent[h] == g:
+                continue
+            if not _overlap(g, h, box_lower, box_upper, box_lower, box_upper):
+                continue
+            if count == pairs.shape[0]:
+                grown = np.empty((2 * count, 2), dtype=np.int64)
+                grown[:count] = pairs[:count]
+                pairs = grown
+            pairs[count, 0] = g
+            pairs[count, 1] = h
+            count += 1
+    return start, order, box_lower, box_upper, sides, pairs[:count].copy()
+
+
+@numba.njit
+def _gather_points(vertices, faces, faces_list, n, stamps, stamp, points):
+    """Distinct vertices of faces_list[:n] into points (returns their count)."""
+    count = 0
+    for i in range(n):
+        f = faces_list[i]
+        for q in range(3):
+            v = faces[f, q]
+            if stamps[v] != stamp:
+                stamps[v] = stamp
+                for d in range(3):
+                    points[count, d] = vertices[v, d]
+                count += 1
+    return count
+
+
+@numba.njit
+def _separates(direction, points_a, na, points_b, nb):
+    """True when ``direction . a < direction . b`` provably holds for every a and b (float
+    evaluation with a forward error bound on each dot product): then the convex hulls, and so
+    any triangles on these vertices, are disjoint."""
+    for d in range(3):
+        if not np.isfinite(direction[d]):
+            return False
+    high = -np.inf
+    for i in range(na):
+        s = 0.0
+        value = 0.0
+        for d in range(3):
+            product = direction[d] * points_a[i, d]
+            value += product
+            s += abs(product)
+        value = value + (_DOT_BOUND * s + _DOT_TINY)
+        if value != value:
+            return False
+        if value > high:
+            high = value
+    low = np.inf
+    for j in range(nb):
+        s = 0.0
+        value = 0.0
+        for d in range(3):
+            product = direction[d] * points_b[j, d]
+            value += product
+            s += abs(product)
+        value = value - (_DOT_BOUND * s + _DOT_TINY)
+        if value != value:
+            return False
+        if value < low:
+            low = value
+    return high < low
+
+
+@numba.njit
+def _closest_on_simplex(simplex, size, out_point, out_simplex):
+    """Point of the convex hull of simplex[:size] (size <= 4) closest to the origin, by trying every
+    face (affine hull solved by its Gram system, kept when its barycentric weights are all positive);
+    the face's vertices are written to out_simplex. Returns the face's size (0 when none is
+    solvable: a degenerate simplex)."""
+    best = np.inf
+    best_mask = 0
+    weights = np.empty(4)
+    best_weights = np.empty(4)
+    gram = np.empty((3, 3))
+    rhs = np.empty(3)
+    members = np.empty(4, dtype=np.int64)
+    for mask in range(1, 1 << size):
+        m = 0
+        for i in range(size):
+            if mask & (1 << i):
+                members[m] = i
+                m += 1
+        p0 = members[0]
+        if m == 1:
+            weights[0] = 1.0
+        else:
+            # minimise |p0 + sum_j t_j (p_j - p0)|: G t = -(e_j . p0)
+            for i in range(m - 1):
+                for j in range(m - 1):
+                    s = 0.0
+                    for d in range(3):
+                        s += (simplex[members[i + 1], d] - simplex[p0, d]) * (simplex[members[j + 1], d] - simplex[p0, d])
+                    gram[i, j] = s
+                s = 0.0
+                for d in range(3):
+                    s -= (simplex[members[i + 1], d] - simplex[p0, d]) * simplex[p0, d]
+                rhs[i] = s
+            n = m - 1
+            # Gaussian elimination with partial pivoting on the n x n system
+            singular = False
+            for c in range(n):
+                pivot = c
+                for r in range(c + 1, n):
+                    if abs(gram[r, c]) > abs(gram[pivot, c]):
+                        pivot = r
+                if abs(gram[pivot, c]) <= 1e-300:
+                    singular = True
+                    break
+                if pivot != c:
+                    for j in range(n):
+                        gram[c, j], gram[pivot, j] = gram[pivot, j], gram[c, j]
+                    rhs[c], rhs[pivot] = rhs[pivot], rhs[c]
+                for r in range(c + 1, n):
+                    factor = gram[r, c] / gram[c, c]
+                    for j in range(c, n):
+                        gram[r, j] -= factor * gram[c, j]
+                    rhs[r] -= factor * rhs[c]
+            if singular:
+                continue
+            for c in range(n - 1, -1, -1):
+                s = rhs[c]
+                for j in range(c + 1, n):
+                    s -= gram[c, j] * weights[j + 1]
+                weights[c + 1] = s / gram[c, c]
+            total = 0.0
+            for j in range(1, m):
+                total += weights[j]
+            weights[0] = 1.0 - total
+            positive = True
+            for j in range(m):
+                if not weights[j] > 0.0:
+                    positive = False
+            if not positive:
+                continue
+        norm = 0.0
+        for d in range(3):
+            x = 0.0
+            for j in range(m):
+                x += weights[j] * simplex[members[j], d]
+            norm += x * x
+        if norm < best:
+            best = norm
+            best_mask = mask
+            for j in range(m):
+                best_weights[j] = weights[j]
+    if best_mask == 0:
+        return 0
+    m = 0
+    for d in range(3):
+        out_point[d] = 0.0
+    for i in range(size):
+        if best_mask & (1 << i):
+            for d in range(3):
+                out_simplex[m, d] = simplex[i, d]
+                out_point[d] += best_weights[m] * simplex[i, d]
+            m += 1
+    return m
+
+
+@numba.njit
+def _separated(points_a, na, points_b, nb):
+    """Look for a plane separating the two point sets (GJK on the Minkowski difference B - A, whose
+    closest point to the origin is the best direction) and prove it with :func:`_separates`. False
+    means no proof was found (the sets may still be disjoint): the caller tests the triangles."""
+    direction = np.zeros(3)
+    for d in range(3):
+        ca = 0.0
+        for i in range(na):
+            ca += points_a[i, d]
+        cb = 0.0
+        for j in range(nb):
+            cb += points_b[j, d]
+        direction[d] = cb / nb - ca / na
+    if _separates(direction, points_a, na, points_b, nb):
+        return True
+    simplex = np.empty((4, 3))
+    reduced = np.empty((4, 3))
+    point = np.empty(3)
+    w = np.empty(3)
+    size = 0
+    v = direction  # search direction; after the first support point, the current closest point
+    for iteration in range(_GJK_ITERATIONS):
+        # support of B - A in direction -v: argmin_b v.b - argmax_a v.a
+        ib = 0
+        low = np.inf
+        for j in range(nb):
+            x = v[0] * points_b[j, 0] + v[1] * points_b[j, 1] + v[2] * points_b[j, 2]
+            if x < low:
+                low = x
+                ib = j
+        ia = 0
+        high = -np.inf
+        for i in range(na):
+            x = v[0] * points_a[i, 0] + v[1] * points_a[i, 1] + v[2] * points_a[i, 2]
+            if x > high:
+                high = x
+                ia = i
+        for d in range(3):
+            w[d] = points_b[ib, d] - points_a[ia, d]
+        if iteration > 0:
+            if low > high and _separates(v, points_a, na, points_b, nb):
+                return True
+            vv = v[0] * v[0] + v[1] * v[1] + v[2] * v[2]
+            if vv - (low - high) <= 1e-12 * vv:
+                return False  # converged without a provable gap (touching, or overlapping hulls)
+            for s in range(size):
+                if simplex[s, 0] == w[0] and simplex[s, 1] == w[1] and simplex[s, 2] == w[2]:
+                    return False  # no progress
+        simplex[size] = w
+        size += 1
+        size = _closest_on_simplex(simplex, size, point, reduced)
+        if size == 0 or size == 4:
+            return False  # degenerate, or the origin is inside: the hulls overlap
+        simplex[:size] = reduced[:size]
+        for d in range(3):
+            v[d] = point[d]
+        if v[0] == 0.0 and v[1] == 0.0 and v[2] == 0.0:
+            return False
+    return False
+
+
+@numba.njit
+def _shares_vertex(faces, a, b):
+    for p in range(3):
+        for q in range(3):
+            if faces[a, p] == faces[b, q]:
+                return True
+    return False
+
+
+@numba.njit
+def _test_face_pair(vertices, faces, a, b, pair, uncertain, count):
+    """1 when faces a and b surely intersect; else 0, with the pair appended to uncertain when the
+    float filter could not decide it."""
+    if _shares_vertex(faces, a, b):
+        return 0, uncertain, count
+    f = faces[a]
+    g = faces[b]
+    r = _triangle_pair(vertices[f[0]], vertices[f[1]], vertices[f[2]], vertices[g[0]], vertices[g[1]], vertices[g[2]])
+    if r == 1:
+        return 1, uncertain, count
+    if r == _UNCERTAIN:
+        if count == uncertain.shape[0]:
+            grown = np.empty((2 * count, 3), dtype=np.int64)
+            grown[:count] = uncertain[:count]
+            uncertain = grown
+        uncertain[count, 0] = pair
+        uncertain[count, 1] = a
+        uncertain[count, 2] = b
+        count += 1
+    return 0, uncertain, count
+
+
+@numba.njit
+def _sweep_first_hit(vertices, faces, lower, upper, list_a, key_a, na, list_b, key_b, nb, axis, pair,
+                     uncertain, count):
+    """Sort and sweep of two face lists along axis, testing each box-overlapping pair at once;
+    stops at the first sure hit (returns 1; the pair's uncertain rows are then dropped)."""
+    begin = count
+    for i in range(na):
+        key_a[i] = lower[list_a[i], axis]
+    for j in range(nb):
+        key_b[j] = lower[list_b[j], axis]
+    _sort_by_key(key_a, list_a, na)
+    _sort_by_key(key_b, list_b, nb)
+    # pairs with lower_a <= lower_b <= upper_a along the axis ...
+    first = 0
+    for i in range(na):
+        a = list_a[i]
+        while first < nb and key_b[first] < key_a[i]:
+            first += 1
+        top = upper[a, axis]
+        for j in range(first, nb):
+            if key_b[j] > top:
+                break
+            b = list_b[j]
+            if _overlap(a, b, lower, upper, lower, upper):
+                hit, uncertain, count = _test_face_pair(vertices, faces, a, b, pair, uncertain, count)
+                if hit:
+                    return 1, uncertain, begin
+    # ... and those with lower_b < lower_a <= upper_b: each overlapping pair once
+    first = 0
+    for j in range(nb):
+        b = list_b[j]
+        while first < na and key_a[first] <= key_b[j]:
+            first += 1
+        top = upper[b, axis]
+        for i in range(first, na):
+            if key_a[i] > top:
+                break
+            a = list_a[i]
+            if _overlap(a, b, lower, upper, lower, upper):
+                hit, uncertain, count = _test_face_pair(vertices, faces, a, b, pair, uncertain, count)
+                if hit:
+                    return 1, uncertain, begin
+    return (2 if count > begin else 0), uncertain, count
+
+
+@_jit
+def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_upper, sides, pairs, certify):
+    """Status of each group pair: 0 apart, 1 intersecting, 2 undecided by the float filter (its
+    uncertain face pairs are rows (pair, f, g) of the returned array)."""
+    k = start.shape[0] - 2
+    runs = _run_boxes(lower, upper, start, order, k)
+    m = faces.shape[0]
+    list_a = np.empty(m, dtype=np.int64)
+    list_b = np.empty(m, dtype=np.int64)
+    key_a = np.empty(m)
+    key_b = np.empty(m)
+    points_a = np.empty((3 * m, 3))
+    points_b = np.empty((3 * m, 3))
+    stamps = np.zeros(vertices.shape[0], dtype=np.int64)
+    meet_lower = np.empty(3)
+    meet_upper = np.empty(3)
+    status = np.zeros(pairs.shape[0], dtype=np.int8)
+    how = np.zeros(pairs.shape[0], dtype=np.int8)  # 0 no face in the box intersection, 1 plane, 2 swept
+    uncertain = np.empty((64, 3), dtype=np.int64)
+    count = 0
+    for p in range(pairs.shape[0]):
+        g, h = pairs[p, 0], pairs[p, 1]
+        for d in range(3):
+            meet_lower[d] = max(box_lower[g, d], box_lower[h, d])
+            meet_upper[d] = min(box_upper[g, d], box_upper[h, d])
+        # a face pair can only meet inside the intersection of the two group boxes
+        na = _restrict(lower, upper, start, order, g, meet_lower, meet_upper, list_a, runs)
+        if na == 0:
+            continue
+        nb = _restrict(lower, upper, start, order, h, meet_lower, meet_upper, list_b, runs)
+        if nb == 0:
+            continue
+        if certify:
+            pa = _gather_points(vertices, faces, list_a, na, stamps, 2 * p + 1, points_a)
+            pb = _gather_points(vertices, faces, list_b, nb, stamps, 2 * p + 2, points_b)
+            if _separated(points_a, pa, points_b, pb):
+                how[p] = 1
+                continue
+        how[p] = 2
+        axis = 0
+        best = -1.0
+        for d in range(3):
+            side = sides[g, d] / (start[g + 1] - start[g]) + sides[h, d] / (start[h + 1] - start[h])
+            score = (meet_upper[d] - meet_lower[d]) / side if side > 0.0 else np.inf
+            if score > best:
+                best = score
+                axis = d
+        result, uncertain, count = _sweep_first_hit(vertices, faces, lower, upper, list_a, key_a, na, list_b, key_b,
+                                                    nb, axis, p, uncertain, count)
+        status[p] = result
+    return status, how, uncertain[:count].copy()
+
+
+def _allowed_pairs(pairs: np.ndarray, allowed, anvil: int, k: int) -> np.ndarray:
+    if allowed is None or len(pairs) == 0:
+        return pairs
+    allowed = np.asarray(allowed)
+    g, h = pairs[:, 0], pairs[:, 1]
+    if allowed.ndim == 2:
+        if allowed.shape != (k, k):
+            raise ValueError(f"allowed: a ({k}, {k}) matrix expected, got {allowed.shape}")
+        allowed = allowed.astype(bool)
+        keep = allowed[g, h] | allowed[h, g]
+    elif allowed.ndim == 1:
+        if allowed.shape != (k,):
+            raise ValueError(f"allowed: ({k},) labels expected, got {allowed.shape}")
+        lg, lh = allowed[g], allowed[h]
+        keep = ((lg == lh) & (lg >= 0)) | ((lg == anvil) & (lh >= 0)) | ((lh == anvil) & (lg >= 0))
+    else:
+        raise ValueError("allowed: (k,) labels or a (k, k) boolean matrix expected")
+    return pairs[keep]
+
+
+def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=None, anvil: int = -2,
+                        certify: bool = True, return_stats: bool = False):
+    """Pairs of groups (organs) whose meshes intersect: closed triangles of the two share a point.
+
+    The answer is that of :func:`intersecting_triangle_pairs` mapped to the groups of its faces
+    (same predicate: face pairs sharing a vertex are skipped, the float filter of
+    :func:`triangle_pairs_intersect` with its exact rational fallback), without enumerating the
+    face pairs: only group pairs whose group boxes overlap are examined, each on the faces that
+    meet the intersection of the two group boxes (a face that does not cannot meet the other
+    group); a plane found by GJK on their vertices and proven with forward error bounds settles a
+    pair as apart (the convex hulls, hence all their triangles, are disjoint); otherwise its faces
+    are swept and tested at once, stopping at the first sure hit. Uncertain face pairs of a group
+    pair without a sure hit are decided afterwards in rational arithmetic, stopping at the first
+    exact hit.
+
+    Parameters
+    ----------
+    vertices : (n, 3) float64
+    faces : (m, 3) int64
+        Only the faces to test.
+    face_groups : (m,) int64
+        Group of each face in ``0 .. k-1``; faces with group -1 belong to no group and are ignored.
+    group_parent : (k,) int64
+        Parent group of each group, -1 for none; a group is never paired with itself, its parent
+        or its children.
+    allowed : optional
+        Which group pairs are examined at all (others are never reported). ``None``: every pair.
+        A ``(k,)`` integer array of labels: ``g`` and ``h`` are paired when their labels are equal
+        and non-negative, or one is ``anvil`` and the other non-negative (the rule of
+        :func:`spica.contact.presses`, with ``press_groups`` as labels). A ``(k, k)`` boolean
+        matrix: paired when ``allowed[g, h] or allowed[h, g]``.
+    anvil : int, default -2
+        The label that pairs with every non-negative label (:data:`spica.contact.ANVIL`).
+    certify : bool, default True
+        Try the separating-plane proof before testing faces (False: faces only; same answer).
+    return_stats : bool, default False
+        Also return a dict of counts: group pairs examined (``group_pairs``), settled because no
+        face meets the intersection of their boxes (``no_faces``) or by a plane (``separated``),
+        swept (``swept``), found intersecting (``hits``), and face pairs decided in rational
+        arithmetic (``exact``).
+
+    Returns
+    -------
+    (P, 2) int64
+        Group pairs ``(g, h)`` with ``g < h``, sorted, unique. And the dict if asked.
+    """
+    vertices = np.ascontiguousarray(vertices, dtype=np.float64)
+    faces = np.ascontiguousarray(np.asarray(faces, dtype=np.int64).reshape(-1, 3))
+    face_groups = np.ascontiguousarray(face_groups, dtype=np.int64)
+    group_parent = np.ascontiguousarray(group_parent, dtype=np.int64)
+    k = len(group_parent)
+    if face_groups.shape != (len(faces),):
+        raise ValueError(f"face_groups: ({len(faces)},) expected, got {face_groups.shape}")
+    if len(face_groups) and (face_groups.max() >= k or face_groups.min() < -1):
+        raise ValueError(f"face_groups: values in -1 .. {k - 1} expected (one parent per group)")
+    empty = np.zeros((0, 2), dtype=np.int64)
+    stats = {"group_pairs": 0, "no_faces": 0, "separated": 0, "swept": 0, "hits": 0, "exact": 0}
+    if len(faces) == 0 or k == 0:
+        return (empty, stats) if return_stats else empty
+    lower, upper = _face_boxes(vertices, faces)
+    start, order, box_lower, box_upper, sides, pairs = _group_box_pairs(lower, upper, face_groups, group_parent)
+    pairs = np.ascontiguousarray(_allowed_pairs(pairs, allowed, anvil, k))
+    stats["group_pairs"] = len(pairs)
+    if len(pairs) == 0:
+        return (empty, stats) if return_stats else empty
+    status, how, uncertain = _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_upper,
+                                            sides, pairs, bool(certify))
+    stats["no_faces"] = int(np.sum(how == 0))
+    stats["separated"] = int(np.sum(how == 1))
+    stats["swept"] = int(np.sum(how == 2))
+    undecided = np.flatnonzero(status == _UNCERTAIN)
+    if len(undecided):
+        rows = uncertain[np.isin(uncertain[:, 0], undecided)]
+        for p in undecided:
+            status[p] = 0
+            for _, f, g in rows[rows[:, 0] == p]:
+                stats["exact"] += 1
+                first = [[Fraction(float(x)) for x in vertices[v]] for v in faces[f]]
+                second = [[Fraction(float(x)) for x in vertices[v]] for v in faces[g]]
+                if triangles_intersect(first, second):
+                    status[p] = 1
+                    break
+    stats["hits"] = int(np.sum(status == 1))
+    hits = pairs[status == 1]  # pairs are generated in (g, h) order, g < h: already sorted and unique
+    return (hits, stats) if return_stats else hits

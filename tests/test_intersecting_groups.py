@@ -1,0 +1,291 @@
+"""intersecting_groups (spica.ccd): which groups (organs) intersect, without listing face pairs.
+
+Oracles: the face-pair path (``intersecting_triangle_pairs`` mapped to group pairs, then filtered
+by the same rule), and for near-degenerate and small-integer cases the exact rational
+separating-axis test of :mod:`spica.ccd.exact` over every face pair.
+"""
+
+from __future__ import annotations
+
+from fractions import Fraction
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+
+from spica.ccd import intersecting_groups
+from spica.ccd.exact import triangles_intersect
+from spica.ccd.intersections import intersecting_triangle_pairs, triangle_pairs_intersect
+from spica.contact import ANVIL, press_groups, presses
+
+
+def old_path(vertices, faces, face_groups, group_parent, allowed=None):
+    """Group pairs through the face pairs: what spica.contact._intersecting_pressing computes."""
+    pairs = intersecting_triangle_pairs(vertices, faces, face_groups, group_parent)
+    groups = np.sort(face_groups[pairs], axis=1) if len(pairs) else np.zeros((0, 2), dtype=np.int64)
+    groups = groups[groups[:, 0] >= 0]
+    if allowed is not None and allowed.ndim == 1:
+        groups = groups[presses(allowed, groups[:, 0], groups[:, 1])]
+    elif allowed is not None:
+        groups = groups[allowed[groups[:, 0], groups[:, 1]] | allowed[groups[:, 1], groups[:, 0]]]
+    return np.unique(groups, axis=0) if len(groups) else np.zeros((0, 2), dtype=np.int64)
+
+
+def exact_oracle(vertices, faces, face_groups, group_parent):
+    """Every face pair of different, non-attached groups (no shared vertex) in rational arithmetic."""
+    found = set()
+    for f in range(len(faces)):
+        for g in range(f + 1, len(faces)):
+            a, b = sorted((int(face_groups[f]), int(face_groups[g])))
+            if a < 0 or a == b or group_parent[a] == b or group_parent[b] == a or (a, b) in found:
+                continue
+            if set(faces[f].tolist()) & set(faces[g].tolist()):
+                continue
+            first = [[Fraction(float(x)) for x in vertices[v]] for v in faces[f]]
+            second = [[Fraction(float(x)) for x in vertices[v]] for v in faces[g]]
+            if triangles_intersect(first, second):
+                found.add((a, b))
+    return sorted(found)
+
+
+def random_scene(seed, n_groups=10, per_group=30, spread=0.35, shared=True):
+    """Clusters of random triangles, a few sharing vertices inside a group and across two groups,
+    a few faces with group -1; a parent-child pair."""
+    rng = np.random.default_rng(seed)
+    vertices, faces, groups = [], [], []
+    centres = rng.uniform(0.0, 2.5, (n_groups, 3))
+    for g in range(n_groups):
+        for t in range(per_group):
+            base = len(vertices)
+            vertices.extend(centres[g] + rng.normal(0.0, spread, (3, 3)))
+            if shared and t > 0 and t % 5 == 0:
+                faces.append([base - 1, base, base + 1])  # shares a vertex with the previous face
+            else:
+                faces.append([base, base + 1, base + 2])
+            groups.append(g if t % 11 else -1)
+    faces = np.array(faces, dtype=np.int64)
+    groups = np.array(groups, dtype=np.int64)
+    if shared:  # a face of group 1 on a vertex of group 0: shared-vertex pairs are skipped, not counted
+        faces[np.flatnonzero(groups == 1)[0], 0] = faces[np.flatnonzero(groups == 0)[0], 0]
+    parent = np.full(n_groups, -1, dtype=np.int64)
+    parent[3] = 2
+    return np.array(vertices), faces, groups, parent
+
+
+@pytest.mark.parametrize("seed", range(6))
+@pytest.mark.parametrize("certify", [True, False])
+def test_equals_the_face_pair_path_on_random_meshes(seed, certify):
+    vertices, faces, groups, parent = random_scene(seed)
+    want = old_path(vertices, faces, groups, parent)
+    got, stats = intersecting_groups(vertices, faces, groups, parent, certify=certify, return_stats=True)
+    assert got.dtype == np.int64 and got.shape[1] == 2
+    assert np.array_equal(got, want)
+    assert len(want) > 5 and stats["hits"] == len(want)  # the scenes do intersect
+    labels = np.random.default_rng(seed).integers(-2, 3, len(parent))
+    got = intersecting_groups(vertices, faces, groups, parent, allowed=labels, certify=certify)
+    assert np.array_equal(got, old_path(vertices, faces, groups, parent, labels))
+    matrix = np.random.default_rng(seed + 100).random((len(parent), len(parent))) < 0.3
+    got = intersecting_groups(vertices, faces, groups, parent, allowed=matrix, certify=certify)
+    assert np.array_equal(got, old_path(vertices, faces, groups, parent, matrix))
+
+
+def test_separated_clusters_are_settled_by_a_plane():
+    vertices, faces, groups, parent = random_scene(0, spread=0.1)
+    got, stats = intersecting_groups(vertices, faces, groups, parent, return_stats=True)
+    assert np.array_equal(got, old_path(vertices, faces, groups, parent))
+    assert stats["separated"] > 0
+    assert stats["group_pairs"] == stats["no_faces"] + stats["separated"] + stats["swept"]
+
+
+def test_allowed_labels_follow_the_press_rule():
+    """allowed=labels pairs exactly what spica.contact.presses presses (equal non-negative, or the anvil)."""
+    k = 7
+    labels = np.array([ANVIL, 0, 0, 1, -1, 1, ANVIL])
+    # one triangle per group in a vertical plane through the z axis, all crossing it on [-1/2, 1/2]
+    angles = np.linspace(0.0, np.pi, k, endpoint=False)
+    vertices = np.concatenate([[[np.cos(a), np.sin(a), -1.0], [np.cos(a), np.sin(a), 1.0],
+                                [-np.cos(a), -np.sin(a), 0.0]] for a in angles])
+    faces = np.arange(3 * k).reshape(k, 3)
+    groups = np.arange(k)
+    parent = np.full(k, -1)
+    every = intersecting_groups(vertices, faces, groups, parent)
+    assert len(every) == k * (k - 1) // 2
+    got = intersecting_groups(vertices, faces, groups, parent, allowed=labels)
+    a, b = np.triu_indices(k, 1)
+    want = np.stack([a, b], axis=1)[presses(labels, a, b)]
+    assert np.array_equal(got, want)
+    assert [0, 6] not in got.tolist()  # two anvils never press
+    parent[2] = 1
+    got = intersecting_groups(vertices, faces, groups, parent, allowed=labels)
+    assert [1, 2] not in got.tolist()
+
+
+def test_bad_arguments():
+    vertices, faces, groups, parent = random_scene(1, n_groups=4, per_group=5)
+    with pytest.raises(ValueError):
+        intersecting_groups(vertices, faces, groups, parent, allowed=np.zeros(3, dtype=np.int64))
+    with pytest.raises(ValueError):
+        intersecting_groups(vertices, faces, groups, parent[:2])
+    assert intersecting_groups(vertices, faces[:0], groups[:0], parent).shape == (0, 2)
+
+
+# ---------------------------------------------------------------------------------------------
+# near-degenerate cases, against the exact oracle
+# ---------------------------------------------------------------------------------------------
+
+def _scene_with(first, second, clutter=True):
+    """Groups 0 and 1 made of one critical triangle each, plus (clutter) a few triangles of each
+    group away from the contact, so the group boxes are large and the early exit has work."""
+    vertices = [np.asarray(first, dtype=np.float64), np.asarray(second, dtype=np.float64)]
+    groups = [0, 1]
+    if clutter:
+        rng = np.random.default_rng(3)
+        for g, offset in ((0, -3.0), (1, 3.0)):
+            for _ in range(6):
+                vertices.append(rng.normal(0.0, 0.2, (3, 3)) + [offset, 0.0, 0.0])
+                groups.append(g)
+    vertices = np.concatenate(vertices)
+    faces = np.arange(len(vertices)).reshape(-1, 3)
+    return vertices, faces, np.array(groups), np.full(2, -1, dtype=np.int64)
+
+
+TRIANGLE = [[0.0, 0.0, 0.0], [1.0, 0.0, 0.0], [0.0, 1.0, 0.0]]
+CASES = {
+    "vertex on the face": [[0.25, 0.25, 0.0], [0.3, 0.2, 1.0], [0.1, 0.4, 0.7]],
+    "vertex on a vertex": [[1.0, 0.0, 0.0], [2.0, 0.5, 0.3], [2.0, -0.5, 0.4]],
+    "vertex on an edge": [[0.5, 0.5, 0.0], [1.0, 1.0, 0.5], [1.2, 0.9, -0.5]],
+    "edge crossing an edge": [[0.5, -0.5, 0.0], [0.5, 0.5, 0.0], [0.5, 0.0, 1.0]],
+    "coplanar overlapping": [[0.2, 0.2, 0.0], [1.2, 0.2, 0.0], [0.2, 1.2, 0.0]],
+    "coplanar sharing an edge segment": [[1.0, 0.0, 0.0], [0.0, 1.0, 0.0], [1.0, 1.0, 0.0]],
+    "coplanar apart": [[0.6, 0.6, 0.0], [1.6, 0.6, 0.0], [0.6, 1.6, 0.0]],
+    "gap 1e-12 above": [[0.25, 0.25, 1e-12], [0.3, 0.2, 1.0], [0.1, 0.4, 0.7]],
+    "gap 1e-12 beside": [[1e-12 + 0.5, 0.5 + 1e-12, 0.0], [1.5, 1.5, 0.3], [1.5, 1.2, -0.3]],
+    "through by 1e-12": [[0.25, 0.25, -1e-12], [0.3, 0.2, 1.0], [0.1, 0.4, 0.7]],
+    "parallel 1e-12 apart": [[0.0, 0.0, 1e-12], [1.0, 0.0, 1e-12], [0.0, 1.0, 1e-12]],
+    "tenth-scaled touching": [[0.1, 0.2, 0.0], [0.3, 0.1, 0.7], [0.2, 0.3, 0.9]],
+}
+
+
+@pytest.mark.parametrize("name", sorted(CASES))
+@pytest.mark.parametrize("clutter", [False, True])
+@pytest.mark.parametrize("certify", [True, False])
+def test_near_degenerate_contacts_agree_with_the_exact_oracle(name, clutter, certify):
+    vertices, faces, groups, parent = _scene_with(TRIANGLE, CASES[name], clutter)
+    want = exact_oracle(vertices, faces, groups, parent)
+    got = intersecting_groups(vertices, faces, groups, parent, certify=certify)
+    assert got.tolist() == [list(p) for p in want], name
+    assert np.array_equal(got, old_path(vertices, faces, groups, parent)), name
+
+
+def test_expected_answers_of_the_near_degenerate_cases():
+    """The oracle itself on the cases (so the cases test what their names say)."""
+    apart = {"coplanar apart", "gap 1e-12 above", "gap 1e-12 beside", "parallel 1e-12 apart"}
+    for name, second in CASES.items():
+        vertices, faces, groups, parent = _scene_with(TRIANGLE, second, clutter=False)
+        assert (exact_oracle(vertices, faces, groups, parent) == []) == (name in apart), name
+
+
+def test_an_uncertain_touch_after_sure_misses_is_decided_exactly():
+    """The only contact of the two groups is a touch the float filter cannot decide (coordinates that
+    round); many face pairs of the same group pair are sure misses; the exact fallback must find it."""
+    plane = np.array([[0.0, 0.0, 0.0], [6.0, 0.0, 2.0], [0.0, 6.0, 2.0]]) * 0.1  # z = (x + y) / 3
+    touching = np.array([[3.0, 1.0, 4.0 / 3.0], [3.0, 1.0, 8.0], [1.0, 2.0, 7.0]]) * 0.1
+    fan = []
+    for i in range(20):  # thin triangles of group 1 0.05 above the plane: close, surely apart
+        x, y = 0.02 + 0.02 * i, 0.05
+        z = (x + y) / 3.0 + 0.05
+        fan.append([[x, y, z], [x + 0.03, y, z + 0.01], [x, y + 0.04, z + 0.3]])
+    vertices = np.concatenate([plane, np.concatenate(fan), touching])
+    faces = np.arange(len(vertices)).reshape(-1, 3)
+    groups = np.array([0] + [1] * len(fan) + [1])
+    parent = np.full(2, -1, dtype=np.int64)
+    _, uncertain = triangle_pairs_intersect(vertices, faces, [[0, len(faces) - 1]], return_uncertain=True)
+    assert uncertain[0]
+    assert exact_oracle(vertices, faces, groups, parent) == [(0, 1)]
+    for certify in (True, False):
+        got, stats = intersecting_groups(vertices, faces, groups, parent, certify=certify, return_stats=True)
+        assert got.tolist() == [[0, 1]]
+        assert stats["exact"] == 1 and stats["swept"] == 1
+    vertices[-3:, 2] += 1e-12  # lift the touching triangle: now apart
+    assert exact_oracle(vertices, faces, groups, parent) == []
+    for certify in (True, False):
+        assert intersecting_groups(vertices, faces, groups, parent, certify=certify).shape == (0, 2)
+
+
+coordinate = st.integers(-3, 3)
+point = st.tuples(coordinate, coordinate, coordinate)
+triangle = st.tuples(point, point, point).filter(
+    lambda t: any(np.cross(np.subtract(t[1], t[0]), np.subtract(t[2], t[0]))))  # non-degenerate
+
+
+@settings(max_examples=60)
+@given(triangles=st.lists(st.tuples(triangle, st.integers(0, 3)), min_size=2, max_size=7),
+       scale=st.sampled_from([1.0, 0.1, 1.0 / 3.0]), certify=st.booleans())
+def test_small_integer_meshes_match_the_exact_oracle(triangles, scale, certify):
+    """Small-integer triangles touch, share edges and lie coplanar all the time; scaled by 0.1 or 1/3 the
+    coordinates round, so the float filter meets uncertain cases."""
+    vertices = np.array([p for t, _ in triangles for p in t], dtype=np.float64) * scale
+    faces = np.arange(len(vertices)).reshape(-1, 3)
+    groups = np.array([g for _, g in triangles], dtype=np.int64)
+    parent = np.array([-1, 0, -1, -1], dtype=np.int64)
+    got = intersecting_groups(vertices, faces, groups, parent, certify=certify)
+    assert got.tolist() == [list(p) for p in exact_oracle(vertices, faces, groups, parent)]
+    assert np.array_equal(got, old_path(vertices, faces, groups, parent))
+
+
+# ---------------------------------------------------------------------------------------------
+# the ear
+# ---------------------------------------------------------------------------------------------
+
+@pytest.fixture(scope="module")
+def ear():
+    from spica.pipeline import grow
+
+    return grow(frames=6, quality="draft")
+
+
+def _pressing_faces(run, frame):
+    """Faces, face organs and press groups as spica.contact.press_contacts selects them."""
+    spikelets = np.array([e.get("spikelet", -1) for e in run.organ_extras], dtype=np.int64)
+    labels = press_groups(run.organ_type, spikelets)
+    faces = np.asarray(run.faces, dtype=np.int64)
+    face_organ = np.asarray(run.vertex_organ, dtype=np.int64)[faces[:, 0]]
+    chosen = ((labels >= 0) | (labels == ANVIL))[face_organ] & run.present[frame][face_organ]
+    return faces[chosen], face_organ[chosen], labels
+
+
+@pytest.mark.parametrize("frame", [0, 3, 5])
+def test_equals_the_face_pair_path_on_ear_frames(ear, frame):
+    parent = np.asarray(ear.organ_parent, dtype=np.int64)
+    faces, face_organ, labels = _pressing_faces(ear, frame)
+    vertices = np.asarray(ear.vertices[frame], dtype=np.float64)
+    organ = np.asarray(ear.vertex_organ)
+    # as grown (pressed: no pressing pair left), and with every organ inflated by 6 % about its
+    # centroid (many pairs pressing into each other, as the pressing stage meets them)
+    centroids = np.array([vertices[organ == o].mean(axis=0) if np.any(organ == o) else np.zeros(3)
+                          for o in range(len(parent))])
+    inflated = centroids[organ] + 1.06 * (vertices - centroids[organ])
+    for points in (vertices, inflated):
+        for allowed in (None, labels):
+            want = old_path(points, faces, face_organ, parent, allowed)
+            got = intersecting_groups(points, faces, face_organ, parent, allowed=allowed)
+            assert np.array_equal(got, want)
+    assert len(intersecting_groups(vertices, faces, face_organ, parent, allowed=labels)) == 0
+    assert len(intersecting_groups(inflated, faces, face_organ, parent, allowed=labels)) > 10
+    # all faces (awns, leaf, peduncle too), every pair
+    faces_all = np.asarray(ear.faces, dtype=np.int64)
+    present = ear.present[frame][organ[faces_all[:, 0]]]
+    faces_all = faces_all[present]
+    groups_all = organ[faces_all[:, 0]].astype(np.int64)
+    assert np.array_equal(intersecting_groups(inflated, faces_all, groups_all, parent),
+                          old_path(inflated, faces_all, groups_all, parent))
+
+
+def test_deterministic(ear):
+    faces, face_organ, labels = _pressing_faces(ear, 5)
+    parent = np.asarray(ear.organ_parent, dtype=np.int64)
+    points = np.asarray(ear.vertices[5], dtype=np.float64) * 1.0001
+    first = intersecting_groups(points, faces, face_organ, parent, allowed=labels)
+    second = intersecting_groups(points.copy(), faces.copy(), face_organ.copy(), parent, allowed=labels)
+    assert first.tobytes() == second.tobytes()
