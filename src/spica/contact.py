@@ -148,17 +148,16 @@ def _project(points: NDArray[np.float64], normals: NDArray[np.float64], limits: 
 
 
 def _intersecting_pressing(vertices, faces, face_organ, groups, parent) -> NDArray[np.int64]:
-    """(P, 2) pressing organ pairs (a < b, not attached) whose meshes intersect (exact static test)."""
-    from spica.ccd import intersecting_triangle_pairs
+    """(P, 2) pressing organ pairs (a < b, not attached) whose meshes intersect (exact static test).
+
+    Only the pairs that press (:func:`presses`) are examined: ``allowed=groups`` of
+    :func:`spica.ccd.intersecting_groups` is that rule.
+    """
+    from spica.ccd import intersecting_groups
 
     if len(faces) == 0:
         return np.zeros((0, 2), dtype=np.int64)
-    pairs = intersecting_triangle_pairs(vertices, faces, face_organ, parent)
-    if len(pairs) == 0:
-        return np.zeros((0, 2), dtype=np.int64)
-    organs = np.sort(face_organ[pairs], axis=1)
-    organs = organs[presses(groups, organs[:, 0], organs[:, 1])]
-    return np.unique(organs, axis=0) if len(organs) else np.zeros((0, 2), dtype=np.int64)
+    return intersecting_groups(vertices, faces, face_organ, parent, allowed=groups, anvil=ANVIL)
 
 
 def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], vertex_organ: NDArray[np.int64],

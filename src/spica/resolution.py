@@ -191,9 +191,11 @@ class _Detector:
         index = np.full(len(self.tested), -1)
         index[self.tested] = np.arange(int(self.tested.sum()))
         chosen = faces[self.tested[faces[:, 0]]]
-        # attached organs (a floret on its internode, an awn on its floret) are never tested
+        # attached organs (a floret on its internode, an awn on its floret) are never tested, nor
+        # organs carried by another or pressing on each other (see _relevant)
         self.detector = CollisionDetector(index[chosen], int(self.tested.sum()), groups=rig.vertex_organ[self.tested],
-                                          min_distance=min_distance, group_parent=rig.parent)
+                                          min_distance=min_distance, group_parent=rig.parent,
+                                          group_skip=_never_relevant(rig))
 
     def group_collisions(self, vertices_t0: NDArray[np.float64], vertices_t1: NDArray[np.float64]):
         return self.detector.group_collisions(np.ascontiguousarray(vertices_t0[self.tested]),
@@ -207,12 +209,24 @@ def _centroids(vertices: NDArray[np.float64], vertex_organ: NDArray[np.int64], k
     return sums / np.maximum(counts, 1)[:, None]
 
 
-def _relevant(pairs: NDArray[np.int64], rig: OrganRig, present: NDArray[np.bool_]) -> NDArray[np.bool_]:
-    a, b = pairs[:, 0], pairs[:, 1]
+def _attached(rig: OrganRig, a: NDArray[np.int64], b: NDArray[np.int64]) -> NDArray[np.bool_]:
+    """Whether organs a and b (index arrays) never collide: attached, one carrying the other, or pressing."""
     attached = (rig.parent[a] == b) | (rig.parent[b] == a) | (rig.carrier[a] == b) | (rig.carrier[b] == a)
     if rig.press_group is not None:
         attached |= presses(rig.press_group, a, b)
-    return ~attached & rig.participates[a] & rig.participates[b] & present[a] & present[b]
+    return attached
+
+
+def _never_relevant(rig: OrganRig) -> NDArray[np.bool_]:
+    """(k, k) bool: the pairs :func:`_attached` holds for, which :func:`_relevant` always drops (the broad phase skips them)."""
+    k = len(rig.parent)
+    a, b = np.meshgrid(np.arange(k), np.arange(k), indexing="ij")
+    return _attached(rig, a.ravel(), b.ravel()).reshape(k, k)
+
+
+def _relevant(pairs: NDArray[np.int64], rig: OrganRig, present: NDArray[np.bool_]) -> NDArray[np.bool_]:
+    a, b = pairs[:, 0], pairs[:, 1]
+    return ~_attached(rig, a, b) & rig.participates[a] & rig.participates[b] & present[a] & present[b]
 
 
 def _yielding(a: int, b: int, rig: OrganRig) -> tuple[int, int]:
