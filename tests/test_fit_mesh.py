@@ -23,10 +23,10 @@ def test_mesh_written_by_spica_gives_the_target_of_its_npz(tmp_path):
     write_mesh(ply, vertices, faces)
     from_npz, from_mesh = read_target(npz), read_target(ply, spikelets=21)
     assert from_mesh.kind == from_npz.kind == "mesh" and from_mesh.spikelets == 21
-    # the same measurement: the two paths estimate the spike axis from slightly different vertex sets
-    # (all spike vertices, or those of its triangles), so the figures agree to the slicing grid, not to the bit
+    # the same measurement: an indexed mesh's vertices are taken as they are, as the npz's are (the
+    # rachis internodes' coincident end rings included), so both paths slice the same points
     for name in ("length_mm", "max_section_mm2", "volume_mm3", "bin_max_mm2", "peak_pos"):
-        assert getattr(from_mesh, name) == pytest.approx(getattr(from_npz, name), rel=1e-4), name
-    np.testing.assert_allclose(from_mesh.bins, from_npz.bins, atol=1e-3)
+        assert getattr(from_mesh, name) == pytest.approx(getattr(from_npz, name), rel=1e-9), name
+    np.testing.assert_allclose(from_mesh.bins, from_npz.bins, atol=1e-9)
     # the target is the spike that was grown (awns, peduncle and leaf left out by both paths)
     assert 0.5 * run.traits["spike_length_mm"][-1] < from_npz.length_mm < 1.5 * run.traits["spike_length_mm"][-1]

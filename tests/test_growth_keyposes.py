@@ -6,7 +6,11 @@ import numpy as np
 import pytest
 
 from spica.errors import InputError, TopologyError
-from spica.growth.keyposes import BUILTIN_ORGANS, KeyPoses, builtin_key_poses, key_poses_from_surface_files
+from scipy.spatial import ConvexHull
+
+from spica.growth.keyposes import (BUILTIN_ORGANS, FILLED_ROUNDNESS, KeyPoses, _flare, _hull_extent, _plumped,
+                                   _scaled, builtin_key_poses, key_poses_from_surface_files)
+from spica.surfaces.templates import floret_surface
 from spica.surfaces.lstudio import Surface, write_surface
 from spica.surfaces.tables import table1_grain_hull
 
@@ -53,7 +57,7 @@ def test_floret_hull_sizes_follow_the_cultivar():
 
 def test_floret_hull_stays_welded_and_keeps_table1_layout():
     poses = builtin_key_poses("floret")
-    # poses are affine images of Table 1: the same control points coincide
+    # poses are pointwise images of Table 1 (scaled, flared, rounded): the same control points coincide
     hull = table1_grain_hull().reshape(-1, 3)
     _, inverse_table = np.unique(hull, axis=0, return_inverse=True)
     for net in poses.nets:
@@ -66,6 +70,49 @@ def test_floret_hull_stays_welded_and_keeps_table1_layout():
     assert np.array_equal(out[:, 0, :, 0], out[:, 2, :, 3])
     assert np.array_equal(out[:, 1, :, 0], out[:, 3, :, 3])
     assert np.array_equal(out[:, 2, 3, :], out[:, 3, 0, :])
+
+
+def test_plumping_takes_a_diamond_to_the_ellipse_through_its_ridges():
+    rng = np.random.default_rng(5)
+    a, b = 2.3, 1.7
+    t = rng.uniform(-1, 1, 200)
+    signs = rng.choice([-1.0, 1.0], 200)
+    u, v = t, signs * (1 - np.abs(t))                          # on the diamond |u| + |v| = 1
+    net = np.stack([a * u, b * v, rng.uniform(0, 9, 200)], axis=-1)
+    net[0] = [a, 0.0, 1.0]                                      # the ridges set the half-extents
+    net[1] = [0.0, -b, 2.0]
+    round_ = _plumped(net, 1.0)
+    assert np.allclose((round_[:, 0] / a) ** 2 + (round_[:, 1] / b) ** 2, 1.0, atol=1e-12)
+    assert np.array_equal(round_[:, 2], net[:, 2])              # heights stay
+    assert np.allclose(round_[:2], net[:2])                     # ridge points stay
+    assert np.array_equal(_plumped(net, 0.0), net)
+    half = _plumped(net, 0.5)                                   # part way: between the two
+    r_half = np.hypot(half[:, 0] / a, half[:, 1] / b)
+    r_diamond = np.hypot(u, v)
+    assert np.all((r_half >= r_diamond - 1e-12) & (r_half <= 1 + 1e-12))
+
+
+def _section_fill(points, height):
+    """Convex-hull area of the surface points near a relative height over their bounding box area."""
+    z = points[:, 2] / points[:, 2].max()
+    band = points[np.abs(z - height) < 0.02, :2]
+    return ConvexHull(band).volume / np.ptp(band, axis=0).prod()
+
+
+def test_filled_floret_hull_is_rounded_out_by_its_grain():
+    # Table 1's ridged section fills about half its box (a diamond); the filled hull, which the
+    # swollen grain rounds out, fills clearly more, with the extents unchanged
+    poses = builtin_key_poses("floret")
+    young, anthesis, filled = evaluate_surface(poses.nets, 121)
+    assert FILLED_ROUNDNESS > 0
+    for height in (0.3, 0.5):
+        assert _section_fill(young, height) < 0.56 and _section_fill(anthesis, height) < 0.56
+        assert _section_fill(filled, height) > 0.6
+    ridged = evaluate_surface(_flare(_scaled(floret_surface().local_patches(), 4.6, 4.2, 10.8, _hull_extent()),
+                                     0.10, 0.6, 0.9), 121)
+    # (Table 1's ridges lie a little off the axes, so they move a little; the turtle's requested
+    # size is the filled pose's extent in any case)
+    assert np.ptp(filled, axis=0) == pytest.approx(np.ptp(ridged, axis=0), rel=0.05)
 
 
 def test_cylinder_radii_are_linear_between_poses():

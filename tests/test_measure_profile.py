@@ -538,7 +538,7 @@ def test_spike_measures_width_thickness_section_volume():
         assert fine["max_section_mm2"][t] == profile.max_section_mm2
         assert fine["spike_volume_mm3"][t] == profile.volume_mm3
     coarse = spike_measures(run.vertices, *arrays, run.present)
-    assert (FRAME_SLICES, FRAME_RESOLUTION_MM) == (25, 0.2)
+    assert (FRAME_SLICES, FRAME_RESOLUTION_MM) == (31, 0.2)
     np.testing.assert_allclose(coarse["max_section_mm2"], fine["max_section_mm2"], rtol=0.01)
     np.testing.assert_allclose(coarse["spike_volume_mm3"], fine["spike_volume_mm3"], rtol=0.01)
 

@@ -1,9 +1,7 @@
 """The ear's shape against the micro-CT spikes (issue 9): measured as the scanners measured them.
 
 The default ear, ``examples/lax.toml`` and ``examples/dense.toml`` are grown whole (100 frames, collisions on) and measured
-with ``spica profile``'s definition; the CT table is the independent yardstick. What the default
-does not yet reach (the modern cultivar's largest section: 75 mm² against 80-116) is stated in
-the README; the test asserts what it does reach.
+with ``spica profile``'s definition; the CT table is the independent yardstick.
 """
 
 import csv
@@ -63,9 +61,8 @@ def test_default_ear_is_a_spike_of_the_ct_shape(default_run):
     assert 0.25 <= profile.peak_pos <= 0.45
     correlation = np.corrcoef(profile.bins, mean_profile(ct_rows()))[0, 1]
     assert correlation >= 0.9                                   # basal low zone, rise, broad maximum, decline
-    # compact, not a skeleton: the widest section encloses more than twice the old loose ear's
-    # 33 mm² and is near the modern cultivar's 80-116 mm² (README: the remaining shortfall)
-    assert 70 <= profile.max_section_mm2 <= 120
+    # compact, not a skeleton: the old loose ear's widest section enclosed 33 mm²
+    assert 80 <= profile.max_section_mm2 <= 120
 
 
 @pytest.mark.slow

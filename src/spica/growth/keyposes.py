@@ -13,7 +13,9 @@ organ     pose times   poses
 ========  ===========  =======================================================================
 floret    -100, 0, 400 Table 1 hull: at heading nearly full length and slim (10.0 x 3.0 x 2.8 mm,
                        length x width x depth; the lemma is grown), full length at anthesis (10.5 x 3.4 x 3.1), filled and slightly opened
-                       when the grain is full (10.8 x 4.6 x 4.2, upper third flared by 10 %)
+                       when the grain is full (10.8 x 4.6 x 4.2, upper third flared by 10 %, the
+                       ridged section rounded out to the ellipse through its ridges: the swollen
+                       grain fills the lemma and palea, :data:`FILLED_ROUNDNESS`)
 glume     -100, 0, 720 keeled boat: 85 % size, full size (9 x 4 mm), gaping (tip bent 10 degrees
                        away from the florets)
 leaf      -100, 720    Table 2 (read as mm, blade 112 mm): green, then drooping by 25 degrees more
@@ -144,6 +146,28 @@ def _flare(net: NDArray[np.float64], amount: float, start: float, end: float) ->
     return out
 
 
+#: how far the filled hull's section is rounded out from the Table 1 ridges (0 none, 1 the ellipse)
+FILLED_ROUNDNESS = 1.0
+
+
+def _plumped(net: NDArray[np.float64], amount: float) -> NDArray[np.float64]:
+    """Round out a ridged section towards the ellipse through its ridges (a grain swelling in its hull).
+
+    Every control point moves radially in (x, y), in coordinates scaled by the net's half-extents
+    (u, v), by the factor ``1 + amount * ((|u| + |v|) / hypot(u, v) - 1)``: 1 on the ridges (the x and
+    y axes), so the extents stay, and up to ``1 + amount * (sqrt(2) - 1)`` halfway between them, which
+    takes a diamond section ``|u| + |v| = 1`` to the ellipse ``u^2 + v^2 = 1`` through its ridges at
+    ``amount = 1`` (exactly for the control points; the surface follows them).
+    """
+    half = np.abs(net[..., :2]).reshape(-1, 2).max(axis=0)
+    u, v = net[..., 0] / half[0], net[..., 1] / half[1]
+    radius = np.hypot(u, v)
+    ratio = np.where(radius > 0, (np.abs(u) + np.abs(v)) / np.where(radius > 0, radius, 1.0), 1.0)
+    out = net.copy()
+    out[..., :2] *= (1.0 + amount * (ratio - 1.0))[..., None]
+    return out
+
+
 def _bend_about_x(net: NDArray[np.float64], degrees: float, start: float = 0.0) -> NDArray[np.float64]:
     """Bend an organ along +z towards -y (about the x axis), progressively above ``start`` (relative height).
 
@@ -181,7 +205,7 @@ def floret_key_poses() -> KeyPoses:
     extent = _hull_extent()
     young = _scaled(hull, 3.0, 2.8, 10.0, extent)
     anthesis = _scaled(hull, 3.4, 3.1, 10.5, extent)
-    filled = _flare(_scaled(hull, 4.6, 4.2, 10.8, extent), 0.10, 0.6, 0.9)
+    filled = _plumped(_flare(_scaled(hull, 4.6, 4.2, 10.8, extent), 0.10, 0.6, 0.9), FILLED_ROUNDNESS)
     return KeyPoses("floret", [HEADING_POSE_TIME, 0.0, FILLED_POSE_TIME], np.stack([young, anthesis, filled]),
                     names=("floret young hull (heading)", "floret hull at anthesis", "floret filled hull"))
 

@@ -57,7 +57,7 @@ RESOLUTION_MM = 0.05
 #: mesh files read with trimesh
 MESH_SUFFIXES = (".stl", ".ply", ".obj")
 #: the per-frame setting of traits.csv (:func:`spike_measures`): fewer planes, a coarser grid
-FRAME_SLICES = 25
+FRAME_SLICES = 31
 FRAME_RESOLUTION_MM = 0.2
 #: columns of profile.csv and of ``spica profile --out``
 PROFILE_COLUMNS = ("slice", "u", "z_mm", "area_mm2")
@@ -495,8 +495,10 @@ def _mesh_file(path: Path):
     if len(faces) == 0 or vertices.ndim != 2 or faces.ndim != 2 or faces.shape[1] != 3:
         raise InputError(f"not a triangle mesh: no triangles read from this {path.suffix[1:].upper()} file",
                          path=path)
-    # one vertex per position (STL repeats them per triangle): the PCA weighs each point once
-    # and neighbouring triangles share their edges, as in the npz
+    if np.bincount(faces.ravel(), minlength=len(vertices)).max() > 1:
+        return vertices, faces  # an indexed mesh (PLY, OBJ): its vertices as they are, like the npz's
+    # a triangle soup (STL repeats every position per triangle): one vertex per position, so that
+    # the PCA weighs each point once and neighbouring triangles share their edges, as in the npz
     unique, first, inverse = np.unique(vertices, axis=0, return_index=True, return_inverse=True)
     order = np.argsort(first)  # keep the file's vertex order
     rank = np.empty_like(order)
