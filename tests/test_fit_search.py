@@ -106,3 +106,35 @@ def test_same_seed_gives_the_same_fit_on_dask_and_in_process(small_fit):
     assert [e.loss for e in again.evaluations] == [e.loss for e in first.evaluations]
     assert fitted_toml(again, again.evaluations[report.fitted.index]) == (out / "fitted.toml").read_text()
     assert tomllib.loads((out / "fitted.toml").read_text())["run"]["seed"] == 0
+
+
+def test_a_candidate_that_cannot_be_grown_in_full_gives_way_to_the_next(small_fit, tmp_path, monkeypatch):
+    """The evaluations see only the mature ear: a best candidate whose heading frame cannot be freed is skipped."""
+    import spica.commands
+    from spica.errors import SpicaError
+    from spica.fit.outputs import write_fit_outputs
+
+    table, out, report = small_fit
+    real_grow = spica.commands.grow_command
+    calls = []
+
+    def grow_failing_first(**kwargs):
+        calls.append(kwargs["config"])
+        if len(calls) == 1:
+            raise SpicaError("the ear intersects itself at heading (1 organ pair: awn.1 and glume.2)")
+        return real_grow(**kwargs)
+
+    monkeypatch.setattr(spica.commands, "grow_command", grow_failing_first)
+    folder, check, fitted = write_fit_outputs(report.result, tmp_path / "again", frames=10, quality="draft")
+    attempts = json.loads((folder / "fit.json").read_text())["fitted_run"]["attempts"]
+    assert attempts[0]["error"].startswith("the ear intersects itself at heading")
+    assert attempts[0]["evaluation"] == report.result.best.index and not attempts[0]["intersection_free"]
+    assert len(attempts) >= 2 and "error" not in attempts[-1]
+    assert fitted.index != report.result.best.index and fitted.index == attempts[-1]["evaluation"]
+    assert load_config(folder / "fitted.toml").lsystem_parameters["SPIKELETS"] == fitted.values["SPIKELETS"]
+    assert sorted(p.name for p in folder.iterdir()) == ["fit.json", "fit.png", "fitted-run", "fitted.toml"]
+
+    monkeypatch.setattr(spica.commands, "grow_command", lambda **kwargs: (_ for _ in ()).throw(SpicaError("no")))
+    with pytest.raises(SpicaError, match="none of the .* best candidates grows in full: no"):
+        write_fit_outputs(report.result, tmp_path / "never", frames=10, quality="draft")
+    assert not (tmp_path / "never").exists()

@@ -31,7 +31,7 @@ from typing import Any, Callable
 import numpy as np
 
 from spica._version import __version__
-from spica.errors import InputError
+from spica.errors import InputError, SpicaError
 from spica.fit.objective import SCALES, EarMeasurement, loss, loss_terms, measure_mesh, profile_correlation
 from spica.fit.parameters import DECIMALS
 from spica.fit.search import Evaluation, FitResult
@@ -275,8 +275,11 @@ def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
                       quality: str | None = None) -> tuple[Path, RunCheck, Evaluation]:
     """Write ``fitted.toml``, the full run, ``fit.json`` and ``fit.png`` into ``out_dir`` atomically.
 
-    The full run grows the best candidate; when it is not intersection-free, the next best
-    (up to :data:`MAX_FULL_RUNS` in all) until one is, and that one is ``fitted.toml``.
+    The full run grows the best candidate; when it is not intersection-free, or cannot be grown
+    at all (organs that cannot be freed at heading: the evaluations see only the mature ear), the
+    next best (up to :data:`MAX_FULL_RUNS` in all) until one is, and that one is ``fitted.toml``.
+    If none is intersection-free, the last one that grew is kept (``fit.json`` says so); if none
+    grew, :class:`~spica.errors.SpicaError`.
 
     Parameters
     ----------
@@ -311,18 +314,33 @@ def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
         # collision response by default, so a splayed floret's awn may cross a glume)
         attempts: list[dict] = []
         started = time.perf_counter()
-        for fitted in _candidates(result):
+        chosen: tuple[Evaluation, RunCheck] | None = None  # the last candidate that grew
+        for candidate in _candidates(result):
             report("fitted-run")
-            shutil.rmtree(temporary / "fitted-run", ignore_errors=True)
-            (temporary / "fitted.toml").write_text(fitted_toml(result, fitted), encoding="utf-8")
-            grow_command(config=str(temporary / "fitted.toml"), out=str(temporary / "fitted-run"), frames=frames,
-                         quality=quality)
+            trial, trial_toml = temporary / "candidate-run", temporary / "candidate.toml"
+            shutil.rmtree(trial, ignore_errors=True)
+            trial_toml.write_text(fitted_toml(result, candidate), encoding="utf-8")
+            try:
+                grow_command(config=str(trial_toml), out=str(trial), frames=frames, quality=quality)
+            except SpicaError as error:  # e.g. organs that cannot be freed at heading: try the next candidate
+                attempts.append({"evaluation": candidate.index, "search_loss": candidate.loss, "loss": None,
+                                 "intersection_free": False, "error": str(error).splitlines()[0]})
+                continue
             report("check")
-            check = _check_run(temporary / "fitted-run", result.target)
-            attempts.append({"evaluation": fitted.index, "search_loss": fitted.loss, "loss": check.loss,
+            check = _check_run(trial, result.target)
+            attempts.append({"evaluation": candidate.index, "search_loss": candidate.loss, "loss": check.loss,
                              "intersection_free": check.intersection_free})
+            shutil.rmtree(temporary / "fitted-run", ignore_errors=True)
+            trial.rename(temporary / "fitted-run")
+            trial_toml.replace(temporary / "fitted.toml")
+            chosen = candidate, check
             if check.intersection_free:
                 break
+        shutil.rmtree(temporary / "candidate-run", ignore_errors=True)  # a last candidate that failed
+        (temporary / "candidate.toml").unlink(missing_ok=True)
+        if chosen is None:
+            raise SpicaError(f"none of the {len(attempts)} best candidates grows in full: {attempts[0]['error']}")
+        fitted, check = chosen
         timing["fitted_run"] = time.perf_counter() - started
         report("fit.png")
         started = time.perf_counter()
