@@ -5,11 +5,13 @@ Both return exactly the brute-force set of overlapping pairs after the same filt
 
 - :func:`sweep_pairs` (default of :class:`~spica.ccd.CollisionDetector` with groups): two levels. The
   boxes of each group (organ) are bounded first; only group pairs that may collide (not
-  the same group, not parent and child) and whose group boxes overlap are examined, and
-  only on the elements of each group that meet the intersection of the two group boxes,
-  by sort and sweep along the longest axis of that intersection. Elements spanning groups
-  (group -1) form one extra group that meets every group and itself. For organs that are
-  close but separate this never touches the (many) overlapping pairs inside one organ.
+  the same group, not parent and child) and whose group boxes overlap are examined. Inside
+  a group, runs of a few consecutive elements (neighbours in mesh order) are bounded too;
+  the runs of each group that meet the intersection of the two group boxes are sorted and
+  swept along one axis of it, and only the elements of overlapping runs are compared.
+  Elements spanning groups (group -1) form one extra group that meets every group and
+  itself. For organs that are close but separate this never touches the (many) overlapping
+  pairs inside one organ, and most of their elements are settled by their runs' boxes.
 - :class:`HashGrid`: the time-stamped voxel grid of the paper, described below.
 
 Hash grid: every box of both sets is inserted into every grid cell it overlaps (one *item* per
@@ -453,7 +455,9 @@ def _meets(lower, upper, e, box_lower, box_upper):
     return True
 
 
-_RUN = 16  # elements of a group's list bounded together (consecutive in mesh order: close in space)
+#: elements of a group's list bounded together (consecutive in mesh order: close in space). On the
+#: default ear's steps 4 settles edge pairs 3x faster than the element sweep, 16 slower (runs too wide)
+_RUN = 4
 
 
 @numba.njit
@@ -578,6 +582,79 @@ def _sort_by_key(keys, items, n):
         right = stack[top + 1]
 
 
+@numba.njit
+def _meeting_runs(runs, g, box_lower, box_upper, axis, out, keys):
+    """Runs of group g whose boxes meet the box, written to out, sorted by their lower corner along
+    axis (in keys); returns their count."""
+    first, run_lower, run_upper = runs
+    n = 0
+    for r in range(first[g], first[g + 1]):
+        if _meets(run_lower, run_upper, r, box_lower, box_upper):
+            out[n] = r
+            keys[n] = run_lower[r, axis]
+            n += 1
+    _sort_by_key(keys, out, n)
+    return n
+
+
+@numba.njit
+def _run_pair(ra, rb, g, h, lower_a, upper_a, elements_a, group_a, start_a, order_a, runs_a, lower_b, upper_b,
+              elements_b, group_b, start_b, order_b, runs_b, same_set, group_parent, pairs, count):
+    """Emit the overlapping element pairs of run ra (of group g, set a) and run rb (of group h, set b)."""
+    begin_a = start_a[g] + (ra - runs_a[0][g]) * _RUN
+    begin_b = start_b[h] + (rb - runs_b[0][h]) * _RUN
+    box_lower, box_upper = runs_b[1][rb], runs_b[2][rb]
+    for i in range(begin_a, min(begin_a + _RUN, start_a[g + 1])):
+        a = order_a[i]
+        if not _meets(lower_a, upper_a, a, box_lower, box_upper):
+            continue
+        for j in range(begin_b, min(begin_b + _RUN, start_b[h + 1])):
+            b = order_b[j]
+            if _overlap(a, b, lower_a, upper_a, lower_b, upper_b):
+                pairs, count = _emit(a, b, elements_a, group_a, elements_b, group_b, group_parent, same_set,
+                                     pairs, count)
+    return pairs, count
+
+
+@numba.njit
+def _sweep_runs(g, h, axis, meet_lower, meet_upper, lower_a, upper_a, elements_a, group_a, start_a, order_a, runs_a,
+                lower_b, upper_b, elements_b, group_b, start_b, order_b, runs_b, same_set, group_parent,
+                run_list_a, run_list_b, run_key_a, run_key_b, pairs, count):
+    """Overlapping element pairs of groups g (set a) and h (set b), two groups or two sets.
+
+    Every overlapping pair meets inside the intersection of the two group boxes, so only the runs
+    (:func:`_run_boxes`) that meet it take part. They are sorted and swept along ``axis``, and the
+    elements of each overlapping run pair are tested against each other. A run's box bounds its
+    elements, so every overlapping element pair lies in an overlapping run pair; an element is in
+    one run, so each pair is found once. Close organs that do not touch are settled by run boxes.
+    """
+    na = _meeting_runs(runs_a, g, meet_lower, meet_upper, axis, run_list_a, run_key_a)
+    if na == 0:
+        return pairs, count
+    nb = _meeting_runs(runs_b, h, meet_lower, meet_upper, axis, run_list_b, run_key_b)
+    lower_run_a, upper_run_a, lower_run_b, upper_run_b = runs_a[1], runs_a[2], runs_b[1], runs_b[2]
+    # side 0: run pairs with lower_a <= lower_b <= upper_a along the axis; side 1: lower_b < lower_a <= upper_b.
+    # Together each overlapping run pair exactly once.
+    for side in range(2):
+        if side == 0:
+            list_p, key_p, upper_p, n_p, list_q, key_q, n_q = run_list_a, run_key_a, upper_run_a, na, run_list_b, run_key_b, nb
+        else:
+            list_p, key_p, upper_p, n_p, list_q, key_q, n_q = run_list_b, run_key_b, upper_run_b, nb, run_list_a, run_key_a, na
+        first = 0
+        for p in range(n_p):
+            while first < n_q and (key_q[first] < key_p[p] or (side == 1 and key_q[first] == key_p[p])):
+                first += 1
+            top = upper_p[list_p[p], axis]
+            for q in range(first, n_q):
+                if key_q[q] > top:
+                    break
+                ra, rb = (list_p[p], list_q[q]) if side == 0 else (list_q[q], list_p[p])
+                if _overlap(ra, rb, lower_run_a, upper_run_a, lower_run_b, upper_run_b):
+                    pairs, count = _run_pair(ra, rb, g, h, lower_a, upper_a, elements_a, group_a, start_a, order_a,
+                                             runs_a, lower_b, upper_b, elements_b, group_b, start_b, order_b,
+                                             runs_b, same_set, group_parent, pairs, count)
+    return pairs, count
+
 
 @_jit
 def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b, same_set,
@@ -595,9 +672,11 @@ def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elemen
         box_lower_b, box_upper_b, sides_b = _group_boxes(lower_b, upper_b, start_b, order_b, k)
         runs_b = _run_boxes(lower_b, upper_b, start_b, order_b, k)
     list_a = np.empty(lower_a.shape[0], dtype=np.int64)
-    list_b = np.empty(lower_b.shape[0], dtype=np.int64)
     key_a = np.empty(lower_a.shape[0])
-    key_b = np.empty(lower_b.shape[0])
+    run_list_a = np.empty(runs_a[1].shape[0], dtype=np.int64)
+    run_list_b = np.empty(runs_b[1].shape[0], dtype=np.int64)
+    run_key_a = np.empty(runs_a[1].shape[0])
+    run_key_b = np.empty(runs_b[1].shape[0])
     meet_lower = np.empty(3)
     meet_upper = np.empty(3)
     pairs = np.empty((1024, 2), dtype=np.int64)
@@ -633,11 +712,8 @@ def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elemen
                 if score > best:
                     best = score
                     longest = d
-            # every overlapping pair (a in g, b in h) meets inside the intersection of the group boxes
-            na = _restrict(lower_a, upper_a, start_a, order_a, g, meet_lower, meet_upper, list_a, runs_a)
-            if na == 0:
-                continue
             if same_set and g == h:
+                na = _restrict(lower_a, upper_a, start_a, order_a, g, meet_lower, meet_upper, list_a, runs_a)
                 # mixed elements among themselves: one sorted list, each pair once
                 for i in range(na):
                     key_a[i] = lower_a[list_a[i], longest]
@@ -653,44 +729,10 @@ def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elemen
                             pairs, count = _emit(a, b, elements_a, group_a, elements_a, group_a, group_parent,
                                                  same_set, pairs, count)
                 continue
-            nb = _restrict(lower_b, upper_b, start_b, order_b, h, meet_lower, meet_upper, list_b, runs_b)
-            if nb == 0:
-                continue
-            for i in range(na):
-                key_a[i] = lower_a[list_a[i], longest]
-            for j in range(nb):
-                key_b[j] = lower_b[list_b[j], longest]
-            _sort_by_key(key_a, list_a, na)
-            _sort_by_key(key_b, list_b, nb)
-            sorted_a, sorted_b, low_a, low_b = list_a, list_b, key_a, key_b
-            # pairs with lower_a <= lower_b <= upper_a along the axis ...
-            first = 0
-            for i in range(na):
-                a = sorted_a[i]
-                while first < nb and low_b[first] < low_a[i]:
-                    first += 1
-                top = upper_a[a, longest]
-                for j in range(first, nb):
-                    if low_b[j] > top:
-                        break
-                    b = sorted_b[j]
-                    if _overlap(a, b, lower_a, upper_a, lower_b, upper_b):
-                        pairs, count = _emit(a, b, elements_a, group_a, elements_b, group_b, group_parent,
-                                             same_set, pairs, count)
-            # ... and those with lower_b < lower_a <= upper_b: each overlapping pair exactly once
-            first = 0
-            for j in range(nb):
-                b = sorted_b[j]
-                while first < na and low_a[first] <= low_b[j]:
-                    first += 1
-                top = upper_b[b, longest]
-                for i in range(first, na):
-                    if low_a[i] > top:
-                        break
-                    a = sorted_a[i]
-                    if _overlap(a, b, lower_a, upper_a, lower_b, upper_b):
-                        pairs, count = _emit(a, b, elements_a, group_a, elements_b, group_b, group_parent,
-                                             same_set, pairs, count)
+            pairs, count = _sweep_runs(g, h, longest, meet_lower, meet_upper, lower_a, upper_a, elements_a, group_a,
+                                       start_a, order_a, runs_a, lower_b, upper_b, elements_b, group_b, start_b,
+                                       order_b, runs_b, same_set, group_parent, run_list_a, run_list_b, run_key_a,
+                                       run_key_b, pairs, count)
     return pairs[:count].copy()
 
 
@@ -758,10 +800,10 @@ def sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper_b=Non
 
     Notes
     -----
-    Work is spent only where groups meet: the elements of group g that meet the
-    intersection of the boxes of g and h, swept along that intersection's longest axis.
-    Pairs inside one group are never enumerated. Without groups (all -1) this is a plain
-    sort and sweep of the whole set along its longest axis.
+    Work is spent only where groups meet: the runs of group g that meet the intersection
+    of the boxes of g and h, swept along an axis of that intersection against those of h,
+    then the elements of overlapping runs. Pairs inside one group are never enumerated.
+    Elements spanning groups (-1) among themselves: a plain sort and sweep.
     """
     same_set = lower_b is None
     if same_set:
@@ -774,6 +816,8 @@ def sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper_b=Non
     pairs = _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b,
                          same_set, group_parent, _skip_matrix(group_skip, len(group_parent)))
     return _sorted_rows(pairs, len(lower_b))
+
+
 
 
 def brute_force_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper_b=None, elements_b=None,
