@@ -89,15 +89,22 @@ def presses(groups: NDArray[np.int64], a: NDArray[np.int64], b: NDArray[np.int64
     return ((ga == gb) & (ga >= 0)) | ((ga == ANVIL) & (gb >= 0)) | ((gb == ANVIL) & (ga >= 0))
 
 
-def _long_axis(points: NDArray[np.float64]) -> NDArray[np.float64] | None:
-    """(3,) unit principal axis of an elongated point set, None when it is not clearly elongated."""
-    centred = points - points.mean(axis=0)
+def _long_axis(centred: NDArray[np.float64]) -> NDArray[np.float64] | None:
+    """(3,) unit principal axis of an elongated point set (given centred on its centroid), None when it
+    is not clearly elongated."""
     values, vectors = np.linalg.eigh(centred.T @ centred)
     return vectors[:, -1] if values[2] >= _ELONGATED * values[1] else None
 
 
 def _inside_box(points, low, high):
     return np.all((points >= low) & (points <= high), axis=1)
+
+
+def _shape(points: NDArray[np.float64]) -> tuple:
+    """What :func:`contact_plane` needs of one organ, computed once per organ and round: its (p, 3)
+    points, (3,) centroid, long axis (or None) and (3,), (3,) bounding box."""
+    centroid = points.mean(axis=0)
+    return points, centroid, _long_axis(points - centroid), points.min(axis=0), points.max(axis=0)
 
 
 def contact_plane(points_a: NDArray[np.float64], points_b: NDArray[np.float64], gap: float) -> tuple[NDArray[np.float64], float]:
@@ -117,9 +124,15 @@ def contact_plane(points_a: NDArray[np.float64], points_b: NDArray[np.float64], 
     offset : float
         ``c``.
     """
-    between = points_b.mean(axis=0) - points_a.mean(axis=0)
+    return _plane(_shape(points_a), _shape(points_b), gap)
+
+
+def _plane(shape_a: tuple, shape_b: tuple, gap: float) -> tuple[NDArray[np.float64], float]:
+    """:func:`contact_plane` of two organs' :func:`_shape`."""
+    points_a, centroid_a, axis_a, low_a, high_a = shape_a
+    points_b, centroid_b, axis_b, low_b, high_b = shape_b
+    between = centroid_b - centroid_a
     normal = between
-    axis_a, axis_b = _long_axis(points_a), _long_axis(points_b)
     if axis_a is not None and axis_b is not None:
         axis = axis_a + (1.0 if axis_a @ axis_b >= 0 else -1.0) * axis_b
         across = between - (between @ axis) * axis / (axis @ axis)
@@ -127,8 +140,8 @@ def contact_plane(points_a: NDArray[np.float64], points_b: NDArray[np.float64], 
             normal = across
     norm = float(np.linalg.norm(normal))
     normal = normal / norm if norm > 0.0 else np.array([1.0, 0.0, 0.0])  # coincident centroids: any plane separates
-    near_a = points_a[_inside_box(points_a, points_b.min(axis=0) - gap, points_b.max(axis=0) + gap)]
-    near_b = points_b[_inside_box(points_b, points_a.min(axis=0) - gap, points_a.max(axis=0) + gap)]
+    near_a = points_a[_inside_box(points_a, low_b - gap, high_b + gap)]
+    near_b = points_b[_inside_box(points_b, low_a - gap, high_a + gap)]
     near_a = near_a if len(near_a) else points_a
     near_b = near_b if len(near_b) else points_b
     return normal, 0.5 * (float((near_a @ normal).max()) + float((near_b @ normal).min()))
@@ -211,14 +224,16 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         pairs = _intersecting_pressing(out, faces, face_organ, groups, parent)
         if len(pairs) == 0:
             return out, len(pressed), 0
+        shapes = {}  # of this round's organs, as they stand before this round's pressing
+        for organ in np.unique(pairs).tolist():
+            if organ not in members:
+                members[organ] = np.flatnonzero(vertex_organ == organ)
+            shapes[organ] = _shape(out[members[organ]])
         for a, b in pairs:
             a, b = (int(b), int(a)) if groups[a] == ANVIL else (int(a), int(b))
-            for organ in (a, b):
-                if organ not in members:
-                    members[organ] = np.flatnonzero(vertex_organ == organ)
-            normal, offset = contact_plane(out[members[a]], out[members[b]], gap)
+            normal, offset = _plane(shapes[a], shapes[b], gap)
             if groups[b] == ANVIL:  # only a gives: the plane just clears all of b
-                offset = float((out[members[b]] @ normal).min()) - gap / 2
+                offset = float((shapes[b][0] @ normal).min()) - gap / 2
             else:
                 planes.setdefault(b, []).append((-normal, -(offset + gap / 2)))
             planes.setdefault(a, []).append((normal, offset - gap / 2))
