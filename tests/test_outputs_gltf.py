@@ -488,3 +488,20 @@ def test_quantized_grown_ear_is_much_smaller_than_the_exact_encoding(small_grown
     written = Glb((small_grown_run / "ear.glb").read_bytes()).json
     assert written["extensionsRequired"] == ["KHR_mesh_quantization"]
     assert "KHR_animation_pointer" in written["extensionsUsed"]
+
+
+@pytest.mark.parametrize("options", [dict(quantize=False, colour_encoding="vertex"), dict(colour_encoding="material")])
+def test_json_chunk_is_what_pygltflib_writes(run, monkeypatch, options):
+    """The GLB's JSON is pygltflib's own ``to_json`` of the document (less default ``normalized``), built faster."""
+    import spica.outputs.gltf as module
+
+    documents = []
+    real = module._glb_bytes
+    monkeypatch.setattr(module, "_glb_bytes", lambda document, binary: documents.append(document) or real(document, binary))
+    written = Glb(build_glb(run, n_keyframes=5, **options)).json
+    expected = json.loads(documents[0].to_json())
+    for accessor in expected["accessors"]:
+        if accessor.get("normalized") is False:
+            del accessor["normalized"]
+    assert written == expected
+    assert json.dumps(written) == json.dumps(expected)  # key order too

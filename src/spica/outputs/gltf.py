@@ -48,6 +48,7 @@ shapes are exact. Colours are linear RGB, as glTF expects.
 
 from __future__ import annotations
 
+import dataclasses
 import json
 import struct
 from os import PathLike
@@ -560,10 +561,36 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
     return _glb_bytes(document, binary)
 
 
+def _plain(value):
+    """The JSON value of a pygltflib object tree: what ``GLTF2.to_json`` writes before it leaves out
+    empty keys, built without its deep copy of every leaf (a fifth of a default run's outputs)."""
+    kind = type(value)
+    if kind in _LEAVES:
+        return value
+    if kind is list or kind is tuple:
+        if all(type(item) in _LEAVES for item in value):  # numbers: min, max, weights
+            return list(value)
+        return [_plain(item) for item in value]
+    if kind is dict:
+        return {key: _plain(item) for key, item in value.items()}
+    if kind is gltf.Attributes:
+        return dict(value.__dict__)
+    names = _FIELD_NAMES.get(kind)
+    if names is None:
+        if not dataclasses.is_dataclass(value):
+            return value
+        names = _FIELD_NAMES[kind] = tuple(f.name for f in dataclasses.fields(value))
+    return {name: _plain(getattr(value, name)) for name in names}
+
+
+_LEAVES = frozenset((int, float, str, bool, type(None)))
+_FIELD_NAMES: dict[type, tuple[str, ...]] = {}
+
+
 def _glb_bytes(document: gltf.GLTF2, binary: bytes) -> bytes:
     """A GLB container (glTF 2.0 section 4.4) with compact JSON: defaults such as
     ``"normalized": false`` are left out, which saves about a fifth of the JSON chunk."""
-    content = json.loads(document.to_json(separators=(",", ":")))
+    content = gltf.delete_empty_keys(_plain(document))
     for accessor in content.get("accessors", []):
         if accessor.get("normalized") is False:
             del accessor["normalized"]
