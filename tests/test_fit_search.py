@@ -138,3 +138,15 @@ def test_a_candidate_that_cannot_be_grown_in_full_gives_way_to_the_next(small_fi
     with pytest.raises(SpicaError, match="none of the .* best candidates grows in full: no"):
         write_fit_outputs(report.result, tmp_path / "never", frames=10, quality="draft")
     assert not (tmp_path / "never").exists()
+
+
+def test_a_full_run_that_takes_too_long_gives_way(small_fit, tmp_path):
+    """A candidate still growing after full_run_seconds is passed over; when every one is, the fit says so."""
+    from spica.errors import SpicaError
+    from spica.fit.outputs import MAX_FULL_RUNS, write_fit_outputs
+
+    table, out, report = small_fit
+    with pytest.raises(SpicaError, match=f"none of the {MAX_FULL_RUNS} best candidates grows in full: "
+                                         r"the full grow was still at its \w+ stage \(\d+%\) after 0 s"):
+        write_fit_outputs(report.result, tmp_path / "slow", frames=10, quality="draft", full_run_seconds=0.0)
+    assert not (tmp_path / "slow").exists() and not list(tmp_path.glob(".slow*"))

@@ -40,12 +40,17 @@ from spica.outputs.manifest import GENERATOR
 from spica.outputs.writer import is_replaceable_folder
 
 __all__ = ["fit_output_folder", "write_fit_outputs", "fitted_toml", "RunCheck", "TOLERANCES", "GENERATOR",
-           "MAX_FULL_RUNS"]
+           "MAX_FULL_RUNS", "FULL_RUN_SECONDS"]
 
 #: acceptance of a fitted ear against its target: relative tolerances and the least correlation
 TOLERANCES = {"length": 0.05, "max_section": 0.10, "volume": 0.15, "correlation": 0.95}
 #: full runs tried, best candidates first, until one is intersection-free
 MAX_FULL_RUNS = 4
+#: a full run still growing after this long gives way to the next candidate. The evaluations see
+#: only the mature ear; an ear whose organs stay in contact through growth makes the collision
+#: response work every frame (one WATDE0253 candidate: over 20 minutes, against 10-30 s for most),
+#: and every grow of it would be as slow
+FULL_RUN_SECONDS = 180.0
 
 
 @dataclass(frozen=True)
@@ -270,14 +275,28 @@ def _plot(result: FitResult, check: RunCheck, left_png: Path, left_label: str, r
     figure.savefig(path)
 
 
+def _deadline(seconds: float) -> Callable[[str, float], None]:
+    """A grow progress callback that stops the grow (:class:`~spica.errors.SpicaError`) after ``seconds``."""
+    import time
+
+    stop = time.perf_counter() + seconds
+
+    def check(stage: str, fraction: float) -> None:
+        if time.perf_counter() > stop:
+            raise SpicaError(f"the full grow was still at its {stage} stage ({fraction:.0%}) after {seconds:g} s")
+
+    return check
+
+
 def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
                       progress: Callable[[str], None] | None = None, frames: int | None = None,
-                      quality: str | None = None) -> tuple[Path, RunCheck, Evaluation]:
+                      quality: str | None = None,
+                      full_run_seconds: float = FULL_RUN_SECONDS) -> tuple[Path, RunCheck, Evaluation]:
     """Write ``fitted.toml``, the full run, ``fit.json`` and ``fit.png`` into ``out_dir`` atomically.
 
-    The full run grows the best candidate; when it is not intersection-free, or cannot be grown
-    at all (organs that cannot be freed at heading: the evaluations see only the mature ear), the
-    next best (up to :data:`MAX_FULL_RUNS` in all) until one is, and that one is ``fitted.toml``.
+    The full run grows the best candidate; when it is not intersection-free, cannot be grown at
+    all (organs that cannot be freed at heading: the evaluations see only the mature ear) or is
+    still growing after ``full_run_seconds``, the next best (up to :data:`MAX_FULL_RUNS` in all) until one is, and that one is ``fitted.toml``.
     If none is intersection-free, the last one that grew is kept (``fit.json`` says so); if none
     grew, :class:`~spica.errors.SpicaError`.
 
@@ -289,6 +308,8 @@ def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
     frames, quality : optional
         Of the full run (default: the configuration's, 100 frames at normal quality). Only tests
         make it shorter.
+    full_run_seconds : float
+        Time a full run may take (:data:`FULL_RUN_SECONDS`).
 
     Returns
     -------
@@ -321,8 +342,9 @@ def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
             shutil.rmtree(trial, ignore_errors=True)
             trial_toml.write_text(fitted_toml(result, candidate), encoding="utf-8")
             try:
-                grow_command(config=str(trial_toml), out=str(trial), frames=frames, quality=quality)
-            except SpicaError as error:  # e.g. organs that cannot be freed at heading: try the next candidate
+                grow_command(config=str(trial_toml), out=str(trial), frames=frames, quality=quality,
+                             progress=_deadline(full_run_seconds))
+            except SpicaError as error:  # organs that cannot be freed at heading, too slow: try the next candidate
                 attempts.append({"evaluation": candidate.index, "search_loss": candidate.loss, "loss": None,
                                  "intersection_free": False, "error": str(error).splitlines()[0]})
                 continue
