@@ -217,3 +217,29 @@ def test_attached_groups_are_skipped_when_parents_are_given():
         attached = CollisionDetector(faces, 8, groups=groups, broad_phase=broad_phase,
                                      group_parent=np.array([-1, 0])).group_collisions(t0, t1)
         assert len(attached.pairs) == 0
+
+
+@pytest.mark.parametrize("broad_phase", ["sweep", "grid"])
+def test_group_collisions_among_are_the_full_answer_for_those_groups(broad_phase):
+    """``among``: the pairs with a group in the mask, with the same toi, as if every pair were examined."""
+    from spica.ccd.datasets import packed_organs
+
+    vertices, faces, groups = packed_organs(24, rings=6, segments=8, n_frames=12, growth=0.03, seed=2)
+    skip = np.zeros((24, 24), dtype=bool)
+    skip[3, 4] = skip[10, 12] = True
+    detector = CollisionDetector(faces, vertices.shape[1], groups=groups, min_distance=0.01,
+                                 broad_phase=broad_phase, group_skip=skip)
+    rng = np.random.default_rng(0)
+    compared = 0
+    for v0, v1 in zip(vertices[4:-1], vertices[5:]):
+        full = detector.group_collisions(v0, v1)
+        for _ in range(5):
+            among = rng.random(24) < 0.3
+            part = detector.group_collisions(v0, v1, among=among)
+            wanted = among[full.pairs[:, 0]] | among[full.pairs[:, 1]]
+            np.testing.assert_array_equal(part.pairs, full.pairs[wanted])
+            np.testing.assert_array_equal(part.toi, full.toi[wanted])
+            compared += int(wanted.sum())
+    assert compared > 20  # the scene has contacts among the chosen groups
+    with pytest.raises(InputError, match="among"):
+        detector.group_collisions(vertices[0], vertices[1], among=np.ones(5, dtype=bool))

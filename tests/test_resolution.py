@@ -102,3 +102,30 @@ def test_rotation_about_is_a_proper_rotation():
     assert np.allclose(rotation @ rotation.T, np.eye(3)) and np.isclose(np.linalg.det(rotation), 1)
     assert np.allclose(rotation @ axis, axis)
     assert np.isclose(np.degrees(np.arccos((np.trace(rotation) - 1) / 2)), 37.0)
+
+
+def test_detecting_again_after_some_organs_moved_equals_a_full_detection():
+    """The rounds of one step re-detect only pairs with a moved organ: the answer is the full one."""
+    from spica.ccd.datasets import packed_organs
+    from spica.resolution import _Detector
+
+    vertices, faces, organ = packed_organs(24, rings=6, segments=8, n_frames=12, growth=0.03, seed=2)
+    k = 24
+    rig = OrganRig(vertex_organ=organ, pivot=np.zeros((k, 3)), parent=np.full(k, -1), carrier=np.full(k, -1),
+                   stiffness=np.ones(k), clock=np.zeros(k), participates=np.ones(k, dtype=bool))
+    detector = _Detector(faces, rig, 0.01)
+    step = next(s for s in range(11) if len(detector.group_collisions(vertices[s], vertices[s + 1]).pairs) >= 2)
+    v0, v1 = vertices[step], vertices[step + 1]
+    last = detector.group_collisions(v0, v1)
+    changed = np.isin(np.arange(k), [last.pairs[0, 0], 9, 14])  # one organ in contact, two elsewhere
+    moved = v1.copy()
+    for index in np.flatnonzero(changed):  # swell the chosen organs into their neighbours
+        mask = organ == index
+        centre = moved[mask].mean(axis=0)
+        moved[mask] = centre + 1.08 * (moved[mask] - centre)
+    again = detector.again(last, v0, moved, changed)
+    full = detector.group_collisions(v0, moved)
+    np.testing.assert_array_equal(again.pairs, full.pairs)
+    np.testing.assert_array_equal(again.toi, full.toi)
+    assert len(full.pairs) != len(last.pairs) or not np.array_equal(full.toi, last.toi)  # the move mattered
+    assert len(last.pairs) and (~(changed[last.pairs[:, 0]] | changed[last.pairs[:, 1]])).any()  # and some were kept

@@ -40,7 +40,7 @@ from dataclasses import dataclass, field
 import numpy as np
 from numpy.typing import NDArray
 
-from spica.ccd import CollisionDetector
+from spica.ccd import CollisionDetector, GroupCollisions
 from spica.contact import presses
 from spica.errors import SpicaError
 
@@ -197,9 +197,20 @@ class _Detector:
                                           min_distance=min_distance, group_parent=rig.parent,
                                           group_skip=_never_relevant(rig))
 
-    def group_collisions(self, vertices_t0: NDArray[np.float64], vertices_t1: NDArray[np.float64]):
+    def group_collisions(self, vertices_t0: NDArray[np.float64], vertices_t1: NDArray[np.float64], among=None):
         return self.detector.group_collisions(np.ascontiguousarray(vertices_t0[self.tested]),
-                                              np.ascontiguousarray(vertices_t1[self.tested]))
+                                              np.ascontiguousarray(vertices_t1[self.tested]), among=among)
+
+    def again(self, last, vertices_t0, vertices_t1, changed: NDArray[np.bool_]):
+        """:meth:`group_collisions` after only the organs in ``changed`` ((k,) bool) moved since the
+        call that answered ``last``: pairs of two unchanged organs keep their answer, the others
+        are detected again. The same pairs, in the same order, with the same toi as a full call."""
+        fresh = self.group_collisions(vertices_t0, vertices_t1, among=changed)
+        kept = ~(changed[last.pairs[:, 0]] | changed[last.pairs[:, 1]])
+        pairs = np.concatenate([last.pairs[kept], fresh.pairs])
+        toi = np.concatenate([last.toi[kept], fresh.toi])
+        order = np.lexsort((pairs[:, 1], pairs[:, 0]))
+        return GroupCollisions(np.ascontiguousarray(pairs[order]), np.ascontiguousarray(toi[order]))
 
 
 def _centroids(vertices: NDArray[np.float64], vertex_organ: NDArray[np.int64], k: int) -> NDArray[np.float64]:
@@ -321,8 +332,12 @@ def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: 
         pushed: set[int] = set()
         colliding = np.zeros((0, 2), dtype=np.int64)
         toi = np.zeros(0)
+        groups = changed = None
         for round_ in range(settings.max_iterations + 1):
-            groups = detector.group_collisions(previous, current)
+            if changed is None:
+                groups = detector.group_collisions(previous, current)
+            else:  # only the organs the last round moved (and what they carry) need detecting again
+                groups = detector.again(groups, previous, current, changed)
             stats.detections += 1
             keep = _relevant(groups.pairs, rig, alive)
             colliding, toi = groups.pairs[keep], groups.toi[keep]
@@ -341,7 +356,8 @@ def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: 
                 corrections.push(yielding, centroids[other], centroids[yielding], settings.step_angle,
                                  slide=round_ >= settings.max_iterations // 2)
             pushed |= moved
-            current = corrections.apply(np.asarray(targets[frame], dtype=np.float64))
+            before, current = current, corrections.apply(np.asarray(targets[frame], dtype=np.float64))
+            changed = np.bincount(organ[np.any(current != before, axis=1)], minlength=k).astype(bool)
         if len(colliding):
             current = _hold(previous, current, colliding, toi, rig, detector, alive, stats)
         stats.resolved += len(pushed)

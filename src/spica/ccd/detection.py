@@ -276,7 +276,17 @@ class CollisionDetector:
         v1 = self._positions(vertices_t1, "vertices_t1")
         return self._candidates(v0, v1)
 
-    def _candidates(self, v0, v1):
+    def _skip_outside(self, among):
+        """The group pairs to skip when only pairs with a group in ``among`` ((G,) bool) are asked about."""
+        among = np.asarray(among, dtype=bool)
+        k = len(self._group_parent)
+        if among.shape != (k,):
+            raise InputError(f"expected ({k},) booleans", parameter="among")
+        outside = ~(among[:, None] | among[None, :])
+        return outside if self._group_skip is None else outside | self._group_skip
+
+    def _candidates(self, v0, v1, group_skip=None):
+        group_skip = self._group_skip if group_skip is None else group_skip
         d = self.min_distance
         vertex_lower, vertex_upper = _boxes(v0, v1, self._vertex_elements, d)
         face_lower, face_upper = _boxes(v0, v1, self.faces, 0.0)
@@ -285,15 +295,15 @@ class CollisionDetector:
         if self.broad_phase == "grid":
             vertex_face = self.grid.pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
                                           face_lower, face_upper, self.faces, self._face_groups,
-                                          group_parent=self._group_parent, group_skip=self._group_skip)
+                                          group_parent=self._group_parent, group_skip=group_skip)
             edge_edge = self.grid.pairs(edge_lower, edge_upper, self.edges, self._edge_groups,
-                                        group_parent=self._group_parent, group_skip=self._group_skip)
+                                        group_parent=self._group_parent, group_skip=group_skip)
         else:
             vertex_face = sweep_pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
                                       face_lower, face_upper, self.faces, self._face_groups,
-                                      group_parent=self._group_parent, group_skip=self._group_skip)
+                                      group_parent=self._group_parent, group_skip=group_skip)
             edge_edge = sweep_pairs(edge_lower, edge_upper, self.edges, self._edge_groups,
-                                    group_parent=self._group_parent, group_skip=self._group_skip)
+                                    group_parent=self._group_parent, group_skip=group_skip)
         return vertex_face, edge_edge
 
     def detect(self, vertices_t0, vertices_t1) -> CollisionResult:
@@ -349,16 +359,25 @@ class CollisionDetector:
         return _candidate_rows(np.ascontiguousarray(vf_pairs, dtype=np.int64), self.faces,
                                np.ascontiguousarray(ee_pairs, dtype=np.int64), self.edges)
 
-    def group_collisions(self, vertices_t0, vertices_t1) -> GroupCollisions:
+    def group_collisions(self, vertices_t0, vertices_t1, *, among=None) -> GroupCollisions:
         """Which groups collide with which over the step, with the earliest toi per pair.
 
         Requires ``groups``; see :meth:`CollisionResult.group_collisions`.
+
+        Parameters
+        ----------
+        vertices_t0, vertices_t1 : (n, 3) float64
+        among : (G,) bool, optional
+            Only group pairs with at least one group in ``among`` are examined (the others are
+            skipped like ``group_skip``). Each pair's answer depends only on that pair's elements,
+            so it is the same as in a full call: a caller that moved only these groups since its
+            last call can keep that call's answer for the other pairs.
         """
         if self.groups is None:
             raise InputError("the detector was built without groups", parameter="groups")
         v0 = self._positions(vertices_t0, "vertices_t0")
         v1 = self._positions(vertices_t1, "vertices_t1")
-        vf_pairs, ee_pairs = self._candidates(v0, v1)
+        vf_pairs, ee_pairs = self._candidates(v0, v1, None if among is None else self._skip_outside(among))
         rows, kinds = self._rows(vf_pairs, ee_pairs)
         # group pair of each row as in CollisionResult.group_collisions: first vertex of each element
         first = self.groups[rows[:, 0]]
