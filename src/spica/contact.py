@@ -46,8 +46,11 @@ static test over every frame (``spica check``, the tests) confirms that no other
 
 from __future__ import annotations
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
+
+from spica.ccd.broad_phase import _group_lists
 
 __all__ = ["PRESSING_TYPES", "PRESS_SCOPES", "ANVIL", "press_groups", "presses", "press_contacts", "contact_plane"]
 
@@ -96,15 +99,11 @@ def _long_axis(centred: NDArray[np.float64]) -> NDArray[np.float64] | None:
     return vectors[:, -1] if values[2] >= _ELONGATED * values[1] else None
 
 
-def _inside_box(points, low, high):
-    return np.all((points >= low) & (points <= high), axis=1)
-
-
 def _shape(points: NDArray[np.float64]) -> tuple:
-    """What :func:`contact_plane` needs of one organ, computed once per organ and round: its (p, 3)
-    points, (3,) centroid, long axis (or None) and (3,), (3,) bounding box."""
+    """What a contact plane needs of one organ, computed once per organ and round: its (3,)
+    centroid, long axis (or None) and (3,), (3,) bounding box."""
     centroid = points.mean(axis=0)
-    return points, centroid, _long_axis(points - centroid), points.min(axis=0), points.max(axis=0)
+    return centroid, _long_axis(points - centroid), points.min(axis=0), points.max(axis=0)
 
 
 def contact_plane(points_a: NDArray[np.float64], points_b: NDArray[np.float64], gap: float) -> tuple[NDArray[np.float64], float]:
@@ -124,40 +123,120 @@ def contact_plane(points_a: NDArray[np.float64], points_b: NDArray[np.float64], 
     offset : float
         ``c``.
     """
-    return _plane(_shape(points_a), _shape(points_b), gap)
+    points = np.concatenate([points_a, points_b]).astype(np.float64)
+    start = np.array([0, len(points_a), len(points)], dtype=np.int64)
+    shapes = [_shape(points_a), _shape(points_b)]
+    elongated = np.array([axis is not None for _, axis, _, _ in shapes])
+    axis = np.array([axis if axis is not None else np.zeros(3) for _, axis, _, _ in shapes])
+    centroid, low, high = (np.array([shape[i] for shape in shapes]) for i in (0, 2, 3))
+    normals, offsets = _pair_planes(points, start, np.arange(len(points)), np.array([0]), np.array([1]),
+                                    np.array([False]), centroid, axis, elongated, low, high, gap)
+    return normals[0], float(offsets[0])
 
 
-def _plane(shape_a: tuple, shape_b: tuple, gap: float) -> tuple[NDArray[np.float64], float]:
-    """:func:`contact_plane` of two organs' :func:`_shape`."""
-    points_a, centroid_a, axis_a, low_a, high_a = shape_a
-    points_b, centroid_b, axis_b, low_b, high_b = shape_b
-    between = centroid_b - centroid_a
-    normal = between
-    if axis_a is not None and axis_b is not None:
-        axis = axis_a + (1.0 if axis_a @ axis_b >= 0 else -1.0) * axis_b
-        across = between - (between @ axis) * axis / (axis @ axis)
-        if np.linalg.norm(across) > 0.1 * np.linalg.norm(between):
-            normal = across
-    norm = float(np.linalg.norm(normal))
-    normal = normal / norm if norm > 0.0 else np.array([1.0, 0.0, 0.0])  # coincident centroids: any plane separates
-    near_a = points_a[_inside_box(points_a, low_b - gap, high_b + gap)]
-    near_b = points_b[_inside_box(points_b, low_a - gap, high_a + gap)]
-    near_a = near_a if len(near_a) else points_a
-    near_b = near_b if len(near_b) else points_b
-    return normal, 0.5 * (float((near_a @ normal).max()) + float((near_b @ normal).min()))
+@numba.njit(cache=True, inline="always")
+def _dot(x, y):
+    return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]
 
 
-def _project(points: NDArray[np.float64], normals: NDArray[np.float64], limits: NDArray[np.float64],
-             tolerance: float) -> None:
-    """Move ``points`` (p, 3) in place into every half-space ``normals[j] . x <= limits[j]`` (alternating
-    projections, until all hold within ``tolerance`` or the rounds run out: the caller's exact test decides)."""
-    for _ in range(_ROUNDS):
-        for normal, limit in zip(normals, limits):
-            excess = points @ normal - limit
-            over = excess > 0
-            points[over] -= excess[over, None] * normal
-        if (points @ normals.T - limits).max() <= tolerance:
-            return
+@numba.njit(cache=True)
+def _pair_planes(points, start, order, a, b, anvil, centroid, axis, elongated, low, high, gap):
+    """Contact planes of organ pairs (steps 1 and 2 of the module notes), one pass over all pairs.
+
+    Parameters
+    ----------
+    points : (n, 3) float64
+    start, order : (u + 1,), (n',) int64
+        CSR lists of vertices: organ ``o``'s are ``order[start[o]:start[o + 1]]``.
+    a, b : (P,) int64
+        Organs of each pair (indices into the lists and the per-organ arrays).
+    anvil : (P,) bool
+        b is the anvil: the plane just clears all of b.
+    centroid, axis : (u, 3) float64
+        Per organ; axis is used where ``elongated``.
+    elongated : (u,) bool
+    low, high : (u, 3) float64
+        Bounding boxes.
+    gap : float
+
+    Returns
+    -------
+    normals : (P, 3) float64
+        Unit directions from a towards b.
+    offsets : (P,) float64
+        ``c`` of the contact plane; for an anvil pair, the plane's offset ``c - gap / 2`` below all of b.
+    """
+    n_pairs = a.shape[0]
+    normals = np.empty((n_pairs, 3))
+    offsets = np.empty(n_pairs)
+    for p in range(n_pairs):
+        i, j = a[p], b[p]
+        between = centroid[j] - centroid[i]
+        normal = between
+        if elongated[i] and elongated[j]:
+            sign = 1.0 if _dot(axis[i], axis[j]) >= 0 else -1.0
+            joint = axis[i] + sign * axis[j]
+            across = between - (_dot(between, joint) / _dot(joint, joint)) * joint
+            if np.sqrt(_dot(across, across)) > 0.1 * np.sqrt(_dot(between, between)):
+                normal = across
+        length = np.sqrt(_dot(normal, normal))
+        if length > 0.0:
+            normal = normal / length
+        else:  # coincident centroids: any plane separates
+            normal = np.array([1.0, 0.0, 0.0])
+        normals[p] = normal
+        if anvil[p]:
+            lowest = np.inf
+            for q in range(start[j], start[j + 1]):
+                lowest = min(lowest, _dot(points[order[q]], normal))
+            offsets[p] = lowest - gap / 2
+            continue
+        # the local overlap: vertices of each organ inside the other's box (all of them if none are)
+        highest_a = _extreme_near(points, order, start[i], start[i + 1], low[j] - gap, high[j] + gap, normal, True)
+        lowest_b = _extreme_near(points, order, start[j], start[j + 1], low[i] - gap, high[i] + gap, normal, False)
+        offsets[p] = 0.5 * (highest_a + lowest_b)
+    return normals, offsets
+
+
+@numba.njit(cache=True)
+def _extreme_near(points, order, begin, end, box_low, box_high, normal, highest):
+    """Highest (or lowest) ``normal . x`` over the listed vertices inside the box, over all of them
+    when none is."""
+    best_in = -np.inf if highest else np.inf
+    best_all = best_in
+    inside = False
+    for q in range(begin, end):
+        x = points[order[q]]
+        value = _dot(x, normal)
+        best_all = max(best_all, value) if highest else min(best_all, value)
+        if (x[0] >= box_low[0] and x[1] >= box_low[1] and x[2] >= box_low[2]
+                and x[0] <= box_high[0] and x[1] <= box_high[1] and x[2] <= box_high[2]):
+            inside = True
+            best_in = max(best_in, value) if highest else min(best_in, value)
+    return best_in if inside else best_all
+
+
+@numba.njit(cache=True)
+def _project(points, start, order, organs, plane_start, normals, limits, tolerance, rounds):
+    """Move each listed organ's vertices in place into all its half-spaces ``normals[j] . x <= limits[j]``,
+    ``j`` in ``plane_start[u]:plane_start[u + 1]`` for the u-th organ (alternating projections, until all
+    hold within ``tolerance`` or the rounds run out: the caller's exact test decides)."""
+    for u in range(organs.shape[0]):
+        o = organs[u]
+        for _ in range(rounds):
+            for j in range(plane_start[u], plane_start[u + 1]):
+                for q in range(start[o], start[o + 1]):
+                    v = order[q]
+                    excess = _dot(points[v], normals[j]) - limits[j]
+                    if excess > 0.0:
+                        for d in range(3):
+                            points[v, d] -= excess * normals[j, d]
+            worst = -np.inf
+            for j in range(plane_start[u], plane_start[u + 1]):
+                for q in range(start[o], start[o + 1]):
+                    worst = max(worst, _dot(points[order[q]], normals[j]) - limits[j])
+            if worst <= tolerance:
+                break
 
 
 def _intersecting_pressing(vertices, faces, face_organ, groups, parent) -> NDArray[np.int64]:
@@ -211,37 +290,40 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         neighbours whose half-spaces leave it no room).
     """
     out = np.array(vertices, dtype=np.float64)
-    parent = np.full(len(groups), -1, dtype=np.int64) if parent is None else np.asarray(parent, dtype=np.int64)
+    k = len(groups)
+    parent = np.full(k, -1, dtype=np.int64) if parent is None else np.asarray(parent, dtype=np.int64)
     face_organ = vertex_organ[faces[:, 0]]
     pressing = (groups >= 0) | (groups == ANVIL)
     pressing = pressing if present is None else pressing & present
     chosen = pressing[face_organ]
     faces, face_organ = faces[chosen], face_organ[chosen]
-    members = {}
+    start, order = _group_lists(np.asarray(vertex_organ, dtype=np.int64), k)  # organ o: order[start[o]:start[o + 1]]
+    centroid, axis, low, high = np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3))
+    elongated = np.zeros(k, dtype=np.bool_)
     planes: dict[int, list] = {}
     pressed: set[tuple[int, int]] = set()
     for _ in range(max_rounds):
         pairs = _intersecting_pressing(out, faces, face_organ, groups, parent)
         if len(pairs) == 0:
             return out, len(pressed), 0
-        shapes = {}  # of this round's organs, as they stand before this round's pressing
-        for organ in np.unique(pairs).tolist():
-            if organ not in members:
-                members[organ] = np.flatnonzero(vertex_organ == organ)
-            shapes[organ] = _shape(out[members[organ]])
-        for a, b in pairs:
-            a, b = (int(b), int(a)) if groups[a] == ANVIL else (int(a), int(b))
-            normal, offset = _plane(shapes[a], shapes[b], gap)
-            if groups[b] == ANVIL:  # only a gives: the plane just clears all of b
-                offset = float((shapes[b][0] @ normal).min()) - gap / 2
-            else:
-                planes.setdefault(b, []).append((-normal, -(offset + gap / 2)))
-            planes.setdefault(a, []).append((normal, offset - gap / 2))
-            pressed.add((a, b))
-        for organ in {int(o) for o in pairs.ravel()} - {int(o) for o in np.flatnonzero(groups == ANVIL)}:
-            normals = np.array([n for n, _ in planes[organ]])
-            limits = np.array([c for _, c in planes[organ]])
-            points = out[members[organ]]
-            _project(points, normals, limits, gap / 4)
-            out[members[organ]] = points
+        organs = np.unique(pairs)
+        for organ in organs.tolist():  # as they stand before this round's pressing
+            centroid[organ], organ_axis, low[organ], high[organ] = _shape(out[order[start[organ]:start[organ + 1]]])
+            elongated[organ] = organ_axis is not None
+            axis[organ] = organ_axis if organ_axis is not None else 0.0
+        swap = groups[pairs[:, 0]] == ANVIL  # the anvil is always b
+        a, b = np.where(swap, pairs[:, 1], pairs[:, 0]), np.where(swap, pairs[:, 0], pairs[:, 1])
+        anvil = groups[b] == ANVIL
+        normals, offsets = _pair_planes(out, start, order, a, b, anvil, centroid, axis, elongated, low, high, gap)
+        for p, (first, second) in enumerate(zip(a.tolist(), b.tolist())):
+            planes.setdefault(first, []).append((normals[p], offsets[p] - gap / 2))
+            if not anvil[p]:  # an anvil never gives
+                planes.setdefault(second, []).append((-normals[p], -(offsets[p] + gap / 2)))
+            pressed.add((first, second))
+        moving = organs[groups[organs] != ANVIL]
+        counts = np.array([len(planes[organ]) for organ in moving.tolist()], dtype=np.int64)
+        rows = [plane for organ in moving.tolist() for plane in planes[organ]]
+        _project(out, start, order, moving, np.r_[0, np.cumsum(counts)].astype(np.int64),
+                 np.array([n for n, _ in rows]).reshape(-1, 3), np.array([c for _, c in rows], dtype=np.float64),
+                 gap / 4, _ROUNDS)
     return out, len(pressed), len(_intersecting_pressing(out, faces, face_organ, groups, parent))
