@@ -1,7 +1,18 @@
-"""The whole run without renders: time per pipeline stage at three qualities and three spike sizes."""
+"""The whole run without renders: time per pipeline stage at three qualities and three spike sizes.
 
+First the default run as a user types it, ``spica grow --no-render`` in a new process (warm: the
+numba kernels cached): its wall time, best of 3, split into the stages of ``run.json`` (every
+output file included) and what is left, the start-up (interpreter, imports, loading the cached
+kernels). The issue's target is 3 s wall for this run. Then the in-process runs.
+"""
+
+import json
+import os
+import subprocess
+import sys
 import tempfile
 import time
+from pathlib import Path
 
 from spica.config import Config
 from spica.outputs.writer import write_outputs
@@ -23,7 +34,28 @@ def _run(quality: str, spikelets: int, frames: int = 100):
     return run, grown, written
 
 
+def _cli_run() -> None:
+    best = None
+    with tempfile.TemporaryDirectory() as folder:
+        env = dict(os.environ, VTK_DEFAULT_OPENGL_WINDOW="vtkEGLRenderWindow")
+        for attempt in range(4):  # the first one warms the caches
+            start = time.perf_counter()
+            subprocess.run([sys.executable, "-m", "spica", "grow", "--no-render", "--out", f"{folder}/out"],
+                           check=True, capture_output=True, env=env)
+            wall = time.perf_counter() - start
+            if attempt and (best is None or wall < best[0]):
+                best = wall, json.loads(Path(folder, "out", "run.json").read_text())["timings"]
+    wall, timings = best
+    stages = {name: seconds for name, seconds in timings.items() if "." not in name}
+    print(f"spica grow --no-render (default ear, 100 frames), warm, best of 3: {wall:.2f} s wall (target 3 s)")
+    print("  " + ", ".join(f"{name} {seconds:.2f}" for name, seconds in stages.items())
+          + f", start-up {wall - sum(stages.values()):.2f}")
+    print("  outputs: " + ", ".join(f"{name.split('.', 1)[1]} {seconds:.2f}" for name, seconds in timings.items()
+                                    if name.startswith("outputs.")))
+
+
 def main() -> None:
+    _cli_run()
     _run("draft", 4, frames=3)  # compile the numba kernels once, outside the timings
     header = f"{'quality':8s} {'spikelets':>9s} {'organs':>6s} {'triangles':>9s} " + " ".join(
         f"{s[:10]:>10s}" for s in STAGES) + f" {'grow':>7s} {'write':>7s} {'total':>7s}  contacts resolved held"
