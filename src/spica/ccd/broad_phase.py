@@ -412,7 +412,7 @@ def _pairs_in_chunks(arguments, n_used, capacity):
     return pairs, int(totals.max())
 
 
-@numba.njit
+@_jit  # cached: also called from Python (pressing, intersecting_groups)
 def _group_lists(group, k):
     """CSR lists of element indices per group (mixed, -1, last as group k), ascending within a group."""
     counts = np.zeros(k + 2, dtype=np.int64)
