@@ -99,3 +99,33 @@ def test_the_ear_nods_rigidly_after_soft_dough():
     assert np.array_equal(bent_run.vertices[-1, leaf], erect_run.vertices[-1, leaf])
     # the spike length is measured along the ear, so the nod does not shorten it
     assert bent_run.traits["spike_length_mm"][-1] == pytest.approx(erect_run.traits["spike_length_mm"][-1], rel=1e-5)
+
+
+def test_the_mature_evaluation_frees_the_heading_frame_as_a_full_run_does(monkeypatch):
+    """grow_mature checks the first frame with the very arrays grow frees, and fails as grow would."""
+    from spica.errors import SpicaError
+
+    calls = []
+    real = pipeline.free_start
+
+    def recording(vertices, faces, rig, present, settings, names):
+        calls.append((vertices.copy(), faces.copy(), present.copy(), rig.clock.copy()))
+        return real(vertices, faces, rig, present, settings, names)
+
+    monkeypatch.setattr(pipeline, "free_start", recording)
+    config = Config().with_values(run__frames=6, run__quality="draft")
+    pipeline.grow(config)
+    full_run_heading = calls[0]
+    calls.clear()
+    pipeline.grow_mature(config)
+    assert len(calls) == 2  # the heading frame, then the mature one
+    for got, want in zip(calls[0], full_run_heading):
+        np.testing.assert_array_equal(got, want)
+    assert not np.array_equal(calls[1][0][: len(full_run_heading[0])], full_run_heading[0])
+
+    def stuck(vertices, faces, rig, present, settings, names):
+        raise SpicaError("the ear intersects itself at heading (1 organ pairs: awn.1 and glume.2)")
+
+    monkeypatch.setattr(pipeline, "free_start", stuck)
+    with pytest.raises(SpicaError, match="at heading"):
+        pipeline.grow_mature(config)

@@ -187,10 +187,18 @@ def grow_mature(config: Config | None = None, *, seed: int | None = None, qualit
     maturity, at a fraction of the cost, but it is not bit-identical to it (a full run reaches
     maturity through contacts resolved step by step).
 
+    The heading frame is built and freed too, exactly as a full run's first frame is: an ear that
+    cannot start growing fails here as :func:`grow` would (calibration then passes it over).
+
     Returns
     -------
     EarRun
         One frame; ``metadata["timings"]`` per stage.
+
+    Raises
+    ------
+    SpicaError
+        The organs of the heading frame cannot be freed (:func:`spica.resolution.free_start`).
     """
     config = _resolved(config, seed=seed, quality=quality)
     seed, quality = config["run.seed"], config["run.quality"]
@@ -203,12 +211,18 @@ def grow_mature(config: Config | None = None, *, seed: int | None = None, qualit
     timings["architecture"] = time.perf_counter() - start
     start = time.perf_counter()
     templates = organ_templates(ear.types, quality, config.key_poses)
-    geometry = organ_geometry(ear, templates, development.pose_time)
+    # heading and maturity: an awn's pose at a frame depends on the run's first and last frames, and
+    # with both these two frames are exactly a full run's
+    ends = _development(full.subset([0, full.n_frames - 1]), ear)
+    geometry = organ_geometry(ear, templates, ends.pose_time)
     timings["growth"] = time.perf_counter() - start
     start = time.perf_counter()
     settings = _settings(config)
+    if settings.enabled:  # the first frame of a full run, freed as grow frees it
+        free_start(np.asarray(geometry.targets[0], dtype=np.float64), geometry.faces,
+                   _rig(ear, geometry.vertex_organ, ends, settings), ends.present[0], settings, ear.names)
     rig = _rig(ear, geometry.vertex_organ, development, settings)
-    mature = np.asarray(geometry.targets[0], dtype=np.float64)
+    mature = np.asarray(geometry.targets[-1], dtype=np.float64)
     stats = CollisionStats(resolved_per_frame=np.zeros(1, dtype=np.int64))
     if settings.enabled:
         corrections, stats.separated = free_start(mature, geometry.faces, rig, development.present[0], settings,

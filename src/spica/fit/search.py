@@ -1,8 +1,8 @@
 """CMA-ES over the free parameters, each candidate grown and measured on Dask.
 
 One evaluation (:func:`evaluate_candidate`, run in a worker) grows the mature ear alone with
-:func:`spica.pipeline.grow_mature` (architecture, mature geometry with static separation, no
-animation, no files) and measures its enclosed cross-section profile like ``spica profile``.
+:func:`spica.pipeline.grow_mature` (architecture, mature geometry with static separation, the
+heading frame freed as a full run frees it, no animation, no files) and measures its enclosed cross-section profile like ``spica profile``.
 The search (:func:`fit_parameters`) starts at the defaults, asks CMA-ES (the ``cma``
 package, bounded) for one generation of candidates at a time, evaluates them in parallel
 through :func:`spica.batch.cluster.map_completed` and tells it the losses in candidate order,
