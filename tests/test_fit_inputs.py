@@ -4,7 +4,7 @@ from __future__ import annotations
 
 import numpy as np
 import pytest
-from hypothesis import given
+from hypothesis import assume, given
 from hypothesis import strategies as st
 
 from spica.cli import main
@@ -59,6 +59,32 @@ def test_objective_is_zero_at_the_target_and_scaled_by_the_tolerances(watkins):
     counted = target.with_counts(spikelets=25, grains=40)
     terms = loss_terms(off, counted)
     assert terms["spikelets"] == pytest.approx((20 / 25 - 1) / SCALES["spikelets"]) and terms["grains"] == 0.0
+
+
+@given(st.lists(st.floats(0.0, 1.0), min_size=20, max_size=20), st.floats(0.05, 3.0), st.floats(-0.5, 0.5))
+def test_shape_term_is_one_at_the_acceptance_correlation_and_ignores_the_profile_height(watkins, bins, scale,
+                                                                                      offset):
+    """The shape term is sqrt(2 (1 - r)) / sqrt(0.1): 1 exactly where the correlation is 0.95."""
+    target = read_profile_table(watkins, "WATDE0228")
+    bins = np.asarray(bins)
+    assume(np.std(bins) > 1e-3)
+
+    def measured(profile):
+        return EarMeasurement(target.length_mm, target.max_section_mm2, target.volume_mm3, target.bin_max_mm2,
+                              0.4, profile, np.linspace(0, 1, 5), np.ones(5), 20, 40)
+
+    r = np.corrcoef(bins, target.bins)[0, 1]
+    shape = loss_terms(measured(bins), target)["shape"]
+    assert shape == pytest.approx(np.sqrt(2 * (1 - r)) / np.sqrt(0.1), rel=1e-9, abs=1e-9)
+    # an affine change of the profile (its height and a uniform offset) is not a change of shape
+    assert loss_terms(measured(scale * bins + offset), target)["shape"] == pytest.approx(shape, rel=1e-9, abs=1e-9)
+    # a profile at r = 0.95 exactly: the target's standardised bins mixed with an orthogonal part
+    z = (target.bins - target.bins.mean()) / target.bins.std()
+    other = bins - bins.mean() - np.dot(bins - bins.mean(), z) / np.dot(z, z) * z
+    assume(np.std(other) > 1e-3)
+    other /= other.std()
+    boundary = 0.95 * z + np.sqrt(1 - 0.95 ** 2) * other
+    assert loss_terms(measured(boundary), target)["shape"] == pytest.approx(1.0, rel=1e-9)
 
 
 def test_default_free_set_has_bounds_that_hold_the_model_defaults():

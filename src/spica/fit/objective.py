@@ -2,21 +2,28 @@
 
 Every term is a relative error divided by a fixed scale, squared, and the loss is their sum:
 
-==============  ===============================================  =====
-term            error                                            scale
-==============  ===============================================  =====
-``shape``       RMS difference of the normalised 20-bin profiles  0.06
-``length``      spike length / target - 1                         0.05
-``max_section`` largest section / target - 1                      0.10
-``volume``      enclosed volume / target - 1                      0.15
-``spikelets``   spikelets / known count - 1 (when given)          0.05
-``grains``      grains / known count - 1 (when given)             0.10
-==============  ===============================================  =====
+==============  ==================================================  ===========
+term            error                                               scale
+==============  ==================================================  ===========
+``shape``       RMS difference of the standardised 20-bin profiles  sqrt(0.1)
+``length``      spike length / target - 1                           0.05
+``max_section`` largest section / target - 1                        0.10
+``volume``      enclosed volume / target - 1                        0.15
+``spikelets``   spikelets / known count - 1 (when given)            0.05
+``grains``      grains / known count - 1 (when given)               0.10
+==============  ==================================================  ===========
 
-The scales are the acceptance tolerances of the calibration (length within 5 %, largest
-section within 10 %, volume within 15 %); an RMS profile difference of 0.06 is about a
-Pearson correlation of 0.95-0.97 on the Watkins spikes. So a term below 1 is within its
-tolerance, and a loss below 1 has every term within it. The weights are ``1 / scale**2``.
+A standardised profile is the 20 bins minus their mean, over their standard deviation; the
+RMS difference of two of them is ``sqrt(2 (1 - r))``, r their Pearson correlation, so the
+shape scale ``sqrt(0.1)`` is r = 0.95. The scales are thus the acceptance tolerances of the
+calibration (profile correlation at least 0.95, length within 5 %, largest section within
+10 %, volume within 15 %): a term below 1 is within its tolerance, and a loss below 1 has
+every term within it. The weights are ``1 / scale**2``.
+
+The shape term measures what the acceptance measures: the form of the profile, not its
+height (the other terms hold the sizes). An RMS difference of the max-normalised profiles
+would also count a uniform offset of the bins, which the correlation ignores, and would push
+the search to trade length for shape that is already within tolerance.
 """
 
 from __future__ import annotations
@@ -31,7 +38,7 @@ from spica.fit.target import FitTarget
 __all__ = ["SCALES", "EarMeasurement", "loss_terms", "loss", "profile_correlation", "measure_run", "measure_mesh"]
 
 #: fixed scale of each term (the loss is the sum of (error / scale)^2)
-SCALES: Mapping[str, float] = {"shape": 0.06, "length": 0.05, "max_section": 0.10, "volume": 0.15,
+SCALES: Mapping[str, float] = {"shape": float(np.sqrt(0.1)), "length": 0.05, "max_section": 0.10, "volume": 0.15,
                                "spikelets": 0.05, "grains": 0.10}
 
 
@@ -102,10 +109,19 @@ def measure_mesh(profile, n_spikelets: int = 0, n_grains: int = 0) -> EarMeasure
     return _from_profile(profile, n_spikelets, n_grains)
 
 
+def _standardised(bins: np.ndarray) -> np.ndarray:
+    """(B,) the bins minus their mean over their standard deviation (zeros for a flat profile)."""
+    bins = np.asarray(bins, dtype=np.float64)
+    centred = bins - bins.mean()
+    spread = float(np.sqrt(np.mean(centred ** 2)))
+    return centred / spread if spread > 0.0 else np.zeros_like(centred)
+
+
 def loss_terms(measured: EarMeasurement, target: FitTarget) -> dict[str, float]:
     """Each term's ``error / scale`` (signed for the relative errors; the shape term is >= 0)."""
     terms = {
-        "shape": float(np.sqrt(np.mean((measured.bins - target.bins) ** 2))) / SCALES["shape"],
+        "shape": float(np.sqrt(np.mean((_standardised(measured.bins) - _standardised(target.bins)) ** 2)))
+        / SCALES["shape"],
         "length": (measured.length_mm / target.length_mm - 1.0) / SCALES["length"],
         "max_section": (measured.max_section_mm2 / target.max_section_mm2 - 1.0) / SCALES["max_section"],
         "volume": (measured.volume_mm3 / target.volume_mm3 - 1.0) / SCALES["volume"],
