@@ -50,3 +50,27 @@ def test_poses_with_different_layouts_are_refused_naming_the_file(tmp_path, caps
     error = capsys.readouterr().err
     assert "odd.s" in error and len(error.strip().splitlines()) == 1
     assert not (tmp_path / "out").exists()
+
+
+def test_builtin_templates_are_shared_read_only_and_user_poses_are_read_afresh(tmp_path):
+    """Calibration grows many ears in one worker: the built-in templates are built once and cannot
+    be changed by a run; a user's .s files are read again by every run (they may have been edited)."""
+    from spica.config import UserKeyPoses
+    from spica.organs.geometry import organ_templates
+
+    types = np.array(["floret", "glume", "rachis"])
+    first, second = organ_templates(types, "draft"), organ_templates(types, "draft")
+    for name in ("floret", "glume"):
+        template = first.surfaces[name]
+        assert second.surfaces[name] is template
+        for array in (template.mesh.uv, template.mesh.faces, template.key_poses.nets, template.mature_extent):
+            assert not array.flags.writeable
+    assert organ_templates(types, "normal").surfaces["floret"].mesh.n_vertices > template.mesh.n_vertices
+
+    poses = builtin_key_poses("floret")
+    names = write_poses(tmp_path, poses.nets)
+    user = {"floret": UserKeyPoses(tuple(str(tmp_path / n) for n in names), tuple(poses.key_times), 1.0)}
+    before = organ_templates(types, "draft", user).surfaces["floret"]
+    write_poses(tmp_path, poses.nets * np.array([2.0, 1.0, 1.0]))  # the user widens the floret
+    after = organ_templates(types, "draft", user).surfaces["floret"]
+    assert after.mature_extent[0] == 2.0 * before.mature_extent[0]

@@ -13,6 +13,7 @@ they keep their mature length; an awn grows from its base, which follows its flo
 
 from __future__ import annotations
 
+import functools
 from dataclasses import dataclass
 
 import numpy as np
@@ -77,18 +78,29 @@ class OrganGeometry:
     vertex_organ: NDArray[np.int64]
 
 
-def _surface_template(organ_type: str, quality: str, user=None) -> SurfaceTemplate:
-    if user is None:
-        key_poses = builtin_key_poses(organ_type)
-        mesh = mesh_surface_template(surface_template(organ_type).local_patches(), organ_type, quality)
-    else:
-        # the user's own surfaces: re-polygonize their mature pose with a density measured on it
-        key_poses = key_poses_from_surface_files(organ_type, user.files, user.times, unit=user.unit)
-        mesh = mesh_surface_template(key_poses.nets[-1], None, quality)
+def _template_of(mesh: ParameterMesh, key_poses: KeyPoses) -> SurfaceTemplate:
     # full size along each axis over the poses: a pose that bends or droops is not shorter
     extent = np.max([np.ptp(mesh.evaluate(net), axis=0) for net in key_poses.nets], axis=0)
+    extent.flags.writeable = False
     mature = mesh.evaluate(key_poses.nets[-1])
     return SurfaceTemplate(mesh, key_poses, extent, int(np.argmax(mature[:, 2])))
+
+
+@functools.lru_cache(maxsize=None)
+def _builtin_surface_template(organ_type: str, quality: str) -> SurfaceTemplate:
+    """A built-in template, built once per process: calibration and batch grow many ears of the
+    same templates, and a template is immutable (read-only arrays, frozen types)."""
+    mesh = mesh_surface_template(surface_template(organ_type).local_patches(), organ_type, quality)
+    return _template_of(mesh, builtin_key_poses(organ_type))
+
+
+def _surface_template(organ_type: str, quality: str, user=None) -> SurfaceTemplate:
+    if user is None:
+        return _builtin_surface_template(organ_type, quality)
+    # the user's own surfaces: re-polygonize their mature pose with a density measured on it (read
+    # afresh each run: the files may have changed)
+    key_poses = key_poses_from_surface_files(organ_type, user.files, user.times, unit=user.unit)
+    return _template_of(mesh_surface_template(key_poses.nets[-1], None, quality), key_poses)
 
 
 def organ_templates(types: NDArray[np.str_], quality: str, user_key_poses=None) -> OrganTemplates:
