@@ -130,30 +130,47 @@ def _basis(organ) -> NDArray[np.float64]:
     return np.stack([organ.left, organ.up, organ.heading])
 
 
-def _cylinder_geometry(organ, rings: int, sides: int, length_ratio: NDArray[np.float64],
+def _cylinder_geometry(organs: list, rings: int, sides: int, length_ratio: NDArray[np.float64],
                        radius_ratio: NDArray[np.float64]) -> NDArray[np.float64]:
-    """(T, rings * sides + 2, 3) vertices of a cylinder organ growing from its base."""
-    headings = organ.frames[:, 0] if organ.frames is not None else None
-    positions, tangents, parameter = hermite_axis(organ.axis, rings, headings=headings)
-    normals = rotation_minimizing_frames(positions, tangents, organ.left)
-    radii = np.interp(parameter, np.arange(len(organ.radii)), organ.radii)
-    base = positions[:1]
-    grown = base[None] + length_ratio[:, None, None] * (positions - base)[None]
-    return sweep(grown, np.broadcast_to(tangents, grown.shape), np.broadcast_to(normals, grown.shape),
-                 radius_ratio[:, None] * radii[None], circle_contour(sides))
+    """(c, T, rings * sides + 2, 3) vertices of c cylinder organs growing from their bases.
+
+    ``length_ratio`` and ``radius_ratio`` are (T, c). Every organ is resampled to the same
+    rings, so the frames and the sweep run over all of them at once.
+    """
+    axes = [hermite_axis(organ.axis, rings, headings=organ.frames[:, 0] if organ.frames is not None else None)
+            for organ in organs]
+    positions = np.stack([axis[0] for axis in axes])  # (c, rings, 3)
+    tangents = np.stack([axis[1] for axis in axes])
+    normals = rotation_minimizing_frames(positions, tangents, np.stack([organ.left for organ in organs]))
+    radii = np.stack([np.interp(parameter, np.arange(len(organ.radii)), organ.radii)
+                      for organ, (_, _, parameter) in zip(organs, axes)])  # (c, rings)
+    base = positions[:, :1]
+    grown = base[:, None] + length_ratio.T[:, :, None, None] * (positions - base)[:, None]  # (c, T, rings, 3)
+    return sweep(grown, np.broadcast_to(tangents[:, None], grown.shape), np.broadcast_to(normals[:, None], grown.shape),
+                 radius_ratio.T[:, :, None] * radii[:, None], circle_contour(sides))
 
 
 def _ratios(key_poses: KeyPoses, pose_time: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.float64]]:
-    """Length and mean-radius ratio of a cylinder's pose at the given times against its last pose."""
-    def length(net):
-        axis = net.reshape(-1, 3)
-        return np.linalg.norm(np.diff(axis, axis=0), axis=1).sum()
+    """Length and mean-radius ratio of a cylinder's pose at the given times (N,) against its last pose, (N,) each."""
+    def lengths(nets):  # (N, ..., 3) -> (N,) polyline length
+        axis = nets.reshape(len(nets), -1, 3)
+        return np.linalg.norm(np.diff(axis, axis=1), axis=2).sum(axis=1)
 
-    mature = length(key_poses.nets[-1])
-    nets = key_poses.at(pose_time)
-    lengths = np.array([length(net) for net in nets]) / mature
+    mature = lengths(key_poses.nets[-1:])[0]
+    ratio = lengths(key_poses.at(pose_time)) / mature
     radii = key_poses.radii_at(pose_time).mean(axis=-1) / key_poses.radii[-1].mean()
-    return lengths, radii
+    return ratio, radii
+
+
+def _distinct_times(key_poses: KeyPoses, times: NDArray[np.float64]) -> tuple[NDArray[np.float64], NDArray[np.int64]]:
+    """The distinct pose times (U,) of ``times`` (N,), clamped to the key range, and (N,) indices into them.
+
+    Organs wait at their first pose before they start and keep their last once grown, so many
+    share a time (about half of the florets' and glumes' on the default ear). Clamping first
+    gives the same interpolation parameter the interpolator itself would (0 or 1 exactly)."""
+    clamped = np.clip(times, key_poses.key_times[0], key_poses.key_times[-1])
+    distinct, inverse = np.unique(clamped, return_inverse=True)
+    return distinct, inverse.reshape(-1)
 
 
 def organ_geometry(ear: EarArchitecture, templates: OrganTemplates,
@@ -177,9 +194,9 @@ def organ_geometry(ear: EarArchitecture, templates: OrganTemplates,
     faces_of: list[NDArray[np.int64] | None] = [None] * k
     for name, template in templates.surfaces.items():
         chosen = np.flatnonzero(types == name)
-        times = pose_time[:, chosen]  # (T, c)
-        nets = template.key_poses.at(times.reshape(-1))  # (T c, P, p, q, 3)
-        local = template.mesh.evaluate(nets).reshape(n_frames, len(chosen), template.mesh.n_vertices, 3)
+        times, inverse = _distinct_times(template.key_poses, pose_time[:, chosen].reshape(-1))
+        nets = template.key_poses.at(times)  # (U, P, p, q, 3)
+        local = template.mesh.evaluate(nets)[inverse].reshape(n_frames, len(chosen), template.mesh.n_vertices, 3)
         for column, i in enumerate(chosen):
             organ = organs[i]
             factor = _organ_scale(organ.scale, template.mature_extent)
@@ -187,16 +204,21 @@ def organ_geometry(ear: EarArchitecture, templates: OrganTemplates,
             faces_of[i] = template.mesh.faces
     for name, key_poses in templates.cylinder_poses.items():
         rings, sides = templates.cylinder_resolution[name]
-        for i in np.flatnonzero(types == name):
+        chosen = np.flatnonzero(types == name)
+        # every organ of the type at every frame in one interpolation: (T, c) each
+        times, inverse = _distinct_times(key_poses, pose_time[:, chosen].reshape(-1))
+        lengths, radii = (r[inverse].reshape(n_frames, len(chosen)) for r in _ratios(key_poses, times))
+        if name in _FIXED_LENGTH:
+            lengths = np.ones_like(lengths)
+        for i in chosen:
             organ = organs[i]
             if organ.axis is None or len(organ.axis) < 2:
                 raise InputError(f"{name} cylinder {organ.organ_id} has fewer than 2 axis points",
                                  path=ear.lsystem_path, parameter="lsystem")
-            lengths, radii = _ratios(key_poses, pose_time[:, i])
-            if name in _FIXED_LENGTH:
-                lengths = np.ones_like(lengths)
-            blocks[i] = _cylinder_geometry(organ, rings, sides, lengths, radii)
-            faces_of[i] = cylinder_faces(rings, sides)
+        vertices = _cylinder_geometry([organs[i] for i in chosen], rings, sides, lengths, radii)
+        faces = cylinder_faces(rings, sides)
+        for column, i in enumerate(chosen):
+            blocks[i], faces_of[i] = vertices[column], faces
     # awns ride on their floret's tip as it lengthens
     for i in np.flatnonzero(ear.carrier >= 0):
         floret = ear.carrier[i]
