@@ -126,6 +126,39 @@ def test_failure_midway_leaves_earlier_output_untouched(run, tmp_path, monkeypat
         assert "unchanged" in str(error.value) and not isinstance(error.value, InputError)
 
 
+@pytest.mark.parametrize("failure", [RuntimeError("plot bug"), OSError(28, "No space left on device"),
+                                     SpicaError("no fonts")], ids=["error", "disk-full", "spica-error"])
+def test_a_picture_drawn_beside_that_fails_leaves_earlier_output_untouched(run, tmp_path, monkeypatch, failure):
+    """growth.png is drawn in a forked process: its failure reaches the caller and nothing is replaced."""
+    assert writer._can_fork()  # Linux, not a daemonic process: the pictures are drawn beside
+    folder = tmp_path / "out"
+    write_outputs(run, folder, render=False)
+    before = snapshot(folder)
+
+    def failing(*args, **kwargs):
+        (args[1].parent / "child-was-here").write_text(str(os.getpid()))
+        raise failure
+
+    monkeypatch.setattr(writer, "plot_growth", failing)
+    with pytest.raises(SpicaError) as error:
+        write_outputs(synthetic_ear_run(n_frames=10, n_spikelets=4, seed=9), folder, render=False)
+    assert "growth.png" in str(error.value) or str(failure) in str(error.value)
+    if isinstance(failure, OSError):
+        assert "No space left on device" in str(error.value) and "unchanged" in str(error.value)
+    assert snapshot(folder) == before
+    assert leftovers(tmp_path, "out") == []
+
+
+def test_pictures_drawn_beside_are_the_bytes_drawn_in_process(run, tmp_path, monkeypatch):
+    beside = snapshot(write_outputs(run, tmp_path / "beside", render=False).folder)
+    monkeypatch.setattr(writer, "_can_fork", lambda: False)
+    inline = snapshot(write_outputs(run, tmp_path / "inline", render=False).folder)
+    assert beside.keys() == inline.keys() and "growth.png" in beside
+    assert all(beside[name] == inline[name] for name in beside if name != "run.json")
+    timings = {json.loads(inline["run.json"])["timings"][k] is not None for k in ("outputs", "outputs.growth.png")}
+    assert timings == {True}
+
+
 def test_failure_on_first_write_creates_nothing(run, tmp_path, monkeypatch):
     monkeypatch.setattr(writer, "write_gltf", lambda *a, **k: (_ for _ in ()).throw(RuntimeError("boom")))
     with pytest.raises(RuntimeError, match="boom"):

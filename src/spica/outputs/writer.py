@@ -4,14 +4,23 @@
 everything is written swaps it into place, so an interrupted or failed run leaves an earlier
 ``out_dir`` exactly as it was. It replaces only an empty folder or an earlier spica output
 (a folder whose ``run.json`` says ``"generator": "spica"``), never anything else.
+
+The pictures (``growth.png`` and the renders: matplotlib and VTK, their imports included, are
+half of the writing time and need nothing the other files need) are drawn in a forked
+process while this one writes the rest, where that is safe (Linux, the main thread of a
+process that may have children; not a Dask worker). Every file is the same either way.
 """
 
 from __future__ import annotations
 
 import json
+import multiprocessing
 import os
+import pickle
 import secrets
 import shutil
+import sys
+import threading
 import time
 from dataclasses import dataclass, field
 from os import PathLike
@@ -39,6 +48,8 @@ _COST = {"ear_frames.npz": 3.0, "traits.csv": 0.1, "profile.csv": 0.2, "ear.glb"
          "growth.png": 1.0, "renders": 4.0, "ear.usdc": 4.0, "run.json": 0.1}
 #: the steps ``write_outputs(only=...)`` can pick (run.json is always written)
 STEPS = tuple(name for name in _COST if name != "run.json")
+#: steps drawn beside the others, in a forked process (see the module notes)
+BESIDE = ("growth.png", "renders")
 
 
 @dataclass(frozen=True)
@@ -123,7 +134,8 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
 
     Writes ``ear_frames.npz``, ``traits.csv``, ``profile.csv``, ``ear.glb``, ``stages/<stage>.obj`` + ``.mtl``,
     ``growth.png``, ``renders/<stage>_<view>.png`` (with ``render``), ``ear.usdc`` (with
-    ``usd``) and last ``run.json``, which lists the files and adds the writing times.
+    ``usd``) and last ``run.json``, which lists the files and adds the writing times (``outputs``
+    the wall time of all, ``outputs.<step>`` each step's own, the pictures' overlapping the rest).
 
     Parameters
     ----------
@@ -209,7 +221,11 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
     timings: dict[str, float] = {}
     done = 0.0
     step = "start"
+    started = time.perf_counter()
+    beside = _Beside([(name, write) for name, write in steps if name in BESIDE], temporary) if _can_fork() else None
     try:
+        if beside is not None:
+            steps = [(name, write) for name, write in steps if name not in BESIDE]
         for step, write in steps:
             if progress is not None:
                 progress(step, done / total)
@@ -217,13 +233,21 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
             write(temporary)
             timings[step] = time.perf_counter() - start
             done += _COST[step]
+        if beside is not None:  # the rest is written: what is left is the pictures' time
+            for name in beside.names:
+                if progress is not None:
+                    progress(name, done / total)
+                done += _COST[name] / 2
+            step = " and ".join(beside.names)
+            timings |= beside.wait()
+            done += sum(_COST[name] for name in beside.names) / 2
         step = "run.json"
         if progress is not None:
             progress(step, done / total)
         files = sorted(path.relative_to(temporary).as_posix()
                        for path in temporary.rglob("*") if path.is_file()) + ["run.json"]
         write_manifest(run, temporary / "run.json", files=sorted(files),
-                       extra_timings={"outputs": sum(timings.values())} | {
+                       extra_timings={"outputs": time.perf_counter() - started} | {
                            f"outputs.{name}": seconds for name, seconds in timings.items()})
         _swap(temporary, target)
     except OSError as error:
@@ -233,9 +257,88 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
     except BaseException:
         shutil.rmtree(temporary, ignore_errors=True)
         raise
+    finally:
+        if beside is not None:
+            beside.stop()
     if progress is not None:
         progress("done", 1.0)
     return WrittenOutputs(folder=target, files=tuple(sorted(files)), timings=timings)
+
+
+def _can_fork() -> bool:
+    """Whether steps may run in a forked child: on Linux (macOS's fork is unsafe), from the main
+    thread of a process that may have children (a Dask worker runs tasks in other threads of a
+    daemonic process: there the pictures are drawn in line)."""
+    return (sys.platform.startswith("linux") and "fork" in multiprocessing.get_all_start_methods()
+            and not multiprocessing.current_process().daemon
+            and threading.current_thread() is threading.main_thread())
+
+
+class _Beside:
+    """Steps written by a forked child into ``folder`` while the caller writes the others.
+
+    The child inherits the run (no copy, no pickling) and sends back its timings, or the
+    failure it met: an ``OSError`` comes back as one (the writer's message names the step),
+    anything else as :class:`~spica.errors.SpicaError`.
+    """
+
+    def __init__(self, steps: list[tuple[str, Callable[[Path], object]]], folder: Path):
+        self.names = tuple(name for name, _ in steps)
+        self._process = None
+        if not steps:
+            return
+        context = multiprocessing.get_context("fork")
+        self._receive, send = context.Pipe(duplex=False)
+
+        def child() -> None:
+            try:
+                timings = {}
+                for name, write in steps:
+                    start = time.perf_counter()
+                    write(folder)
+                    timings[name] = time.perf_counter() - start
+                send.send(("done", timings))
+            except OSError as error:
+                send.send(("OSError", (error.errno, error.strerror or str(error))))
+            except SpicaError as error:  # the same error in the parent, when it survives pickling
+                try:
+                    pickle.loads(pickle.dumps(error))
+                    send.send(("raise", error))
+                except Exception:  # noqa: BLE001 - an error type that cannot be rebuilt: its message
+                    send.send(("error", str(error)))
+            except BaseException as error:  # noqa: BLE001 - reported to the parent, which raises
+                send.send(("error", f"{type(error).__name__}: {error}"))
+            finally:
+                send.close()
+
+        self._process = context.Process(target=child, name="spica-pictures", daemon=True)
+        self._process.start()
+        send.close()
+
+    def wait(self) -> dict[str, float]:
+        """The child's timings once it is done; its failure raised here."""
+        if self._process is None:
+            return {}
+        try:
+            kind, value = self._receive.recv()
+        except EOFError:
+            kind, value = "error", f"the process drawing {' and '.join(self.names)} died"
+        self._process.join()
+        self._process = None
+        if kind == "OSError":
+            raise OSError(*value)
+        if kind == "raise":
+            raise value
+        if kind == "error":
+            raise SpicaError(f"drawing {' and '.join(self.names)} failed: {value}")
+        return value
+
+    def stop(self) -> None:
+        """End the child if it is still running (the parent failed first)."""
+        if self._process is not None:
+            self._process.terminate()
+            self._process.join()
+            self._process = None
 
 
 def _swap(temporary: Path, target: Path) -> None:
