@@ -92,18 +92,20 @@ def presses(groups: NDArray[np.int64], a: NDArray[np.int64], b: NDArray[np.int64
     return ((ga == gb) & (ga >= 0)) | ((ga == ANVIL) & (gb >= 0)) | ((gb == ANVIL) & (ga >= 0))
 
 
-def _long_axis(centred: NDArray[np.float64]) -> NDArray[np.float64] | None:
-    """(3,) unit principal axis of an elongated point set (given centred on its centroid), None when it
-    is not clearly elongated."""
-    values, vectors = np.linalg.eigh(centred.T @ centred)
-    return vectors[:, -1] if values[2] >= _ELONGATED * values[1] else None
-
-
-def _shape(points: NDArray[np.float64]) -> tuple:
-    """What a contact plane needs of one organ, computed once per organ and round: its (3,)
-    centroid, long axis (or None) and (3,), (3,) bounding box."""
-    centroid = points.mean(axis=0)
-    return centroid, _long_axis(points - centroid), points.min(axis=0), points.max(axis=0)
+def _shapes(point_sets: list[NDArray[np.float64]]) -> tuple:
+    """What a contact plane needs of each organ, computed once per organ and round: its (N, 3)
+    centroid, (N, 3) unit long axis (zero where the organ is not clearly elongated), (N,) whether
+    it is, and (N, 3), (N, 3) bounding box. One eigen-decomposition call for all N organs."""
+    n = len(point_sets)
+    centroid, low, high, scatter = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3, 3))
+    for j, points in enumerate(point_sets):
+        centroid[j] = points.mean(axis=0)
+        centred = points - centroid[j]
+        scatter[j] = centred.T @ centred
+        low[j], high[j] = points.min(axis=0), points.max(axis=0)
+    values, vectors = np.linalg.eigh(scatter) if n else (np.zeros((0, 3)), np.zeros((0, 3, 3)))
+    elongated = values[:, 2] >= _ELONGATED * values[:, 1]
+    return centroid, np.where(elongated[:, None], vectors[:, :, -1], 0.0), elongated, low, high
 
 
 def contact_plane(points_a: NDArray[np.float64], points_b: NDArray[np.float64], gap: float) -> tuple[NDArray[np.float64], float]:
@@ -125,10 +127,8 @@ def contact_plane(points_a: NDArray[np.float64], points_b: NDArray[np.float64], 
     """
     points = np.concatenate([points_a, points_b]).astype(np.float64)
     start = np.array([0, len(points_a), len(points)], dtype=np.int64)
-    shapes = [_shape(points_a), _shape(points_b)]
-    elongated = np.array([axis is not None for _, axis, _, _ in shapes])
-    axis = np.array([axis if axis is not None else np.zeros(3) for _, axis, _, _ in shapes])
-    centroid, low, high = (np.array([shape[i] for shape in shapes]) for i in (0, 2, 3))
+    centroid, axis, elongated, low, high = _shapes([np.asarray(points_a, dtype=np.float64),
+                                                    np.asarray(points_b, dtype=np.float64)])
     normals, offsets = _pair_planes(points, start, np.arange(len(points)), np.array([0]), np.array([1]),
                                     np.array([False]), centroid, axis, elongated, low, high, gap)
     return normals[0], float(offsets[0])
@@ -307,10 +307,9 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         if len(pairs) == 0:
             return out, len(pressed), 0
         organs = np.unique(pairs)
-        for organ in organs.tolist():  # as they stand before this round's pressing
-            centroid[organ], organ_axis, low[organ], high[organ] = _shape(out[order[start[organ]:start[organ + 1]]])
-            elongated[organ] = organ_axis is not None
-            axis[organ] = organ_axis if organ_axis is not None else 0.0
+        # as they stand before this round's pressing
+        centroid[organs], axis[organs], elongated[organs], low[organs], high[organs] = _shapes(
+            [out[order[start[organ]:start[organ + 1]]] for organ in organs.tolist()])
         swap = groups[pairs[:, 0]] == ANVIL  # the anvil is always b
         a, b = np.where(swap, pairs[:, 1], pairs[:, 0]), np.where(swap, pairs[:, 0], pairs[:, 1])
         anvil = groups[b] == ANVIL
