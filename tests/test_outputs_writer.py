@@ -129,7 +129,8 @@ def test_failure_midway_leaves_earlier_output_untouched(run, tmp_path, monkeypat
 @pytest.mark.parametrize("failure", [RuntimeError("plot bug"), OSError(28, "No space left on device"),
                                      SpicaError("no fonts")], ids=["error", "disk-full", "spica-error"])
 def test_a_picture_drawn_beside_that_fails_leaves_earlier_output_untouched(run, tmp_path, monkeypatch, failure):
-    """growth.png is drawn in a forked process: its failure reaches the caller and nothing is replaced."""
+    """growth.png is drawn in a forked process: its failure reaches the caller as it would from here,
+    and nothing is replaced."""
     assert writer._can_fork()  # Linux, not a daemonic process: the pictures are drawn beside
     folder = tmp_path / "out"
     write_outputs(run, folder, render=False)
@@ -140,11 +141,16 @@ def test_a_picture_drawn_beside_that_fails_leaves_earlier_output_untouched(run, 
         raise failure
 
     monkeypatch.setattr(writer, "plot_growth", failing)
-    with pytest.raises(SpicaError) as error:
+    expected = SpicaError if isinstance(failure, OSError) else type(failure)  # as if written here
+    with pytest.raises(expected) as error:
         write_outputs(synthetic_ear_run(n_frames=10, n_spikelets=4, seed=9), folder, render=False)
-    assert "growth.png" in str(error.value) or str(failure) in str(error.value)
+    assert (folder.parent / "child-was-here").exists() is False  # it wrote into the temporary folder
     if isinstance(failure, OSError):
-        assert "No space left on device" in str(error.value) and "unchanged" in str(error.value)
+        assert "No space left on device" in str(error.value) and "growth.png" in str(error.value)
+        assert "unchanged" in str(error.value)
+    else:
+        assert str(error.value) == str(failure)
+        assert any("in the process writing" in note for note in getattr(error.value, "__notes__", []))
     assert snapshot(folder) == before
     assert leftovers(tmp_path, "out") == []
 

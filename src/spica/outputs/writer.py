@@ -22,6 +22,7 @@ import shutil
 import sys
 import threading
 import time
+import traceback
 from dataclasses import dataclass, field
 from os import PathLike
 from pathlib import Path
@@ -278,8 +279,9 @@ class _Beside:
     """Steps written by a forked child into ``folder`` while the caller writes the others.
 
     The child inherits the run (no copy, no pickling) and sends back its timings, or the
-    failure it met: an ``OSError`` comes back as one (the writer's message names the step),
-    anything else as :class:`~spica.errors.SpicaError`.
+    exception it met, which the parent raises again (with the child's traceback as a note), so
+    a failure there is handled exactly as one here; an exception that cannot be pickled comes
+    back as :class:`~spica.errors.SpicaError` with its message.
     """
 
     def __init__(self, steps: list[tuple[str, Callable[[Path], object]]], folder: Path):
@@ -298,20 +300,16 @@ class _Beside:
                     write(folder)
                     timings[name] = time.perf_counter() - start
                 send.send(("done", timings))
-            except OSError as error:
-                send.send(("OSError", (error.errno, error.strerror or str(error))))
-            except SpicaError as error:  # the same error in the parent, when it survives pickling
+            except BaseException as error:  # noqa: BLE001 - raised again in the parent
+                error.add_note(f"(in the process writing {' and '.join(self.names)}:\n{traceback.format_exc()})")
                 try:
-                    pickle.loads(pickle.dumps(error))
-                    send.send(("raise", error))
-                except Exception:  # noqa: BLE001 - an error type that cannot be rebuilt: its message
-                    send.send(("error", str(error)))
-            except BaseException as error:  # noqa: BLE001 - reported to the parent, which raises
-                send.send(("error", f"{type(error).__name__}: {error}"))
+                    send.send(("raise", pickle.loads(pickle.dumps(error))))
+                except Exception:  # noqa: BLE001 - an error that cannot be rebuilt there: its message
+                    send.send(("error", f"{type(error).__name__}: {error}"))
             finally:
                 send.close()
 
-        self._process = context.Process(target=child, name="spica-pictures", daemon=True)
+        self._process = context.Process(target=child, name="spica-writer", daemon=True)
         self._process.start()
         send.close()
 
@@ -322,15 +320,13 @@ class _Beside:
         try:
             kind, value = self._receive.recv()
         except EOFError:
-            kind, value = "error", f"the process drawing {' and '.join(self.names)} died"
+            kind, value = "error", "the process ended without a word"
         self._process.join()
         self._process = None
-        if kind == "OSError":
-            raise OSError(*value)
         if kind == "raise":
             raise value
         if kind == "error":
-            raise SpicaError(f"drawing {' and '.join(self.names)} failed: {value}")
+            raise SpicaError(f"writing {' and '.join(self.names)} failed: {value}")
         return value
 
     def stop(self) -> None:
