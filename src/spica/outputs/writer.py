@@ -223,9 +223,10 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
     done = 0.0
     step = "start"
     started = time.perf_counter()
-    beside = _Beside([(name, write) for name, write in steps if name in BESIDE], temporary) if _can_fork() else None
+    beside = None
     try:
-        if beside is not None:
+        if _can_fork():
+            beside = _Beside([(name, write) for name, write in steps if name in BESIDE], temporary)
             steps = [(name, write) for name, write in steps if name not in BESIDE]
         for step, write in steps:
             if progress is not None:
@@ -252,18 +253,22 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
                            f"outputs.{name}": seconds for name, seconds in timings.items()})
         _swap(temporary, target)
     except OSError as error:
+        _stop(beside)  # before the folder goes: the child writes into it
         shutil.rmtree(temporary, ignore_errors=True)
         raise SpicaError(f"writing {step} for {target} failed: {error}; "
                          f"the output folder is unchanged") from error
     except BaseException:
+        _stop(beside)
         shutil.rmtree(temporary, ignore_errors=True)
         raise
-    finally:
-        if beside is not None:
-            beside.stop()
     if progress is not None:
         progress("done", 1.0)
     return WrittenOutputs(folder=target, files=tuple(sorted(files)), timings=timings)
+
+
+def _stop(beside: "_Beside | None") -> None:
+    if beside is not None:
+        beside.stop()
 
 
 def _can_fork() -> bool:
