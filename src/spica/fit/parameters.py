@@ -1,7 +1,7 @@
 """The free parameters of a fit: L-system ``extern`` parameters of the ear model, each with bounds.
 
 :data:`DEFAULT_FREE` is the documented default set (spikelet count, internode mean, bell and
-peak, organ sizes and the angles that set compactness). :data:`KNOWN_BOUNDS` gives bounds for
+peak, organ sizes, the basal spikelets' size and the angles that set compactness). :data:`KNOWN_BOUNDS` gives bounds for
 more parameters, so ``--parameters`` may name any of them; any other model parameter needs
 its bounds written out, ``NAME=LOW:HIGH``. Every bound must include the parameter's default
 (the fit starts there).
@@ -60,9 +60,12 @@ KNOWN_BOUNDS: Mapping[str, tuple[float, float]] = {
 }
 
 #: the default free set of ``spica fit``
+#: (SPIKELET_SIZE_RUDIMENTARY sets how fast the profile rises over the basal spikelets: with the
+#: bell alone, a spike whose section jumps within its lowest tenth, like WATDE0253's, stayed
+#: under r = 0.95)
 DEFAULT_FREE = ("SPIKELETS", "RUDIMENTARY", "INTERNODE_MEAN", "INTERNODE_BELL", "INTERNODE_PEAK",
                 "FLORET_LENGTH", "FLORET_WIDTH", "FLORET_DEPTH", "GLUME_LENGTH", "SPIKELET_ANGLE",
-                "FLORET_ANGLE", "FLORET_ANGLE_INNER")
+                "FLORET_ANGLE", "FLORET_ANGLE_INNER", "SPIKELET_SIZE_RUDIMENTARY")
 
 
 @dataclass(frozen=True)
