@@ -150,3 +150,26 @@ def test_a_full_run_that_takes_too_long_gives_way(small_fit, tmp_path):
                                          r"the full grow was still at its \w+ stage \(\d+%\) after 0 s"):
         write_fit_outputs(report.result, tmp_path / "slow", frames=10, quality="draft", full_run_seconds=0.0)
     assert not (tmp_path / "slow").exists() and not list(tmp_path.glob(".slow*"))
+
+
+def test_a_full_run_set_to_take_too_long_gives_way_early():
+    """The deadline projects the collision stage's pace: a slow one stops before the deadline, a quick one never."""
+    import time
+
+    from spica.errors import SpicaError
+    from spica.fit.outputs import _deadline
+
+    slow = _deadline(2.0)
+    slow("growth", 1.0)
+    slow("collisions", 0.01)
+    time.sleep(0.25)  # past a tenth of the deadline: 0.25 s for 1 % of the frames is about 25 s in all
+    with pytest.raises(SpicaError, match=r"set to take about \d+ s, more than 2 s \(its collisions stage at 2%"):
+        slow("collisions", 0.02)
+    quick = _deadline(2.0)
+    quick("collisions", 0.01)
+    time.sleep(0.25)
+    quick("collisions", 0.5)  # about 0.5 s in all
+    quick("outputs", 0.0)
+    time.sleep(1.8)
+    with pytest.raises(SpicaError, match=r"still at its outputs stage \(0%\) after 2 s"):
+        quick("outputs", 0.0)

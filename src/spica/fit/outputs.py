@@ -276,14 +276,31 @@ def _plot(result: FitResult, check: RunCheck, left_png: Path, left_label: str, r
 
 
 def _deadline(seconds: float) -> Callable[[str, float], None]:
-    """A grow progress callback that stops the grow (:class:`~spica.errors.SpicaError`) after ``seconds``."""
+    """A grow progress callback that stops the grow (:class:`~spica.errors.SpicaError`) after ``seconds``,
+    or earlier, once its collision stage has run for a tenth of them, when that stage's pace so far
+    puts the whole grow past ``seconds``. Contacts multiply as the grains fill, so the pace of the
+    first frames tends to underestimate the rest: the early cut spares the wait for ears that the
+    deadline would stop anyway (one WATDE0253 candidate was at 21 % after 180 s)."""
     import time
 
-    stop = time.perf_counter() + seconds
+    start = time.perf_counter()
+    stop = start + seconds
+    first_report: list[tuple[float, float]] = []  # (time, fraction) of the collision stage's first report
 
     def check(stage: str, fraction: float) -> None:
-        if time.perf_counter() > stop:
+        now = time.perf_counter()
+        if now > stop:
             raise SpicaError(f"the full grow was still at its {stage} stage ({fraction:.0%}) after {seconds:g} s")
+        if stage != "collisions":
+            return
+        if not first_report:
+            first_report.append((now, fraction))
+        (since, done), spent = first_report[0], now - first_report[0][0]
+        if spent > seconds / 10 and fraction > done:
+            projected = since - start + (1.0 - done) * spent / (fraction - done)
+            if projected > seconds:
+                raise SpicaError(f"the full grow was set to take about {projected:.0f} s, more than {seconds:g} s "
+                                 f"(its collisions stage at {fraction:.0%} after {spent:.0f} s)")
 
     return check
 
@@ -296,7 +313,7 @@ def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
 
     The full run grows the best candidate; when it is not intersection-free, cannot be grown at
     all (organs that cannot be freed at heading: the evaluations see only the mature ear) or is
-    still growing after ``full_run_seconds``, the next best (up to :data:`MAX_FULL_RUNS` in all) until one is, and that one is ``fitted.toml``.
+    still growing after ``full_run_seconds`` (or set to take longer, see :func:`_deadline`), the next best (up to :data:`MAX_FULL_RUNS` in all) until one is, and that one is ``fitted.toml``.
     If none is intersection-free, the last one that grew is kept (``fit.json`` says so); if none
     grew, :class:`~spica.errors.SpicaError`.
 
