@@ -68,6 +68,21 @@ def test_an_unresolvable_step_is_held_and_stays_free():
     assert_free_everywhere(vertices, faces, rig)
 
 
+def test_a_held_organ_keeps_none_of_the_turns_that_failed_to_free_it():
+    """Driven deeper every frame and held every frame it touches: its corrections stay as they were."""
+    from spica.resolution import _Corrections
+
+    targets, faces, rig = two_spheres(frames=12, approach=2.5)
+    present = np.ones((len(targets), 2), bool)
+    corrections = _Corrections(rig)
+    settings = ResolutionSettings(max_iterations=3, step_angle=0.01)
+    vertices, stats = resolve_growth(targets, faces, rig, present, settings, corrections=corrections)
+    assert stats.held >= 5 and stats.resolved == stats.held  # every turn it took was in a held step
+    assert np.array_equal(corrections.rotation, np.repeat(np.eye(3)[None], 2, axis=0))
+    assert np.array_equal(corrections.translation, np.zeros((2, 3)))
+    assert_free_everywhere(vertices, faces, rig)
+
+
 def test_attached_organs_are_not_separated():
     targets, faces, rig = two_spheres()
     rig = OrganRig(rig.vertex_organ, rig.pivot, np.array([-1, 0]), rig.carrier, rig.stiffness, rig.clock,

@@ -16,7 +16,10 @@ and the pipeline refuses a start it cannot free. For each step:
    every later frame (the organ keeps leaning), and organs carried by it (its awn) move with it;
 4. repeat up to ``max_iterations`` rounds; an organ still colliding then is *held*: its vertices
    stop at the time of impact of the step (just before it), and if that still touches, at the
-   start of the step. Held organs are counted.
+   start of the step. Held organs are counted, and the turns of the step are taken back from
+   them: corrections keep only what freed an organ. (Kept, the turns that failed would pile
+   up frame after frame, ``max_iterations`` steps each, and swing a stuck awn through ever more
+   neighbours: one fitted ear took over 15 minutes to grow, 45 s with them taken back.)
 
 Who takes part and who yields (``ORGAN_STIFFNESS``): the rachis, peduncle and leaf never yield;
 glumes yield to the rachis; florets yield to the rachis and glumes, and between two florets the
@@ -160,6 +163,12 @@ class _Corrections:
         r, t = self.effective()
         organ = self.rig.vertex_organ
         return np.einsum("nij,nj->ni", r[organ], vertices) + t[organ]
+
+    def restore(self, organs: NDArray[np.int64], rotation: NDArray[np.float64],
+                translation: NDArray[np.float64]) -> None:
+        """Set the own corrections of ``organs`` (q,) back to earlier ``rotation`` (k, 3, 3), ``translation`` (k, 3)."""
+        self.rotation[organs] = rotation[organs]
+        self.translation[organs] = translation[organs]
 
     def push(self, organ: int, away_from: NDArray[np.float64], centroid: NDArray[np.float64],
              degrees: float, slide: bool) -> None:
@@ -330,6 +339,7 @@ def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: 
         alive = present[frame] & present[frame - 1]
         current = corrections.apply(np.asarray(targets[frame], dtype=np.float64))
         pushed: set[int] = set()
+        frame_start = corrections.rotation.copy(), corrections.translation.copy()
         colliding = np.zeros((0, 2), dtype=np.int64)
         toi = np.zeros(0)
         groups = changed = None
@@ -359,7 +369,8 @@ def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: 
             before, current = current, corrections.apply(np.asarray(targets[frame], dtype=np.float64))
             changed = np.bincount(organ[np.any(current != before, axis=1)], minlength=k).astype(bool)
         if len(colliding):
-            current = _hold(previous, current, colliding, toi, rig, detector, alive, stats)
+            current, held = _hold(previous, current, colliding, toi, rig, detector, alive, stats)
+            corrections.restore(held, *frame_start)
         stats.resolved += len(pushed)
         stats.resolved_per_frame[frame] = len(pushed)
         out[frame] = current
@@ -374,6 +385,13 @@ def _hold(previous, current, colliding, toi, rig: OrganRig, detector, alive, sta
 
     At the start of the step everything is collision-free, so growing the held set (both organs of
     every pair still in contact) until the check passes always ends.
+
+    Returns
+    -------
+    vertices : (n, 3) float64
+        The step's end with the held organs stopped.
+    held : (h,) int64
+        The held organs, sorted.
     """
     organ = rig.vertex_organ
     held = {_yielding(int(a), int(b), rig)[0]: float(t) for (a, b), t in zip(colliding, toi)}
@@ -397,7 +415,7 @@ def _hold(previous, current, colliding, toi, rig: OrganRig, detector, alive, sta
         moved = stopped({index: 0.0 for index in held})
         left = remaining(moved)
     stats.held += len(held)
-    return moved
+    return moved, np.array(sorted(held), dtype=np.int64)
 
 
 def intersecting_organs(vertices: NDArray[np.float64], faces: NDArray[np.int64], rig: OrganRig,
