@@ -103,12 +103,46 @@ def test_overlap_at_the_start_is_separated():
     start = targets[-1].astype(np.float64)  # overlapping
     assert intersects(start, faces, rig)
 
-    def pairs(vertices):
+    def pairs(vertices, among):
         return np.array([[0, 1]]) if intersects(vertices, faces, rig) else np.zeros((0, 2), int)
 
     corrections, rounds, moved = separate_start(start, rig, np.array([True, True]), ResolutionSettings(), pairs)
     assert rounds < 60 and moved == 1
     assert not intersects(corrections.apply(start), faces, rig)
+
+
+def test_separating_with_answers_kept_for_unmoved_organs_equals_testing_everything_each_round():
+    """separate_start re-tests only what the last round moved: the same turns, round for round."""
+    from spica.resolution import intersecting_organs
+
+    ball = trimesh.creation.icosphere(subdivisions=1, radius=1.0)
+    n, count = len(ball.vertices), 6
+    rng = np.random.default_rng(4)
+    centres = np.c_[np.arange(count) * 1.5, rng.uniform(-0.3, 0.3, (count, 2))]  # neighbours overlap by 0.5
+    vertices = np.concatenate([ball.vertices + c for c in centres])
+    faces = np.concatenate([ball.faces + i * n for i in range(count)])
+    rig = OrganRig(vertex_organ=np.repeat(np.arange(count), n), pivot=centres - [0, 0, 3.0],
+                   parent=np.full(count, -1), carrier=np.array([-1, 0, -1, -1, -1, -1]),  # 1 rides on 0
+                   stiffness=np.array([5.0, 3, 3, 5, 3, 3]), clock=np.arange(count, dtype=float),
+                   participates=np.ones(count, bool))
+    present = np.ones(count, bool)
+    asked = []
+
+    def incremental(current, among):
+        asked.append(among)
+        return intersecting_organs(current, faces, rig, present, among)
+
+    def everything(current, among):
+        return intersecting_organs(current, faces, rig, present)
+
+    kept, rounds, moved = separate_start(vertices, rig, present, ResolutionSettings(), incremental)
+    full, full_rounds, full_moved = separate_start(vertices, rig, present, ResolutionSettings(), everything)
+    assert 2 < rounds < 60 and (rounds, moved) == (full_rounds, full_moved)
+    assert np.array_equal(kept.rotation, full.rotation) and np.array_equal(kept.translation, full.translation)
+    assert asked[0] is None and all(a is not None and 0 < a.sum() < count for a in asked[1:])
+    assert len(intersecting_organs(kept.apply(vertices), faces, rig, present)) == 0
+    # the carried organ is never paired with its carrier, though they overlap
+    assert len(intersecting_organs(vertices, faces, rig, present, np.eye(count, dtype=bool)[1])) == 1
 
 
 def test_rotation_about_is_a_proper_rotation():

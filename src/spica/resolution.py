@@ -267,21 +267,33 @@ def separate_start(vertices: NDArray[np.float64], rig: OrganRig, present: NDArra
     ----------
     vertices : (n, 3) float64
         The first frame's targets.
-    intersecting : callable (vertices (n, 3)) -> (P, 2) int
-        Organ pairs that intersect (a static test), attached pairs already left out.
+    intersecting : callable (vertices (n, 3), among (k,) bool or None) -> (P, 2) int
+        Organ pairs ``(a, b)``, ``a < b``, sorted and unique, that intersect (a static test),
+        attached pairs already left out. With ``among``, only the pairs with an organ in
+        ``among`` are asked for: after the first round only the organs that the last round
+        moved (and what they carry) are tested again, and the other pairs keep their answer
+        (a pair's answer depends on its two organs alone, so this is the full answer).
 
     Returns
     -------
     corrections, rounds, moved : the corrections to apply to every frame, the rounds used, and
-    how many organs were moved. ``intersecting(corrections.apply(vertices))`` is empty unless
-    ``rounds == max_rounds``.
+    how many organs were moved. ``intersecting(corrections.apply(vertices), None)`` is empty
+    unless ``rounds == max_rounds``.
     """
     corrections = _Corrections(rig)
     moved: set[int] = set()
+    found = before = None
     for round_ in range(max_rounds):
         current = corrections.apply(vertices)
-        pairs = np.asarray(intersecting(current), dtype=np.int64).reshape(-1, 2)
-        pairs = pairs[_relevant(pairs, rig, present)] if len(pairs) else pairs
+        if found is None:
+            found = np.asarray(intersecting(current, None), dtype=np.int64).reshape(-1, 2)
+        else:
+            changed = np.bincount(rig.vertex_organ[np.any(current != before, axis=1)],
+                                  minlength=rig.n_organs).astype(bool)
+            fresh = np.asarray(intersecting(current, changed), dtype=np.int64).reshape(-1, 2)
+            kept = found[~(changed[found[:, 0]] | changed[found[:, 1]])]
+            found = np.unique(np.concatenate([kept, fresh]), axis=0).reshape(-1, 2)
+        pairs = found[_relevant(found, rig, present)] if len(found) else found
         if len(pairs) == 0:
             return corrections, round_, len(moved)
         centroids = _centroids(current, rig.vertex_organ, rig.n_organs)
@@ -293,6 +305,7 @@ def separate_start(vertices: NDArray[np.float64], rig: OrganRig, present: NDArra
                 corrections.push(yielding, centroids[other], centroids[yielding], settings.step_angle,
                                  slide=round_ >= max_rounds // 2)
         moved |= turned
+        before = current
     return corrections, max_rounds, len(moved)
 
 
@@ -419,8 +432,10 @@ def _hold(previous, current, colliding, toi, rig: OrganRig, detector, alive, sta
 
 
 def intersecting_organs(vertices: NDArray[np.float64], faces: NDArray[np.int64], rig: OrganRig,
-                        present: NDArray[np.bool_]) -> NDArray[np.int64]:
-    """(P, 2) organ pairs, not attached, whose meshes intersect (static test, independent of the CCD).
+                        present: NDArray[np.bool_], among: NDArray[np.bool_] | None = None) -> NDArray[np.int64]:
+    """(P, 2) organ pairs ``(a, b)``, ``a < b``, sorted, not attached, whose meshes intersect (static
+    test, independent of the CCD: :func:`spica.ccd.intersecting_groups`, which stops at a pair's
+    first intersecting faces).
 
     Parameters
     ----------
@@ -429,19 +444,19 @@ def intersecting_organs(vertices: NDArray[np.float64], faces: NDArray[np.int64],
     rig : OrganRig
     present : (k,) bool
         Organs that exist in this frame; absent ones and those that take no part are left out.
+    among : (k,) bool, optional
+        Only pairs with an organ in ``among`` are examined.
     """
-    from spica.ccd import intersecting_triangle_pairs
+    from spica.ccd import intersecting_groups
 
     face_organ = rig.vertex_organ[faces[:, 0]]
     tested = rig.participates[face_organ] & present[face_organ]
-    chosen = faces[tested]
-    pairs = intersecting_triangle_pairs(vertices, chosen, face_organ[tested], rig.parent)
-    if len(pairs) == 0:
-        return np.zeros((0, 2), dtype=np.int64)
-    organs = np.sort(face_organ[tested][pairs], axis=1)
-    a, b = organs[:, 0], organs[:, 1]
-    carried = (rig.carrier[a] == b) | (rig.carrier[b] == a)
-    return np.unique(organs[~carried], axis=0)
+    organs = np.arange(rig.n_organs)
+    # an organ and what it carries (a floret's awn) are never paired
+    allowed = (rig.carrier[:, None] != organs[None, :]) & (rig.carrier[None, :] != organs[:, None])
+    if among is not None:
+        allowed &= among[:, None] | among[None, :]
+    return intersecting_groups(vertices, faces[tested], face_organ[tested], rig.parent, allowed=allowed)
 
 
 def free_start(vertices: NDArray[np.float64], faces: NDArray[np.int64], rig: OrganRig, present: NDArray[np.bool_],
@@ -464,7 +479,8 @@ def free_start(vertices: NDArray[np.float64], faces: NDArray[np.int64], rig: Org
         Organs still intersect after separation (resolution needs a free start).
     """
     corrections, _, moved = separate_start(vertices, rig, present, settings,
-                                           lambda current: intersecting_organs(current, faces, rig, present))
+                                           lambda current, among: intersecting_organs(current, faces, rig, present,
+                                                                                      among))
     pairs = intersecting_organs(corrections.apply(vertices), faces, rig, present)
     pairs = pairs[_relevant(pairs, rig, present)] if len(pairs) else pairs
     if len(pairs):
