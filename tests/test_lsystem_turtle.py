@@ -142,3 +142,11 @@ def test_non_finite_parameters_are_refused():
         interpret([Module("F", (math.inf,))])
     with pytest.raises(LSystemError, match="without a matching"):
         interpret([Module("]")])
+
+
+@given(st.lists(st.floats(-1e6, 1e6, allow_nan=False), min_size=6, max_size=6))
+def test_the_turtles_cross_product_is_numpys_to_the_bit(coordinates):
+    from spica.lsystem.turtle import _cross
+
+    a, b = np.array(coordinates[:3]), np.array(coordinates[3:])
+    assert np.array_equal(_cross(a, b), np.cross(a, b))

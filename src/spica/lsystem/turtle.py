@@ -196,11 +196,18 @@ def _rotate(frame: np.ndarray, first: int, second: int, degrees: float) -> np.nd
     return _orthonormalize(result)
 
 
+def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
+    """(3,) a x b of two (3,) vectors: np.cross's arithmetic (each product rounded, then the
+    difference), without its per-call overhead (the turtle turns thousands of times per ear)."""
+    (a0, a1, a2), (b0, b1, b2) = a.tolist(), b.tolist()
+    return np.array([a1 * b2 - a2 * b1, a2 * b0 - a0 * b2, a0 * b1 - a1 * b0])
+
+
 def _orthonormalize(frame: np.ndarray) -> np.ndarray:
     heading = frame[0] / np.linalg.norm(frame[0])
     left = frame[1] - heading * (heading @ frame[1])
     left /= np.linalg.norm(left)
-    return np.stack([heading, left, np.cross(heading, left)])
+    return np.stack([heading, left, _cross(heading, left)])
 
 
 def _rotate_about(frame: np.ndarray, axis: np.ndarray, degrees: float) -> np.ndarray:
@@ -370,7 +377,7 @@ def interpret(modules: Sequence[Module], *, angle: float = 90.0, step: float = 1
             norm = float(np.linalg.norm(horizontal))
             if norm > 1e-12:
                 left = horizontal / norm
-                state.frame = np.stack([state.frame[0], left, np.cross(state.frame[0], left)])
+                state.frame = np.stack([state.frame[0], left, _cross(state.frame[0], left)])
     close_cylinder()
     while stack:  # unclosed branches: end their cylinders too
         state = stack.pop()
