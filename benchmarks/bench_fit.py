@@ -30,7 +30,7 @@ import numpy as np
 #: the issue's three first (lax, dense, in between), then the others
 ORDER = ("WATDE0354", "WATDE0323", "WATDE0020", "WATDE0045", "WATDE0227", "WATDE0228", "WATDE0253", "WATDE0296",
          "WATDE0347", "WATDE0748", "WATDE0930")
-BUDGETS = (13, 25, 50, 100, 150, 200, 300, 400)
+BUDGETS = (13, 25, 50, 100, 200, 300, 400, 600, 800)
 
 
 def _table() -> Path:

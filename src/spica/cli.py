@@ -137,7 +137,7 @@ def _build_parser() -> argparse.ArgumentParser:
     fit.add_argument("target", metavar="TARGET", help="profile table (.csv) or spike mesh (.stl, .ply, .obj)")
     fit.add_argument("--out", required=True, metavar="DIR", help="output folder (new, empty, or an earlier fit)")
     fit.add_argument("--genotype", metavar="NAME", help="fit the mean of the rows of this genotype")
-    fit.add_argument("--budget", type=int, default=None, metavar="N", help="evaluations (default 300)")
+    fit.add_argument("--budget", type=int, default=None, metavar="N", help="evaluations (default 600)")
     fit.add_argument("--workers", type=int, default=None, metavar="N",
                      help="local worker processes (default: the cores); with --scheduler, wait for N workers")
     fit.add_argument("--scheduler", metavar="ADDRESS",

@@ -31,8 +31,9 @@ from spica.fit.target import FitTarget
 __all__ = ["EvaluationTask", "Evaluation", "FitResult", "evaluate_candidate", "fit_parameters", "candidate_config",
            "DEFAULT_BUDGET", "EVALUATION_QUALITY", "FAILED_LOSS", "INITIAL_STEP"]
 
-#: evaluations of a default fit
-DEFAULT_BUDGET = 300
+#: evaluations of a default fit (about 3 a second on 2 cores: a few minutes; at 300, WATDE0354
+#: stalled at r = 0.947 and reached 0.974 by 400)
+DEFAULT_BUDGET = 600
 #: mesh density of the evaluations
 EVALUATION_QUALITY = "draft"
 #: loss of a candidate that cannot be grown (CMA-ES only ranks losses)
