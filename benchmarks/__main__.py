@@ -14,7 +14,7 @@ from pathlib import Path
 
 
 #: benchmarks that take minutes: not in the default set, run them by name
-BY_NAME_ONLY = ("batch",)
+BY_NAME_ONLY = ("batch", "fit")
 
 
 def main(argv: list[str]) -> int:
