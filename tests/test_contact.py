@@ -135,3 +135,23 @@ def test_pressed_organs_never_intersect(shapes):
         assert unresolved == 0
     again, _, _ = press_contacts(vertices, faces, owner, one_group(len(meshes)), GAP)
     assert np.array_equal(again, pressed)
+
+
+@given(st.lists(st.integers(1, 30), min_size=1, max_size=6), st.integers(0, 2**32 - 1))
+def test_organ_moments_in_one_kernel_equal_numpys_per_organ(sizes, seed):
+    """The kernel behind every contact plane: centroid, scatter and box of each asked organ."""
+    from spica.contact import _moments
+
+    rng = np.random.default_rng(seed)
+    organ = rng.permutation(np.repeat(np.arange(len(sizes)), sizes))  # vertices of an organ are not contiguous
+    points = rng.normal(size=(len(organ), 3)) * rng.uniform(0.1, 10, 3)
+    order = np.argsort(organ, kind="stable")
+    start = np.r_[0, np.cumsum(sizes)].astype(np.int64)
+    asked = rng.permutation(len(sizes))[: max(1, len(sizes) - 1)]
+    centroid, scatter, low, high = _moments(points, start, order, asked)
+    for j, o in enumerate(asked):
+        own = points[organ == o]
+        centred = own - own.mean(axis=0)
+        np.testing.assert_allclose(centroid[j], own.mean(axis=0), rtol=1e-12, atol=1e-12)
+        np.testing.assert_allclose(scatter[j], centred.T @ centred, rtol=1e-10, atol=1e-10)
+        assert np.array_equal(low[j], own.min(axis=0)) and np.array_equal(high[j], own.max(axis=0))

@@ -92,18 +92,40 @@ def presses(groups: NDArray[np.int64], a: NDArray[np.int64], b: NDArray[np.int64
     return ((ga == gb) & (ga >= 0)) | ((ga == ANVIL) & (gb >= 0)) | ((gb == ANVIL) & (ga >= 0))
 
 
-def _shapes(point_sets: list[NDArray[np.float64]]) -> tuple:
-    """What a contact plane needs of each organ, computed once per organ and round: its (N, 3)
-    centroid, (N, 3) unit long axis (zero where the organ is not clearly elongated), (N,) whether
-    it is, and (N, 3), (N, 3) bounding box. One eigen-decomposition call for all N organs."""
-    n = len(point_sets)
-    centroid, low, high, scatter = np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3)), np.empty((n, 3, 3))
-    for j, points in enumerate(point_sets):
-        centroid[j] = points.mean(axis=0)
-        centred = points - centroid[j]
-        scatter[j] = centred.T @ centred
-        low[j], high[j] = points.min(axis=0), points.max(axis=0)
-    values, vectors = np.linalg.eigh(scatter) if n else (np.zeros((0, 3)), np.zeros((0, 3, 3)))
+@numba.njit(cache=True)
+def _moments(points, start, order, organs):
+    """Of each organ o of ``organs`` (N,), over its points ``points[order[start[o]:start[o + 1]]]``:
+    the (N, 3) centroid, (N, 3, 3) scatter about it, and (N, 3), (N, 3) bounding box. One pass per
+    organ in one kernel (a Python loop over the pressed organs cost 60 us each, every round)."""
+    n = organs.shape[0]
+    centroid, scatter = np.zeros((n, 3)), np.zeros((n, 3, 3))
+    low, high = np.full((n, 3), np.inf), np.full((n, 3), -np.inf)
+    for j in range(n):
+        first, last = start[organs[j]], start[organs[j] + 1]
+        for q in range(first, last):
+            for d in range(3):
+                x = points[order[q], d]
+                centroid[j, d] += x
+                low[j, d] = min(low[j, d], x)
+                high[j, d] = max(high[j, d], x)
+        for d in range(3):
+            centroid[j, d] /= last - first
+        for q in range(first, last):
+            for r in range(3):
+                offset = points[order[q], r] - centroid[j, r]
+                for c in range(3):
+                    scatter[j, r, c] += offset * (points[order[q], c] - centroid[j, c])
+    return centroid, scatter, low, high
+
+
+def _shapes(points: NDArray[np.float64], start: NDArray[np.int64], order: NDArray[np.int64],
+            organs: NDArray[np.int64]) -> tuple:
+    """What a contact plane needs of each organ of ``organs`` (N,) (points as in :func:`_moments`),
+    computed once per organ and round: its (N, 3) centroid, (N, 3) unit long axis (zero where the
+    organ is not clearly elongated), (N,) whether it is, and (N, 3), (N, 3) bounding box. One
+    eigen-decomposition call for all N organs."""
+    centroid, scatter, low, high = _moments(points, start, order, np.ascontiguousarray(organs, dtype=np.int64))
+    values, vectors = np.linalg.eigh(scatter) if len(organs) else (np.zeros((0, 3)), np.zeros((0, 3, 3)))
     elongated = values[:, 2] >= _ELONGATED * values[:, 1]
     return centroid, np.where(elongated[:, None], vectors[:, :, -1], 0.0), elongated, low, high
 
@@ -127,9 +149,9 @@ def contact_plane(points_a: NDArray[np.float64], points_b: NDArray[np.float64], 
     """
     points = np.concatenate([points_a, points_b]).astype(np.float64)
     start = np.array([0, len(points_a), len(points)], dtype=np.int64)
-    centroid, axis, elongated, low, high = _shapes([np.asarray(points_a, dtype=np.float64),
-                                                    np.asarray(points_b, dtype=np.float64)])
-    normals, offsets = _pair_planes(points, start, np.arange(len(points)), np.array([0]), np.array([1]),
+    order = np.arange(len(points))
+    centroid, axis, elongated, low, high = _shapes(points, start, order, np.array([0, 1]))
+    normals, offsets = _pair_planes(points, start, order, np.array([0]), np.array([1]),
                                     np.array([False]), centroid, axis, elongated, low, high, gap)
     return normals[0], float(offsets[0])
 
@@ -309,7 +331,7 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         organs = np.unique(pairs)
         # as they stand before this round's pressing
         centroid[organs], axis[organs], elongated[organs], low[organs], high[organs] = _shapes(
-            [out[order[start[organ]:start[organ + 1]]] for organ in organs.tolist()])
+            out, start, order, organs)
         swap = groups[pairs[:, 0]] == ANVIL  # the anvil is always b
         a, b = np.where(swap, pairs[:, 1], pairs[:, 0]), np.where(swap, pairs[:, 0], pairs[:, 1])
         anvil = groups[b] == ANVIL
