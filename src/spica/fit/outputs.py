@@ -285,17 +285,18 @@ def _deadline(seconds: float) -> Callable[[str, float], None]:
 
     start = time.perf_counter()
     stop = start + seconds
-    first_report: list[tuple[float, float]] = []  # (time, fraction) of the collision stage's first report
+    since = done = None  # time and fraction of the collision stage's first report
 
     def check(stage: str, fraction: float) -> None:
+        nonlocal since, done
         now = time.perf_counter()
         if now > stop:
             raise SpicaError(f"the full grow was still at its {stage} stage ({fraction:.0%}) after {seconds:g} s")
         if stage != "collisions":
             return
-        if not first_report:
-            first_report.append((now, fraction))
-        (since, done), spent = first_report[0], now - first_report[0][0]
+        if since is None:
+            since, done = now, fraction
+        spent = now - since
         if spent > seconds / 10 and fraction > done:
             projected = since - start + (1.0 - done) * spent / (fraction - done)
             if projected > seconds:

@@ -196,6 +196,9 @@ def _rotate(frame: np.ndarray, first: int, second: int, degrees: float) -> np.nd
     return _orthonormalize(result)
 
 
+_UP = np.array([0.0, 0.0, 1.0])
+
+
 def _cross(a: np.ndarray, b: np.ndarray) -> np.ndarray:
     """(3,) a x b of two (3,) vectors: np.cross's arithmetic (each product rounded, then the
     difference), without its per-call overhead (the turtle turns thousands of times per ear)."""
@@ -314,7 +317,7 @@ def interpret(modules: Sequence[Module], *, angle: float = 90.0, step: float = 1
                     segment_ends.append(state.position)
                     segment_widths.append(state.width)
                 if state.elasticity != 0.0:
-                    axis = np.cross(state.frame[0], state.tropism)
+                    axis = _cross(state.frame[0], state.tropism)
                     norm = float(np.linalg.norm(axis))
                     if norm > 1e-12:
                         state.frame = _rotate_about(state.frame, axis / norm, state.elasticity * norm)
@@ -373,7 +376,7 @@ def interpret(modules: Sequence[Module], *, angle: float = 90.0, step: float = 1
         elif name == "@M":
             state.position = np.array(params, dtype=np.float64)
         elif name == "@v":
-            horizontal = np.cross((0.0, 0.0, 1.0), state.frame[0])
+            horizontal = _cross(_UP, state.frame[0])
             norm = float(np.linalg.norm(horizontal))
             if norm > 1e-12:
                 left = horizontal / norm
