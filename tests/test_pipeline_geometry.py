@@ -20,7 +20,7 @@ def targets_of(parameters, seed, frames=8):
 
     def capture(targets, faces, rig, present, settings, **options):
         captured.update(targets=targets, faces=faces, rig=rig, present=present)
-        return original(targets, faces, rig, present, ResolutionSettings(enabled=False))
+        return original(targets, faces, rig, present, ResolutionSettings(enabled=False), on_frame=options["on_frame"])
 
     base = Config()
     config = Config(base.values, base.development, parameters).with_values(collisions__enabled=False)

@@ -178,3 +178,15 @@ def test_detecting_again_after_some_organs_moved_equals_a_full_detection():
     np.testing.assert_array_equal(again.toi, full.toi)
     assert len(full.pairs) != len(last.pairs) or not np.array_equal(full.toi, last.toi)  # the move mattered
     assert len(last.pairs) and (~(changed[last.pairs[:, 0]] | changed[last.pairs[:, 1]])).any()  # and some were kept
+
+
+@pytest.mark.parametrize("enabled", [True, False])
+def test_each_frame_is_handed_on_once_in_order_as_it_is_returned(enabled):
+    targets, faces, rig = two_spheres()
+    handed = []
+    vertices, _ = resolve_growth(targets, faces, rig, np.ones((len(targets), 2), bool),
+                                 ResolutionSettings(enabled=enabled),
+                                 on_frame=lambda frame, rows: handed.append((frame, rows.copy())))
+    assert [frame for frame, _ in handed] == list(range(len(targets)))
+    for frame, rows in handed:
+        assert rows.dtype == np.float32 and np.array_equal(rows, vertices[frame])

@@ -92,7 +92,7 @@ def presses(groups: NDArray[np.int64], a: NDArray[np.int64], b: NDArray[np.int64
     return ((ga == gb) & (ga >= 0)) | ((ga == ANVIL) & (gb >= 0)) | ((gb == ANVIL) & (ga >= 0))
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _moments(points, start, order, organs):
     """Of each organ o of ``organs`` (N,), over its points ``points[order[start[o]:start[o + 1]]]``:
     the (N, 3) centroid, (N, 3, 3) scatter about it, and (N, 3), (N, 3) bounding box. One pass per
@@ -156,12 +156,12 @@ def contact_plane(points_a: NDArray[np.float64], points_b: NDArray[np.float64], 
     return normals[0], float(offsets[0])
 
 
-@numba.njit(cache=True, inline="always")
+@numba.njit(cache=True, nogil=True, inline="always")
 def _dot(x, y):
     return x[0] * y[0] + x[1] * y[1] + x[2] * y[2]
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _pair_planes(points, start, order, a, b, anvil, centroid, axis, elongated, low, high, gap):
     """Contact planes of organ pairs (steps 1 and 2 of the module notes), one pass over all pairs.
 
@@ -220,7 +220,7 @@ def _pair_planes(points, start, order, a, b, anvil, centroid, axis, elongated, l
     return normals, offsets
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _extreme_near(points, order, begin, end, box_low, box_high, normal, highest):
     """Highest (or lowest) ``normal . x`` over the listed vertices inside the box, over all of them
     when none is."""
@@ -238,7 +238,7 @@ def _extreme_near(points, order, begin, end, box_low, box_high, normal, highest)
     return best_in if inside else best_all
 
 
-@numba.njit(cache=True)
+@numba.njit(cache=True, nogil=True)
 def _project(points, start, order, organs, plane_start, normals, limits, tolerance, rounds):
     """Move each listed organ's vertices in place into all its half-spaces ``normals[j] . x <= limits[j]``,
     ``j`` in ``plane_start[u]:plane_start[u + 1]`` for the u-th organ (alternating projections, until all

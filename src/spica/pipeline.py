@@ -11,8 +11,16 @@ Stages, each timed in ``metadata["timings"]``:
 4. ``growth``       per organ and frame: key-pose interpolation at the organ's own clock,
                     evaluation at the fixed (u, v) vertices, placement on the ear;
 5. ``collisions``   continuous collision detection between frames and rigid resolution
-                    (:mod:`spica.resolution`); then the ear nods (:mod:`spica.organs.nod`);
+                    (:mod:`spica.resolution`); then each frame is pressed (:mod:`spica.contact`),
+                    the ear nods (:mod:`spica.organs.nod`) and the spike is measured
+                    (:class:`spica.measure.profile.SpikeMeasurer`);
 6. ``traits``       the trait table from geometry and development (:mod:`spica.measure`).
+
+What follows the resolution of a frame depends on that frame alone, so it is done by
+:data:`BESIDE_THREADS` helper threads while the next frames are resolved (their kernels release
+the GIL); the run is the same to the bit either way. The ``collisions`` stage lasts until every
+frame is finished; ``collisions.pressing`` and ``traits.spike_measures`` are the seconds the
+helpers spent pressing and nodding, and measuring.
 
 :func:`grow_mature` runs the same stages for the mature ear alone, with a static separation in
 place of growth through time: what calibration needs, at a fraction of the cost.
@@ -20,24 +28,31 @@ place of growth through time: what calibration needs, at a fraction of the cost.
 
 from __future__ import annotations
 
+import os
 import time
+from concurrent.futures import Future, ThreadPoolExecutor
 from contextlib import contextmanager
+from dataclasses import dataclass
 
 import numpy as np
 
 from spica._version import __version__
 from spica.config import Config
 from spica.contact import press_contacts, press_groups
+from spica.measure.profile import SpikeMeasurer, measure_columns
 from spica.measure.traits import ear_traits
-from spica.organs import (CYLINDER_ORGANS, SURFACE_ORGANS, EarArchitecture, default_lsystem_path, derive_ear,
-                          nod_angles, nod_ear, organ_geometry, organ_templates)
+from spica.organs import (CYLINDER_ORGANS, SURFACE_ORGANS, EarArchitecture, EarNod, default_lsystem_path, derive_ear,
+                          ear_nod, nod_angles, organ_geometry, organ_templates)
 from spica.phenology.frames import FrameSchedule, OrganDevelopment, frame_schedule, organ_development
 from spica.phenology.thermal_time import constant_temperature_clock, read_weather, weather_clock
 from spica.resolution import (ORGAN_STIFFNESS, CollisionStats, OrganRig, ResolutionSettings, free_start,
                               resolve_growth)
 from spica.run import EarRun, stage_frames_of
 
-__all__ = ["grow", "grow_mature", "default_lsystem_path", "SURFACE_ORGANS", "CYLINDER_ORGANS"]
+__all__ = ["grow", "grow_mature", "default_lsystem_path", "SURFACE_ORGANS", "CYLINDER_ORGANS", "BESIDE_THREADS"]
+
+#: threads that press, nod and measure the resolved frames while the next ones are resolved
+BESIDE_THREADS = 1
 
 
 def _clock(config: Config):
@@ -85,6 +100,16 @@ def _rig(ear: EarArchitecture, vertex_organ: np.ndarray, development: OrganDevel
     )
 
 
+def _press_frame(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present_row: np.ndarray,
+                 settings: ResolutionSettings) -> tuple[np.ndarray, int, int]:
+    """One frame ((n, 3)) with the organs of each press group of the rig pressed (:mod:`spica.contact`),
+    the pairs pressed and those left unresolved; the frame itself when nothing presses."""
+    if not settings.enabled or rig.press_group is None:
+        return vertices, 0, 0
+    return press_contacts(vertices, faces, rig.vertex_organ, rig.press_group, settings.press_gap, parent=rig.parent,
+                          present=present_row)
+
+
 def _pressed(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present: np.ndarray,
              settings: ResolutionSettings, stats: CollisionStats) -> np.ndarray:
     """(T, n, 3): every frame with the organs of each press group of the rig pressed (:mod:`spica.contact`)."""
@@ -92,12 +117,51 @@ def _pressed(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present: np
         return vertices
     out = np.empty_like(vertices)
     for frame in range(len(vertices)):
-        pressed, contacts, unresolved = press_contacts(vertices[frame], faces, rig.vertex_organ, rig.press_group,
-                                                       settings.press_gap, parent=rig.parent, present=present[frame])
-        out[frame] = pressed
+        out[frame], contacts, unresolved = _press_frame(vertices[frame], rig, faces, present[frame], settings)
         stats.pressed += contacts
         stats.press_unresolved += unresolved
     return out
+
+
+@dataclass(frozen=True)
+class _Finished:
+    """One frame after resolution: pressed, nodded and measured (:func:`_finish_frame`)."""
+
+    vertices: np.ndarray  # (n, 3) float32
+    axis: np.ndarray  # (3,) the ear's axis
+    measures: tuple  # MEASURE_COLUMNS of the frame
+    pressed: int
+    press_unresolved: int
+    press_seconds: float
+    measure_seconds: float
+
+
+def _finish_frame(resolved: np.ndarray, present_row: np.ndarray, angle: float, rig: OrganRig, faces: np.ndarray,
+                  settings: ResolutionSettings, nod: EarNod, measure: SpikeMeasurer) -> _Finished:
+    """What follows the resolution of one frame ((n, 3) float32): pressing, the nod, the spike
+    measures. It depends on that frame alone, so frames are finished beside the resolution of the
+    next ones."""
+    start = time.perf_counter()
+    pressed, contacts, unresolved = _press_frame(resolved, rig, faces, present_row, settings)
+    vertices, axis = nod.frame(pressed, angle)
+    middle = time.perf_counter()
+    measures = measure(vertices, present_row)
+    return _Finished(vertices, axis, measures, contacts, unresolved, middle - start, time.perf_counter() - middle)
+
+
+def _beside_threads() -> int:
+    """Threads that finish frames beside the resolution: none on a single CPU (done in line)."""
+    try:
+        cpus = len(os.sched_getaffinity(0))
+    except AttributeError:  # not on Linux
+        cpus = os.cpu_count() or 1
+    return BESIDE_THREADS if cpus > 1 else 0
+
+
+def _submit_in_line(task, *arguments) -> Future:
+    done: Future = Future()
+    done.set_result(task(*arguments))
+    return done
 
 
 def _run(ear: EarArchitecture, schedule: FrameSchedule, development: OrganDevelopment, vertices, faces,
@@ -155,17 +219,33 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         if settings.enabled:
             corrections, separated = free_start(np.asarray(geometry.targets[0], dtype=np.float64), geometry.faces,
                                                 rig, development.present[0], settings, ear.names)
-        vertices, stats = resolve_growth(geometry.targets, geometry.faces, rig, development.present, settings,
-                                         corrections=corrections,
-                                         progress=lambda fraction: report("collisions", fraction))
+        angles = nod_angles(schedule)
+        nod = ear_nod(geometry.vertex_organ, ear.types, ear.organs, schedule.parameters.ear_bend_zone)
+        measure = SpikeMeasurer(geometry.faces, geometry.vertex_organ, ear.types)
+        threads = _beside_threads()
+        with ThreadPoolExecutor(max_workers=max(threads, 1)) as pool:
+            submit = pool.submit if threads else _submit_in_line
+            finishing: list[Future] = []
+
+            def finish(frame, resolved):
+                finishing.append(submit(_finish_frame, resolved, development.present[frame], angles[frame], rig,
+                                        geometry.faces, settings, nod, measure))
+
+            resolved, stats = resolve_growth(geometry.targets, geometry.faces, rig, development.present, settings,
+                                             corrections=corrections, on_frame=finish,
+                                             progress=lambda fraction: report("collisions", fraction))
+            finished = [future.result() for future in finishing]
         stats.separated = separated
-        vertices = _pressed(vertices, rig, geometry.faces, development.present, settings, stats)
-        vertices, ear_axis = nod_ear(vertices, geometry.vertex_organ, ear.types, ear.organs, nod_angles(schedule),
-                                     schedule.parameters.ear_bend_zone)
+        stats.pressed = sum(f.pressed for f in finished)
+        stats.press_unresolved = sum(f.press_unresolved for f in finished)
+        vertices = np.stack([f.vertices for f in finished]) if finished else resolved
+        ear_axis = np.array([f.axis for f in finished]).reshape(-1, 3)
+        timings["collisions.pressing"] = sum(f.press_seconds for f in finished)
+        timings["traits.spike_measures"] = sum(f.measure_seconds for f in finished)
     with timed("traits"):
         stage_frames = stage_frames_of(schedule.zadoks)
         traits = ear_traits(vertices, geometry.faces, geometry.vertex_organ, ear.types, ear.spikelets, development,
-                            schedule, stats, ear_axis)
+                            schedule, stats, ear_axis, measures=measure_columns([f.measures for f in finished]))
 
     metadata = {
         "version": __version__, "seed": seed, "config": config.as_dict(), "lsystem": ear.lsystem_path,

@@ -320,7 +320,8 @@ def separate_start(vertices: NDArray[np.float64], rig: OrganRig, present: NDArra
 
 def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: OrganRig,
                    present: NDArray[np.bool_], settings: ResolutionSettings, *, progress=None,
-                   corrections: _Corrections | None = None) -> tuple[NDArray[np.float32], CollisionStats]:
+                   corrections: _Corrections | None = None,
+                   on_frame=None) -> tuple[NDArray[np.float32], CollisionStats]:
     """Grow through the target frames without letting organs pass through each other.
 
     Parameters
@@ -336,6 +337,9 @@ def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: 
     progress : callable (fraction,) -> None, optional
     corrections : optional
         Corrections already found (by :func:`separate_start`); they apply to every frame.
+    on_frame : callable (frame, (n, 3) float32) -> None, optional
+        Called with each frame's corrected vertices as soon as they are final, in frame order
+        (the row of the returned array, which is not written again).
 
     Returns
     -------
@@ -347,10 +351,14 @@ def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: 
     stats = CollisionStats(resolved_per_frame=np.zeros(n_frames, dtype=np.int64))
     corrections = corrections or _Corrections(rig)
     out = np.zeros(targets.shape, dtype=np.float32)
+    done = on_frame or (lambda frame, vertices: None)
     if not settings.enabled:
         out[:] = targets
+        for frame in range(n_frames):
+            done(frame, out[frame])
         return out, stats
     out[0] = corrections.apply(np.asarray(targets[0], dtype=np.float64))
+    done(0, out[0])
     if n_frames < 2:
         return out, stats
     organ = rig.vertex_organ
@@ -396,6 +404,7 @@ def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: 
         stats.resolved += len(pushed)
         stats.resolved_per_frame[frame] = len(pushed)
         out[frame] = current
+        done(frame, out[frame])
         previous = current
         if progress is not None:
             progress(frame / (n_frames - 1))

@@ -40,6 +40,7 @@ from spica.errors import InputError
 from spica.measure.sections import enclosed_areas, section_segments
 
 __all__ = ["SectionProfile", "enclosed_profile", "spike_mesh", "spike_axis", "ear_profile", "spike_measures",
+           "SpikeMeasurer", "measure_columns",
            "profile_of_file", "PROFILE_COLUMNS", "FRAME_SLICES", "FRAME_RESOLUTION_MM", "MEASURE_COLUMNS",
            "format_profile_csv", "write_profile_csv", "SPIKE_ORGANS", "CT_VOLUME_RATIO", "N_BINS",
            "AWN_CLIP_MM2", "RESOLUTION_MM", "MESH_SUFFIXES"]
@@ -372,6 +373,38 @@ def ear_profile(vertices: NDArray[np.floating], faces: NDArray[np.integer], vert
     return enclosed_profile(points, spike_faces, n_slices=n_slices, axis=axis, resolution_mm=resolution_mm)
 
 
+class SpikeMeasurer:
+    """The per-frame spike measures of one ear's mesh (:func:`spike_measures`), a frame at a time.
+
+    Frames are independent: they can be measured in any order, from several threads (the parts
+    of a set of present organs are found once and kept; finding them twice gives the same).
+    """
+
+    def __init__(self, faces: NDArray[np.integer], vertex_organ: NDArray[np.integer], organ_type: NDArray[np.str_],
+                 *, n_slices: int = FRAME_SLICES, resolution_mm: float = FRAME_RESOLUTION_MM):
+        self.faces, self.vertex_organ, self.organ_type = faces, vertex_organ, organ_type
+        self.n_slices, self.resolution_mm = n_slices, resolution_mm
+        self._parts: dict[bytes, _SpikeParts] = {}
+
+    def __call__(self, vertices: NDArray[np.floating], present_row: NDArray[np.bool_]) -> tuple[float, ...]:
+        """:data:`MEASURE_COLUMNS` of one frame ((n, 3) vertices, (k,) present organs); NaN without a
+        floret, glume or rachis."""
+        row = np.asarray(present_row, dtype=bool)
+        parts = self._parts.get(row.tobytes())
+        if parts is None:
+            parts = self._parts[row.tobytes()] = _spike_parts(self.faces, self.vertex_organ, self.organ_type, row)
+        if len(parts.faces) == 0:
+            return (np.nan,) * len(MEASURE_COLUMNS)
+        frame = np.asarray(vertices, dtype=np.float64)
+        points = frame[parts.keep]
+        axis = _base_to_tip(_principal_axis(points), points.mean(axis=0), frame, parts)
+        # enclosed_profile's steps without its input checks: the kept vertices are all used
+        aligned = _aligned(points, axis)
+        profile = _aligned_profile(aligned, parts.faces, self.n_slices, self.resolution_mm, AWN_CLIP_MM2)
+        return (float(np.ptp(aligned[:, 0])), float(np.ptp(aligned[:, 1])), profile.max_section_mm2,
+                profile.volume_mm3)
+
+
 def spike_measures(vertices: NDArray[np.floating], faces: NDArray[np.integer], vertex_organ: NDArray[np.integer],
                    organ_type: NDArray[np.str_], present: NDArray[np.bool_], *, n_slices: int = FRAME_SLICES,
                    resolution_mm: float = FRAME_RESOLUTION_MM) -> dict[str, NDArray[np.float64]]:
@@ -396,27 +429,14 @@ def spike_measures(vertices: NDArray[np.floating], faces: NDArray[np.integer], v
     dict of str -> (T,) float64
         :data:`MEASURE_COLUMNS`; NaN at a frame without floret, glume or rachis.
     """
-    n_frames = len(vertices)
-    columns = {name: np.full(n_frames, np.nan) for name in MEASURE_COLUMNS}
-    parts_of: dict[bytes, _SpikeParts] = {}
-    for t in range(n_frames):
-        row = np.asarray(present[t], dtype=bool)
-        parts = parts_of.get(row.tobytes())
-        if parts is None:
-            parts = parts_of[row.tobytes()] = _spike_parts(faces, vertex_organ, organ_type, row)
-        if len(parts.faces) == 0:
-            continue
-        frame = np.asarray(vertices[t], dtype=np.float64)
-        points = frame[parts.keep]
-        axis = _base_to_tip(_principal_axis(points), points.mean(axis=0), frame, parts)
-        # enclosed_profile's steps without its input checks: the kept vertices are all used
-        aligned = _aligned(points, axis)
-        profile = _aligned_profile(aligned, parts.faces, n_slices, resolution_mm, AWN_CLIP_MM2)
-        columns["spike_width_mm"][t] = np.ptp(aligned[:, 0])
-        columns["spike_thickness_mm"][t] = np.ptp(aligned[:, 1])
-        columns["max_section_mm2"][t] = profile.max_section_mm2
-        columns["spike_volume_mm3"][t] = profile.volume_mm3
-    return columns
+    measure = SpikeMeasurer(faces, vertex_organ, organ_type, n_slices=n_slices, resolution_mm=resolution_mm)
+    return measure_columns([measure(vertices[t], present[t]) for t in range(len(vertices))])
+
+
+def measure_columns(rows) -> dict[str, NDArray[np.float64]]:
+    """:data:`MEASURE_COLUMNS` from the (T,) rows of :class:`SpikeMeasurer`, as (T,) float64 columns."""
+    table = np.array(rows, dtype=np.float64).reshape(-1, len(MEASURE_COLUMNS))
+    return {name: table[:, j].copy() for j, name in enumerate(MEASURE_COLUMNS)}
 
 
 def profile_of_file(path: str | PathLike, *, frame: int | None = None, n_slices: int = 100,

@@ -14,7 +14,8 @@ __all__ = ["ear_traits"]
 
 def ear_traits(vertices: NDArray[np.float32], faces: NDArray[np.int64], vertex_organ: NDArray[np.int64],
                types: NDArray[np.str_], spikelets: NDArray[np.int64], development: OrganDevelopment,
-               schedule: FrameSchedule, stats: CollisionStats, ear_axis: NDArray[np.float64]) -> dict:
+               schedule: FrameSchedule, stats: CollisionStats, ear_axis: NDArray[np.float64], *,
+               measures: dict[str, NDArray[np.float64]] | None = None) -> dict:
     """The traits.csv columns: geometry for the spike (measured along the ear's axis), the development
     model for grains.
 
@@ -31,6 +32,8 @@ def ear_traits(vertices: NDArray[np.float32], faces: NDArray[np.int64], vertex_o
     stats : CollisionStats
     ear_axis : (T, 3) float64
         The ear's axis at every frame (it nods at maturity).
+    measures : dict of str -> (T,) float64, optional
+        The :func:`spike_measures` columns, when already taken frame by frame.
 
     Returns
     -------
@@ -70,5 +73,5 @@ def ear_traits(vertices: NDArray[np.float32], faces: NDArray[np.int64], vertex_o
         "grain_volume_mm3": mean(development.grain_volume),
         "collisions_resolved": stats.resolved_per_frame.astype(np.int64),
         # width, thickness, largest enclosed section and volume, as the CT spikes were measured
-        **spike_measures(vertices, faces, vertex_organ, types, present),
+        **(spike_measures(vertices, faces, vertex_organ, types, present) if measures is None else measures),
     }

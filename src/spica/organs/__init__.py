@@ -9,7 +9,7 @@
 
 from spica.organs.architecture import CYLINDER_ORGANS, SURFACE_ORGANS, EarArchitecture, default_lsystem_path, derive_ear
 from spica.organs.geometry import OrganGeometry, OrganTemplates, organ_geometry, organ_templates
-from spica.organs.nod import nod_angles, nod_ear
+from spica.organs.nod import EarNod, ear_nod, nod_angles, nod_ear
 
 __all__ = ["SURFACE_ORGANS", "CYLINDER_ORGANS", "EarArchitecture", "default_lsystem_path", "derive_ear",
-           "OrganTemplates", "OrganGeometry", "organ_templates", "organ_geometry", "nod_angles", "nod_ear"]
+           "OrganTemplates", "OrganGeometry", "organ_templates", "organ_geometry", "nod_angles", "nod_ear", "ear_nod", "EarNod"]

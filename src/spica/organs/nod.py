@@ -6,12 +6,14 @@ contact inside it.
 
 from __future__ import annotations
 
+from dataclasses import dataclass
+
 import numpy as np
 from numpy.typing import NDArray
 
 from spica.phenology.frames import FrameSchedule
 
-__all__ = ["nod_angles", "nod_ear"]
+__all__ = ["nod_angles", "nod_ear", "ear_nod", "EarNod"]
 
 
 def nod_angles(schedule: FrameSchedule) -> NDArray[np.float64]:
@@ -19,6 +21,56 @@ def nod_angles(schedule: FrameSchedule) -> NDArray[np.float64]:
     p = schedule.parameters
     x = np.clip((schedule.thermal_time - p.dough) / (p.maturity - p.dough), 0.0, 1.0)
     return p.ear_bend_at_maturity * x * x * (3.0 - 2.0 * x)
+
+
+@dataclass(frozen=True)
+class EarNod:
+    """How the ear nods at one frame: which vertices turn rigidly, which bend with the stem.
+
+    Build with :func:`ear_nod`; frames are independent, so they can be nodded in any order.
+    """
+
+    pivot: NDArray[np.float64]  # (3,) the bend's centre, ``zone`` mm below the rachis base
+    ear: NDArray[np.bool_]  # (n,) vertices of the ear (all but peduncle and leaf): turn rigidly
+    stem: NDArray[np.bool_]  # (n,) peduncle vertices: bend over the zone
+    zone: float  # mm of peduncle top that bends
+
+    def frame(self, vertices: NDArray[np.floating], angle: float) -> tuple[NDArray[np.float32], NDArray[np.float64]]:
+        """One frame nodded by ``angle`` degrees.
+
+        Parameters
+        ----------
+        vertices : (n, 3) float
+        angle : float
+            Degrees (0: the frame as it is, as float32).
+
+        Returns
+        -------
+        vertices : (n, 3) float32
+        axis : (3,) float64
+            The ear's axis (initially +z).
+        """
+        out = np.array(vertices, dtype=np.float32)
+        if not angle > 0:
+            return out, np.array([0.0, 0.0, 1.0])
+        radians = np.radians(angle)
+        relative = out.astype(np.float64) - self.pivot
+        weight = np.where(self.ear, 1.0, np.where(self.stem, np.clip(relative[:, 2] / self.zone, 0.0, 1.0), 0.0))
+        phi = radians * weight
+        cos, sin = np.cos(phi), np.sin(phi)
+        y, z = relative[:, 1], relative[:, 2]
+        # rotation about the x axis through the pivot: the ear nods towards -y
+        out[:, 1] = self.pivot[1] + y * cos - z * sin
+        out[:, 2] = self.pivot[2] + y * sin + z * cos
+        return out, np.array([0.0, -np.sin(radians), np.cos(radians)])
+
+
+def ear_nod(vertex_organ: NDArray[np.int64], types: NDArray[np.str_], organs, zone: float) -> EarNod:
+    """The nod of an ear whose organs are ``organs`` (the rachis's first axis point is its base)."""
+    rachis = [o for o in organs if o.organ_type == "rachis" and o.axis is not None]
+    base = rachis[0].axis[0] if rachis else np.zeros(3)
+    return EarNod(pivot=base - np.array([0.0, 0.0, zone]), ear=~np.isin(types, ["peduncle", "leaf"])[vertex_organ],
+                  stem=(types == "peduncle")[vertex_organ], zone=zone)
 
 
 def nod_ear(vertices: NDArray[np.float32], vertex_organ: NDArray[np.int64], types: NDArray[np.str_], organs,
@@ -38,21 +90,8 @@ def nod_ear(vertices: NDArray[np.float32], vertex_organ: NDArray[np.int64], type
     axis[:, 2] = 1.0
     if not np.any(angles > 0):
         return vertices, axis
-    rachis = [o for o in organs if o.organ_type == "rachis" and o.axis is not None]
-    base = rachis[0].axis[0] if rachis else np.zeros(3)
-    pivot = base - np.array([0.0, 0.0, zone])
-    ear = ~np.isin(types, ["peduncle", "leaf"])[vertex_organ]
-    stem = (types == "peduncle")[vertex_organ]
+    nod = ear_nod(vertex_organ, types, organs, zone)
     out = vertices.copy()
-    radians = np.radians(angles)
     for frame in np.flatnonzero(angles > 0):
-        relative = vertices[frame].astype(np.float64) - pivot
-        weight = np.where(ear, 1.0, np.where(stem, np.clip(relative[:, 2] / zone, 0.0, 1.0), 0.0))
-        phi = radians[frame] * weight
-        cos, sin = np.cos(phi), np.sin(phi)
-        y, z = relative[:, 1], relative[:, 2]
-        # rotation about the x axis through the pivot: the ear nods towards -y
-        out[frame, :, 1] = pivot[1] + y * cos - z * sin
-        out[frame, :, 2] = pivot[2] + y * sin + z * cos
-        axis[frame] = [0.0, -np.sin(radians[frame]), np.cos(radians[frame])]
+        out[frame], axis[frame] = nod.frame(vertices[frame], angles[frame])
     return out, axis
