@@ -505,3 +505,21 @@ def test_json_chunk_is_what_pygltflib_writes(run, monkeypatch, options):
             del accessor["normalized"]
     assert written == expected
     assert json.dumps(written) == json.dumps(expected)  # key order too
+
+
+@given(st.integers(1, 3), st.integers(3, 12), st.integers(1, 20), st.integers(0, 2**32 - 1))
+def test_vertex_normals_sum_each_vertexs_face_normals_in_face_order(n_frames, n, m, seed):
+    from spica.outputs.gltf import vertex_normals
+
+    rng = np.random.default_rng(seed)
+    vertices = rng.normal(size=(n_frames, n, 3))
+    faces = rng.integers(0, n, (m, 3))  # repeated corners too: degenerate faces add nothing
+    summed = np.zeros((n_frames, n, 3))
+    for frame in range(n_frames):
+        corners = vertices[frame][faces]
+        normals = np.cross(corners[:, 1] - corners[:, 0], corners[:, 2] - corners[:, 0])
+        np.add.at(summed[frame], faces.reshape(-1), np.repeat(normals, 3, axis=0))
+    length = np.linalg.norm(summed, axis=-1, keepdims=True)
+    usable = length > 1e-12 * (np.abs(vertices).max(axis=(1, 2), keepdims=True) + 1.0) ** 2
+    expected = np.where(usable, summed / np.where(usable, length, 1.0), [0.0, 0.0, 1.0]).astype(np.float32)
+    np.testing.assert_array_equal(vertex_normals(vertices, faces), expected)

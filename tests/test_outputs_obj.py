@@ -5,9 +5,12 @@ import re
 import numpy as np
 import pytest
 import trimesh
+from hypothesis import given
+from hypothesis import strategies as st
+from hypothesis.extra import numpy as hnp
 
 from spica.outputs._synthetic import synthetic_ear_run
-from spica.outputs.obj import write_stage_meshes, write_stage_obj
+from spica.outputs.obj import face_lines, float_lines, write_stage_meshes, write_stage_obj
 from spica.outputs.stages import stage_frames
 from spica.run import STAGES
 
@@ -102,3 +105,42 @@ def test_unknown_stage_in_metadata_is_refused(run):
     bad = type(run)(**{**run.__dict__, "metadata": {"stage_frames": {"flowering": 2}}})
     with pytest.raises(ValueError, match="flowering"):
         stage_frames(bad)
+
+# every float32 below 2^43 in magnitude, subnormals, signed zeros, NaN and infinities included
+float32_values = st.floats(width=32, allow_nan=True, allow_infinity=True).filter(
+    lambda x: not np.isfinite(x) or abs(x) < 2.0 ** 43)
+
+
+@given(hnp.arrays(np.float32, st.tuples(st.integers(0, 12), st.integers(1, 4)), elements=float32_values),
+       st.integers(0, 6), st.sampled_from(["v", "vn", "vt"]))
+def test_float_lines_write_what_printf_writes(rows, decimals, prefix):
+    text, ends = float_lines(prefix, rows, decimals)
+    number = f"%.{decimals}f"
+    expected = [" ".join([prefix] + [number % value for value in row.tolist()]) + "\n" for row in rows]
+    assert text.tobytes().decode("ascii") == "".join(expected)
+    assert [text[a:b].tobytes().decode() for a, b in zip(ends[:-1], ends[1:])] == expected
+
+
+@given(st.lists(st.floats(width=32, min_value=-4096, max_value=4096), min_size=1, max_size=40))
+def test_float_lines_round_exact_ties_to_even_like_printf(values):
+    # values on a 2^-7 grid make exact ties at 6 decimals (k / 128 = ...5 at the 7th decimal)
+    rows = (np.round(np.asarray(values, dtype=np.float64) * 128) / 128).astype(np.float32)[:, None]
+    text, _ = float_lines("v", rows, 6)
+    assert text.tobytes().decode() == "".join("v %.6f\n" % value for value in rows[:, 0].tolist())
+
+
+@given(hnp.arrays(np.int64, st.tuples(st.integers(0, 10), st.just(3)), elements=st.integers(0, 2**62)))
+def test_face_lines_write_what_printf_writes(faces):
+    text, ends = face_lines(faces)
+    assert text.tobytes().decode() == "".join("f %d//%d %d//%d %d//%d\n" % tuple(np.repeat(row, 2).tolist())
+                                              for row in faces)
+    assert len(ends) == len(faces) + 1 and ends[-1] == len(text)
+
+
+def test_float_lines_refuse_what_they_cannot_write_exactly():
+    with pytest.raises(ValueError):
+        float_lines("v", np.array([[2.0 ** 44]], dtype=np.float32), 6)
+    with pytest.raises(ValueError):
+        float_lines("v", np.zeros((2, 3), dtype=np.float32), 7)
+    with pytest.raises(ValueError):
+        face_lines(np.array([[1, -2, 3]]))

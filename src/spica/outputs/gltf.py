@@ -55,9 +55,9 @@ from os import PathLike
 from pathlib import Path
 from typing import Iterable
 
+import numba
 import numpy as np
 import pygltflib as gltf
-from scipy import sparse
 
 from spica._version import __version__
 from spica.run import EarRun
@@ -108,6 +108,26 @@ def keyframe_indices(n_frames: int, n_keyframes: int | None = DEFAULT_KEYFRAMES,
     return np.unique(np.concatenate([even, extra]))
 
 
+@numba.njit(cache=True, nogil=True)
+def _summed_face_normals(frames, faces):
+    """(F, n, 3): per frame of (F, n, 3) ``frames``, the sum over each vertex's faces (in face order) of
+    their unnormalized normals (cross product of two edges: twice the area)."""
+    summed = np.zeros(frames.shape)
+    for f in range(frames.shape[0]):
+        points = frames[f]
+        for j in range(faces.shape[0]):
+            a, b, c = faces[j, 0], faces[j, 1], faces[j, 2]
+            u0, u1, u2 = points[b, 0] - points[a, 0], points[b, 1] - points[a, 1], points[b, 2] - points[a, 2]
+            v0, v1, v2 = points[c, 0] - points[a, 0], points[c, 1] - points[a, 1], points[c, 2] - points[a, 2]
+            x, y, z = u1 * v2 - u2 * v1, u2 * v0 - u0 * v2, u0 * v1 - u1 * v0
+            for corner in range(3):
+                vertex = faces[j, corner]
+                summed[f, vertex, 0] += x
+                summed[f, vertex, 1] += y
+                summed[f, vertex, 2] += z
+    return summed
+
+
 def vertex_normals(vertices: np.ndarray, faces: np.ndarray,
                    fallback: np.ndarray | None = None) -> np.ndarray:
     """Area-weighted unit vertex normals for one or many frames.
@@ -130,14 +150,8 @@ def vertex_normals(vertices: np.ndarray, faces: np.ndarray,
     vertices = np.asarray(vertices, dtype=np.float64)
     n = vertices.shape[-2]
     lead = vertices.shape[:-2]
-    flat = vertices.reshape((-1, n, 3))
-    corners = flat[:, faces]  # (F, m, 3, 3)
-    face_normals = np.cross(corners[:, :, 1] - corners[:, :, 0], corners[:, :, 2] - corners[:, :, 0])
-    m = faces.shape[0]
-    incidence = sparse.csr_matrix(
-        (np.ones(3 * m), (faces.reshape(-1), np.repeat(np.arange(m), 3))), shape=(n, m))
-    summed = incidence @ face_normals.transpose(1, 0, 2).reshape(m, -1)  # (n, F * 3)
-    summed = summed.reshape(n, -1, 3).transpose(1, 0, 2)
+    flat = np.ascontiguousarray(vertices.reshape((-1, n, 3)))
+    summed = _summed_face_normals(flat, np.ascontiguousarray(faces, dtype=np.int64))
     length = np.linalg.norm(summed, axis=-1, keepdims=True)
     scale = np.abs(flat).max(axis=(1, 2), keepdims=True) + 1.0
     usable = length > 1e-12 * scale * scale

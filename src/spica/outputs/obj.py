@@ -8,9 +8,11 @@ Blender's importer reads it. Coordinates are millimetres with 6 decimals, finer 
 
 from __future__ import annotations
 
+import math
 from os import PathLike
 from pathlib import Path
 
+import numba
 import numpy as np
 
 from spica._version import __version__
@@ -18,14 +20,144 @@ from spica.outputs.gltf import organ_layout, vertex_normals
 from spica.outputs.stages import stage_frames
 from spica.run import EarRun
 
-__all__ = ["write_stage_obj", "write_stage_meshes"]
+__all__ = ["write_stage_obj", "write_stage_meshes", "float_lines", "face_lines"]
 
 
-def _lines(prefix: str, rows: np.ndarray, number: str) -> str:
-    if rows.size == 0:
-        return ""
-    template = f"{prefix} {number} {number} {number}\n" * rows.shape[0]
-    return template % tuple(rows.ravel().tolist())
+_DIGITS = 19  # of an int64
+
+
+@numba.njit(cache=True, nogil=True)
+def _put_int(out, at, value):
+    """Write the decimal digits of ``value`` >= 0 at ``out[at:]``; returns the next position."""
+    n = 1
+    top = value // 10
+    while top > 0:
+        top //= 10
+        n += 1
+    for i in range(n - 1, -1, -1):
+        out[at + i] = 48 + value % 10
+        value //= 10
+    return at + n
+
+
+@numba.njit(cache=True, nogil=True)
+def _put_text(out, at, text):
+    for i in range(text.shape[0]):
+        out[at + i] = text[i]
+    return at + text.shape[0]
+
+
+@numba.njit(cache=True, nogil=True)
+def _put_fixed(out, at, value, decimals, scale, nan, inf):
+    """Write the float32 ``value`` as printf's ``%.<decimals>f`` does: the exact binary value
+    rounded half to even, sign kept (also on a zero)."""
+    if np.isnan(value):
+        return _put_text(out, at, nan)
+    if math.copysign(1.0, value) < 0.0:
+        out[at] = 45  # '-'
+        at += 1
+    magnitude = abs(np.float64(value))
+    if np.isinf(magnitude):
+        return _put_text(out, at, inf)
+    mantissa, exponent = math.frexp(magnitude)
+    # a float32 is a 24-bit integer times a power of two: m 2^e exactly
+    m = np.int64(mantissa * 16777216.0)
+    e = exponent - 24
+    scaled = m * scale  # m 10^decimals < 2^44: exact
+    if e >= 0:
+        units = scaled << e  # e <= 19 (|value| < 2^43, checked by the caller)
+    elif -e >= 62:
+        units = np.int64(0)  # below 2^-18: rounds to zero at 6 decimals and fewer
+    else:
+        shift = -e
+        units = scaled >> shift
+        rest = scaled - (units << shift)
+        half = np.int64(1) << (shift - 1)
+        if rest > half or (rest == half and units & 1 == 1):
+            units += 1
+    at = _put_int(out, at, units // scale)
+    if decimals > 0:
+        out[at] = 46  # '.'
+        at += 1
+        fraction = units % scale
+        for i in range(decimals - 1, -1, -1):
+            out[at + i] = 48 + fraction % 10
+            fraction //= 10
+        at += decimals
+    return at
+
+
+@numba.njit(cache=True, nogil=True)
+def _float_lines(prefix, rows, decimals, nan, inf):
+    """``prefix x y z\n`` per row of (r, c) float32 ``rows``, each value as ``%.<decimals>f``."""
+    width = prefix.shape[0] + rows.shape[1] * (2 + 14 + 1 + decimals) + 1  # sign, 2^43 < 10^14, point
+    out = np.empty(rows.shape[0] * width, dtype=np.uint8)
+    ends = np.zeros(rows.shape[0] + 1, dtype=np.int64)
+    scale = np.int64(10) ** decimals
+    at = 0
+    for r in range(rows.shape[0]):
+        at = _put_text(out, at, prefix)
+        for c in range(rows.shape[1]):
+            out[at] = 32
+            at = _put_fixed(out, at + 1, rows[r, c], decimals, scale, nan, inf)
+        out[at] = 10
+        at += 1
+        ends[r + 1] = at
+    return out[:at], ends
+
+
+@numba.njit(cache=True, nogil=True)
+def _face_lines(faces):
+    """``f a//a b//b c//c\n`` per row of (m, 3) int64 ``faces`` (1-based vertex and normal indices)."""
+    out = np.empty(faces.shape[0] * (2 + 3 * (2 * _DIGITS + 3)), dtype=np.uint8)
+    ends = np.zeros(faces.shape[0] + 1, dtype=np.int64)
+    at = 0
+    for r in range(faces.shape[0]):
+        out[at] = 102  # 'f'
+        at += 1
+        for c in range(3):
+            out[at] = 32
+            at = _put_int(out, at + 1, faces[r, c])
+            out[at] = 47
+            out[at + 1] = 47
+            at = _put_int(out, at + 2, faces[r, c])
+        out[at] = 10
+        at += 1
+        ends[r + 1] = at
+    return out[:at], ends
+
+
+_NAN, _INF = np.frombuffer(b"nan", dtype=np.uint8), np.frombuffer(b"inf", dtype=np.uint8)
+#: magnitudes the fixed-point writer takes (mm: far beyond any ear)
+_LARGEST = 2.0 ** 43
+
+
+def float_lines(prefix: str, rows: np.ndarray, decimals: int) -> tuple[np.ndarray, np.ndarray]:
+    """OBJ lines ``prefix x y z`` of (r, c) float32 ``rows``, as ``"%.<decimals>f" % value`` writes each
+    value (``decimals`` 0 to 6; magnitudes below 2^43).
+
+    Returns
+    -------
+    text : (bytes,) uint8
+        The lines, ASCII.
+    ends : (r + 1,) int64
+        Row i is ``text[ends[i]:ends[i + 1]]``.
+    """
+    rows = np.ascontiguousarray(rows, dtype=np.float32)
+    if not 0 <= decimals <= 6:
+        raise ValueError(f"decimals must be 0 to 6, got {decimals}")
+    if rows.ndim != 2 or rows.size and not (np.abs(rows[np.isfinite(rows)]) < _LARGEST).all():
+        raise ValueError(f"(r, c) float32 rows below {_LARGEST:g} in magnitude expected")
+    return _float_lines(np.frombuffer(prefix.encode("ascii"), dtype=np.uint8), rows, decimals, _NAN, _INF)
+
+
+def face_lines(faces: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """OBJ lines ``f a//a b//b c//c`` of (m, 3) 1-based indices >= 0 (vertex and normal alike); text
+    and row ends as :func:`float_lines`."""
+    faces = np.ascontiguousarray(faces, dtype=np.int64)
+    if faces.ndim != 2 or faces.shape[1] != 3 or (faces < 0).any():
+        raise ValueError("(m, 3) non-negative face indices expected")
+    return _face_lines(faces)
 
 
 def write_stage_obj(run: EarRun, frame: int, path: str | PathLike, *, stage: str | None = None) -> Path:
@@ -55,30 +187,34 @@ def write_stage_obj(run: EarRun, frame: int, path: str | PathLike, *, stage: str
     normals = vertex_normals(positions, faces)
     colours = np.clip(run.organ_colour[frame], 0.0, 1.0)
     material_names: dict[str, str] = {}
-    obj = [f"# spica {__version__}: wheat ear at {stage or 'frame ' + str(frame)}\n",
-           f"# frame {frame}, thermal time {run.thermal_time[frame]:.3f} degree-days, "
-           f"Zadoks {run.zadoks[frame]:.2f}; units mm, +z up the culm\n",
-           f"mtllib {path.stem}.mtl\n"]
-    written = 0  # OBJ indices are 1-based and global over the file
-    for organ in np.flatnonzero(run.present[frame]):
-        start, stop = int(vertex_start[organ]), int(vertex_start[organ + 1])
-        organ_faces = faces[face_start[organ]:face_start[organ + 1]]
-        if stop == start or organ_faces.size == 0:
-            continue
+    obj = [(f"# spica {__version__}: wheat ear at {stage or 'frame ' + str(frame)}\n"
+            f"# frame {frame}, thermal time {run.thermal_time[frame]:.3f} degree-days, "
+            f"Zadoks {run.zadoks[frame]:.2f}; units mm, +z up the culm\n"
+            f"mtllib {path.stem}.mtl\n").encode("utf-8")]
+    kept = [organ for organ in np.flatnonzero(run.present[frame])
+            if vertex_start[organ + 1] > vertex_start[organ] and face_start[organ + 1] > face_start[organ]]
+    # OBJ indices are 1-based and global over the file: an organ's first vertex follows the kept ones before it
+    sizes = np.zeros(run.n_organs, dtype=np.int64)
+    sizes[kept] = np.diff(vertex_start)[kept]
+    first_written = np.cumsum(sizes) - sizes
+    shift = np.repeat(first_written - vertex_start[:-1] + 1, np.diff(face_start))
+    vertex_text, vertex_ends = float_lines("v", positions, 6)
+    normal_text, normal_ends = float_lines("vn", normals, 5)
+    face_text, face_ends = face_lines(faces + shift[:, None])
+    for organ in kept:
+        start, stop = vertex_start[organ], vertex_start[organ + 1]
         colour = "%.4f %.4f %.4f" % tuple(colours[organ].tolist())
         material = material_names.setdefault(colour, f"colour.{len(material_names)}")
         name = run.organ_name[organ]
-        indices = organ_faces - start + written + 1
-        obj.append(f"o {name}\ng {name}\nusemtl {material}\n")
-        obj.append(_lines("v", positions[start:stop], "%.6f"))
-        obj.append(_lines("vn", normals[start:stop], "%.5f"))
-        obj.append(_lines("f", np.repeat(indices, 2, axis=1), "%d//%d"))
-        written += stop - start
+        obj.append(f"o {name}\ng {name}\nusemtl {material}\n".encode("utf-8"))
+        obj.append(vertex_text[vertex_ends[start]:vertex_ends[stop]].tobytes())
+        obj.append(normal_text[normal_ends[start]:normal_ends[stop]].tobytes())
+        obj.append(face_text[face_ends[face_start[organ]]:face_ends[face_start[organ + 1]]].tobytes())
     mtl = [f"# spica {__version__}: materials of {path.name} (Kd in linear RGB)\n"]
     for colour, material in material_names.items():
         mtl.append(f"\nnewmtl {material}\nKa 0.0000 0.0000 0.0000\nKd {colour}\n"
                    "Ks 0.0400 0.0400 0.0400\nNs 20\nd 1\nillum 2\n")
-    path.write_text("".join(obj), encoding="utf-8")
+    path.write_bytes(b"".join(obj))
     path.with_suffix(".mtl").write_text("".join(mtl), encoding="utf-8")
     return path
 
