@@ -1,3 +1,3 @@
-from spica.cli import main
+from spica.cli import console
 
-raise SystemExit(main())
+raise SystemExit(console())

@@ -7,6 +7,7 @@ This is the only module that writes to the terminal. Exit codes (SPEC 4.1): 0 su
 from __future__ import annotations
 
 import argparse
+import gc
 import os
 import sys
 from typing import Sequence
@@ -378,6 +379,15 @@ def _run_mesh(args: argparse.Namespace) -> int:
 
 def _print(text: str) -> None:
     sys.stdout.write(text + "\n")
+
+
+def console() -> int:
+    """The ``spica`` executable: :func:`main` on ``sys.argv``, then a quick exit."""
+    code = main()
+    # at exit the interpreter's collector would walk every object numba and numpy made, several
+    # times (0.5 s after a grow); the work is written and nothing left needs collecting
+    gc.freeze()
+    return code
 
 
 def main(argv: Sequence[str] | None = None) -> int:
