@@ -6,9 +6,11 @@ from fractions import Fraction
 
 import numpy as np
 import pytest
+from hypothesis import given
+from hypothesis import strategies as st
 
 from spica.ccd import CollisionDetector, find_collisions
-from spica.ccd.broad_phase import HashGrid, brute_force_pairs
+from spica.ccd.broad_phase import HashGrid, brute_force_pairs, group_order
 from spica.ccd.datasets import belgrod_scenes
 from spica.ccd.detection import _boxes, _element_groups
 from spica.ccd.exact import edge_edge_contact, vertex_face_contact
@@ -243,3 +245,34 @@ def test_group_collisions_among_are_the_full_answer_for_those_groups(broad_phase
     assert compared > 20  # the scene has contacts among the chosen groups
     with pytest.raises(InputError, match="among"):
         detector.group_collisions(vertices[0], vertices[1], among=np.ones(5, dtype=bool))
+
+
+@pytest.mark.parametrize("seed", range(3))
+def test_sweep_candidates_in_the_coherent_order_equal_brute_force_at_every_later_step(seed):
+    # the vertex and face order is taken from the first step; later steps move and deform the mesh
+    rng = np.random.default_rng(200 + seed)
+    v0, v1, faces, groups = _random_soup(rng, 150, spread=4.0)
+    detector = CollisionDetector(faces, len(v0), groups=groups, min_distance=0.05, broad_phase="sweep")
+    for step in range(4):
+        start = v0 + step * rng.normal(scale=0.3, size=v0.shape)
+        end = start + rng.normal(scale=0.2, size=v0.shape)
+        vertex_face, edge_edge = detector.candidates(start, end)
+        lower_v, upper_v = _boxes(start, end, detector._vertex_elements, 0.05)
+        lower_f, upper_f = _boxes(start, end, detector.faces, 0.0)
+        lower_e, upper_e = _boxes(start, end, detector.edges, 0.025)
+        want_vf = brute_force_pairs(lower_v, upper_v, detector._vertex_elements, detector._vertex_groups,
+                                    lower_f, upper_f, detector.faces, detector._face_groups)
+        want_ee = brute_force_pairs(lower_e, upper_e, detector.edges, detector._edge_groups)
+        assert len(want_vf) and len(want_ee)  # the steps have candidates
+        np.testing.assert_array_equal(vertex_face, want_vf)
+        np.testing.assert_array_equal(edge_edge, want_ee)
+
+
+@given(st.lists(st.integers(-1, 4), min_size=0, max_size=60), st.integers(0, 2**32 - 1))
+def test_group_order_lists_every_element_once_by_group_and_mixed_last(groups, seed):
+    groups = np.asarray(groups, dtype=np.int64)
+    centres = np.random.default_rng(seed).normal(size=(len(groups), 3))
+    order = group_order(groups, centres)
+    assert sorted(order.tolist()) == list(range(len(groups)))
+    label = np.where(groups >= 0, groups, 99)[order]
+    assert np.all(np.diff(label) >= 0)

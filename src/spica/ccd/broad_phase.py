@@ -43,7 +43,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["HashGrid", "brute_force_pairs", "element_boxes", "sweep_pairs"]
+__all__ = ["HashGrid", "brute_force_pairs", "element_boxes", "sweep_pairs", "group_order"]
 
 _jit = numba.njit(cache=True, nogil=True)
 
@@ -765,6 +765,52 @@ def _sorted_rows(pairs, n_b):
     if len(pairs) < 2:
         return pairs
     return np.ascontiguousarray(pairs[np.argsort(pairs[:, 0] * max(n_b, 1) + pairs[:, 1], kind="stable")])
+
+
+def group_order(group: np.ndarray, centres: np.ndarray) -> np.ndarray:
+    """A spatially coherent order of elements for :func:`sweep_pairs`: by group, and inside a group
+    along a Morton (Z-order) curve of their centres in the group's own box.
+
+    :func:`sweep_pairs` bounds runs of consecutive elements together; listed in this order, a run's
+    elements are close in every direction (in mesh order they follow a row: long thin runs, and
+    far apart in memory when rows are long). Any order gives the same pairs.
+
+    Parameters
+    ----------
+    group : (n,) int64
+        Group of each element, -1 for mixed (listed last).
+    centres : (n, 3) float
+        A point of each element.
+
+    Returns
+    -------
+    (n,) int64
+        A permutation of the elements.
+    """
+    group = np.asarray(group, dtype=np.int64)
+    centres = np.asarray(centres, dtype=np.float64)
+    if len(group) == 0:
+        return np.zeros(0, dtype=np.int64)
+    label = np.where(group >= 0, group, group.max() + 1)
+    k = int(label.max()) + 1
+    lower = np.full((k, 3), np.inf)
+    upper = np.full((k, 3), -np.inf)
+    np.minimum.at(lower, label, centres)
+    np.maximum.at(upper, label, centres)
+    span = (upper - lower).max(axis=1)
+    span = np.where(span > 0, span, 1.0)
+    cells = np.clip(((centres - lower[label]) / span[label, None] * 1023.0).astype(np.int64), 0, 1023)
+    code = _spread_bits(cells[:, 0]) | (_spread_bits(cells[:, 1]) << 1) | (_spread_bits(cells[:, 2]) << 2)
+    return np.lexsort((np.arange(len(group)), code, label)).astype(np.int64)
+
+
+def _spread_bits(x: np.ndarray) -> np.ndarray:
+    """10-bit integers with two zero bits put after each bit (for a 30-bit Morton code)."""
+    x = x & 0x3FF
+    x = (x | (x << 16)) & 0x030000FF
+    x = (x | (x << 8)) & 0x0300F00F
+    x = (x | (x << 4)) & 0x030C30C3
+    return (x | (x << 2)) & 0x09249249
 
 
 def sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper_b=None, elements_b=None,

@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 
-from spica.ccd.broad_phase import HashGrid, element_boxes, sweep_pairs
+from spica.ccd.broad_phase import HashGrid, element_boxes, group_order, sweep_pairs
 from spica.ccd.narrow_phase import _check_distance, pairs_ccd, segments_earliest_toi
 from spica.errors import InputError, TopologyError
 
@@ -253,6 +253,7 @@ class CollisionDetector:
                 raise InputError(f"expected a ({k}, {k}) boolean matrix with groups given", parameter="group_skip")
             self._group_skip = np.ascontiguousarray(skip[:k, :k], dtype=bool)
         self.grid = HashGrid()
+        self._sweep = None  # the sweep's vertex and face order, set at the first step
 
     def _positions(self, vertices, name):
         vertices = np.asarray(vertices, dtype=np.float64)
@@ -285,24 +286,42 @@ class CollisionDetector:
         outside = ~(among[:, None] | among[None, :])
         return outside if self._group_skip is None else outside | self._group_skip
 
+    def _swept_vertices_and_faces(self, v0):
+        """The vertices and faces in the sweep's order (:func:`group_order` of their positions at the first
+        step asked about; the mesh changes shape smoothly, so it stays coherent): (vertex order, face
+        order, their elements and groups in it)."""
+        if self._sweep is None:
+            vertex_order = group_order(self._vertex_groups, v0)
+            face_order = group_order(self._face_groups, v0[self.faces].mean(axis=1))
+            self._sweep = (vertex_order, face_order, np.ascontiguousarray(self._vertex_elements[vertex_order]),
+                           self._vertex_groups[vertex_order], np.ascontiguousarray(self.faces[face_order]),
+                           self._face_groups[face_order])
+        return self._sweep
+
     def _candidates(self, v0, v1, group_skip=None):
         group_skip = self._group_skip if group_skip is None else group_skip
         d = self.min_distance
-        vertex_lower, vertex_upper = _boxes(v0, v1, self._vertex_elements, d)
-        face_lower, face_upper = _boxes(v0, v1, self.faces, 0.0)
         # half the thickness on each side: boxes overlap exactly when their gap is <= d
         edge_lower, edge_upper = _boxes(v0, v1, self.edges, 0.5 * d)
-        if self.broad_phase == "grid":
-            vertex_face = self.grid.pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
-                                          face_lower, face_upper, self.faces, self._face_groups,
-                                          group_parent=self._group_parent, group_skip=group_skip)
-            edge_edge = self.grid.pairs(edge_lower, edge_upper, self.edges, self._edge_groups,
-                                        group_parent=self._group_parent, group_skip=group_skip)
-        else:
-            vertex_face = sweep_pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
+        if self.broad_phase == "sweep":
+            # vertex-face pairs are found a third faster in a coherent order (edges: in mesh order, which
+            # lists the edges of neighbouring vertices together, they are faster than in a Morton order)
+            vertex_order, face_order, vertices, vertex_groups, faces, face_groups = self._swept_vertices_and_faces(v0)
+            vertex_lower, vertex_upper = _boxes(v0, v1, vertices, d)
+            face_lower, face_upper = _boxes(v0, v1, faces, 0.0)
+            found = sweep_pairs(vertex_lower, vertex_upper, vertices, vertex_groups, face_lower, face_upper, faces,
+                                face_groups, group_parent=self._group_parent, group_skip=group_skip)
+            vertex_face = np.stack([vertex_order[found[:, 0]], face_order[found[:, 1]]], axis=1)
+            vertex_face = np.ascontiguousarray(vertex_face[np.lexsort((vertex_face[:, 1], vertex_face[:, 0]))])
+            edge_edge = sweep_pairs(edge_lower, edge_upper, self.edges, self._edge_groups,
+                                    group_parent=self._group_parent, group_skip=group_skip)
+            return vertex_face, edge_edge
+        vertex_lower, vertex_upper = _boxes(v0, v1, self._vertex_elements, d)
+        face_lower, face_upper = _boxes(v0, v1, self.faces, 0.0)
+        vertex_face = self.grid.pairs(vertex_lower, vertex_upper, self._vertex_elements, self._vertex_groups,
                                       face_lower, face_upper, self.faces, self._face_groups,
                                       group_parent=self._group_parent, group_skip=group_skip)
-            edge_edge = sweep_pairs(edge_lower, edge_upper, self.edges, self._edge_groups,
+        edge_edge = self.grid.pairs(edge_lower, edge_upper, self.edges, self._edge_groups,
                                     group_parent=self._group_parent, group_skip=group_skip)
         return vertex_face, edge_edge
 
