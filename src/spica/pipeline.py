@@ -18,9 +18,10 @@ Stages, each timed in ``metadata["timings"]``:
 
 What follows the resolution of a frame depends on that frame alone, so it is done by
 :data:`BESIDE_THREADS` helper threads while the next frames are resolved (their kernels release
-the GIL); the run is the same to the bit either way. The ``collisions`` stage lasts until every
-frame is finished; ``collisions.pressing`` and ``traits.spike_measures`` are the seconds the
-helpers spent pressing and nodding, and measuring.
+the GIL), and the frames still waiting when the resolution ends are shared with this thread; the
+run is the same to the bit either way. The ``collisions`` stage lasts until every frame is
+finished; ``collisions.pressing`` and ``traits.spike_measures`` are the seconds spent pressing and
+nodding, and measuring, summed over the threads.
 
 :func:`grow_mature` runs the same stages for the mature ear alone, with a static separation in
 place of growth through time: what calibration needs, at a fraction of the cost.
@@ -30,7 +31,8 @@ from __future__ import annotations
 
 import os
 import time
-from concurrent.futures import Future, ThreadPoolExecutor
+import queue
+import threading
 from contextlib import contextmanager
 from dataclasses import dataclass
 
@@ -158,10 +160,69 @@ def _beside_threads() -> int:
     return BESIDE_THREADS if cpus > 1 else 0
 
 
-def _submit_in_line(task, *arguments) -> Future:
-    done: Future = Future()
-    done.set_result(task(*arguments))
-    return done
+class _Beside:
+    """Tasks run by helper threads as they are handed in; :meth:`results` has this thread take the
+    ones still waiting too, so the last frames are finished on every core.
+
+    With no helper thread every task runs when handed in.
+    """
+
+    def __init__(self, task, threads: int):
+        self._task = task
+        self._waiting: queue.SimpleQueue = queue.SimpleQueue()
+        self._results: dict[int, object] = {}
+        self._failures: dict[int, BaseException] = {}
+        self._helpers = [threading.Thread(target=self._help, name="spica-frames", daemon=True)
+                         for _ in range(threads)]
+        for helper in self._helpers:
+            helper.start()
+
+    def hand_in(self, key: int, *arguments) -> None:
+        if self._helpers:
+            self._waiting.put((key, arguments))
+        else:
+            self._do(key, arguments)
+
+    def _do(self, key, arguments) -> None:
+        try:
+            self._results[key] = self._task(*arguments)
+        except BaseException as failure:  # noqa: BLE001 - raised again by results()
+            self._failures[key] = failure
+
+    def _help(self) -> None:
+        while (item := self._waiting.get()) is not None:
+            self._do(*item)
+
+    def abandon(self) -> None:
+        """Drop the waiting tasks and let the helpers end (after the task at hand)."""
+        try:
+            while True:
+                self._waiting.get_nowait()
+        except queue.Empty:
+            pass
+        for _ in self._helpers:
+            self._waiting.put(None)
+        for helper in self._helpers:
+            helper.join()
+
+    def results(self) -> list:
+        """Every task's result, by key; the first failure (by key) raised."""
+        for _ in self._helpers:
+            self._waiting.put(None)  # one end mark per helper, after every task
+        while True:
+            try:
+                item = self._waiting.get_nowait()
+            except queue.Empty:  # the helpers took the rest
+                break
+            if item is None:
+                self._waiting.put(None)  # a helper's end mark: put back
+                break
+            self._do(*item)
+        for helper in self._helpers:
+            helper.join()
+        if self._failures:
+            raise self._failures[min(self._failures)]
+        return [self._results[key] for key in sorted(self._results)]
 
 
 def _run(ear: EarArchitecture, schedule: FrameSchedule, development: OrganDevelopment, vertices, faces,
@@ -222,19 +283,18 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         angles = nod_angles(schedule)
         nod = ear_nod(geometry.vertex_organ, ear.types, ear.organs, schedule.parameters.ear_bend_zone)
         measure = SpikeMeasurer(geometry.faces, geometry.vertex_organ, ear.types)
-        threads = _beside_threads()
-        with ThreadPoolExecutor(max_workers=max(threads, 1)) as pool:
-            submit = pool.submit if threads else _submit_in_line
-            finishing: list[Future] = []
-
-            def finish(frame, resolved):
-                finishing.append(submit(_finish_frame, resolved, development.present[frame], angles[frame], rig,
-                                        geometry.faces, settings, nod, measure))
-
+        beside = _Beside(lambda frame, resolved: _finish_frame(resolved, development.present[frame], angles[frame],
+                                                               rig, geometry.faces, settings, nod, measure),
+                         _beside_threads())
+        try:
             resolved, stats = resolve_growth(geometry.targets, geometry.faces, rig, development.present, settings,
-                                             corrections=corrections, on_frame=finish,
+                                             corrections=corrections, on_frame=lambda frame, rows: beside.hand_in(
+                                                 frame, frame, rows),
                                              progress=lambda fraction: report("collisions", fraction))
-            finished = [future.result() for future in finishing]
+        except BaseException:
+            beside.abandon()
+            raise
+        finished = beside.results()
         stats.separated = separated
         stats.pressed = sum(f.pressed for f in finished)
         stats.press_unresolved = sum(f.press_unresolved for f in finished)

@@ -46,7 +46,10 @@ def plot_growth(traits: Mapping[str, np.ndarray], path: str | PathLike, *,
 
     path = Path(path)
     time = np.asarray(traits["thermal_time"], dtype=np.float64)
-    figure = Figure(figsize=(8.0, 9.5), dpi=dpi, layout="constrained")
+    # fixed margins: the constrained layout engine measured every label at each draw (a third of
+    # the drawing time) to place what is the same four panels every time
+    figure = Figure(figsize=(8.0, 9.5), dpi=dpi)
+    figure.subplots_adjust(left=0.095, right=0.98, bottom=0.055, top=0.935, hspace=0.09)
     FigureCanvasAgg(figure)
     axes = figure.subplots(4, 1, sharex=True)
     series = [
