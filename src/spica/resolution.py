@@ -42,6 +42,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
@@ -513,21 +514,17 @@ def free_after_pressing(pressed: NDArray[np.float64], resolved: NDArray[np.float
     turned : int
         How many organs were turned.
     """
-    if rig.press_group is None:
-        return pressed, 0
-    shifted = np.any(pressed != resolved, axis=1)  # (n,) vertices pressing moved
-    moved = np.bincount(rig.vertex_organ[shifted], minlength=rig.n_organs).astype(bool) & present
-    pressing = rig.press_group != -1
-    if not moved.any() or not pressing.any():
+    pressing = rig.press_group != -1 if rig.press_group is not None else None
+    if pressing is None or not pressing.any():
         return pressed, 0
     movable = (rig.participates & present & ~pressing
                & (rig.stiffness < rig.stiffness[pressing].min()))
-    first = moved[:, None] & movable[None, :]  # only these can meet: the rest was left apart
-    if not first.any():
-        return pressed, 0
     # of a pressed organ only the triangles with a moved vertex can meet them: the others are where
     # they were, apart from them
-    near = shifted[faces].any(axis=1) | movable[rig.vertex_organ[faces[:, 0]]]
+    near, moved = _shifted_faces(pressed, resolved, faces, rig.vertex_organ, movable)
+    first = (moved & present)[:, None] & movable[None, :]  # only these can meet: the rest was left apart
+    if not first.any():
+        return pressed, 0
     found = intersecting_organs(pressed, faces[near], rig, present, pairs=first)
     if not len(found[_relevant(found, rig, present)]):
         return pressed, 0
@@ -547,6 +544,26 @@ def free_after_pressing(pressed: NDArray[np.float64], resolved: NDArray[np.float
     rows = np.flatnonzero(movable[rig.vertex_organ])  # only they can have turned
     out[rows] = corrections.apply(pressed)[rows]
     return out, turned
+
+
+@numba.njit(cache=True, nogil=True)
+def _shifted_faces(after, before, faces, vertex_organ, movable):
+    """Faces (indices) with a vertex that differs between ``before`` and ``after`` (n, 3), or of a
+    ``movable`` organ; and (k,) the organs with such a vertex."""
+    shifted = np.zeros(after.shape[0], dtype=np.bool_)
+    moved = np.zeros(movable.shape[0], dtype=np.bool_)
+    for v in range(after.shape[0]):
+        if after[v, 0] != before[v, 0] or after[v, 1] != before[v, 1] or after[v, 2] != before[v, 2]:
+            shifted[v] = True
+            moved[vertex_organ[v]] = True
+    near = np.empty(faces.shape[0], dtype=np.int64)
+    count = 0
+    for f in range(faces.shape[0]):
+        a, b, c = faces[f, 0], faces[f, 1], faces[f, 2]
+        if shifted[a] or shifted[b] or shifted[c] or movable[vertex_organ[a]]:
+            near[count] = f
+            count += 1
+    return near[:count], moved
 
 
 def free_start(vertices: NDArray[np.float64], faces: NDArray[np.int64], rig: OrganRig, present: NDArray[np.bool_],
