@@ -3,7 +3,9 @@
 First the default run as a user types it, ``spica grow --no-render`` in a new process (warm: the
 numba kernels cached): its wall time, best of 3, split into the stages of ``run.json`` (every
 output file included) and what is left, the start-up (interpreter, imports, loading the cached
-kernels). The issue's target is 3 s wall for this run. Then the in-process runs.
+kernels, exit). The pressing, nod and spike measures of each frame run beside the resolution of the
+next ones (:mod:`spica.pipeline`): their thread seconds are printed apart, their wall time is inside
+``collisions``. The issue's target is 3 s wall for this run. Then the in-process runs.
 """
 
 import json
@@ -52,6 +54,9 @@ def _cli_run() -> None:
           + f", start-up {wall - sum(stages.values()):.2f}")
     print("  outputs: " + ", ".join(f"{name.split('.', 1)[1]} {seconds:.2f}" for name, seconds in timings.items()
                                     if name.startswith("outputs.")))
+    print("  beside the resolution (thread seconds): " + ", ".join(
+        f"{name} {seconds:.2f}" for name, seconds in timings.items()
+        if "." in name and not name.startswith("outputs.")))
 
 
 def main() -> None:
