@@ -47,29 +47,3 @@ def small_grown_run(tmp_path_factory) -> Path:
     """One small `spica grow` output (12 frames, draft, no collisions, seed 0), grown once per session in
     its own process."""
     return grow_in_subprocess(tmp_path_factory.mktemp("small-run") / "run")
-
-
-def _grow_with_resolution_captured(config=None, **options):
-    import spica.pipeline as pipeline
-
-    captured = {}
-    original = pipeline.resolve_growth
-
-    def capture(targets, faces, rig, present, settings, **keywords):
-        resolved, stats = original(targets, faces, rig, present, settings, **keywords)
-        captured.update(resolved=resolved.copy(), faces=faces, rig=rig, present=present, settings=settings)
-        return resolved, stats
-
-    pipeline.resolve_growth = capture
-    try:
-        return pipeline.grow(config, **options), captured
-    finally:
-        pipeline.resolve_growth = original
-
-
-@pytest.fixture(scope="session")
-def grow_captured():
-    """:func:`spica.pipeline.grow` with what its collision resolution returned captured: a function of
-    ``(config=None, **options)`` giving ``(run, captured)``, captured holding the resolved frames (before
-    pressing) and the resolution's inputs (``faces``, ``rig``, ``present``, ``settings``)."""
-    return _grow_with_resolution_captured

@@ -11,16 +11,26 @@ from spica.phenology.frames import frame_schedule
 
 
 @pytest.fixture(scope="module")
-def runs(grow_captured):
+def runs():
     """The same small run (draft, 14 frames, collisions and pressing on) finished in line and beside, and
     what its resolution returned."""
+    captured = {}
+    original = pipeline.resolve_growth
+
+    def capture(targets, faces, rig, present, settings, **options):
+        resolved, stats = original(targets, faces, rig, present, settings, **options)
+        captured.update(resolved=resolved.copy(), faces=faces, rig=rig, present=present, settings=settings)
+        return resolved, stats
+
     runs = {}
+    pipeline.resolve_growth = capture
     threads = pipeline.BESIDE_THREADS
     try:
         for count in (0, 1):
             pipeline.BESIDE_THREADS = count
-            runs[count], captured = grow_captured(frames=14, quality="draft", seed=1)
+            runs[count] = pipeline.grow(frames=14, quality="draft", seed=1)
     finally:
+        pipeline.resolve_growth = original
         pipeline.BESIDE_THREADS = threads
     return runs, captured
 

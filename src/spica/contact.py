@@ -40,11 +40,10 @@ wide and cannot intersect, whatever their shapes. A pair left intersecting (an o
 between neighbours whose half-spaces leave it no room) is counted and reported
 (``press_unresolved`` in ``run.json``); the final static test decides, not the construction.
 Topology is unchanged (vertices move, faces do not), so the mesh keeps its fixed connectivity.
-Pressing moves an organ's vertices into the region its neighbour occupied, and so it can reach
-an organ that rigid resolution left just past it: on a dense ear, an awn running past a glume.
-Those organs (the ones that press on nothing and yield to every pressing organ) are turned free
-afterwards (:func:`spica.resolution.free_after_pressing`); the exact static test over every
-frame (``spica check``, the tests) confirms that no pair is left intersecting.
+Pressing moves an organ's vertices into the region its neighbour occupied, and that region can
+hold an organ the rigid resolution left just past it: on dense fitted ears, an awn running past a
+glume (known limitation, README). The exact static test over every frame (``spica check``, the
+tests) finds such pairs; the default ear and the examples have none.
 """
 
 from __future__ import annotations

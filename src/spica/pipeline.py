@@ -47,8 +47,8 @@ from spica.organs import (CYLINDER_ORGANS, SURFACE_ORGANS, EarArchitecture, EarN
                           ear_nod, nod_angles, organ_geometry, organ_templates)
 from spica.phenology.frames import FrameSchedule, OrganDevelopment, frame_schedule, organ_development
 from spica.phenology.thermal_time import constant_temperature_clock, read_weather, weather_clock
-from spica.resolution import (ORGAN_STIFFNESS, CollisionStats, OrganRig, ResolutionSettings, free_after_pressing,
-                              free_start, resolve_growth)
+from spica.resolution import (ORGAN_STIFFNESS, CollisionStats, OrganRig, ResolutionSettings, free_start,
+                              resolve_growth)
 from spica.run import EarRun, stage_frames_of
 
 __all__ = ["grow", "grow_mature", "default_lsystem_path", "SURFACE_ORGANS", "CYLINDER_ORGANS", "BESIDE_THREADS"]
@@ -103,18 +103,13 @@ def _rig(ear: EarArchitecture, vertex_organ: np.ndarray, development: OrganDevel
 
 
 def _press_frame(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present_row: np.ndarray,
-                 settings: ResolutionSettings) -> tuple[np.ndarray, int, int, int]:
-    """One frame ((n, 3)) with the organs of each press group of the rig pressed (:mod:`spica.contact`)
-    and the awns they were pushed into turned free (:func:`spica.resolution.free_after_pressing`);
-    the pairs pressed, those left unresolved and the organs turned. The frame itself when nothing
-    presses."""
+                 settings: ResolutionSettings) -> tuple[np.ndarray, int, int]:
+    """One frame ((n, 3)) with the organs of each press group of the rig pressed (:mod:`spica.contact`),
+    the pairs pressed and those left unresolved; the frame itself when nothing presses."""
     if not settings.enabled or rig.press_group is None:
-        return vertices, 0, 0, 0
-    pressed, contacts, unresolved = press_contacts(vertices, faces, rig.vertex_organ, rig.press_group,
-                                                   settings.press_gap, parent=rig.parent, present=present_row)
-    freed, turned = free_after_pressing(pressed, np.asarray(vertices, dtype=np.float64), faces, rig, present_row,
-                                        settings)
-    return freed, contacts, unresolved, turned
+        return vertices, 0, 0
+    return press_contacts(vertices, faces, rig.vertex_organ, rig.press_group, settings.press_gap, parent=rig.parent,
+                          present=present_row)
 
 
 def _pressed(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present: np.ndarray,
@@ -124,10 +119,9 @@ def _pressed(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present: np
         return vertices
     out = np.empty_like(vertices)
     for frame in range(len(vertices)):
-        out[frame], contacts, unresolved, turned = _press_frame(vertices[frame], rig, faces, present[frame], settings)
+        out[frame], contacts, unresolved = _press_frame(vertices[frame], rig, faces, present[frame], settings)
         stats.pressed += contacts
         stats.press_unresolved += unresolved
-        stats.turned_after_pressing += turned
     return out
 
 
@@ -140,7 +134,6 @@ class _Finished:
     measures: tuple  # MEASURE_COLUMNS of the frame
     pressed: int
     press_unresolved: int
-    turned_after_pressing: int
     press_seconds: float
     measure_seconds: float
 
@@ -151,12 +144,11 @@ def _finish_frame(resolved: np.ndarray, present_row: np.ndarray, angle: float, r
     measures. It depends on that frame alone, so frames are finished beside the resolution of the
     next ones."""
     start = time.perf_counter()
-    pressed, contacts, unresolved, turned = _press_frame(resolved, rig, faces, present_row, settings)
+    pressed, contacts, unresolved = _press_frame(resolved, rig, faces, present_row, settings)
     vertices, axis = nod.frame(pressed, angle)
     middle = time.perf_counter()
     measures = measure(vertices, present_row)
-    return _Finished(vertices, axis, measures, contacts, unresolved, turned, middle - start,
-                     time.perf_counter() - middle)
+    return _Finished(vertices, axis, measures, contacts, unresolved, middle - start, time.perf_counter() - middle)
 
 
 def _beside_threads() -> int:
@@ -306,7 +298,6 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         stats.separated = separated
         stats.pressed = sum(f.pressed for f in finished)
         stats.press_unresolved = sum(f.press_unresolved for f in finished)
-        stats.turned_after_pressing = sum(f.turned_after_pressing for f in finished)
         vertices = np.stack([f.vertices for f in finished]) if finished else resolved
         ear_axis = np.array([f.axis for f in finished]).reshape(-1, 3)
         timings["collisions.pressing"] = sum(f.press_seconds for f in finished)

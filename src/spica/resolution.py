@@ -28,8 +28,6 @@ older ones. Awns take part by default (``awns = true``) and yield to everything:
 an awn leaving its floret's tip runs past the glumes of the spikelets above, and a turn of the
 thin awn is what keeps it out of them; ``awns = false`` skips them (faster, and their crossings
 do not change the ear's shape, but ``spica check`` then reports them). Attached organs (a floret and its awn) are never tested against each other.
-Pressing (:mod:`spica.contact`) moves florets and glumes after this resolution and can push one into an
-awn that ran just past it; such awns are turned free frame by frame (:func:`free_after_pressing`).
 
 Pressing pairs (``press_group`` of the rig, :mod:`spica.contact`): the florets and glumes of one
 side of the ear (by default; or of one spikelet), and each of them with the rachis, are left out
@@ -42,7 +40,6 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
-import numba
 import numpy as np
 from numpy.typing import NDArray
 
@@ -51,10 +48,8 @@ from spica.contact import presses
 from spica.errors import SpicaError
 
 __all__ = ["ORGAN_STIFFNESS", "ResolutionSettings", "CollisionStats", "OrganRig", "resolve_growth",
-           "separate_start", "free_start", "free_after_pressing", "intersecting_organs", "rotation_about"]
+           "separate_start", "free_start", "intersecting_organs", "rotation_about"]
 
-#: rounds of static separation for the organs pressed organs were pushed into (:func:`free_after_pressing`)
-AFTER_PRESSING_ROUNDS = 200
 #: higher yields less; equal stiffness: the organ with the later clock yields
 ORGAN_STIFFNESS = {"rachis": 10.0, "peduncle": 10.0, "leaf": 9.0, "glume": 5.0, "floret": 3.0, "awn": 1.0}
 
@@ -85,15 +80,13 @@ class CollisionStats:
     separated: int = 0
     pressed: int = 0
     press_unresolved: int = 0
-    turned_after_pressing: int = 0
     resolved_per_frame: NDArray[np.int64] = field(default_factory=lambda: np.zeros(0, dtype=np.int64))
 
     def as_dict(self) -> dict:
         return {"candidates": int(self.candidates), "contacts": int(self.contacts),
                 "resolved": int(self.resolved), "held": int(self.held), "detections": int(self.detections),
                 "separated_at_start": int(self.separated), "pressed": int(self.pressed),
-                "press_unresolved": int(self.press_unresolved),
-                "turned_after_pressing": int(self.turned_after_pressing)}
+                "press_unresolved": int(self.press_unresolved)}
 
 
 @dataclass(frozen=True, eq=False)
@@ -457,8 +450,7 @@ def _hold(previous, current, colliding, toi, rig: OrganRig, detector, alive, sta
 
 
 def intersecting_organs(vertices: NDArray[np.float64], faces: NDArray[np.int64], rig: OrganRig,
-                        present: NDArray[np.bool_], among: NDArray[np.bool_] | None = None,
-                        pairs: NDArray[np.bool_] | None = None) -> NDArray[np.int64]:
+                        present: NDArray[np.bool_], among: NDArray[np.bool_] | None = None) -> NDArray[np.int64]:
     """(P, 2) organ pairs ``(a, b)``, ``a < b``, sorted, not attached, whose meshes intersect (static
     test, independent of the CCD: :func:`spica.ccd.intersecting_groups`, which stops at a pair's
     first intersecting faces).
@@ -472,8 +464,6 @@ def intersecting_organs(vertices: NDArray[np.float64], faces: NDArray[np.int64],
         Organs that exist in this frame; absent ones and those that take no part are left out.
     among : (k,) bool, optional
         Only pairs with an organ in ``among`` are examined.
-    pairs : (k, k) bool, optional
-        Only the pairs ``(a, b)`` with ``pairs[a, b] or pairs[b, a]`` are examined.
     """
     from spica.ccd import intersecting_groups
 
@@ -484,86 +474,7 @@ def intersecting_organs(vertices: NDArray[np.float64], faces: NDArray[np.int64],
     allowed = (rig.carrier[:, None] != organs[None, :]) & (rig.carrier[None, :] != organs[:, None])
     if among is not None:
         allowed &= among[:, None] | among[None, :]
-    if pairs is not None:
-        allowed &= pairs | pairs.T
     return intersecting_groups(vertices, faces[tested], face_organ[tested], rig.parent, allowed=allowed)
-
-
-def free_after_pressing(pressed: NDArray[np.float64], resolved: NDArray[np.float64], faces: NDArray[np.int64],
-                        rig: OrganRig, present: NDArray[np.bool_], settings: ResolutionSettings
-                        ) -> tuple[NDArray[np.float64], int]:
-    """Turn free the organs that a pressed organ was pushed into (one frame).
-
-    Pressing (:mod:`spica.contact`) moves the vertices of florets and glumes after the rigid
-    resolution, which left every other pair apart: a flattened glume can end inside an awn that
-    ran just past it. The organs that press on nothing and yield to every pressing organ (awns)
-    are turned out of such pairs by the static separation of a first frame
-    (:func:`separate_start`), as they would have turned away from the pressed shape; pressed
-    organs are left as they are.
-
-    Parameters
-    ----------
-    pressed, resolved : (n, 3) float64
-        The frame after and before pressing.
-    present : (k,) bool
-
-    Returns
-    -------
-    vertices : (n, 3) float64
-        ``pressed`` with those organs turned (the same array when none had to be).
-    turned : int
-        How many organs were turned.
-    """
-    pressing = rig.press_group != -1 if rig.press_group is not None else None
-    if pressing is None or not pressing.any():
-        return pressed, 0
-    movable = (rig.participates & present & ~pressing
-               & (rig.stiffness < rig.stiffness[pressing].min()))
-    # of a pressed organ only the triangles with a moved vertex can meet them: the others are where
-    # they were, apart from them
-    near, moved = _shifted_faces(pressed, resolved, faces, rig.vertex_organ, movable)
-    first = (moved & present)[:, None] & movable[None, :]  # only these can meet: the rest was left apart
-    if not first.any():
-        return pressed, 0
-    found = intersecting_organs(pressed, faces[near], rig, present, pairs=first)
-    if not len(found[_relevant(found, rig, present)]):
-        return pressed, 0
-
-    def intersecting(current, among):
-        if among is None:
-            return found
-        return intersecting_organs(current, faces, rig, present, among)  # turned organs: against everything
-
-    # a frame's awns can be caught between pressed organs: more rounds than a first frame needs (a
-    # fitted dense ear's worst awn took 115)
-    corrections, _, turned = separate_start(pressed, rig, present, settings, intersecting,
-                                            max_rounds=AFTER_PRESSING_ROUNDS)
-    if turned == 0:
-        return pressed, 0
-    out = pressed.copy()
-    rows = np.flatnonzero(movable[rig.vertex_organ])  # only they can have turned
-    out[rows] = corrections.apply(pressed)[rows]
-    return out, turned
-
-
-@numba.njit(cache=True, nogil=True)
-def _shifted_faces(after, before, faces, vertex_organ, movable):
-    """Faces (indices) with a vertex that differs between ``before`` and ``after`` (n, 3), or of a
-    ``movable`` organ; and (k,) the organs with such a vertex."""
-    shifted = np.zeros(after.shape[0], dtype=np.bool_)
-    moved = np.zeros(movable.shape[0], dtype=np.bool_)
-    for v in range(after.shape[0]):
-        if after[v, 0] != before[v, 0] or after[v, 1] != before[v, 1] or after[v, 2] != before[v, 2]:
-            shifted[v] = True
-            moved[vertex_organ[v]] = True
-    near = np.empty(faces.shape[0], dtype=np.int64)
-    count = 0
-    for f in range(faces.shape[0]):
-        a, b, c = faces[f, 0], faces[f, 1], faces[f, 2]
-        if shifted[a] or shifted[b] or shifted[c] or movable[vertex_organ[a]]:
-            near[count] = f
-            count += 1
-    return near[:count], moved
 
 
 def free_start(vertices: NDArray[np.float64], faces: NDArray[np.int64], rig: OrganRig, present: NDArray[np.bool_],
