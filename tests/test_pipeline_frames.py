@@ -55,7 +55,7 @@ def test_finishing_frame_by_frame_equals_pressing_nodding_and_measuring_the_whol
     angles = nod_angles(schedule)
     assert angles[-1] > 0  # and nods
     organs = pipeline.derive_ear(pipeline.Config(), 1).organs
-    nodded, axis = nod_ear(pressed, run.vertex_organ, run.organ_type, organs, angles,
+    nodded, _ = nod_ear(pressed, run.vertex_organ, run.organ_type, organs, angles,
                            schedule.parameters.ear_bend_zone)
     assert np.array_equal(run.vertices, nodded)
     measures = spike_measures(nodded, run.faces, run.vertex_organ, run.organ_type, run.present)

@@ -30,9 +30,9 @@ place of growth through time: what calibration needs, at a fraction of the cost.
 from __future__ import annotations
 
 import os
-import time
 import queue
 import threading
+import time
 from contextlib import contextmanager
 from dataclasses import dataclass
 
@@ -129,7 +129,6 @@ def _pressed(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present: np
 class _Finished:
     """One frame after resolution: pressed, nodded and measured (:func:`_finish_frame`)."""
 
-    vertices: np.ndarray  # (n, 3) float32
     axis: np.ndarray  # (3,) the ear's axis
     measures: tuple  # MEASURE_COLUMNS of the frame
     pressed: int
@@ -138,17 +137,17 @@ class _Finished:
     measure_seconds: float
 
 
-def _finish_frame(resolved: np.ndarray, present_row: np.ndarray, angle: float, rig: OrganRig, faces: np.ndarray,
-                  settings: ResolutionSettings, nod: EarNod, measure: SpikeMeasurer) -> _Finished:
-    """What follows the resolution of one frame ((n, 3) float32): pressing, the nod, the spike
-    measures. It depends on that frame alone, so frames are finished beside the resolution of the
-    next ones."""
+def _finish_frame(resolved: np.ndarray, out: np.ndarray, present_row: np.ndarray, angle: float, rig: OrganRig,
+                  faces: np.ndarray, settings: ResolutionSettings, nod: EarNod, measure: SpikeMeasurer) -> _Finished:
+    """What follows the resolution of one frame ((n, 3) float32): pressing, the nod (written into
+    ``out``, (n, 3) float32), the spike measures. It depends on that frame alone, so frames are
+    finished beside the resolution of the next ones."""
     start = time.perf_counter()
     pressed, contacts, unresolved = _press_frame(resolved, rig, faces, present_row, settings)
-    vertices, axis = nod.frame(pressed, angle)
+    out[:], axis = nod.frame(pressed, angle)
     middle = time.perf_counter()
-    measures = measure(vertices, present_row)
-    return _Finished(vertices, axis, measures, contacts, unresolved, middle - start, time.perf_counter() - middle)
+    measures = measure(out, present_row)
+    return _Finished(axis, measures, contacts, unresolved, middle - start, time.perf_counter() - middle)
 
 
 def _beside_threads() -> int:
@@ -283,11 +282,13 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         angles = nod_angles(schedule)
         nod = ear_nod(geometry.vertex_organ, ear.types, ear.organs, schedule.parameters.ear_bend_zone)
         measure = SpikeMeasurer(geometry.faces, geometry.vertex_organ, ear.types)
-        beside = _Beside(lambda frame, resolved: _finish_frame(resolved, development.present[frame], angles[frame],
-                                                               rig, geometry.faces, settings, nod, measure),
+        vertices = np.empty(geometry.targets.shape, dtype=np.float32)
+        beside = _Beside(lambda frame, resolved: _finish_frame(resolved, vertices[frame], development.present[frame],
+                                                               angles[frame], rig, geometry.faces, settings, nod,
+                                                               measure),
                          _beside_threads())
         try:
-            resolved, stats = resolve_growth(geometry.targets, geometry.faces, rig, development.present, settings,
+            _, stats = resolve_growth(geometry.targets, geometry.faces, rig, development.present, settings,
                                              corrections=corrections, on_frame=lambda frame, rows: beside.hand_in(
                                                  frame, frame, rows),
                                              progress=lambda fraction: report("collisions", fraction))
@@ -298,8 +299,7 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         stats.separated = separated
         stats.pressed = sum(f.pressed for f in finished)
         stats.press_unresolved = sum(f.press_unresolved for f in finished)
-        vertices = np.stack([f.vertices for f in finished]) if finished else resolved
-        ear_axis = np.array([f.axis for f in finished]).reshape(-1, 3)
+        ear_axis = np.array([f.axis for f in finished])
         timings["collisions.pressing"] = sum(f.press_seconds for f in finished)
         timings["traits.spike_measures"] = sum(f.measure_seconds for f in finished)
     with timed("traits"):

@@ -67,7 +67,7 @@ def _put_fixed(out, at, value, decimals, scale, nan, inf):
     if e >= 0:
         units = scaled << e  # e <= 19 (|value| < 2^43, checked by the caller)
     elif -e >= 62:
-        units = np.int64(0)  # below 2^-18: rounds to zero at 6 decimals and fewer
+        units = np.int64(0)  # below 2^-38: rounds to zero at 6 decimals and fewer
     else:
         shift = -e
         units = scaled >> shift
@@ -191,25 +191,27 @@ def write_stage_obj(run: EarRun, frame: int, path: str | PathLike, *, stage: str
             f"# frame {frame}, thermal time {run.thermal_time[frame]:.3f} degree-days, "
             f"Zadoks {run.zadoks[frame]:.2f}; units mm, +z up the culm\n"
             f"mtllib {path.stem}.mtl\n").encode("utf-8")]
-    kept = [organ for organ in np.flatnonzero(run.present[frame])
-            if vertex_start[organ + 1] > vertex_start[organ] and face_start[organ + 1] > face_start[organ]]
-    # OBJ indices are 1-based and global over the file: an organ's first vertex follows the kept ones before it
-    sizes = np.zeros(run.n_organs, dtype=np.int64)
-    sizes[kept] = np.diff(vertex_start)[kept]
-    first_written = np.cumsum(sizes) - sizes
-    shift = np.repeat(first_written - vertex_start[:-1] + 1, np.diff(face_start))
-    vertex_text, vertex_ends = float_lines("v", positions, 6)
-    normal_text, normal_ends = float_lines("vn", normals, 5)
-    face_text, face_ends = face_lines(faces + shift[:, None])
-    for organ in kept:
-        start, stop = vertex_start[organ], vertex_start[organ + 1]
+    vertex_counts, face_counts = np.diff(vertex_start), np.diff(face_start)
+    kept = run.present[frame] & (vertex_counts > 0) & (face_counts > 0)
+    # only the kept organs' rows, in organ order: OBJ indices are 1-based and global over the file
+    organs = np.arange(run.n_organs)
+    vertex_rows, face_rows = kept[np.repeat(organs, vertex_counts)], kept[np.repeat(organs, face_counts)]
+    written = np.cumsum(np.where(kept, vertex_counts, 0))  # kept vertices up to each organ's end
+    shift = np.repeat(written - vertex_counts - vertex_start[:-1] + 1, face_counts)  # (m,) old index -> OBJ index
+    vertex_text, vertex_ends = float_lines("v", positions[vertex_rows], 6)
+    normal_text, normal_ends = float_lines("vn", normals[vertex_rows], 5)
+    face_text, face_ends = face_lines((faces + shift[:, None])[face_rows])
+    face_written = np.cumsum(np.where(kept, face_counts, 0))
+    for organ in np.flatnonzero(kept):
+        first, last = written[organ] - vertex_counts[organ], written[organ]
+        first_face, last_face = face_written[organ] - face_counts[organ], face_written[organ]
         colour = "%.4f %.4f %.4f" % tuple(colours[organ].tolist())
         material = material_names.setdefault(colour, f"colour.{len(material_names)}")
         name = run.organ_name[organ]
         obj.append(f"o {name}\ng {name}\nusemtl {material}\n".encode("utf-8"))
-        obj.append(vertex_text[vertex_ends[start]:vertex_ends[stop]].tobytes())
-        obj.append(normal_text[normal_ends[start]:normal_ends[stop]].tobytes())
-        obj.append(face_text[face_ends[face_start[organ]]:face_ends[face_start[organ + 1]]].tobytes())
+        obj.append(vertex_text[vertex_ends[first]:vertex_ends[last]].tobytes())
+        obj.append(normal_text[normal_ends[first]:normal_ends[last]].tobytes())
+        obj.append(face_text[face_ends[first_face]:face_ends[last_face]].tobytes())
     mtl = [f"# spica {__version__}: materials of {path.name} (Kd in linear RGB)\n"]
     for colour, material in material_names.items():
         mtl.append(f"\nnewmtl {material}\nKa 0.0000 0.0000 0.0000\nKd {colour}\n"
