@@ -1,4 +1,7 @@
+import atexit
 import os
+import shutil
+import tempfile
 from pathlib import Path
 
 import pytest
@@ -9,6 +12,10 @@ settings.register_profile("ci", derandomize=True, deadline=None, print_blob=True
                           suppress_health_check=[HealthCheck.too_slow])
 settings.load_profile("ci")
 os.environ.setdefault("VTK_DEFAULT_OPENGL_WINDOW", "vtkEGLRenderWindow")
+# the template cache of this session, empty at its start (and never the user's own ~/.cache/spica);
+# set before any test imports spica, inherited by every process a test starts
+os.environ["SPICA_CACHE_DIR"] = tempfile.mkdtemp(prefix="spica-test-cache-")
+atexit.register(shutil.rmtree, os.environ["SPICA_CACHE_DIR"], True)
 
 REPO = Path(__file__).resolve().parents[1]
 SHARED = REPO.parent / "shared"

@@ -24,10 +24,8 @@ import csv
 import io
 import json
 import math
-import os
 import platform
 import re
-import secrets
 import shutil
 import time
 from dataclasses import dataclass
@@ -36,6 +34,7 @@ from os import PathLike
 from pathlib import Path
 from typing import Any, Callable, Mapping, Sequence
 
+from spica.atomic import write_atomic
 from spica.batch.cluster import cluster_description, map_completed, open_client
 from spica.batch.design import Design, read_design
 from spica.batch.runs import (PROFILE_COLUMNS, RunResult, RunTask, is_complete, mature_profile, parse_outputs,
@@ -105,16 +104,6 @@ def batch_folder(out: str | PathLike) -> Path:
                 raise InputError("exists and is not a spica batch folder (no spica batch.json); choose "
                                  "another or empty it", path=target, parameter="--out")
     return target
-
-
-def _write_atomic(path: Path, data: bytes) -> None:
-    temporary = path.with_name(f".{path.name}.{secrets.token_hex(4)}.tmp")
-    try:
-        temporary.write_bytes(data)
-        os.replace(temporary, path)
-    except BaseException:
-        temporary.unlink(missing_ok=True)
-        raise
 
 
 def _remove_partials(runs: Path) -> None:
@@ -339,7 +328,7 @@ class _Batch:
 
     def write_manifest(self, finished: bool = False) -> None:
         text = json.dumps(self.manifest(finished), indent=2, allow_nan=False) + "\n"
-        _write_atomic(self.folder / "batch.json", text.encode())
+        write_atomic(self.folder / "batch.json", text.encode())
         self.last_written = time.perf_counter()
 
     def write_tables(self) -> None:
@@ -347,8 +336,8 @@ class _Batch:
 
         sink = io.BytesIO()
         pq.write_table(self.traits_table(), sink)
-        _write_atomic(self.folder / "traits.parquet", sink.getvalue())
-        _write_atomic(self.folder / "summary.csv", self.summary_csv().encode())
+        write_atomic(self.folder / "traits.parquet", sink.getvalue())
+        write_atomic(self.folder / "summary.csv", self.summary_csv().encode())
 
 
 def run_design(design: str | PathLike | Design | Sequence[Mapping[str, Any]], out: str | PathLike, *,

@@ -9,7 +9,8 @@ compilation.
 It grows a tiny ear (3 draft frames, collisions on, no renders) and checks its frames with
 the production code paths, so exactly the signatures of a real run get compiled, then calls
 the CCD entry points on small arrays of the types their callers pass (float64 positions,
-int64 topology; float32 frames for ``spica check``).
+int64 topology; float32 frames for ``spica check``). Last it stores the built-in surface templates
+of every quality in spica's template cache, which a run then loads instead of re-polygonizing.
 """
 
 from __future__ import annotations
@@ -49,6 +50,16 @@ def _tiny_run() -> None:
         main(["check", str(out / "ear_frames.npz")])
 
 
+def _store_templates() -> None:
+    """Build and store the built-in surface templates at every quality (:mod:`spica.organs.template_cache`)."""
+    from spica.cli import QUALITIES
+    from spica.organs.architecture import SURFACE_ORGANS
+    from spica.organs.geometry import organ_templates
+
+    for quality in QUALITIES:
+        organ_templates(SURFACE_ORGANS, quality)
+
+
 def main() -> int:
     from spica.ccd import broad_phase, narrow_phase
 
@@ -62,6 +73,7 @@ def main() -> int:
         narrow_phase.PARALLEL_MIN, broad_phase.PARALLEL_GRID_MIN = thresholds
     _ccd_entry_points()
     _tiny_run()
+    _store_templates()
     return 0
 
 

@@ -43,7 +43,6 @@ from typing import Callable
 
 import numpy as np
 from numpy.typing import NDArray
-from scipy.spatial import Delaunay, cKDTree
 
 from spica.errors import InputError
 from spica.surfaces.bezier import basis_matrix
@@ -299,6 +298,8 @@ def _strip_delaunay(row_points, layout: NDArray[np.float64]) -> NDArray[np.int64
             row = index[1:] if sizes[i] == 1 else index[:-1]
             strip = np.stack([np.full(len(row) - 1, apex), row[:-1], row[1:]], 1)
         else:
+            from scipy.spatial import Delaunay  # here: a run whose templates are stored never imports it
+
             triangulation = Delaunay(points, qhull_options="Qbb Qc Qz Q12")
             if len(triangulation.coplanar):
                 raise InputError("re-polygonization left vertices out of a strip (duplicate points?)",
@@ -321,6 +322,8 @@ def _weld(points: NDArray[np.float64], tolerance: float) -> tuple[NDArray[np.int
             parent[i] = parent[parent[i]]
             i = parent[i]
         return i
+
+    from scipy.spatial import cKDTree
 
     for i, j in sorted(cKDTree(points).query_pairs(tolerance)):
         ri, rj = root(i), root(j)

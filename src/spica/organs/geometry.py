@@ -24,6 +24,7 @@ from spica.growth.keyposes import KeyPoses, builtin_key_poses, key_poses_from_su
 from spica.meshing.presets import cylinder_resolution, mesh_surface_template
 from spica.meshing.repolygonization import ParameterMesh
 from spica.organs.architecture import CYLINDER_ORGANS, SURFACE_ORGANS, EarArchitecture
+from spica.organs.template_cache import load_template, store_template
 from spica.surfaces.gencyl import circle_contour, cylinder_faces, hermite_axis, rotation_minimizing_frames, sweep
 from spica.surfaces.templates import surface_template
 
@@ -88,10 +89,18 @@ def _template_of(mesh: ParameterMesh, key_poses: KeyPoses) -> SurfaceTemplate:
 
 @functools.lru_cache(maxsize=None)
 def _builtin_surface_template(organ_type: str, quality: str) -> SurfaceTemplate:
-    """A built-in template, built once per process: calibration and batch grow many ears of the
-    same templates, and a template is immutable (read-only arrays, frozen types)."""
-    mesh = mesh_surface_template(surface_template(organ_type).local_patches(), organ_type, quality)
-    return _template_of(mesh, builtin_key_poses(organ_type))
+    """A built-in template, built once per process (calibration and batch grow many ears of the
+    same templates, and a template is immutable: read-only arrays, frozen types) and kept on disk
+    between processes (:mod:`spica.organs.template_cache`)."""
+    key_poses = builtin_key_poses(organ_type)
+    stored = load_template(organ_type, quality)
+    if stored is not None:
+        mesh, extent, tip = stored
+        return SurfaceTemplate(mesh, key_poses, extent, tip)
+    template = _template_of(mesh_surface_template(surface_template(organ_type).local_patches(), organ_type, quality),
+                            key_poses)
+    store_template(organ_type, quality, template.mesh, template.mature_extent, template.tip)
+    return template
 
 
 def _surface_template(organ_type: str, quality: str, user=None) -> SurfaceTemplate:

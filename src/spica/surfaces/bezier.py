@@ -12,12 +12,12 @@ is evaluated with ``weights @ net.reshape(p * q, 3)``. That is how the pipeline 
 
 from __future__ import annotations
 
+import math
 from dataclasses import dataclass
 from functools import cached_property
 
 import numpy as np
 from numpy.typing import ArrayLike, NDArray
-from scipy.special import comb
 
 from spica.errors import InputError
 
@@ -49,7 +49,8 @@ def bernstein(degree: int, t: ArrayLike) -> NDArray[np.float64]:
     t = np.asarray(t, dtype=np.float64).reshape(-1, 1)
     i = np.arange(degree + 1)
     # t**0 and (1 - t)**0 are 1 even at t = 0 or 1 (numpy defines 0**0 = 1)
-    return comb(degree, i) * t**i * (1.0 - t) ** (degree - i)
+    binomial = np.array([math.comb(degree, k) for k in range(degree + 1)], dtype=np.float64)  # exact
+    return binomial * t**i * (1.0 - t) ** (degree - i)
 
 
 def bernstein_derivative(degree: int, t: ArrayLike) -> NDArray[np.float64]:
