@@ -1,5 +1,7 @@
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 import trimesh
 
 from spica.ccd import find_collisions, intersecting_triangle_pairs
@@ -190,3 +192,31 @@ def test_each_frame_is_handed_on_once_in_order_as_it_is_returned(enabled):
     assert [frame for frame, _ in handed] == list(range(len(targets)))
     for frame, rows in handed:
         assert rows.dtype == np.float32 and np.array_equal(rows, vertices[frame])
+
+
+@settings(max_examples=60)
+@given(st.integers(1, 6), st.integers(0, 40), st.integers(0, 2**32 - 1))
+def test_rigid_corrections_move_each_vertex_by_its_organs_rotation_and_translation(k, n, seed):
+    """The kernel that applies every organ's (R, t): bit for bit the same sums in numpy (x, y, z
+    terms in order, then t), and within rounding of the einsum it replaced (which adds the terms
+    in another order), signed zeros and huge coordinates included."""
+    from spica.resolution import _moved_rigidly
+
+    rng = np.random.default_rng(seed)
+    rotation = np.stack([rotation_about(axis / np.linalg.norm(axis), angle)
+                         for axis, angle in zip(rng.normal(size=(k, 3)) + 1e-9, rng.uniform(-180, 180, k))])
+    rotation[rng.random((k, 3, 3)) < 0.1] = 0.0
+    translation = rng.normal(size=(k, 3)) * 10.0 ** rng.integers(-3, 4, size=(k, 1))
+    vertices = rng.normal(size=(n, 3)) * 10.0 ** rng.integers(-300, 300, size=(n, 1))
+    vertices[rng.random((n, 3)) < 0.1] = -0.0
+    organ = rng.integers(0, k, n).astype(np.int64)
+    r, x = rotation[organ], vertices[:, None, :]  # (n, 3, 3), (n, 1, 3)
+    expected = (r[..., 0] * x[..., 0] + r[..., 1] * x[..., 1] + r[..., 2] * x[..., 2]) + translation[organ]
+    got = _moved_rigidly(rotation, translation, organ, vertices)
+    assert got.shape == (n, 3) and got.dtype == np.float64
+    np.testing.assert_array_equal(got, expected)
+    with np.errstate(over="ignore", invalid="ignore"):
+        einsum = np.einsum("nij,nj->ni", r, vertices) + translation[organ]
+        scale = np.abs(r * x).sum(axis=2) + np.abs(translation[organ])
+    finite = np.isfinite(scale)
+    assert np.all(np.abs(got - einsum)[finite] <= 4 * np.finfo(float).eps * scale[finite])

@@ -324,8 +324,9 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
     start, order = _group_lists(np.asarray(vertex_organ, dtype=np.int64), k)  # organ o: order[start[o]:start[o + 1]]
     centroid, axis, low, high = np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3))
     elongated = np.zeros(k, dtype=np.bool_)
-    planes: dict[int, list] = {}
-    pressed: set[tuple[int, int]] = set()
+    # every plane so far, in the order made (round by round, pair by pair, a's before b's)
+    plane_organ, plane_normal, plane_limit = np.zeros(0, dtype=np.int64), np.zeros((0, 3)), np.zeros(0)
+    pressed = np.zeros(0, dtype=np.int64)  # a k + b of the pairs pressed
     for _ in range(max_rounds):
         pairs = _intersecting_pressing(out, faces, face_organ, groups, parent)
         if len(pairs) == 0:
@@ -338,15 +339,20 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         a, b = np.where(swap, pairs[:, 1], pairs[:, 0]), np.where(swap, pairs[:, 0], pairs[:, 1])
         anvil = groups[b] == ANVIL
         normals, offsets = _pair_planes(out, start, order, a, b, anvil, centroid, axis, elongated, low, high, gap)
-        for p, (first, second) in enumerate(zip(a.tolist(), b.tolist())):
-            planes.setdefault(first, []).append((normals[p], offsets[p] - gap / 2))
-            if not anvil[p]:  # an anvil never gives
-                planes.setdefault(second, []).append((-normals[p], -(offsets[p] + gap / 2)))
-            pressed.add((first, second))
+        # pair p gives a its plane, then b the opposite one (an anvil never gives)
+        new_organ = np.stack([a, b], axis=1).ravel()
+        new_normal = np.stack([normals, -normals], axis=1).reshape(-1, 3)
+        new_limit = np.stack([offsets - gap / 2, -(offsets + gap / 2)], axis=1).ravel()
+        gives = np.stack([np.ones(len(a), dtype=np.bool_), ~anvil], axis=1).ravel()
+        plane_organ = np.concatenate([plane_organ, new_organ[gives]])
+        plane_normal = np.concatenate([plane_normal, new_normal[gives]])
+        plane_limit = np.concatenate([plane_limit, new_limit[gives]])
+        pressed = np.union1d(pressed, a * k + b)
+        # each moving organ's planes, all rounds, in the order made
         moving = organs[groups[organs] != ANVIL]
-        counts = np.array([len(planes[organ]) for organ in moving.tolist()], dtype=np.int64)
-        rows = [plane for organ in moving.tolist() for plane in planes[organ]]
+        rows = np.flatnonzero(np.isin(plane_organ, moving))
+        rows = rows[np.argsort(plane_organ[rows], kind="stable")]
+        counts = np.bincount(plane_organ[rows], minlength=k)[moving]
         _project(out, start, order, moving, np.r_[0, np.cumsum(counts)].astype(np.int64),
-                 np.array([n for n, _ in rows]).reshape(-1, 3), np.array([c for _, c in rows], dtype=np.float64),
-                 gap / 4, _ROUNDS)
+                 np.ascontiguousarray(plane_normal[rows]), np.ascontiguousarray(plane_limit[rows]), gap / 4, _ROUNDS)
     return out, len(pressed), len(_intersecting_pressing(out, faces, face_organ, groups, parent))

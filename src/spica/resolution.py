@@ -40,6 +40,7 @@ from __future__ import annotations
 
 from dataclasses import dataclass, field
 
+import numba
 import numpy as np
 from numpy.typing import NDArray
 
@@ -136,6 +137,18 @@ def rotation_about(axis: NDArray[np.float64], degrees: float) -> NDArray[np.floa
     return np.eye(3) + np.sin(angle) * cross + (1.0 - np.cos(angle)) * (cross @ cross)
 
 
+@numba.njit(cache=True, nogil=True)
+def _moved_rigidly(rotation, translation, vertex_organ, vertices):
+    """(n, 3) R x + t with each vertex's organ's (k, 3, 3) R and (k, 3) t: no (n, 3, 3) gather per call."""
+    out = np.empty_like(vertices)
+    for v in range(vertices.shape[0]):
+        o = vertex_organ[v]
+        x, y, z = vertices[v, 0], vertices[v, 1], vertices[v, 2]
+        for i in range(3):
+            out[v, i] = (rotation[o, i, 0] * x + rotation[o, i, 1] * y + rotation[o, i, 2] * z) + translation[o, i]
+    return out
+
+
 class _Corrections:
     """Rigid corrections x' = R (x - p) + p + t per organ, composed with the carrier's."""
 
@@ -161,8 +174,7 @@ class _Corrections:
 
     def apply(self, vertices: NDArray[np.float64]) -> NDArray[np.float64]:
         r, t = self.effective()
-        organ = self.rig.vertex_organ
-        return np.einsum("nij,nj->ni", r[organ], vertices) + t[organ]
+        return _moved_rigidly(r, t, self.rig.vertex_organ, np.ascontiguousarray(vertices, dtype=np.float64))
 
     def restore(self, organs: NDArray[np.int64], rotation: NDArray[np.float64],
                 translation: NDArray[np.float64]) -> None:
@@ -197,6 +209,7 @@ class _Detector:
 
     def __init__(self, faces: NDArray[np.int64], rig: OrganRig, min_distance: float) -> None:
         self.tested = rig.participates[rig.vertex_organ]
+        self.every_vertex = bool(self.tested.all())  # as a rule: then no copy of every frame's vertices
         index = np.full(len(self.tested), -1)
         index[self.tested] = np.arange(int(self.tested.sum()))
         chosen = faces[self.tested[faces[:, 0]]]
@@ -207,8 +220,10 @@ class _Detector:
                                           group_skip=_never_relevant(rig))
 
     def group_collisions(self, vertices_t0: NDArray[np.float64], vertices_t1: NDArray[np.float64], among=None):
-        return self.detector.group_collisions(np.ascontiguousarray(vertices_t0[self.tested]),
-                                              np.ascontiguousarray(vertices_t1[self.tested]), among=among)
+        if not self.every_vertex:
+            vertices_t0, vertices_t1 = vertices_t0[self.tested], vertices_t1[self.tested]
+        return self.detector.group_collisions(np.ascontiguousarray(vertices_t0), np.ascontiguousarray(vertices_t1),
+                                              among=among)
 
     def again(self, last, vertices_t0, vertices_t1, changed: NDArray[np.bool_]):
         """:meth:`group_collisions` after only the organs in ``changed`` ((k,) bool) moved since the
