@@ -216,6 +216,22 @@ class _Blob:
         return b"".join(self.parts)
 
 
+def _segment_bounds(rows: np.ndarray, vertex_start: np.ndarray) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Per organ of (..., n, w) rows in organ order (organ o: rows ``vertex_start[o]:vertex_start[o + 1]``):
+    lower and upper (..., k, w) and the largest absolute value (..., k); zeros for an organ without rows."""
+    k = len(vertex_start) - 1
+    lower = np.zeros(rows.shape[:-2] + (k, rows.shape[-1]), dtype=rows.dtype)
+    upper, largest = lower.copy(), np.zeros(rows.shape[:-2] + (k,), dtype=rows.dtype)
+    filled = np.flatnonzero(np.diff(vertex_start) > 0)
+    if filled.size:
+        # consecutive starts of the organs with rows delimit them (an empty organ spans nothing)
+        starts = vertex_start[filled]
+        lower[..., filled, :] = np.minimum.reduceat(rows, starts, axis=-2)
+        upper[..., filled, :] = np.maximum.reduceat(rows, starts, axis=-2)
+        largest[..., filled] = np.maximum(np.abs(lower[..., filled, :]), np.abs(upper[..., filled, :])).max(axis=-1)
+    return lower, upper, largest
+
+
 def _floats(values: np.ndarray) -> list[float]:
     # float32 bounds written as the nearest double, so readers compare them exactly
     return [float(value) for value in np.asarray(values, dtype=np.float32)]
@@ -315,9 +331,13 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
     accessors: list[gltf.Accessor] = []
 
     def accessor(view: int | None, offset: int, count: int, component: int, kind: str,
-                 bounds: np.ndarray | None = None, normalized: bool = False) -> int:
-        extra = {} if bounds is None else {"min": _floats(bounds.min(axis=0)),
-                                           "max": _floats(bounds.max(axis=0))}
+                 bounds: np.ndarray | tuple | None = None, normalized: bool = False) -> int:
+        """``bounds``: the rows (c, w) whose min and max are written, or those (lower, upper) already found."""
+        if isinstance(bounds, tuple):
+            lower, upper = bounds
+        elif bounds is not None:
+            lower, upper = bounds.min(axis=0), bounds.max(axis=0)
+        extra = {} if bounds is None else {"min": _floats(lower), "max": _floats(upper)}
         if normalized:
             extra["normalized"] = True
         accessors.append(gltf.Accessor(bufferView=view, byteOffset=offset if view is not None else None,
@@ -340,35 +360,37 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
             colour_deltas = np.diff(grid_colours, axis=0)
         packed = {4: _Packed(4), 8: _Packed(8), 12: _Packed(12)}
         pending: list[tuple[int, int]] = []  # (accessor, stride) whose view is set at the end
+        # every target's per-organ bounds and largest step at once (not two reductions per block)
+        position_lower, position_upper, position_largest = _segment_bounds(position_deltas, vertex_start)
+        normal_largest = _segment_bounds(normal_deltas, vertex_start)[2]
+        colour_largest = _segment_bounds(colour_deltas, vertex_start)[2] if by_vertex else None
+        base_lower, base_upper, _ = _segment_bounds(base_positions, vertex_start)
 
-        def packed_accessor(rows: np.ndarray, component: int, stride: int, *, bounds: bool,
+        def packed_accessor(rows: np.ndarray, component: int, stride: int, *, bounds,
                             normalized: bool = False) -> int:
-            index = accessor(None, 0, rows.shape[0], component, gltf.VEC3,
-                             rows if bounds else None, normalized)
+            index = accessor(None, 0, rows.shape[0], component, gltf.VEC3, bounds, normalized)
             accessors[index].byteOffset = packed[stride].add(rows)
             pending.append((index, stride))
             return index
 
-        def grid_block(rows: np.ndarray, *, bounds: bool) -> int:
-            """Integer grid rows (c, 3) in the smallest exact type; zeros need no data."""
-            largest = int(np.abs(rows).max(initial=0))
+        def grid_block(rows: np.ndarray, largest: int, bounds: tuple) -> int:
+            """Integer grid rows (c, 3) in the smallest exact type (``largest`` = max |rows|,
+            ``bounds`` their (lower, upper)); zeros need no data."""
             if largest == 0:
-                return accessor(None, 0, rows.shape[0], gltf.FLOAT, gltf.VEC3,
-                                np.zeros((1, 3)) if bounds else None)
+                return accessor(None, 0, rows.shape[0], gltf.FLOAT, gltf.VEC3, (np.zeros(3), np.zeros(3)))
             if largest <= 127:
                 return packed_accessor(rows.astype(np.int8), gltf.BYTE, 4, bounds=bounds)
             if largest <= 32767:
                 return packed_accessor(rows.astype(np.int16), gltf.SHORT, 8, bounds=bounds)
             return packed_accessor(rows.astype(np.float32), gltf.FLOAT, 12, bounds=bounds)
 
-        def unit_block(rows: np.ndarray) -> int:
-            """Rows (c, 3) on the /127 grid: normalized int8 when they fit, else float."""
-            largest = int(np.abs(rows).max(initial=0))
+        def unit_block(rows: np.ndarray, largest: int) -> int:
+            """Rows (c, 3) on the /127 grid (``largest`` = max |rows|): normalized int8 when they fit, else float."""
             if largest == 0:
                 return accessor(None, 0, rows.shape[0], gltf.FLOAT, gltf.VEC3)
             if largest <= 127:
-                return packed_accessor(rows.astype(np.int8), gltf.BYTE, 4, bounds=False, normalized=True)
-            return packed_accessor((rows / 127.0).astype(np.float32), gltf.FLOAT, 12, bounds=False)
+                return packed_accessor(rows.astype(np.int8), gltf.BYTE, 4, bounds=None, normalized=True)
+            return packed_accessor((rows / 127.0).astype(np.float32), gltf.FLOAT, 12, bounds=None)
     else:
         position_deltas = (positions[1:] - positions[:1]).astype(np.float32)
         normal_deltas = (normals[1:] - base_normals[None]).astype(np.float32)
@@ -498,18 +520,21 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
             targets = []
             if quantize:
                 attributes = gltf.Attributes(
-                    POSITION=packed_accessor(base_positions[start:stop], gltf.FLOAT, 12, bounds=True),
+                    POSITION=packed_accessor(base_positions[start:stop], gltf.FLOAT, 12,
+                                             bounds=(base_lower[organ], base_upper[organ])),
                     NORMAL=packed_accessor(grid_normals[0, start:stop].astype(np.int8), gltf.BYTE, 4,
-                                           bounds=False, normalized=True))
+                                           bounds=None, normalized=True))
                 if by_vertex:
                     attributes.COLOR_0 = packed_accessor(
-                        (grid_colours[0, start:stop] / 127.0).astype(np.float32), gltf.FLOAT, 12, bounds=False)
+                        (grid_colours[0, start:stop] / 127.0).astype(np.float32), gltf.FLOAT, 12, bounds=None)
                 for target in range(K - 1):
                     targets.append(gltf.Attributes(
-                        POSITION=grid_block(position_deltas[target, start:stop], bounds=True),
-                        NORMAL=unit_block(normal_deltas[target, start:stop])))
+                        POSITION=grid_block(position_deltas[target, start:stop], int(position_largest[target, organ]),
+                                            (position_lower[target, organ], position_upper[target, organ])),
+                        NORMAL=unit_block(normal_deltas[target, start:stop], int(normal_largest[target, organ]))))
                     if by_vertex:
-                        targets[-1].COLOR_0 = unit_block(colour_deltas[target, start:stop])
+                        targets[-1].COLOR_0 = unit_block(colour_deltas[target, start:stop],
+                                                         int(colour_largest[target, organ]))
             else:
                 attributes = gltf.Attributes(
                     POSITION=accessor(base_view, start * 12, count, gltf.FLOAT, gltf.VEC3,
@@ -575,26 +600,57 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
     return _glb_bytes(document, binary)
 
 
-def _plain(value):
-    """The JSON value of a pygltflib object tree: what ``GLTF2.to_json`` writes before it leaves out
-    empty keys, built without its deep copy of every leaf (a fifth of a default run's outputs)."""
+def _compact(value, clean: bool = True):
+    """The JSON value of a pygltflib object tree as ``GLTF2.to_json`` writes it, in one pass: no deep
+    copy of every leaf, and the empty keys left out as its ``delete_empty_keys`` does (a fifth of a
+    default run's outputs went to the two).
+
+    That rule, exactly: a key whose value is None or empty goes; it is applied in the dicts below a
+    dict (not below an ``"extensions"`` key) and in the dicts of a list, not deeper than a list
+    in a list. ``clean`` is whether it applies at this level.
+    """
     kind = type(value)
     if kind in _LEAVES:
         return value
     if kind is list or kind is tuple:
         if all(type(item) in _LEAVES for item in value):  # numbers: min, max, weights
             return list(value)
-        return [_plain(item) for item in value]
+        return [_compact(item, clean and type(item) not in (list, tuple)) for item in value]
     if kind is dict:
-        return {key: _plain(item) for key, item in value.items()}
+        items = value.items()
+    elif kind is gltf.Attributes:
+        items = value.__dict__.items()
+    else:
+        names = _FIELD_NAMES.get(kind)
+        if names is None:
+            if not dataclasses.is_dataclass(value):
+                return value
+            names = _FIELD_NAMES[kind] = tuple(f.name for f in dataclasses.fields(value))
+        items = ((name, getattr(value, name)) for name in names)
+    out = {}
+    for key, item in items:
+        if clean and _empty(item):
+            continue
+        below = clean and not (key == "extensions" and (type(item) is dict or _is_object(item)))
+        out[key] = _compact(item, below)
+    return out
+
+
+def _empty(value) -> bool:
+    """``delete_empty_keys``'s test (None, or iterable of length 0), on a value before conversion."""
+    if value is None:
+        return True
+    kind = type(value)
+    if kind is str or kind is list or kind is tuple or kind is dict:
+        return len(value) == 0
     if kind is gltf.Attributes:
-        return dict(value.__dict__)
-    names = _FIELD_NAMES.get(kind)
-    if names is None:
-        if not dataclasses.is_dataclass(value):
-            return value
-        names = _FIELD_NAMES[kind] = tuple(f.name for f in dataclasses.fields(value))
-    return {name: _plain(getattr(value, name)) for name in names}
+        return len(value.__dict__) == 0
+    return False  # numbers; an object becomes the dict of all its fields
+
+
+def _is_object(value) -> bool:
+    """Whether a value converts to a dict: pygltflib's attributes or another dataclass."""
+    return type(value) is gltf.Attributes or dataclasses.is_dataclass(value)
 
 
 _LEAVES = frozenset((int, float, str, bool, type(None)))
@@ -604,7 +660,7 @@ _FIELD_NAMES: dict[type, tuple[str, ...]] = {}
 def _glb_bytes(document: gltf.GLTF2, binary: bytes) -> bytes:
     """A GLB container (glTF 2.0 section 4.4) with compact JSON: defaults such as
     ``"normalized": false`` are left out, which saves about a fifth of the JSON chunk."""
-    content = gltf.delete_empty_keys(_plain(document))
+    content = _compact(document)
     for accessor in content.get("accessors", []):
         if accessor.get("normalized") is False:
             del accessor["normalized"]
