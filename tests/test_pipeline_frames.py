@@ -8,6 +8,7 @@ import spica.pipeline as pipeline
 from spica.measure.profile import spike_measures
 from spica.organs import nod_angles, nod_ear
 from spica.phenology.frames import frame_schedule
+from spica.targets import clock_of
 
 
 @pytest.fixture(scope="module")
@@ -51,7 +52,7 @@ def test_finishing_frame_by_frame_equals_pressing_nodding_and_measuring_the_whol
                                 captured["settings"], stats)
     assert stats.pressed > 0  # the run presses: the test covers pressing
     assert run.metadata["collisions"]["pressed"] == stats.pressed
-    schedule = frame_schedule(14, pipeline.Config().development, clock=pipeline._clock(pipeline.Config()))
+    schedule = frame_schedule(14, pipeline.Config().development, clock=clock_of(pipeline.Config()))
     angles = nod_angles(schedule)
     assert angles[-1] > 0  # and nods
     organs = pipeline.derive_ear(pipeline.Config(), 1).organs

@@ -122,10 +122,15 @@ def grow_command(*, config: str | None = None, lsystem: str | None = None, weath
                  seed: int | None = None, frames: int | None = None, quality: str | None = None,
                  out: str = "spica-out", render: bool = True, collisions: bool = True,
                  parameters: dict[str, float] | None = None, progress=None) -> GrowReport:
-    """``spica grow``: resolve the configuration, grow the ear, write every output atomically."""
+    """``spica grow``: resolve the configuration, grow the ear, write every output atomically.
+
+    Stages 1-4 (:mod:`spica.targets`) are computed in a thread while this one imports the
+    pipeline, whose numba kernels take about a second to load.
+    """
+    from concurrent.futures import ThreadPoolExecutor
+
     from spica.config import Config, load_config
-    from spica.outputs.writer import output_folder, write_outputs
-    from spica.pipeline import grow
+    from spica.targets import grow_targets, resolved_config
 
     settings = load_config(config) if config else Config()
     overrides = {"run__seed": seed, "run__frames": frames, "run__quality": quality}
@@ -140,8 +145,17 @@ def grow_command(*, config: str | None = None, lsystem: str | None = None, weath
         settings = settings.with_values(weather__file=str(Path(weather).resolve()))
     if parameters:
         settings = settings.with_lsystem_parameters(parameters)
+    from spica.outputs.folders import output_folder
+
     output_folder(out)  # refuse an unusable output folder before the work, not after
-    run = grow(settings, progress=(lambda stage, fraction: progress(stage, fraction)) if progress else None)
+    report = (lambda stage, fraction: progress(stage, fraction)) if progress else None
+    settings = resolved_config(settings)
+    with ThreadPoolExecutor(1, thread_name_prefix="spica-targets") as stages:
+        targets = stages.submit(grow_targets, settings, report)
+        from spica.outputs.writer import write_outputs
+        from spica.pipeline import grow
+
+        run = grow(settings, progress=report, targets=targets.result())
     written = write_outputs(run, out, render=settings["outputs.render"], usd=settings["outputs.usd"],
                             n_keyframes=settings["outputs.keyframes"],
                             progress=(lambda step, fraction: progress("writing", fraction)) if progress else None)

@@ -16,6 +16,9 @@ Stages, each timed in ``metadata["timings"]``:
                     (:class:`spica.measure.profile.SpikeMeasurer`);
 6. ``traits``       the trait table from geometry and development (:mod:`spica.measure`).
 
+Stages 1-4 are :func:`spica.targets.grow_targets` (no numba kernel); :func:`grow` takes them
+ready-made too (``targets=``), which ``spica grow`` computes while the kernels load.
+
 What follows the resolution of a frame depends on that frame alone, so it is done by
 :data:`BESIDE_THREADS` helper threads while the next frames are resolved (their kernels release
 the GIL), and the frames still waiting when the resolution ends are shared with this thread; the
@@ -45,40 +48,16 @@ from spica.measure.profile import SpikeMeasurer, measure_columns
 from spica.measure.traits import ear_traits
 from spica.organs import (CYLINDER_ORGANS, SURFACE_ORGANS, EarArchitecture, EarNod, default_lsystem_path, derive_ear,
                           ear_nod, nod_angles, organ_geometry, organ_templates)
-from spica.phenology.frames import FrameSchedule, OrganDevelopment, frame_schedule, organ_development
-from spica.phenology.thermal_time import constant_temperature_clock, read_weather, weather_clock
+from spica.phenology.frames import FrameSchedule, OrganDevelopment, frame_schedule
 from spica.resolution import (ORGAN_STIFFNESS, CollisionStats, OrganRig, ResolutionSettings, free_start,
                               resolve_growth)
 from spica.run import EarRun, stage_frames_of
+from spica.targets import GrowthTargets, clock_of, development_of, grow_targets, resolved_config
 
 __all__ = ["grow", "grow_mature", "default_lsystem_path", "SURFACE_ORGANS", "CYLINDER_ORGANS", "BESIDE_THREADS"]
 
 #: threads that press, nod and measure the resolved frames while the next ones are resolved
 BESIDE_THREADS = 1
-
-
-def _clock(config: Config):
-    base = config.development.base_temperature
-    if config["weather.file"]:
-        path = config.resolve_path(config["weather.file"])
-        return weather_clock(read_weather(path), base, method=config["weather.method"])
-    return constant_temperature_clock(config["weather.temperature"], base)
-
-
-def _resolved(config: Config | None, **overrides) -> Config:
-    config = config or Config()
-    keys = {"seed": "run__seed", "frames": "run__frames", "quality": "run__quality", "collisions": "collisions__enabled"}
-    return config.with_values(**{keys[name]: value for name, value in overrides.items() if value is not None})
-
-
-def _development(schedule: FrameSchedule, ear: EarArchitecture) -> OrganDevelopment:
-    return organ_development(schedule, ear.types, ear.position, ear.rank, fertile=ear.grain & ear.fertile,
-                             aborted=~ear.fertile & _owner_is_floret(ear))
-
-
-def _owner_is_floret(ear: EarArchitecture) -> np.ndarray:
-    owner = np.where(ear.carrier >= 0, ear.carrier, np.arange(ear.n_organs))
-    return ear.types[owner] == "floret"
 
 
 def _settings(config: Config) -> ResolutionSettings:
@@ -233,7 +212,8 @@ def _run(ear: EarArchitecture, schedule: FrameSchedule, development: OrganDevelo
 
 
 def grow(config: Config | None = None, *, seed: int | None = None, frames: int | None = None,
-         quality: str | None = None, collisions: bool | None = None, progress=None) -> EarRun:
+         quality: str | None = None, collisions: bool | None = None, progress=None,
+         targets: GrowthTargets | None = None) -> EarRun:
     """Grow the ear and return the run in memory (the data of ``ear_frames.npz`` and more).
 
     Parameters
@@ -245,15 +225,28 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         ``collisions.enabled``.
     progress : callable (stage, fraction) -> None, optional
         Called as the work advances; library code never prints.
+    targets : GrowthTargets, optional
+        Stages 1-4 already computed (:func:`spica.targets.grow_targets`) for this very
+        configuration, overrides applied; computed here when not given.
 
     Returns
     -------
     EarRun
+
+    Raises
+    ------
+    ValueError
+        ``targets`` were computed for another configuration.
     """
-    config = _resolved(config, seed=seed, frames=frames, quality=quality, collisions=collisions)
-    seed, n_frames, quality = config["run.seed"], config["run.frames"], config["run.quality"]
+    config = resolved_config(config, seed=seed, frames=frames, quality=quality, collisions=collisions)
+    seed, n_frames = config["run.seed"], config["run.frames"]
     report = progress or (lambda stage, fraction: None)
-    timings: dict[str, float] = {}
+    if targets is None:
+        targets = grow_targets(config, report)
+    elif targets.config.as_dict() != config.as_dict():
+        raise ValueError("targets: computed for another configuration")
+    schedule, ear, development, geometry = targets.schedule, targets.ear, targets.development, targets.geometry
+    timings: dict[str, float] = dict(targets.timings)
 
     @contextmanager
     def timed(stage):
@@ -263,15 +256,6 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         timings[stage] = time.perf_counter() - start
         report(stage, 1.0)
 
-    with timed("phenology"):
-        schedule = frame_schedule(n_frames, config.development, clock=_clock(config))
-    with timed("architecture"):
-        ear = derive_ear(config, seed)
-        development = _development(schedule, ear)
-    with timed("templates"):
-        templates = organ_templates(ear.types, quality, config.key_poses)
-    with timed("growth"):
-        geometry = organ_geometry(ear, templates, development.pose_time)
     with timed("collisions"):
         settings = _settings(config)
         rig = _rig(ear, geometry.vertex_organ, development, settings)
@@ -340,20 +324,20 @@ def grow_mature(config: Config | None = None, *, seed: int | None = None, qualit
     SpicaError
         The organs of the heading frame cannot be freed (:func:`spica.resolution.free_start`).
     """
-    config = _resolved(config, seed=seed, quality=quality)
+    config = resolved_config(config, seed=seed, quality=quality)
     seed, quality = config["run.seed"], config["run.quality"]
     timings: dict[str, float] = {}
     start = time.perf_counter()
-    full = frame_schedule(config["run.frames"], config.development, clock=_clock(config))
+    full = frame_schedule(config["run.frames"], config.development, clock=clock_of(config))
     schedule = full.subset([full.n_frames - 1])
     ear = derive_ear(config, seed)
-    development = _development(schedule, ear)
+    development = development_of(schedule, ear)
     timings["architecture"] = time.perf_counter() - start
     start = time.perf_counter()
     templates = organ_templates(ear.types, quality, config.key_poses)
     # heading and maturity: an awn's pose at a frame depends on the run's first and last frames, and
     # with both these two frames are exactly a full run's
-    ends = _development(full.subset([0, full.n_frames - 1]), ear)
+    ends = development_of(full.subset([0, full.n_frames - 1]), ear)
     geometry = organ_geometry(ear, templates, ends.pose_time)
     timings["growth"] = time.perf_counter() - start
     start = time.perf_counter()

@@ -37,7 +37,7 @@ from spica.fit.parameters import DECIMALS
 from spica.fit.search import Evaluation, FitResult
 from spica.fit.target import FitTarget
 from spica.outputs.manifest import GENERATOR
-from spica.outputs.writer import is_replaceable_folder
+from spica.outputs.folders import is_replaceable_folder
 
 __all__ = ["fit_output_folder", "write_fit_outputs", "fitted_toml", "RunCheck", "TOLERANCES", "GENERATOR",
            "MAX_FULL_RUNS", "FULL_RUN_SECONDS"]

@@ -13,11 +13,9 @@ process that may have children; not a Dask worker). Every file is the same eithe
 
 from __future__ import annotations
 
-import json
 import multiprocessing
 import os
 import pickle
-import secrets
 import shutil
 import sys
 import threading
@@ -29,6 +27,7 @@ from pathlib import Path
 from typing import Callable, Collection
 
 from spica.errors import InputError, SpicaError
+from spica.outputs.folders import fresh_folder, is_replaceable_folder, output_folder
 from spica.outputs.gltf import DEFAULT_COLOUR_ENCODING, DEFAULT_KEYFRAMES, write_gltf
 from spica.outputs.manifest import GENERATOR, write_manifest
 from spica.outputs.npz import write_ear_frames
@@ -70,61 +69,6 @@ class WrittenOutputs:
     folder: Path
     files: tuple[str, ...]
     timings: dict[str, float] = field(default_factory=dict)
-
-
-def is_replaceable_folder(folder: Path, manifest: str = "run.json") -> bool:
-    """Whether an existing output folder may be replaced: empty, or written by spica (its
-    ``manifest`` JSON names spica as ``generator``)."""
-    try:
-        entries = list(folder.iterdir())
-    except OSError:
-        return False
-    if not entries:
-        return True
-    try:
-        return json.loads((folder / manifest).read_text(encoding="utf-8")).get("generator") == GENERATOR
-    except (OSError, ValueError, AttributeError):
-        return False
-
-
-def _fresh_folder(parent: Path, prefix: str) -> Path:
-    for _ in range(100):
-        candidate = parent / f"{prefix}{secrets.token_hex(4)}"
-        try:
-            os.mkdir(candidate)  # mode 0o777 less the umask, like any folder the user makes
-        except FileExistsError:
-            continue
-        return candidate
-    raise FileExistsError(f"no free temporary folder name in {parent}")
-
-
-def output_folder(out_dir: str | PathLike) -> Path:
-    """The absolute output folder :func:`write_outputs` would write, checked before any work.
-
-    Raises
-    ------
-    InputError
-        ``out_dir`` is a file, the current folder, a folder that is not spica output, or cannot
-        be created (the message names the folder).
-    """
-    out = Path(out_dir).expanduser()
-    if out.name in ("", ".", ".."):
-        out = out.resolve()
-    parent = out.parent.resolve() if str(out.parent) else Path.cwd()
-    target = parent / out.name
-    here = Path.cwd().resolve()
-    if target.resolve() == here or target.resolve() in here.parents:
-        raise InputError("is the current folder or contains it; choose a folder inside it",
-                         path=target, parameter="out")
-    if target.exists() or target.is_symlink():
-        if not target.is_dir():
-            raise InputError("exists and is not a folder; choose another output folder",
-                             path=target, parameter="out")
-        if not is_replaceable_folder(target):
-            raise InputError("exists and is not a spica output folder (no spica run.json); "
-                             "refusing to replace it: choose another or empty it", path=target,
-                             parameter="out")
-    return target
 
 
 def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, usd: bool = False,
@@ -181,7 +125,7 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
     parent = target.parent
     try:
         parent.mkdir(parents=True, exist_ok=True)
-        temporary = _fresh_folder(parent, f".{target.name}.partial-")
+        temporary = fresh_folder(parent, f".{target.name}.partial-")
     except OSError as error:
         raise InputError(f"cannot write the output folder here ({error.strerror or error})",
                          path=target, parameter="out") from None
@@ -347,7 +291,7 @@ def _swap(temporary: Path, target: Path) -> None:
     if not (target.exists() or target.is_symlink()):
         os.rename(temporary, target)
         return
-    previous = _fresh_folder(target.parent, f".{target.name}.previous-")
+    previous = fresh_folder(target.parent, f".{target.name}.previous-")
     os.rmdir(previous)  # only the unique name is wanted: rename needs a free destination
     os.rename(target, previous)
     try:

@@ -1,0 +1,74 @@
+"""The output folder of a run: which folder ``spica grow`` may write, checked before any work.
+
+Apart from :mod:`spica.outputs.writer` (which imports every file format and its kernels), so a
+command can refuse an unusable folder at once.
+"""
+
+from __future__ import annotations
+
+import json
+import os
+import secrets
+from os import PathLike
+from pathlib import Path
+
+from spica.errors import InputError
+from spica.outputs.manifest import GENERATOR
+
+__all__ = ["output_folder", "is_replaceable_folder", "fresh_folder"]
+
+
+def is_replaceable_folder(folder: Path, manifest: str = "run.json") -> bool:
+    """Whether an existing output folder may be replaced: empty, or written by spica (its
+    ``manifest`` JSON names spica as ``generator``)."""
+    try:
+        entries = list(folder.iterdir())
+    except OSError:
+        return False
+    if not entries:
+        return True
+    try:
+        return json.loads((folder / manifest).read_text(encoding="utf-8")).get("generator") == GENERATOR
+    except (OSError, ValueError, AttributeError):
+        return False
+
+
+def fresh_folder(parent: Path, prefix: str) -> Path:
+    """A new, empty folder ``parent/<prefix><8 hex digits>``."""
+    for _ in range(100):
+        candidate = parent / f"{prefix}{secrets.token_hex(4)}"
+        try:
+            os.mkdir(candidate)  # mode 0o777 less the umask, like any folder the user makes
+        except FileExistsError:
+            continue
+        return candidate
+    raise FileExistsError(f"no free temporary folder name in {parent}")
+
+
+def output_folder(out_dir: str | PathLike) -> Path:
+    """The absolute output folder :func:`spica.outputs.writer.write_outputs` would write, checked before any work.
+
+    Raises
+    ------
+    InputError
+        ``out_dir`` is a file, the current folder, a folder that is not spica output, or cannot
+        be created (the message names the folder).
+    """
+    out = Path(out_dir).expanduser()
+    if out.name in ("", ".", ".."):
+        out = out.resolve()
+    parent = out.parent.resolve() if str(out.parent) else Path.cwd()
+    target = parent / out.name
+    here = Path.cwd().resolve()
+    if target.resolve() == here or target.resolve() in here.parents:
+        raise InputError("is the current folder or contains it; choose a folder inside it",
+                         path=target, parameter="out")
+    if target.exists() or target.is_symlink():
+        if not target.is_dir():
+            raise InputError("exists and is not a folder; choose another output folder",
+                             path=target, parameter="out")
+        if not is_replaceable_folder(target):
+            raise InputError("exists and is not a spica output folder (no spica run.json); "
+                             "refusing to replace it: choose another or empty it", path=target,
+                             parameter="out")
+    return target

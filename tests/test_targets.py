@@ -1,0 +1,46 @@
+"""Stages 1-4 apart from the pipeline (spica.targets): the same run whether grow computes them or
+is handed them, refused for another configuration, and free of numba (what lets `spica grow`
+compute them while the kernels load)."""
+
+import subprocess
+import sys
+
+import numpy as np
+import pytest
+
+from spica.config import Config
+from spica.pipeline import grow
+from spica.targets import TARGET_STAGES, grow_targets, resolved_config
+
+
+def test_a_run_from_targets_computed_apart_is_the_same_run():
+    config = resolved_config(Config(), frames=5, quality="draft", seed=3)
+    targets = grow_targets(config)
+    assert tuple(targets.timings) == TARGET_STAGES
+    handed = grow(config, targets=targets)
+    own = grow(config)
+    for name in ("vertices", "faces", "vertex_organ", "present", "thermal_time"):
+        assert getattr(handed, name).tobytes() == getattr(own, name).tobytes(), name
+    assert handed.traits.keys() == own.traits.keys()
+    for name in own.traits:
+        np.testing.assert_array_equal(handed.traits[name], own.traits[name])
+    assert list(handed.metadata["timings"])[:4] == list(TARGET_STAGES)
+    assert {k: v for k, v in handed.metadata.items() if k != "timings"} == \
+        {k: v for k, v in own.metadata.items() if k != "timings"}
+
+
+def test_targets_of_another_configuration_are_refused():
+    config = resolved_config(Config(), frames=3, quality="draft")
+    targets = grow_targets(config)
+    with pytest.raises(ValueError, match="another configuration"):
+        grow(config, seed=1, targets=targets)
+    with pytest.raises(ValueError, match="another configuration"):
+        grow(config.with_lsystem_parameters({"SPIKELETS": 9.0}), targets=targets)
+
+
+def test_stages_one_to_four_and_the_grow_command_load_no_numba():
+    code = ("import sys, spica.targets, spica.commands, spica.outputs.folders; "
+            "print(sorted(m for m in sys.modules if m == 'numba' or m.startswith('spica.ccd')))")
+    result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.strip() == "[]"
