@@ -590,3 +590,39 @@ def test_touching_ring_encloses_its_centre_and_an_open_ring_does_not(resolution)
     rods_alone = 8 * 64 * r * r * math.sin(2 * math.pi / 128)  # eight 128-gons
     np.testing.assert_allclose(areas[0.5], rods_alone, rtol=0.01)
     assert np.all(areas[0.0] > rods_alone + 35.0)  # the walled-in space between them (about 39.5 mm²)
+
+
+@pytest.mark.parametrize("case", ["clipped", "no awn", "awn below the middle"])
+def test_measuring_the_upper_half_first_gives_the_profile_of_measuring_every_plane(case):
+    """The clip is decided on the upper half of the first planes, measured first: the profile equals
+    the definition done in full (every plane, then the clip, then every plane again), bit for bit."""
+    from spica.measure.profile import _aligned_profile, _planes
+
+    body = ellipsoid(8.0, 6.0, 30.0, rings=120, sides=96)
+    awn = cylinder(radius=0.3, length=40.0, sides=32)
+    n = 31
+    if case == "clipped":
+        vertices, faces = merged(body, shifted(awn, (0, 0, 29.5)))
+    elif case == "no awn":
+        vertices, faces = body
+    else:  # a thin stalk under the body: low areas in the lower half only
+        vertices, faces = merged(shifted(awn, (0, 0, -69.5)), body)
+    h = 0.2
+    z = vertices[:, 2]
+    base, top = float(z.min()), float(z.max())
+    planes = _planes(base, top, n)
+    offsets, segments = section_segments(vertices, faces, planes)
+    areas = enclosed_areas(offsets, segments, h)[0]
+    with np.errstate(invalid="ignore"):
+        low = np.flatnonzero(((planes - planes[0]) / (planes[-1] - planes[0]) > 0.5) & (areas < 4.0))
+    clipped = bool(low.size)
+    if clipped:
+        cut = planes[low[0]]
+        top = cut if np.diff(offsets)[low[0]] > 0 else float(z[z <= cut].max())
+        planes = _planes(base, top, n)
+        areas = enclosed_areas(*section_segments(vertices, faces, planes), h)[0]
+    profile = _aligned_profile(vertices, faces, n, h, 4.0)
+    assert profile.clipped == clipped == (case == "clipped")
+    assert profile.area_mm2.tobytes() == areas.tobytes()
+    assert profile.z_mm.tobytes() == (planes - base).tobytes()
+    assert profile.length_mm == top - base

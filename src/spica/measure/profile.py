@@ -247,19 +247,24 @@ def _aligned_profile(aligned: NDArray[np.float64], faces: NDArray[np.int64], n_s
     if not top > base:
         raise ValueError("the mesh has no extent along its axis")
     planes = _planes(base, top, n_slices)
-    areas, crossed = _areas(aligned, faces, planes, resolution_mm)
-    clipped = False
-    if awn_clip_mm2 is not None:
-        u = (planes - planes[0]) / (planes[-1] - planes[0])
-        low = np.flatnonzero((u > 0.5) & (areas < awn_clip_mm2))
+    if awn_clip_mm2 is None:
+        return _profile(planes - base, _areas(aligned, faces, planes, resolution_mm)[0], top - base, False)
+    upper = (planes - planes[0]) / (planes[-1] - planes[0]) > 0.5
+    # the clip is decided on the upper half alone: measured first, the lower half only when nothing is
+    # clipped (a plane's area depends on that plane alone, so the profile is the same)
+    areas = np.empty(len(planes))
+    if upper.any():
+        upper_areas, upper_crossed = _areas(aligned, faces, planes[upper], resolution_mm)
+        low = np.flatnonzero(upper_areas < awn_clip_mm2)
         if low.size:
-            cut = planes[low[0]]
+            cut = planes[upper][low[0]]
             # the clipped mesh ends at the cut if a triangle crosses it, else at its highest vertex below
-            top = cut if crossed[low[0]] else float(z[z <= cut].max())
+            top = cut if upper_crossed[low[0]] else float(z[z <= cut].max())
             planes = _planes(base, top, n_slices)
-            areas, _ = _areas(aligned, faces, planes, resolution_mm)
-            clipped = True
-    return _profile(planes - base, areas, top - base, clipped)
+            return _profile(planes - base, _areas(aligned, faces, planes, resolution_mm)[0], top - base, True)
+        areas[upper] = upper_areas
+    areas[~upper] = _areas(aligned, faces, planes[~upper], resolution_mm)[0]
+    return _profile(planes - base, areas, top - base, False)
 
 
 def _areas(aligned, faces, planes, resolution_mm) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
