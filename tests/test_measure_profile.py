@@ -626,3 +626,17 @@ def test_measuring_the_upper_half_first_gives_the_profile_of_measuring_every_pla
     assert profile.area_mm2.tobytes() == areas.tobytes()
     assert profile.z_mm.tobytes() == (planes - base).tobytes()
     assert profile.length_mm == top - base
+
+
+def test_enclosed_areas_stop_after_the_first_plane_below_the_threshold():
+    vertices, faces = ellipsoid(8.0, 6.0, 30.0, rings=80, sides=64)
+    planes = np.linspace(-29.0, 29.0, 25)
+    offsets, segments = section_segments(vertices, faces, planes)
+    full, spacing = enclosed_areas(offsets, segments, 0.2)
+    for threshold in (0.0, 60.0, float(full[12]), float(full.max()) + 1.0):
+        below = np.flatnonzero(full < threshold)
+        stop = below[0] if below.size else len(planes) - 1
+        areas, used = enclosed_areas(offsets, segments, 0.2, stop_below=threshold)
+        assert areas[:stop + 1].tobytes() == full[:stop + 1].tobytes()
+        assert used[:stop + 1].tobytes() == spacing[:stop + 1].tobytes()
+        assert np.isnan(areas[stop + 1:]).all() and np.isnan(used[stop + 1:]).all()

@@ -250,11 +250,12 @@ def _aligned_profile(aligned: NDArray[np.float64], faces: NDArray[np.int64], n_s
     if awn_clip_mm2 is None:
         return _profile(planes - base, _areas(aligned, faces, planes, resolution_mm)[0], top - base, False)
     upper = (planes - planes[0]) / (planes[-1] - planes[0]) > 0.5
-    # the clip is decided on the upper half alone: measured first, the lower half only when nothing is
-    # clipped (a plane's area depends on that plane alone, so the profile is the same)
+    # the clip is decided on the upper half alone: measured first, from the middle up to the first plane
+    # below the threshold, the lower half only when nothing is clipped (a plane's area depends on that
+    # plane alone, so the profile is the same)
     areas = np.empty(len(planes))
     if upper.any():
-        upper_areas, upper_crossed = _areas(aligned, faces, planes[upper], resolution_mm)
+        upper_areas, upper_crossed = _areas(aligned, faces, planes[upper], resolution_mm, stop_below=awn_clip_mm2)
         low = np.flatnonzero(upper_areas < awn_clip_mm2)
         if low.size:
             cut = planes[upper][low[0]]
@@ -267,10 +268,10 @@ def _aligned_profile(aligned: NDArray[np.float64], faces: NDArray[np.int64], n_s
     return _profile(planes - base, areas, top - base, False)
 
 
-def _areas(aligned, faces, planes, resolution_mm) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
-    """Enclosed area of every plane and whether any triangle crosses it."""
+def _areas(aligned, faces, planes, resolution_mm, stop_below=None) -> tuple[NDArray[np.float64], NDArray[np.bool_]]:
+    """Enclosed area of every plane (NaN after the first below ``stop_below``) and whether any triangle crosses it."""
     offsets, segments = section_segments(aligned, faces, planes)
-    return enclosed_areas(offsets, segments, resolution_mm)[0], np.diff(offsets) > 0
+    return enclosed_areas(offsets, segments, resolution_mm, stop_below=stop_below)[0], np.diff(offsets) > 0
 
 
 def _profile(z: NDArray[np.float64], areas: NDArray[np.float64], length: float, clipped: bool) -> SectionProfile:

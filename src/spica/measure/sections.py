@@ -254,17 +254,19 @@ def _enclosed_area(segments, h_wanted, offset, max_cells):
 
 
 @_jit
-def _enclosed_areas(offsets, segments, h_wanted, offset, max_cells):
+def _enclosed_areas(offsets, segments, h_wanted, offset, max_cells, stop_below):
     n = offsets.shape[0] - 1
-    areas = np.zeros(n)
-    used = np.zeros(n)
+    areas = np.full(n, np.nan)
+    used = np.full(n, np.nan)
     for k in range(n):
         areas[k], used[k] = _enclosed_area(segments[offsets[k]:offsets[k + 1]], h_wanted, offset, max_cells)
+        if areas[k] < stop_below:
+            break
     return areas, used
 
 
 def enclosed_areas(offsets: np.ndarray, segments: np.ndarray, resolution: float, *,
-                   max_cells: int = MAX_CELLS) -> tuple[np.ndarray, np.ndarray]:
+                   max_cells: int = MAX_CELLS, stop_below: float | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Area enclosed by each plane's section segments (see the module notes).
 
     Parameters
@@ -276,6 +278,8 @@ def enclosed_areas(offsets: np.ndarray, segments: np.ndarray, resolution: float,
         Grid spacing h, in the units of the segments.
     max_cells : int, default :data:`MAX_CELLS`
         Largest grid of one plane; a larger section is sampled more coarsely.
+    stop_below : float, optional
+        Stop after the first plane whose area is below this; the planes after it are NaN.
 
     Returns
     -------
@@ -289,4 +293,4 @@ def enclosed_areas(offsets: np.ndarray, segments: np.ndarray, resolution: float,
         raise ValueError(f"resolution must be positive, got {resolution}")
     return _enclosed_areas(np.ascontiguousarray(offsets, dtype=np.int64),
                            np.ascontiguousarray(segments, dtype=np.float64), float(resolution),
-                           GRID_OFFSET, int(max_cells))
+                           GRID_OFFSET, int(max_cells), -np.inf if stop_below is None else float(stop_below))
