@@ -276,3 +276,16 @@ def test_group_order_lists_every_element_once_by_group_and_mixed_last(groups, se
     assert sorted(order.tolist()) == list(range(len(groups)))
     label = np.where(groups >= 0, groups, 99)[order]
     assert np.all(np.diff(label) >= 0)
+
+
+@given(st.integers(1, 30), st.integers(0, 60), st.integers(0, 2**32 - 1))
+def test_mesh_edges_are_every_undirected_edge_once_by_max_then_min(n, m, seed):
+    from spica.ccd.detection import mesh_edges
+
+    faces = np.random.default_rng(seed).integers(0, n, (m, 3))  # repeated corners too
+    expected = sorted({(min(a, b), max(a, b)) for face in faces.tolist()
+                       for a, b in ((face[0], face[1]), (face[1], face[2]), (face[2], face[0]))},
+                      key=lambda edge: (edge[1], edge[0]))
+    edges = mesh_edges(faces)
+    assert edges.dtype == np.int64 and edges.shape == (len(expected), 2) and edges.flags.c_contiguous
+    assert edges.tolist() == [list(edge) for edge in expected]

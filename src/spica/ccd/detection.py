@@ -135,10 +135,15 @@ def mesh_edges(faces: np.ndarray) -> np.ndarray:
     -------
     (e, 2) int64
     """
-    faces = np.asarray(faces, dtype=np.int64)
-    edges = np.sort(np.concatenate([faces[:, [0, 1]], faces[:, [1, 2]], faces[:, [2, 0]]]), axis=1)
-    edges = np.unique(edges, axis=0)
-    return np.ascontiguousarray(edges[np.lexsort((edges[:, 0], edges[:, 1]))])
+    faces = np.asarray(faces, dtype=np.int64).reshape(-1, 3)
+    if len(faces) == 0:
+        return np.zeros((0, 2), dtype=np.int64)
+    start, end = faces.ravel(), faces[:, [1, 2, 0]].ravel()
+    # one integer per edge, max * span + min: its sorted unique values are the edges by (max, min)
+    span = int(faces.max()) + 1
+    keys = np.sort(np.maximum(start, end) * span + np.minimum(start, end))
+    keys = keys[np.r_[True, keys[1:] != keys[:-1]]]  # np.unique, without its slower general path
+    return np.ascontiguousarray(np.stack([keys % span, keys // span], axis=1))
 
 
 def _element_groups(groups, elements):

@@ -152,8 +152,9 @@ def _peak_position(bins: NDArray[np.float64]) -> float:
     return (i + 0.5 + shift) / n
 
 
-def _principal_axis(points: NDArray[np.float64]) -> NDArray[np.float64]:
-    centred = points - points.mean(axis=0)
+def _principal_axis(points: NDArray[np.float64], centre: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+    """(3,) unit direction of the largest spread of (n, 3) points about ``centre`` (default: their mean)."""
+    centred = points - (points.mean(axis=0) if centre is None else centre)
     _, vectors = np.linalg.eigh(centred.T @ centred)
     return vectors[:, -1]
 
@@ -234,9 +235,10 @@ def enclosed_profile(vertices: NDArray[np.floating], faces: NDArray[np.integer],
     return _aligned_profile(_aligned(used, direction), renumber[faces], n_slices, resolution_mm, awn_clip_mm2)
 
 
-def _aligned(points: NDArray[np.float64], axis: NDArray[np.float64]) -> NDArray[np.float64]:
-    """(n, 3) ``points`` about their centroid in the frame (file x made perpendicular, y, axis)."""
-    return (points - points.mean(axis=0)) @ _frame(axis, _FILE_X).T
+def _aligned(points: NDArray[np.float64], axis: NDArray[np.float64],
+             centre: NDArray[np.float64] | None = None) -> NDArray[np.float64]:
+    """(n, 3) ``points`` about ``centre`` (default: their centroid) in the frame (file x made perpendicular, y, axis)."""
+    return (points - (points.mean(axis=0) if centre is None else centre)) @ _frame(axis, _FILE_X).T
 
 
 def _aligned_profile(aligned: NDArray[np.float64], faces: NDArray[np.int64], n_slices: int, resolution_mm: float,
@@ -403,9 +405,10 @@ class SpikeMeasurer:
             return (np.nan,) * len(MEASURE_COLUMNS)
         frame = np.asarray(vertices, dtype=np.float64)
         points = frame[parts.keep]
-        axis = _base_to_tip(_principal_axis(points), points.mean(axis=0), frame, parts)
+        centre = points.mean(axis=0)
+        axis = _base_to_tip(_principal_axis(points, centre), centre, frame, parts)
         # enclosed_profile's steps without its input checks: the kept vertices are all used
-        aligned = _aligned(points, axis)
+        aligned = _aligned(points, axis, centre)
         profile = _aligned_profile(aligned, parts.faces, self.n_slices, self.resolution_mm, AWN_CLIP_MM2)
         return (float(np.ptp(aligned[:, 0])), float(np.ptp(aligned[:, 1])), profile.max_section_mm2,
                 profile.volume_mm3)
