@@ -289,3 +289,82 @@ def test_deterministic(ear):
     first = intersecting_groups(points, faces, face_organ, parent, allowed=labels)
     second = intersecting_groups(points.copy(), faces.copy(), face_organ.copy(), parent, allowed=labels)
     assert first.tobytes() == second.tobytes()
+
+
+# ---------------------------------------------------------------------------------------------
+# hints and witnesses
+# ---------------------------------------------------------------------------------------------
+
+def _assert_witnesses(vertices, faces, groups, pairs, witnesses):
+    """Each witness is a face of g and a face of h that intersect (exact oracle)."""
+    assert witnesses.dtype == np.int64 and witnesses.shape == pairs.shape
+    for (g, h), (f, e) in zip(pairs.tolist(), witnesses.tolist()):
+        assert groups[f] == g and groups[e] == h
+        first = [[Fraction(float(x)) for x in vertices[v]] for v in faces[f]]
+        second = [[Fraction(float(x)) for x in vertices[v]] for v in faces[e]]
+        assert triangles_intersect(first, second)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_hints_change_nothing_but_the_work(seed):
+    """Any hints (the witnesses themselves, random face pairs, pairs of one group, reversed pairs)
+    give the same pairs; the witnesses returned prove each pair; a hint that intersects settles its pair."""
+    vertices, faces, groups, parent = random_scene(seed)
+    want, witnesses, stats_plain = intersecting_groups(vertices, faces, groups, parent, return_witnesses=True,
+                                                       return_stats=True)
+    assert stats_plain["hinted"] == 0 and np.array_equal(want, old_path(vertices, faces, groups, parent))
+    _assert_witnesses(vertices, faces, groups, want, witnesses)
+    rng = np.random.default_rng(seed)
+    for hints in (witnesses, witnesses[:, ::-1], rng.integers(0, len(faces), (200, 2)),
+                  np.concatenate([rng.integers(0, len(faces), (50, 2)), witnesses[::2]]),
+                  np.zeros((0, 2), dtype=np.int64)):
+        got, found, stats = intersecting_groups(vertices, faces, groups, parent, hints=hints,
+                                                return_witnesses=True, return_stats=True)
+        assert np.array_equal(got, want)
+        _assert_witnesses(vertices, faces, groups, got, found)
+        for certify in (True, False):
+            assert np.array_equal(intersecting_groups(vertices, faces, groups, parent, hints=hints,
+                                                      certify=certify), want)
+    plain = stats_plain
+    got, found, stats = intersecting_groups(vertices, faces, groups, parent, hints=witnesses, return_witnesses=True,
+                                            return_stats=True)
+    # every intersecting pair settled by its own witness, none of them swept (a hit is always swept without)
+    assert stats["hinted"] == stats["hits"] == len(want) and stats["swept"] == plain["swept"] - len(want)
+    assert np.array_equal(found, witnesses)
+
+
+def test_hints_out_of_range_are_refused():
+    vertices, faces, groups, parent = random_scene(0)
+    with pytest.raises(ValueError, match="hints"):
+        intersecting_groups(vertices, faces, groups, parent, hints=[[0, len(faces)]])
+    with pytest.raises(ValueError, match="hints"):
+        intersecting_groups(vertices, faces, groups, parent, hints=[[-1, 0]])
+
+
+def test_pressing_with_the_last_frames_witnesses_is_pressing_without(ear):
+    """press_contacts with hints from another frame gives the same frame; its witnesses intersect."""
+    from spica.contact import press_contacts
+
+    spikelets = np.array([e.get("spikelet", -1) for e in ear.organ_extras], dtype=np.int64)
+    labels = press_groups(ear.organ_type, spikelets)
+    parent = np.asarray(ear.organ_parent, dtype=np.int64)
+    organ = np.asarray(ear.vertex_organ, dtype=np.int64)
+    faces = np.asarray(ear.faces, dtype=np.int64)
+
+    def inflated(frame):  # pressing pairs pushed into each other, as the pressing stage meets them
+        vertices = np.asarray(ear.vertices[frame], dtype=np.float64)
+        centroids = np.array([vertices[organ == o].mean(axis=0) if np.any(organ == o) else np.zeros(3)
+                              for o in range(len(parent))])
+        return centroids[organ] + 1.06 * (vertices - centroids[organ])
+
+    _, _, _, witnesses = press_contacts(inflated(4), faces, organ, labels, 0.02, parent=parent,
+                                        present=ear.present[4], return_witnesses=True)
+    assert len(witnesses) > 10
+    plain = press_contacts(inflated(5), faces, organ, labels, 0.02, parent=parent, present=ear.present[5])
+    hinted = press_contacts(inflated(5), faces, organ, labels, 0.02, parent=parent, present=ear.present[5],
+                            hints=witnesses, return_witnesses=True)
+    assert hinted[0].tobytes() == plain[0].tobytes() and hinted[1:3] == plain[1:3]
+    own = hinted[3]
+    face_organ = organ[faces[:, 0]]
+    pairs = np.sort(face_organ[own], axis=1)
+    assert len(np.unique(pairs, axis=0)) == len(own) and presses(labels, pairs[:, 0], pairs[:, 1]).all()

@@ -263,23 +263,25 @@ def _project(points, start, order, organs, plane_start, normals, limits, toleran
                 break
 
 
-def _intersecting_pressing(vertices, faces, face_organ, groups, parent) -> NDArray[np.int64]:
-    """(P, 2) pressing organ pairs (a < b, not attached) whose meshes intersect (exact static test).
+def _intersecting_pressing(vertices, faces, face_organ, groups, parent, hints=None):
+    """(P, 2) pressing organ pairs (a < b, not attached) whose meshes intersect (exact static test),
+    and (P, 2) two intersecting faces (rows of ``faces``) of each.
 
     Only the pairs that press (:func:`presses`) are examined: ``allowed=groups`` of
-    :func:`spica.ccd.intersecting_groups` is that rule.
+    :func:`spica.ccd.intersecting_groups` is that rule. ``hints``: face pairs to try first.
     """
     from spica.ccd import intersecting_groups
 
     if len(faces) == 0:
-        return np.zeros((0, 2), dtype=np.int64)
-    return intersecting_groups(vertices, faces, face_organ, parent, allowed=groups, anvil=ANVIL)
+        return np.zeros((0, 2), dtype=np.int64), np.zeros((0, 2), dtype=np.int64)
+    return intersecting_groups(vertices, faces, face_organ, parent, allowed=groups, anvil=ANVIL, hints=hints,
+                               return_witnesses=True)
 
 
 def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], vertex_organ: NDArray[np.int64],
                    groups: NDArray[np.int64], gap: float, *, parent: NDArray[np.int64] | None = None,
-                   present: NDArray[np.bool_] | None = None,
-                   max_rounds: int = 6) -> tuple[NDArray[np.float64], int, int]:
+                   present: NDArray[np.bool_] | None = None, max_rounds: int = 6,
+                   hints: NDArray[np.int64] | None = None, return_witnesses: bool = False):
     """Press the organs of one frame that intersect others of their group (see the module notes).
 
     Only pairs that intersect (the exact static test of :mod:`spica.ccd`) are pressed; the test is
@@ -302,6 +304,12 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         Organs that exist in this frame (absent ones never press).
     max_rounds : int
         Rounds of test and pressing.
+    hints : (H, 2) int, optional
+        Face pairs (rows of ``faces``) that the first intersection test tries first, e.g. the
+        witnesses of the previous frame: only faster, the result is the same.
+    return_witnesses : bool, default False
+        Also return the witnesses of the first test: (W, 2) int64 intersecting face pairs (rows of
+        ``faces``), one per organ pair found intersecting.
 
     Returns
     -------
@@ -312,6 +320,8 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
     unresolved : int
         Pairs of one group that still intersect (0 unless an organ is squeezed between
         neighbours whose half-spaces leave it no room).
+    witnesses : (W, 2) int64
+        With ``return_witnesses``.
     """
     out = np.array(vertices, dtype=np.float64)
     k = len(groups)
@@ -319,7 +329,12 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
     face_organ = vertex_organ[faces[:, 0]]
     pressing = (groups >= 0) | (groups == ANVIL)
     pressing = pressing if present is None else pressing & present
-    chosen = pressing[face_organ]
+    chosen = np.flatnonzero(pressing[face_organ])  # the faces tested, as rows of the caller's faces
+    if hints is not None and len(hints):
+        row = np.full(len(faces), -1, dtype=np.int64)
+        row[chosen] = np.arange(len(chosen))
+        hints = row[np.asarray(hints, dtype=np.int64).reshape(-1, 2)]
+        hints = hints[(hints >= 0).all(axis=1)]
     faces, face_organ = faces[chosen], face_organ[chosen]
     start, order = _group_lists(np.asarray(vertex_organ, dtype=np.int64), k)  # organ o: order[start[o]:start[o + 1]]
     centroid, axis, low, high = np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3))
@@ -327,10 +342,13 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
     # every plane so far, in the order made (round by round, pair by pair, a's before b's)
     plane_organ, plane_normal, plane_limit = np.zeros(0, dtype=np.int64), np.zeros((0, 3)), np.zeros(0)
     pressed = np.zeros(0, dtype=np.int64)  # a k + b of the pairs pressed
-    for _ in range(max_rounds):
-        pairs = _intersecting_pressing(out, faces, face_organ, groups, parent)
+    witnesses = None  # the first test's, as rows of the caller's faces
+    for round_ in range(max_rounds):
+        pairs, found = _intersecting_pressing(out, faces, face_organ, groups, parent, hints if round_ == 0 else None)
+        if round_ == 0:
+            witnesses = chosen[found]
         if len(pairs) == 0:
-            return out, len(pressed), 0
+            return (out, len(pressed), 0) + ((witnesses,) if return_witnesses else ())
         organs = np.unique(pairs)
         # as they stand before this round's pressing
         centroid[organs], axis[organs], elongated[organs], low[organs], high[organs] = _shapes(
@@ -355,4 +373,5 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         counts = np.bincount(plane_organ[rows], minlength=k)[moving]
         _project(out, start, order, moving, np.r_[0, np.cumsum(counts)].astype(np.int64),
                  np.ascontiguousarray(plane_normal[rows]), np.ascontiguousarray(plane_limit[rows]), gap / 4, _ROUNDS)
-    return out, len(pressed), len(_intersecting_pressing(out, faces, face_organ, groups, parent))
+    unresolved = len(_intersecting_pressing(out, faces, face_organ, groups, parent)[0])
+    return (out, len(pressed), unresolved) + ((witnesses,) if return_witnesses else ())

@@ -82,13 +82,21 @@ def _rig(ear: EarArchitecture, vertex_organ: np.ndarray, development: OrganDevel
 
 
 def _press_frame(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present_row: np.ndarray,
-                 settings: ResolutionSettings) -> tuple[np.ndarray, int, int]:
+                 settings: ResolutionSettings, hints: list | None = None) -> tuple[np.ndarray, int, int]:
     """One frame ((n, 3)) with the organs of each press group of the rig pressed (:mod:`spica.contact`),
-    the pairs pressed and those left unresolved; the frame itself when nothing presses."""
+    the pairs pressed and those left unresolved; the frame itself when nothing presses.
+
+    ``hints``: a one-item list holding the intersecting face pairs of the frame pressed last, which
+    this frame tries first and replaces with its own (only faster: frames differ little).
+    """
     if not settings.enabled or rig.press_group is None:
         return vertices, 0, 0
-    return press_contacts(vertices, faces, rig.vertex_organ, rig.press_group, settings.press_gap, parent=rig.parent,
-                          present=present_row)
+    pressed, contacts, unresolved, witnesses = press_contacts(
+        vertices, faces, rig.vertex_organ, rig.press_group, settings.press_gap, parent=rig.parent,
+        present=present_row, hints=hints[0] if hints else None, return_witnesses=True)
+    if hints is not None:
+        hints[0] = witnesses
+    return pressed, contacts, unresolved
 
 
 def _pressed(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present: np.ndarray,
@@ -117,12 +125,13 @@ class _Finished:
 
 
 def _finish_frame(resolved: np.ndarray, out: np.ndarray, present_row: np.ndarray, angle: float, rig: OrganRig,
-                  faces: np.ndarray, settings: ResolutionSettings, nod: EarNod, measure: SpikeMeasurer) -> _Finished:
-    """What follows the resolution of one frame ((n, 3) float32): pressing, the nod (written into
-    ``out``, (n, 3) float32), the spike measures. It depends on that frame alone, so frames are
-    finished beside the resolution of the next ones."""
+                  faces: np.ndarray, settings: ResolutionSettings, nod: EarNod, measure: SpikeMeasurer,
+                  hints: list | None = None) -> _Finished:
+    """What follows the resolution of one frame ((n, 3) float32): pressing (``hints`` as for
+    :func:`_press_frame`), the nod (written into ``out``, (n, 3) float32), the spike measures. It
+    depends on that frame alone, so frames are finished beside the resolution of the next ones."""
     start = time.perf_counter()
-    pressed, contacts, unresolved = _press_frame(resolved, rig, faces, present_row, settings)
+    pressed, contacts, unresolved = _press_frame(resolved, rig, faces, present_row, settings, hints)
     out[:], axis = nod.frame(pressed, angle)
     middle = time.perf_counter()
     measures = measure(out, present_row)
@@ -267,9 +276,10 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         nod = ear_nod(geometry.vertex_organ, ear.types, ear.organs, schedule.parameters.ear_bend_zone)
         measure = SpikeMeasurer(geometry.faces, geometry.vertex_organ, ear.types)
         vertices = np.empty(geometry.targets.shape, dtype=np.float32)
+        hints = [None]  # the last pressed frame's intersecting faces (whichever thread pressed it)
         beside = _Beside(lambda frame, resolved: _finish_frame(resolved, vertices[frame], development.present[frame],
                                                                angles[frame], rig, geometry.faces, settings, nod,
-                                                               measure),
+                                                               measure, hints),
                          _beside_threads())
         try:
             _, stats = resolve_growth(geometry.targets, geometry.faces, rig, development.present, settings,

@@ -546,7 +546,8 @@ def _test_face_pair(vertices, faces, a, b, pair, uncertain, count):
 def _sweep_first_hit(vertices, faces, lower, upper, list_a, key_a, na, list_b, key_b, nb, axis, pair,
                      uncertain, count):
     """Sort and sweep of two face lists along axis, testing each box-overlapping pair at once;
-    stops at the first sure hit (returns 1; the pair's uncertain rows are then dropped)."""
+    stops at the first sure hit (returns 1 and the two faces; the pair's uncertain rows are then
+    dropped)."""
     begin = count
     for i in range(na):
         key_a[i] = lower[list_a[i], axis]
@@ -568,7 +569,7 @@ def _sweep_first_hit(vertices, faces, lower, upper, list_a, key_a, na, list_b, k
             if _overlap(a, b, lower, upper, lower, upper):
                 hit, uncertain, count = _test_face_pair(vertices, faces, a, b, pair, uncertain, count)
                 if hit:
-                    return 1, uncertain, begin
+                    return 1, uncertain, begin, a, b
     # ... and those with lower_b < lower_a <= upper_b: each overlapping pair once
     first = 0
     for j in range(nb):
@@ -583,14 +584,17 @@ def _sweep_first_hit(vertices, faces, lower, upper, list_a, key_a, na, list_b, k
             if _overlap(a, b, lower, upper, lower, upper):
                 hit, uncertain, count = _test_face_pair(vertices, faces, a, b, pair, uncertain, count)
                 if hit:
-                    return 1, uncertain, begin
-    return (2 if count > begin else 0), uncertain, count
+                    return 1, uncertain, begin, a, b
+    return (2 if count > begin else 0), uncertain, count, -1, -1
 
 
 @_jit
-def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_upper, sides, pairs, certify):
+def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_upper, sides, pairs, certify,
+                   hints, hint_groups):
     """Status of each group pair: 0 apart, 1 intersecting, 2 undecided by the float filter (its
-    uncertain face pairs are rows (pair, f, g) of the returned array)."""
+    uncertain face pairs are rows (pair, f, g) of the returned array); how it was settled; the
+    two faces of each sure hit (-1 otherwise). ``hints`` (H, 2) are face pairs tried first, sorted by
+    their groups ``hint_groups`` (H, 2), one per group pair."""
     k = start.shape[0] - 2
     runs = _run_boxes(lower, upper, start, order, k)
     m = faces.shape[0]
@@ -604,11 +608,25 @@ def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_u
     meet_lower = np.empty(3)
     meet_upper = np.empty(3)
     status = np.zeros(pairs.shape[0], dtype=np.int8)
-    how = np.zeros(pairs.shape[0], dtype=np.int8)  # 0 no face in the box intersection, 1 plane, 2 swept
+    how = np.zeros(pairs.shape[0], dtype=np.int8)  # 0 no face in the box intersection, 1 plane, 2 swept, 3 hint
+    witness = np.full((pairs.shape[0], 2), -1, dtype=np.int64)
     uncertain = np.empty((64, 3), dtype=np.int64)
     count = 0
+    hint = 0
     for p in range(pairs.shape[0]):
         g, h = pairs[p, 0], pairs[p, 1]
+        # pairs and hints both in (g, h) order: the hint of this pair, if any, is next
+        while hint < hints.shape[0] and (hint_groups[hint, 0] < g or (hint_groups[hint, 0] == g
+                                                                      and hint_groups[hint, 1] < h)):
+            hint += 1
+        if hint < hints.shape[0] and hint_groups[hint, 0] == g and hint_groups[hint, 1] == h:
+            a, b = hints[hint, 0], hints[hint, 1]
+            if not _shares_vertex(faces, a, b):
+                f, e = faces[a], faces[b]
+                if _triangle_pair(vertices[f[0]], vertices[f[1]], vertices[f[2]],
+                                  vertices[e[0]], vertices[e[1]], vertices[e[2]]) == 1:
+                    status[p], how[p], witness[p, 0], witness[p, 1] = 1, 3, a, b
+                    continue
         for d in range(3):
             meet_lower[d] = max(box_lower[g, d], box_lower[h, d])
             meet_upper[d] = min(box_upper[g, d], box_upper[h, d])
@@ -634,10 +652,10 @@ def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_u
             if score > best:
                 best = score
                 axis = d
-        result, uncertain, count = _sweep_first_hit(vertices, faces, lower, upper, list_a, key_a, na, list_b, key_b,
-                                                    nb, axis, p, uncertain, count)
-        status[p] = result
-    return status, how, uncertain[:count].copy()
+        result, uncertain, count, a, b = _sweep_first_hit(vertices, faces, lower, upper, list_a, key_a, na, list_b,
+                                                          key_b, nb, axis, p, uncertain, count)
+        status[p], witness[p, 0], witness[p, 1] = result, a, b
+    return status, how, witness, uncertain[:count].copy()
 
 
 def _allowed_pairs(pairs: np.ndarray, allowed, anvil: int, k: int) -> np.ndarray:
@@ -661,7 +679,7 @@ def _allowed_pairs(pairs: np.ndarray, allowed, anvil: int, k: int) -> np.ndarray
 
 
 def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=None, anvil: int = -2,
-                        certify: bool = True, return_stats: bool = False):
+                        certify: bool = True, hints=None, return_witnesses: bool = False, return_stats: bool = False):
     """Pairs of groups (organs) whose meshes intersect: closed triangles of the two share a point.
 
     The answer is that of :func:`intersecting_triangle_pairs` mapped to the groups of its faces
@@ -695,16 +713,24 @@ def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=N
         The label that pairs with every non-negative label (:data:`spica.contact.ANVIL`).
     certify : bool, default True
         Try the separating-plane proof before testing faces (False: faces only; same answer).
+    hints : (H, 2) int, optional
+        Face pairs (rows of ``faces``) to try first: a group pair whose hint surely intersects is
+        settled by it, without its sweep (the witnesses of a previous, similar mesh, e.g. the last
+        frame's). Only an accelerator: the answer is the same with any hints or none. Pairs of faces
+        of one group or of none are ignored; for a group pair, the first of its hints is used.
+    return_witnesses : bool, default False
+        Also return (P, 2) int64: for each pair returned, two faces (rows of ``faces``, of ``g``
+        then ``h``) that intersect.
     return_stats : bool, default False
-        Also return a dict of counts: group pairs examined (``group_pairs``), settled because no
-        face meets the intersection of their boxes (``no_faces``) or by a plane (``separated``),
-        swept (``swept``), found intersecting (``hits``), and face pairs decided in rational
-        arithmetic (``exact``).
+        Also return a dict of counts: group pairs examined (``group_pairs``), settled by a hint
+        (``hinted``), because no face meets the intersection of their boxes (``no_faces``) or by a
+        plane (``separated``), swept (``swept``), found intersecting (``hits``), and face pairs
+        decided in rational arithmetic (``exact``).
 
     Returns
     -------
     (P, 2) int64
-        Group pairs ``(g, h)`` with ``g < h``, sorted, unique. And the dict if asked.
+        Group pairs ``(g, h)`` with ``g < h``, sorted, unique. Then the witnesses and the dict, if asked.
     """
     vertices = np.ascontiguousarray(vertices, dtype=np.float64)
     faces = np.ascontiguousarray(np.asarray(faces, dtype=np.int64).reshape(-1, 3))
@@ -716,17 +742,23 @@ def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=N
     if len(face_groups) and (face_groups.max() >= k or face_groups.min() < -1):
         raise ValueError(f"face_groups: values in -1 .. {k - 1} expected (one parent per group)")
     empty = np.zeros((0, 2), dtype=np.int64)
-    stats = {"group_pairs": 0, "no_faces": 0, "separated": 0, "swept": 0, "hits": 0, "exact": 0}
+    stats = {"group_pairs": 0, "hinted": 0, "no_faces": 0, "separated": 0, "swept": 0, "hits": 0, "exact": 0}
+
+    def answer(hits, witnesses):
+        return (hits,) + ((witnesses,) if return_witnesses else ()) + ((stats,) if return_stats else ())
+
     if len(faces) == 0 or k == 0:
-        return (empty, stats) if return_stats else empty
+        return answer(empty, empty) if return_witnesses or return_stats else empty
+    hint_faces, hint_groups = _hint_rows(hints, face_groups)
     lower, upper = _face_boxes(vertices, faces)
     start, order, box_lower, box_upper, sides, pairs = _group_box_pairs(lower, upper, face_groups, group_parent)
     pairs = np.ascontiguousarray(_allowed_pairs(pairs, allowed, anvil, k))
     stats["group_pairs"] = len(pairs)
     if len(pairs) == 0:
-        return (empty, stats) if return_stats else empty
-    status, how, uncertain = _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_upper,
-                                            sides, pairs, bool(certify))
+        return answer(empty, empty) if return_witnesses or return_stats else empty
+    status, how, witness, uncertain = _groups_kernel(vertices, faces, lower, upper, start, order, box_lower,
+                                                     box_upper, sides, pairs, bool(certify), hint_faces, hint_groups)
+    stats["hinted"] = int(np.sum(how == 3))
     stats["no_faces"] = int(np.sum(how == 0))
     stats["separated"] = int(np.sum(how == 1))
     stats["swept"] = int(np.sum(how == 2))
@@ -740,8 +772,30 @@ def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=N
                 first = [[Fraction(float(x)) for x in vertices[v]] for v in faces[f]]
                 second = [[Fraction(float(x)) for x in vertices[v]] for v in faces[g]]
                 if triangles_intersect(first, second):
-                    status[p] = 1
+                    status[p], witness[p] = 1, (f, g)
                     break
     stats["hits"] = int(np.sum(status == 1))
     hits = pairs[status == 1]  # pairs are generated in (g, h) order, g < h: already sorted and unique
-    return (hits, stats) if return_stats else hits
+    if not (return_witnesses or return_stats):
+        return hits
+    return answer(hits, np.ascontiguousarray(witness[status == 1]))
+
+
+def _hint_rows(hints, face_groups) -> tuple[np.ndarray, np.ndarray]:
+    """The usable hints as (H, 2) face rows, each of group g then h (g < h), sorted by (g, h), one per
+    group pair, and their (H, 2) groups."""
+    none = np.zeros((0, 2), dtype=np.int64)
+    if hints is None or len(hints) == 0:
+        return none, none
+    hints = np.asarray(hints, dtype=np.int64).reshape(-1, 2)
+    if hints.min() < 0 or hints.max() >= len(face_groups):
+        raise ValueError(f"hints: face indices in 0 .. {len(face_groups) - 1} expected")
+    groups = face_groups[hints]
+    usable = (groups[:, 0] != groups[:, 1]) & (groups >= 0).all(axis=1)
+    hints, groups = hints[usable], groups[usable]
+    flip = groups[:, 0] > groups[:, 1]
+    hints[flip], groups[flip] = hints[flip][:, ::-1], groups[flip][:, ::-1]
+    order = np.lexsort((groups[:, 1], groups[:, 0]))  # stable: the first hint of a pair comes first
+    hints, groups = hints[order], groups[order]
+    first = np.r_[True, np.any(groups[1:] != groups[:-1], axis=1)] if len(groups) else np.zeros(0, dtype=bool)
+    return np.ascontiguousarray(hints[first]), np.ascontiguousarray(groups[first])
