@@ -44,3 +44,38 @@ def test_stages_one_to_four_and_the_grow_command_load_no_numba():
     result = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, timeout=120)
     assert result.returncode == 0, result.stderr
     assert result.stdout.strip() == "[]"
+
+
+def test_a_failure_in_stages_one_to_four_is_a_clear_error_that_frees_its_callers(tmp_path, capsys):
+    """A bad input met in the thread comes out as the one-line error, and no reference cycle (the
+    failure's traceback through the thread's future) keeps the caller's frame alive until a collection."""
+    import datetime as dt
+    import gc
+    import weakref
+
+    from spica.cli import main
+
+    start = dt.date(2026, 6, 1)
+    rows = ["date,tmin,tmax"] + [f"{start + dt.timedelta(days=d)},8,22" for d in range(30)]
+    (tmp_path / "short.csv").write_text("\n".join(rows) + "\n")
+
+    class Marker:
+        pass
+
+    def caller():
+        marker = Marker()
+        code = main(["grow", "--weather", str(tmp_path / "short.csv"), "--frames", "6", "--no-render",
+                     "--out", str(tmp_path / "out")])
+        return weakref.ref(marker), code
+
+    collecting = gc.isenabled()
+    gc.disable()
+    try:
+        marker, code = caller()
+        assert code == 2 and marker() is None
+    finally:
+        if collecting:
+            gc.enable()
+    lines = [line for line in capsys.readouterr().err.splitlines() if line.strip()]
+    assert len(lines) == 1 and lines[0].startswith("spica: error:") and "short.csv:31" in lines[0]
+    assert not (tmp_path / "out").exists()

@@ -151,11 +151,15 @@ def grow_command(*, config: str | None = None, lsystem: str | None = None, weath
     report = (lambda stage, fraction: progress(stage, fraction)) if progress else None
     settings = resolved_config(settings)
     with ThreadPoolExecutor(1, thread_name_prefix="spica-targets") as stages:
-        targets = stages.submit(grow_targets, settings, report)
-        from spica.outputs.writer import write_outputs
-        from spica.pipeline import grow
+        pending = stages.submit(grow_targets, settings, report)
+        try:
+            from spica.outputs.writer import write_outputs
+            from spica.pipeline import grow
 
-        run = grow(settings, progress=report, targets=targets.result())
+            targets = pending.result()
+        finally:
+            pending = None  # a failure's traceback would otherwise keep this frame, and it, alive
+    run = grow(settings, progress=report, targets=targets)
     written = write_outputs(run, out, render=settings["outputs.render"], usd=settings["outputs.usd"],
                             n_keyframes=settings["outputs.keyframes"],
                             progress=(lambda step, fraction: progress("writing", fraction)) if progress else None)
