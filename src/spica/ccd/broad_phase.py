@@ -583,18 +583,53 @@ def _sort_by_key(keys, items, n):
 
 
 @numba.njit
-def _meeting_runs(runs, g, box_lower, box_upper, axis, out, keys):
-    """Runs of group g whose boxes meet the box, written to out, sorted by their lower corner along
-    axis (in keys); returns their count."""
+def _meeting_runs(runs, g, box_lower, box_upper, out):
+    """Runs of group g whose boxes meet the box, written to out in run order; returns their count."""
     first, run_lower, run_upper = runs
     n = 0
     for r in range(first[g], first[g + 1]):
         if _meets(run_lower, run_upper, r, box_lower, box_upper):
             out[n] = r
-            keys[n] = run_lower[r, axis]
             n += 1
-    _sort_by_key(keys, out, n)
     return n
+
+
+#: rounds of narrowing two groups' meeting runs to the box of the other's (see _sweep_runs); on the
+#: default ear one round halves the runs swept and leaves 80 % of the group pairs with none, a second
+#: takes a fifth of the rest
+_NARROWING_ROUNDS = 2
+
+
+@numba.njit
+def _runs_box(run_lower, run_upper, runs, n, box_lower, box_upper):
+    """Bounding box of the runs runs[:n], into box_lower and box_upper."""
+    for d in range(3):
+        box_lower[d] = np.inf
+        box_upper[d] = -np.inf
+    for i in range(n):
+        r = runs[i]
+        for d in range(3):
+            box_lower[d] = min(box_lower[d], run_lower[r, d])
+            box_upper[d] = max(box_upper[d], run_upper[r, d])
+
+
+@numba.njit
+def _kept_meeting(run_lower, run_upper, runs, n, box_lower, box_upper):
+    """Keep (in order) the runs of runs[:n] whose boxes meet the box; returns their count."""
+    m = 0
+    for i in range(n):
+        if _meets(run_lower, run_upper, runs[i], box_lower, box_upper):
+            runs[m] = runs[i]
+            m += 1
+    return m
+
+
+@numba.njit
+def _sorted_runs(run_lower, runs, n, axis, keys):
+    """Sort runs[:n] by their lower corner along axis (written to keys)."""
+    for i in range(n):
+        keys[i] = run_lower[runs[i], axis]
+    _sort_by_key(keys, runs, n)
 
 
 @numba.njit
@@ -619,20 +654,36 @@ def _run_pair(ra, rb, g, h, lower_a, upper_a, elements_a, group_a, start_a, orde
 @numba.njit
 def _sweep_runs(g, h, axis, meet_lower, meet_upper, lower_a, upper_a, elements_a, group_a, start_a, order_a, runs_a,
                 lower_b, upper_b, elements_b, group_b, start_b, order_b, runs_b, same_set, group_parent,
-                run_list_a, run_list_b, run_key_a, run_key_b, pairs, count):
+                run_list_a, run_list_b, run_key_a, run_key_b, box_lower, box_upper, pairs, count):
     """Overlapping element pairs of groups g (set a) and h (set b), two groups or two sets.
 
     Every overlapping pair meets inside the intersection of the two group boxes, so only the runs
-    (:func:`_run_boxes`) that meet it take part. They are sorted and swept along ``axis``, and the
-    elements of each overlapping run pair are tested against each other. A run's box bounds its
-    elements, so every overlapping element pair lies in an overlapping run pair; an element is in
-    one run, so each pair is found once. Close organs that do not touch are settled by run boxes.
+    (:func:`_run_boxes`) that meet it take part. Each side's runs are then narrowed to those that
+    meet the box of the other side's (:data:`_NARROWING_ROUNDS` times, in turn): a run of an
+    overlapping run pair lies in the other side's list, so in its box, and survives. The rest are
+    sorted and swept along ``axis``, and the elements of each overlapping run pair are tested
+    against each other. A run's box bounds its elements, so every overlapping element pair lies in
+    an overlapping run pair; an element is in one run, so each pair is found once. Close organs
+    that do not touch are settled by run boxes. ``box_lower``, ``box_upper``: (3,) scratch.
     """
-    na = _meeting_runs(runs_a, g, meet_lower, meet_upper, axis, run_list_a, run_key_a)
+    lower_run_a, upper_run_a, lower_run_b, upper_run_b = runs_a[1], runs_a[2], runs_b[1], runs_b[2]
+    na = _meeting_runs(runs_a, g, meet_lower, meet_upper, run_list_a)
     if na == 0:
         return pairs, count
-    nb = _meeting_runs(runs_b, h, meet_lower, meet_upper, axis, run_list_b, run_key_b)
-    lower_run_a, upper_run_a, lower_run_b, upper_run_b = runs_a[1], runs_a[2], runs_b[1], runs_b[2]
+    nb = _meeting_runs(runs_b, h, meet_lower, meet_upper, run_list_b)
+    for _ in range(_NARROWING_ROUNDS):
+        if nb == 0:
+            return pairs, count
+        _runs_box(lower_run_b, upper_run_b, run_list_b, nb, box_lower, box_upper)
+        na = _kept_meeting(lower_run_a, upper_run_a, run_list_a, na, box_lower, box_upper)
+        if na == 0:
+            return pairs, count
+        _runs_box(lower_run_a, upper_run_a, run_list_a, na, box_lower, box_upper)
+        nb = _kept_meeting(lower_run_b, upper_run_b, run_list_b, nb, box_lower, box_upper)
+    if nb == 0:
+        return pairs, count
+    _sorted_runs(lower_run_a, run_list_a, na, axis, run_key_a)
+    _sorted_runs(lower_run_b, run_list_b, nb, axis, run_key_b)
     # side 0: run pairs with lower_a <= lower_b <= upper_a along the axis; side 1: lower_b < lower_a <= upper_b.
     # Together each overlapping run pair exactly once.
     for side in range(2):
@@ -679,6 +730,8 @@ def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elemen
     run_key_b = np.empty(runs_b[1].shape[0])
     meet_lower = np.empty(3)
     meet_upper = np.empty(3)
+    box_lower = np.empty(3)
+    box_upper = np.empty(3)
     pairs = np.empty((1024, 2), dtype=np.int64)
     count = 0
     for g in range(k + 1):
@@ -732,7 +785,7 @@ def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elemen
             pairs, count = _sweep_runs(g, h, longest, meet_lower, meet_upper, lower_a, upper_a, elements_a, group_a,
                                        start_a, order_a, runs_a, lower_b, upper_b, elements_b, group_b, start_b,
                                        order_b, runs_b, same_set, group_parent, run_list_a, run_list_b, run_key_a,
-                                       run_key_b, pairs, count)
+                                       run_key_b, box_lower, box_upper, pairs, count)
     return pairs[:count].copy()
 
 
