@@ -64,3 +64,33 @@ def test_models_that_draw_nothing_spica_can_grow_are_refused(tmp_path, capsys, b
     assert main(["grow", "--lsystem", str(model), "--frames", "3", "--no-render", "--out", str(tmp_path / "o")]) == 2
     error = capsys.readouterr().err
     assert message in error and str(model) in error and len(error.strip().splitlines()) == 1
+
+
+def test_the_executable_flushes_its_output_and_keeps_the_exit_code_on_its_quick_exit(tmp_path, capsys):
+    """``python -m spica`` (the console entry) leaves by os._exit when nothing else runs: what it
+    printed must still arrive whole through a pipe, and the exit code must be the command's."""
+    import subprocess
+    import sys
+
+    import os
+
+    env = {name: value for name, value in os.environ.items() if name != "PYTHONUNBUFFERED"}  # buffered, as usual
+
+    def spica(*arguments):
+        return subprocess.run([sys.executable, "-m", "spica", *arguments], capture_output=True, text=True,
+                              timeout=600, env=env)
+
+    config = spica("config")
+    capsys.readouterr()
+    assert main(["config"]) == 0
+    assert config.returncode == 0 and config.stdout == capsys.readouterr().out  # the whole text, through a pipe
+    assert len(config.stdout.splitlines()) > 20
+    version = spica("--version")
+    assert version.returncode == 0 and version.stdout.startswith("spica ")
+    bad = spica("grow", "--frames", "0", "--out", str(tmp_path / "out"))
+    assert bad.returncode == 2 and bad.stderr.count("spica: error:") == 1 and "Traceback" not in bad.stderr
+    loose = spica("grow", "--frames", "3", "--quality", "draft", "--no-render", "--no-collisions",
+                  "--out", str(tmp_path / "loose"))
+    assert loose.returncode == 0, loose.stderr
+    failing = spica("check", str(tmp_path / "loose" / "ear_frames.npz"))
+    assert failing.returncode == 1 and "frame" in failing.stdout
