@@ -24,7 +24,7 @@ from spica.outputs.writer import write_outputs
 from spica.pipeline import grow
 from spica.targets import TARGET_STAGES
 
-STAGES = ("phenology", "architecture", "templates", "growth", "collisions", "traits")
+STAGES = TARGET_STAGES + ("collisions", "traits")
 
 
 def _run(quality: str, spikelets: int, frames: int = 100):

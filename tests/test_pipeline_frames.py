@@ -18,10 +18,17 @@ def runs():
     captured = {}
     original = pipeline.resolve_growth
 
-    def capture(targets, faces, rig, present, settings, **options):
-        resolved, stats = original(targets, faces, rig, present, settings, **options)
-        captured.update(resolved=resolved.copy(), faces=faces, rig=rig, present=present, settings=settings)
-        return resolved, stats
+    def capture(targets, faces, rig, present, settings, on_frame, **options):
+        # each frame as resolved, before the pipeline finishes it in its row
+        rows = np.empty(targets.shape, dtype=np.float32)
+
+        def copied(frame, row):
+            rows[frame] = row
+            on_frame(frame, row)
+
+        out, stats = original(targets, faces, rig, present, settings, on_frame=copied, **options)
+        captured.update(resolved=rows, faces=faces, rig=rig, present=present, settings=settings)
+        return out, stats
 
     runs = {}
     pipeline.resolve_growth = capture

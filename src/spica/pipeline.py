@@ -124,17 +124,17 @@ class _Finished:
     measure_seconds: float
 
 
-def _finish_frame(resolved: np.ndarray, out: np.ndarray, present_row: np.ndarray, angle: float, rig: OrganRig,
-                  faces: np.ndarray, settings: ResolutionSettings, nod: EarNod, measure: SpikeMeasurer,
+def _finish_frame(frame: np.ndarray, present_row: np.ndarray, angle: float, rig: OrganRig, faces: np.ndarray,
+                  settings: ResolutionSettings, nod: EarNod, measure: SpikeMeasurer,
                   hints: list | None = None) -> _Finished:
-    """What follows the resolution of one frame ((n, 3) float32): pressing (``hints`` as for
-    :func:`_press_frame`), the nod (written into ``out``, (n, 3) float32), the spike measures. It
+    """What follows the resolution of one frame ((n, 3) float32, replaced in place by the finished
+    frame): pressing (``hints`` as for :func:`_press_frame`), the nod, the spike measures. It
     depends on that frame alone, so frames are finished beside the resolution of the next ones."""
     start = time.perf_counter()
-    pressed, contacts, unresolved = _press_frame(resolved, rig, faces, present_row, settings, hints)
-    out[:], axis = nod.frame(pressed, angle)
+    pressed, contacts, unresolved = _press_frame(frame, rig, faces, present_row, settings, hints)
+    frame[:], axis = nod.frame(pressed, angle)  # nod.frame copies first: pressed may be the frame itself
     middle = time.perf_counter()
-    measures = measure(out, present_row)
+    measures = measure(frame, present_row)
     return _Finished(axis, measures, contacts, unresolved, middle - start, time.perf_counter() - middle)
 
 
@@ -275,16 +275,15 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         angles = nod_angles(schedule)
         nod = ear_nod(geometry.vertex_organ, ear.types, ear.organs, schedule.parameters.ear_bend_zone)
         measure = SpikeMeasurer(geometry.faces, geometry.vertex_organ, ear.types)
-        vertices = np.empty(geometry.targets.shape, dtype=np.float32)
         hints = [None]  # the last pressed frame's intersecting faces (whichever thread pressed it)
-        beside = _Beside(lambda frame, resolved: _finish_frame(resolved, vertices[frame], development.present[frame],
-                                                               angles[frame], rig, geometry.faces, settings, nod,
-                                                               measure, hints),
+        beside = _Beside(lambda frame, rows: _finish_frame(rows, development.present[frame], angles[frame], rig,
+                                                           geometry.faces, settings, nod, measure, hints),
                          _beside_threads())
         try:
-            _, stats = resolve_growth(geometry.targets, geometry.faces, rig, development.present, settings,
-                                             corrections=corrections, on_frame=lambda frame, rows: beside.hand_in(
-                                                 frame, frame, rows),
+            # each resolved frame is finished in its own row of the returned array
+            vertices, stats = resolve_growth(geometry.targets, geometry.faces, rig, development.present, settings,
+                                             corrections=corrections,
+                                             on_frame=lambda frame, rows: beside.hand_in(frame, frame, rows),
                                              progress=lambda fraction: report("collisions", fraction))
         except BaseException:
             beside.abandon()

@@ -353,13 +353,14 @@ def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: 
     corrections : optional
         Corrections already found (by :func:`separate_start`); they apply to every frame.
     on_frame : callable (frame, (n, 3) float32) -> None, optional
-        Called with each frame's corrected vertices as soon as they are final, in frame order
-        (the row of the returned array, which is not written again).
+        Called with each frame's corrected vertices as soon as they are final, in frame order:
+        the row of the returned array, which this function neither reads nor writes again, so the
+        callee may replace it in place (with the frame pressed and nodded, say), at once or later.
 
     Returns
     -------
     vertices : (T, n, 3) float32
-        Corrected frames.
+        Corrected frames (the rows as ``on_frame`` left them).
     stats : CollisionStats
     """
     n_frames = len(targets)
@@ -373,13 +374,13 @@ def resolve_growth(targets: NDArray[np.float64], faces: NDArray[np.int64], rig: 
             done(frame, out[frame])
         return out, stats
     out[0] = corrections.apply(np.asarray(targets[0], dtype=np.float64))
+    previous = out[0].astype(np.float64)  # before on_frame may change the row
     done(0, out[0])
     if n_frames < 2:
         return out, stats
     organ = rig.vertex_organ
     detector = _Detector(faces, rig, settings.min_distance)
     k = rig.n_organs
-    previous = out[0].astype(np.float64)
     for frame in range(1, n_frames):
         alive = present[frame] & present[frame - 1]
         current = corrections.apply(np.asarray(targets[frame], dtype=np.float64))

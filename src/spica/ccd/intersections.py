@@ -745,17 +745,19 @@ def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=N
     stats = {"group_pairs": 0, "hinted": 0, "no_faces": 0, "separated": 0, "swept": 0, "hits": 0, "exact": 0}
 
     def answer(hits, witnesses):
+        if not (return_witnesses or return_stats):
+            return hits
         return (hits,) + ((witnesses,) if return_witnesses else ()) + ((stats,) if return_stats else ())
 
     if len(faces) == 0 or k == 0:
-        return answer(empty, empty) if return_witnesses or return_stats else empty
+        return answer(empty, empty)
     hint_faces, hint_groups = _hint_rows(hints, face_groups)
     lower, upper = _face_boxes(vertices, faces)
     start, order, box_lower, box_upper, sides, pairs = _group_box_pairs(lower, upper, face_groups, group_parent)
     pairs = np.ascontiguousarray(_allowed_pairs(pairs, allowed, anvil, k))
     stats["group_pairs"] = len(pairs)
     if len(pairs) == 0:
-        return answer(empty, empty) if return_witnesses or return_stats else empty
+        return answer(empty, empty)
     status, how, witness, uncertain = _groups_kernel(vertices, faces, lower, upper, start, order, box_lower,
                                                      box_upper, sides, pairs, bool(certify), hint_faces, hint_groups)
     stats["hinted"] = int(np.sum(how == 3))
@@ -776,8 +778,6 @@ def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=N
                     break
     stats["hits"] = int(np.sum(status == 1))
     hits = pairs[status == 1]  # pairs are generated in (g, h) order, g < h: already sorted and unique
-    if not (return_witnesses or return_stats):
-        return hits
     return answer(hits, np.ascontiguousarray(witness[status == 1]))
 
 

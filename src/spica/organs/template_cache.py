@@ -72,8 +72,8 @@ def code_digest() -> str:
     numpy and scipy versions; the empty string if the package's files cannot be read."""
     digest = hashlib.sha256()
     try:
-        files = sorted({*_PACKAGE.rglob("*.py"), *(path for path in (_PACKAGE / "data").rglob("*") if path.is_file())}
-                       - set(_PACKAGE.rglob("__pycache__/*")))
+        files = sorted(path for path in {*_PACKAGE.rglob("*.py"), *(_PACKAGE / "data").rglob("*")}
+                       if path.is_file() and "__pycache__" not in path.relative_to(_PACKAGE).parts)
         for path in files:
             digest.update(path.relative_to(_PACKAGE).as_posix().encode() + b"\0")
             digest.update(path.read_bytes() + b"\0")

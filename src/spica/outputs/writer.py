@@ -27,9 +27,9 @@ from pathlib import Path
 from typing import Callable, Collection
 
 from spica.errors import InputError, SpicaError
-from spica.outputs.folders import fresh_folder, is_replaceable_folder, output_folder
+from spica.outputs.folders import fresh_folder, output_folder
 from spica.outputs.gltf import DEFAULT_COLOUR_ENCODING, DEFAULT_KEYFRAMES, write_gltf
-from spica.outputs.manifest import GENERATOR, write_manifest
+from spica.outputs.manifest import write_manifest
 from spica.outputs.npz import write_ear_frames
 from spica.outputs.obj import write_stage_meshes
 from spica.outputs.plots import plot_growth
