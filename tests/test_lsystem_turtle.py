@@ -150,3 +150,16 @@ def test_the_turtles_cross_product_is_numpys_to_the_bit(coordinates):
 
     a, b = np.array(coordinates[:3]), np.array(coordinates[3:])
     assert np.array_equal(_cross(a, b), np.cross(a, b))
+
+
+def test_an_organ_survives_pickling_with_its_attributes_read_only():
+    """How organs travel to another process (spica.targets' child, dask workers)."""
+    import pickle
+    from types import MappingProxyType
+
+    (organ,) = draw("F(2) @Set_kind(2) ~floret(1)").organs
+    copy = pickle.loads(pickle.dumps(organ))
+    assert isinstance(copy.attributes, MappingProxyType) and dict(copy.attributes) == {"kind": 2.0}
+    for name in ("position", "heading", "left", "up", "scale"):
+        np.testing.assert_array_equal(getattr(copy, name), getattr(organ, name))
+    assert (copy.organ_type, copy.organ_id, copy.parent) == (organ.organ_type, organ.organ_id, organ.parent)

@@ -79,3 +79,81 @@ def test_a_failure_in_stages_one_to_four_is_a_clear_error_that_frees_its_callers
     lines = [line for line in capsys.readouterr().err.splitlines() if line.strip()]
     assert len(lines) == 1 and lines[0].startswith("spica: error:") and "short.csv:31" in lines[0]
     assert not (tmp_path / "out").exists()
+
+
+_BESIDE = """
+import os, sys
+import numpy as np
+from spica.config import Config
+from spica.targets import grow_targets, resolved_config, start_targets
+
+config = resolved_config(Config(), frames=5, quality="draft", seed=3)
+fds = len(os.listdir("/proc/self/fd"))
+seen = []
+pending = start_targets(config, lambda stage, fraction: seen.append((stage, fraction)))
+assert pending.where == "process", pending.where  # the spica command's case: one thread, no numba yet
+beside = pending.result()
+base = beside.geometry.targets
+while isinstance(base, (np.ndarray, memoryview)):
+    base = base.base if isinstance(base, np.ndarray) else base.obj
+assert type(base).__name__ == "mmap", "the child's hand-over failed and the targets were computed here"
+del base
+assert "numba" not in sys.modules
+own = grow_targets(config)
+assert beside.config is config
+assert not beside.geometry.targets.flags.writeable and not own.geometry.targets.flags.writeable
+for name in ("targets", "faces", "vertex_organ"):
+    a, b = getattr(beside.geometry, name), getattr(own.geometry, name)
+    assert a.dtype == b.dtype and a.shape == b.shape and a.tobytes() == b.tobytes(), name
+assert [o.attributes for o in beside.ear.organs] == [o.attributes for o in own.ear.organs]
+assert type(beside.ear.organs[0].attributes) is type(own.ear.organs[0].attributes)
+assert np.array_equal(beside.development.pose_time, own.development.pose_time)
+assert list(beside.timings) == list(own.timings)
+assert [s for s, f in seen if f == 1.0] == list(beside.timings)
+cancelled = start_targets(config, process=True)
+child = cancelled._pid
+cancelled.cancel()
+try:
+    os.waitpid(child, os.WNOHANG)
+    raise AssertionError("the cancelled child was not reaped")
+except ChildProcessError:
+    pass
+assert len(os.listdir("/proc/self/fd")) == fds + 1  # the map under beside's targets
+del beside
+assert len(os.listdir("/proc/self/fd")) == fds, "a pipe or shared file left open"
+print("ok")
+"""
+
+
+def test_stages_one_to_four_from_a_child_process_are_the_ones_computed_in_line():
+    """In a fresh interpreter (as `spica grow` is) they are computed in a forked child: handed over
+    bit for bit, read-only as in line, progress reported, and a cancelled child reaped with no file left open."""
+    result = subprocess.run([sys.executable, "-c", _BESIDE], capture_output=True, text=True, timeout=300)
+    assert result.returncode == 0 and result.stdout.strip() == "ok", result.stderr
+
+
+def test_with_numba_loaded_stages_one_to_four_run_in_a_thread():
+    from spica.targets import start_targets
+
+    config = resolved_config(Config(), frames=3, quality="draft")
+    pending = start_targets(config)
+    assert pending.where == "thread"  # numba is loaded here (spica.pipeline)
+    beside, own = pending.result(), grow_targets(config)
+    assert beside.geometry.targets.tobytes() == own.geometry.targets.tobytes()
+    assert not beside.geometry.targets.flags.writeable
+
+
+def test_a_failure_in_a_child_process_is_the_same_clear_error(tmp_path):
+    """The child's failure is not printed: the command computes stages 1-4 itself and raises the one-line error."""
+    import datetime as dt
+
+    start = dt.date(2026, 6, 1)
+    rows = ["date,tmin,tmax"] + [f"{start + dt.timedelta(days=d)},8,22" for d in range(30)]
+    (tmp_path / "short.csv").write_text("\n".join(rows) + "\n")
+    result = subprocess.run([sys.executable, "-m", "spica", "grow", "--weather", str(tmp_path / "short.csv"),
+                             "--frames", "6", "--no-render", "--out", str(tmp_path / "out")],
+                            capture_output=True, text=True, timeout=300)
+    lines = [line for line in result.stderr.splitlines() if line.strip()]
+    assert result.returncode == 2, result.stderr
+    assert len(lines) == 1 and lines[0].startswith("spica: error:") and "short.csv:31" in lines[0], lines
+    assert not (tmp_path / "out").exists()

@@ -124,13 +124,11 @@ def grow_command(*, config: str | None = None, lsystem: str | None = None, weath
                  parameters: dict[str, float] | None = None, progress=None) -> GrowReport:
     """``spica grow``: resolve the configuration, grow the ear, write every output atomically.
 
-    Stages 1-4 (:mod:`spica.targets`) are computed in a thread while this one imports the
-    pipeline, whose numba kernels take about a second to load.
+    Stages 1-4 (:mod:`spica.targets`) are computed beside this thread (:func:`spica.targets.start_targets`)
+    while it imports the pipeline, whose numba kernels take about a second to load.
     """
-    from concurrent.futures import ThreadPoolExecutor
-
     from spica.config import Config, load_config
-    from spica.targets import grow_targets, resolved_config
+    from spica.targets import resolved_config, start_targets
 
     settings = load_config(config) if config else Config()
     overrides = {"run__seed": seed, "run__frames": frames, "run__quality": quality}
@@ -150,15 +148,14 @@ def grow_command(*, config: str | None = None, lsystem: str | None = None, weath
     output_folder(out)  # refuse an unusable output folder before the work, not after
     report = (lambda stage, fraction: progress(stage, fraction)) if progress else None
     settings = resolved_config(settings)
-    with ThreadPoolExecutor(1, thread_name_prefix="spica-targets") as stages:
-        pending = stages.submit(grow_targets, settings, report)
-        try:
-            from spica.outputs.writer import write_outputs
-            from spica.pipeline import grow
-
-            targets = pending.result()
-        finally:
-            pending = None  # a failure's traceback would otherwise keep this frame, and it, alive
+    pending = start_targets(settings, report)
+    try:
+        from spica.outputs.writer import write_outputs
+        from spica.pipeline import grow
+    except BaseException:
+        pending.cancel()
+        raise
+    targets = pending.result()
     run = grow(settings, progress=report, targets=targets)
     written = write_outputs(run, out, render=settings["outputs.render"], usd=settings["outputs.usd"],
                             n_keyframes=settings["outputs.keyframes"],

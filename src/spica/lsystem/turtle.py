@@ -117,6 +117,13 @@ class OrganInstance:
     radii: np.ndarray | None = None
     frames: np.ndarray | None = None
 
+    def __getstate__(self) -> dict:
+        # a mappingproxy does not pickle: the attributes travel as a dict (to another process)
+        return {**self.__dict__, "attributes": dict(self.attributes)}
+
+    def __setstate__(self, state: dict) -> None:
+        self.__dict__.update(state, attributes=MappingProxyType(dict(state["attributes"])))
+
     @property
     def frame(self) -> np.ndarray:
         """(3, 3) float64 rows (heading, left, up)."""
