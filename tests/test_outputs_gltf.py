@@ -499,7 +499,14 @@ def test_json_chunk_is_what_pygltflib_writes(run, monkeypatch, options):
     real = module._glb_bytes
     monkeypatch.setattr(module, "_glb_bytes", lambda document, binary: documents.append(document) or real(document, binary))
     written = Glb(build_glb(run, n_keyframes=5, **options)).json
-    expected = json.loads(documents[0].to_json())
+    import pygltflib
+
+    document = documents[0]
+    # accessors are built as plain JSON objects: pygltflib writes them from its own Accessor (a
+    # view-less one without an offset, not with pygltflib's default 0)
+    document.accessors = [pygltflib.Accessor(**{"bufferView": None, "byteOffset": None} | entry)
+                          for entry in document.accessors]
+    expected = json.loads(document.to_json())
     for accessor in expected["accessors"]:
         if accessor.get("normalized") is False:
             del accessor["normalized"]

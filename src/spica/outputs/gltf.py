@@ -328,20 +328,24 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
     vertex_colours = colours[:, run.vertex_organ[order]] if by_vertex else None  # (K, n, 3)
 
     blob = _Blob()
-    accessors: list[gltf.Accessor] = []
+    accessors: list[_Written] = []  # thousands: written as JSON directly, not as pygltflib objects
 
     def accessor(view: int | None, offset: int, count: int, component: int, kind: str,
-                 bounds: np.ndarray | tuple | None = None, normalized: bool = False) -> int:
-        """``bounds``: the rows (c, w) whose min and max are written, or those (lower, upper) already found."""
-        if isinstance(bounds, tuple):
-            lower, upper = bounds
-        elif bounds is not None:
-            lower, upper = bounds.min(axis=0), bounds.max(axis=0)
-        extra = {} if bounds is None else {"min": _floats(lower), "max": _floats(upper)}
+                 bounds: np.ndarray | tuple | None = None, normalized: bool = False, *,
+                 view_later: bool = False) -> int:
+        """``bounds``: the rows (c, w) whose min and max are written, or those (lower, upper) already
+        found; ``view_later``: the view and offset are set afterwards. Keys in pygltflib's order."""
+        entry = _Written()
+        if view is not None or view_later:
+            entry["bufferView"], entry["byteOffset"] = view, offset
+        entry["componentType"] = component
         if normalized:
-            extra["normalized"] = True
-        accessors.append(gltf.Accessor(bufferView=view, byteOffset=offset if view is not None else None,
-                                       componentType=component, count=count, type=kind, **extra))
+            entry["normalized"] = True
+        entry["count"], entry["type"] = count, kind
+        if bounds is not None:
+            lower, upper = bounds if isinstance(bounds, tuple) else (bounds.min(axis=0), bounds.max(axis=0))
+            entry["max"], entry["min"] = _floats(upper), _floats(lower)
+        accessors.append(entry)
         return len(accessors) - 1
 
     if quantize:
@@ -368,8 +372,8 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
 
         def packed_accessor(rows: np.ndarray, component: int, stride: int, *, bounds,
                             normalized: bool = False) -> int:
-            index = accessor(None, 0, rows.shape[0], component, gltf.VEC3, bounds, normalized)
-            accessors[index].byteOffset = packed[stride].add(rows)
+            index = accessor(None, packed[stride].add(rows), rows.shape[0], component, gltf.VEC3, bounds,
+                             normalized, view_later=True)
             pending.append((index, stride))
             return index
 
@@ -585,7 +589,7 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
                                    target=gltf.ARRAY_BUFFER)
                  for stride, part in packed.items() if part.size}
         for index, stride in pending:
-            accessors[index].bufferView = views[stride]
+            accessors[index]["bufferView"] = views[stride]
 
     used = ([_QUANTIZATION] if quantize else []) + ([_POINTER] if material_tracks else [])
     document = gltf.GLTF2(
@@ -600,6 +604,10 @@ def build_glb(run: EarRun, *, n_keyframes: int | None = DEFAULT_KEYFRAMES,
     return _glb_bytes(document, binary)
 
 
+class _Written(dict):
+    """A JSON object already as ``ear.glb`` writes it: :func:`_compact` passes it through."""
+
+
 def _compact(value, clean: bool = True):
     """The JSON value of a pygltflib object tree as ``GLTF2.to_json`` writes it, in one pass: no deep
     copy of every leaf, and the empty keys left out as its ``delete_empty_keys`` does (a fifth of a
@@ -610,7 +618,7 @@ def _compact(value, clean: bool = True):
     in a list. ``clean`` is whether it applies at this level.
     """
     kind = type(value)
-    if kind in _LEAVES:
+    if kind in _LEAVES or kind is _Written:
         return value
     if kind is list or kind is tuple:
         if all(type(item) in _LEAVES for item in value):  # numbers: min, max, weights

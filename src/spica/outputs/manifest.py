@@ -31,6 +31,13 @@ COLLISION_COUNTS = ("candidates", "contacts", "resolved", "held")
 
 def _plain(value: Any) -> Any:
     """JSON-able copy: numpy scalars and arrays to Python, NaN and inf to None, paths to str."""
+    kind = type(value)  # the plain types first: a check against typing's Mapping is slow
+    if kind is float:
+        return value if math.isfinite(value) else None
+    if kind is int or kind is str or kind is bool or value is None:
+        return value
+    if kind is dict:
+        return {str(key): _plain(item) for key, item in value.items()}
     if isinstance(value, Mapping):
         return {str(key): _plain(item) for key, item in value.items()}
     if isinstance(value, (list, tuple)):
