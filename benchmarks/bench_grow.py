@@ -2,9 +2,9 @@
 
 First the default run as a user types it, ``spica grow --no-render`` in a new process (warm: the
 numba kernels and the templates cached): its wall time, best of 3, split into the stages of
-``run.json`` (every output file included). Stages 1-4 (phenology to growth) run in a thread while
-the process loads the collision kernels (:func:`spica.commands.grow_command`), so their times
-overlap the start-up (interpreter, imports, loading the cached kernels); what is printed as the
+``run.json`` (every output file included). Stages 1-4 (phenology to growth) run in a forked child
+process while the process loads the collision kernels (:func:`spica.targets.start_targets`), so
+their times overlap the start-up (interpreter, imports, loading the cached kernels); what is printed as the
 start-up is the wall time outside collisions, traits and outputs, stages 1-4 inside it. The
 pressing, nod and spike measures of each frame run beside the resolution of the next ones
 (:mod:`spica.pipeline`): their thread seconds are printed apart, their wall time is inside

@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from spica.ccd import CollisionDetector
-from spica.ccd.broad_phase import HashGrid, brute_force_pairs, sweep_pairs
+from spica.ccd.broad_phase import CoherentSweep, HashGrid, brute_force_pairs, sweep_pairs
 from spica.ccd.datasets import packed_organs
 from spica.ccd.detection import _boxes
 from spica.ccd.narrow_phase import pairs_ccd, segments_earliest_toi
@@ -51,6 +51,62 @@ def test_sweep_without_groups_is_a_plain_sweep():
     got = sweep_pairs(lower, upper, elements, groups)
     assert len(got) > 100
     assert np.array_equal(got, brute_force_pairs(lower, upper, elements, groups))
+
+
+@settings(max_examples=60)
+@given(seed=st.integers(0, 2**32 - 1), na=st.integers(1, 50), nb=st.integers(1, 50), n_groups=st.integers(1, 6),
+       spread=st.integers(1, 12), same_set=st.booleans(), slack=st.sampled_from([0.0, 0.25, 1.0, 3.0]),
+       spanning=st.booleans())
+def test_coherent_sweep_equals_brute_force_at_every_step(seed, na, nb, n_groups, spread, same_set, slack, spanning):
+    """Over steps where some groups stay, some creep and some jump (and each step skips some group pairs
+    of its own), the reused pairs are exactly the brute-force ones of that step's boxes, in order."""
+    rng = np.random.default_rng(seed)
+
+    def elements_of(n, k):
+        lower, upper, elements, groups = _random_set(rng, n, k, n_groups, spread)
+        return lower, upper, elements, groups if spanning else np.maximum(groups, 0)
+
+    first = elements_of(na, 2)
+    second = None if same_set else elements_of(nb, 3)
+    parent = np.where(rng.random(n_groups) < 0.5, -1, rng.integers(0, n_groups, n_groups)).astype(np.int64)
+    base = rng.random((n_groups, n_groups)) < 0.15
+    sweep = CoherentSweep(first[2], first[3], *(() if same_set else second[2:]), group_parent=parent,
+                          group_skip=base, slack=slack)
+    boxes = [list(first[:2])] + ([] if same_set else [list(second[:2])])
+    groups = [first[3]] + ([] if same_set else [second[3]])
+    for step in range(8):
+        for side, group in zip(boxes, groups):
+            speed = rng.choice([0.0, 0.1, 0.5, 4.0], size=n_groups)[np.maximum(group, 0)]
+            shift = rng.normal(size=side[0].shape) * speed[:, None]
+            grow = np.abs(rng.normal(size=side[0].shape)) * speed[:, None] * 0.2
+            side[0], side[1] = side[0] + shift - grow, side[1] + shift + grow
+        extra = rng.random((n_groups, n_groups)) < 0.2 if step % 3 == 2 else None
+        skip = base if extra is None else base | extra
+        arguments = (*boxes[0], first[2], first[3], *(() if same_set else (*boxes[1], second[2], second[3])))
+        want = brute_force_pairs(*arguments, group_parent=parent, group_skip=skip)
+        got = sweep.pairs(*boxes[0], *(() if same_set else boxes[1]), group_skip=extra)
+        assert got.dtype == np.int64 and np.array_equal(got, want), step
+
+
+def test_coherent_sweep_reuses_pairs_while_organs_creep(packed):
+    """On slowly swelling organs most steps sweep nothing again, and the answers stay the plain sweep's."""
+    vertices, faces, groups = packed
+    plain = CollisionDetector(faces, vertices.shape[1], groups=groups, min_distance=0.02)
+    coherent = CollisionDetector(faces, vertices.shape[1], groups=groups, min_distance=0.02, slack=0.05)
+    swept = []
+    import spica.ccd.broad_phase as module
+
+    real = module._sweep_pairs
+    counted = lambda *arguments: swept.append(1) or real(*arguments)  # noqa: E731
+    for v0, v1 in zip(vertices[:-1], vertices[1:]):
+        want = plain.candidates(v0, v1)
+        module._sweep_pairs = counted
+        try:
+            got = coherent.candidates(v0, v1)
+        finally:
+            module._sweep_pairs = real
+        assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])
+    assert 2 <= len(swept) < 2 * (len(vertices) - 1)  # the first step's two sweeps, then fewer than two a step
 
 
 @pytest.fixture(scope="module")

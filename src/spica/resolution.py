@@ -204,6 +204,12 @@ class _Corrections:
                 self.translation[organ] += direction / length * np.radians(degrees) * np.linalg.norm(lever)
 
 
+#: slack (mm) of the broad phase's reference boxes (:class:`spica.ccd.broad_phase.CoherentSweep`): from
+#: frame to frame most organs move less (a floret about 0.005 mm, a glume 0.05), so their pairs are
+#: reused for several frames (on the default ear the candidates took 0.68 s against 0.91 s re-swept)
+SWEEP_SLACK = 0.1
+
+
 class _Detector:
     """CCD over the participating organs only (their vertices compacted), reporting organ pairs."""
 
@@ -217,7 +223,7 @@ class _Detector:
         # organs carried by another or pressing on each other (see _relevant)
         self.detector = CollisionDetector(index[chosen], int(self.tested.sum()), groups=rig.vertex_organ[self.tested],
                                           min_distance=min_distance, group_parent=rig.parent,
-                                          group_skip=_never_relevant(rig))
+                                          group_skip=_never_relevant(rig), slack=SWEEP_SLACK)
 
     def group_collisions(self, vertices_t0: NDArray[np.float64], vertices_t1: NDArray[np.float64], among=None):
         if not self.every_vertex:

@@ -14,6 +14,11 @@ Both return exactly the brute-force set of overlapping pairs after the same filt
   pairs inside one organ, and most of their elements are settled by their runs' boxes.
 - :class:`HashGrid`: the time-stamped voxel grid of the paper, described below.
 
+Over the steps of one mesh, :class:`CoherentSweep` gives :func:`sweep_pairs`' answer with less
+work: the pairs of each element's slightly grown reference box are kept until an element of
+their groups leaves its own (Verlet lists, after Verlet, Phys. Rev. 159, 1967, as molecular
+dynamics uses them); only the groups that left are swept again.
+
 Hash grid: every box of both sets is inserted into every grid cell it overlaps (one *item* per
 box and cell); boxes that share a cell are then tested against each other, cell by cell. The
 grid is a hash table (Teschner, Heidelberger, Mueller, Pomeranets, Gross, "Optimized spatial
@@ -43,7 +48,7 @@ from __future__ import annotations
 import numba
 import numpy as np
 
-__all__ = ["HashGrid", "brute_force_pairs", "element_boxes", "sweep_pairs", "group_order"]
+__all__ = ["HashGrid", "CoherentSweep", "brute_force_pairs", "element_boxes", "sweep_pairs", "group_order"]
 
 _jit = numba.njit(cache=True, nogil=True)
 
@@ -951,3 +956,140 @@ def brute_force_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper
         related |= both & (skip[np.maximum(ga, 0), np.maximum(gb, 0)] | skip[np.maximum(gb, 0), np.maximum(ga, 0)])
     a, b = np.nonzero(overlap & ~shared & ~related)
     return np.stack([a, b], axis=1).astype(np.int64)
+
+
+@_jit
+def _escaped_groups(lower, upper, reference_lower, reference_upper, group, k):
+    """(k,) bool: the groups with an element whose box leaves its reference box."""
+    escaped = np.zeros(k, dtype=np.bool_)
+    for e in range(lower.shape[0]):
+        g = group[e]
+        if escaped[g]:
+            continue
+        for d in range(3):
+            if lower[e, d] < reference_lower[e, d] or upper[e, d] > reference_upper[e, d]:
+                escaped[g] = True
+                break
+    return escaped
+
+
+@_jit
+def _set_references(lower, upper, reference_lower, reference_upper, group, chosen, slack):
+    """The reference boxes of the elements of the chosen groups: their boxes grown by ``slack``."""
+    for e in range(lower.shape[0]):
+        if chosen[group[e]]:
+            for d in range(3):
+                reference_lower[e, d] = lower[e, d] - slack
+                reference_upper[e, d] = upper[e, d] + slack
+
+
+@_jit
+def _kept_rows(pairs, group_a, group_b, skip, lower_a, upper_a, lower_b, upper_b, overlapping):
+    """The rows of ``pairs`` whose group pair is not in ``skip`` ((k, k) bool, read both ways) and,
+    with ``overlapping``, whose two boxes overlap (closed boxes, as the sweep)."""
+    kept = np.empty(pairs.shape[0], dtype=np.int64)
+    count = 0
+    for r in range(pairs.shape[0]):
+        a, b = pairs[r, 0], pairs[r, 1]
+        g, h = group_a[a], group_b[b]
+        if skip[g, h] or skip[h, g]:
+            continue
+        if overlapping:
+            meets = True
+            for d in range(3):
+                if lower_a[a, d] > upper_b[b, d] or lower_b[b, d] > upper_a[a, d]:
+                    meets = False
+                    break
+            if not meets:
+                continue
+        kept[count] = r
+        count += 1
+    return pairs[kept[:count]]
+
+
+class CoherentSweep:
+    """:func:`sweep_pairs` over the steps of one mesh, reusing what the last steps found (Verlet lists).
+
+    Each element keeps a reference box: its box when last swept, grown by ``slack`` on every
+    side. The pairs of overlapping reference boxes are kept. At a step, every element whose box
+    still lies in its reference box can only overlap, among such elements, a partner it was kept
+    with: the step's pairs among them are the kept pairs whose boxes overlap now. The groups with
+    an element that left its reference box get new reference boxes, and their pairs are swept
+    again (only the group pairs with such a group). The answer is :func:`sweep_pairs`' on the
+    step's boxes, exactly, rows sorted; only the work differs. Where an element spans groups
+    (group -1) every step is a plain :func:`sweep_pairs`.
+
+    Parameters
+    ----------
+    elements_a, group_a, elements_b, group_b, group_parent
+        As for :func:`sweep_pairs` (``elements_b`` None: set a against itself).
+    group_skip : (k, k) bool, optional
+        Group pairs never asked about.
+    slack : float
+        Growth of the reference boxes (units of the boxes): more reuse against more kept pairs.
+    """
+
+    def __init__(self, elements_a, group_a, elements_b=None, group_b=None, *, group_parent, group_skip=None,
+                 slack: float) -> None:
+        self.same_set = elements_b is None
+        self.elements_a, self.group_a = elements_a, group_a
+        self.elements_b = elements_a if self.same_set else elements_b
+        self.group_b = group_a if self.same_set else group_b
+        self.group_parent = np.ascontiguousarray(group_parent, dtype=np.int64)
+        k = len(self.group_parent)
+        self.base_skip = np.zeros((k, k), dtype=bool) if group_skip is None else _skip_matrix(group_skip, k)
+        self.slack = float(slack)
+        self.coherent = bool(self.slack > 0 and (self.group_a >= 0).all() and (self.group_b >= 0).all())
+        self._kept: np.ndarray | None = None  # (K, 2) pairs of overlapping reference boxes, any order
+        self._reference: list[np.ndarray] = []  # lower_a, upper_a, lower_b, upper_b
+
+    def pairs(self, lower_a, upper_a, lower_b=None, upper_b=None, group_skip=None) -> np.ndarray:
+        """:func:`sweep_pairs` of these boxes (``group_skip``: more group pairs to skip this step).
+
+        Returns
+        -------
+        (P, 2) int64
+            Sorted rows.
+        """
+        if self.same_set:
+            lower_b, upper_b = lower_a, upper_a
+        skip = self.base_skip if group_skip is None else self.base_skip | _skip_matrix(group_skip, len(self.base_skip))
+        if not self.coherent:
+            return sweep_pairs(lower_a, upper_a, self.elements_a, self.group_a,
+                               *(() if self.same_set else (lower_b, upper_b, self.elements_b, self.group_b)),
+                               group_parent=self.group_parent, group_skip=skip)
+        self._update(lower_a, upper_a, lower_b, upper_b)
+        found = _kept_rows(self._kept, self.group_a, self.group_b, skip, lower_a, upper_a, lower_b, upper_b, True)
+        return _sorted_rows(found, len(lower_b))
+
+    def _update(self, lower_a, upper_a, lower_b, upper_b) -> None:
+        """Keep the invariant: every box lies in its reference box, and the kept pairs are those of
+        overlapping reference boxes (not skipped by the base)."""
+        k = len(self.group_parent)
+        if self._kept is None:
+            moved = np.ones(k, dtype=bool)
+            self._reference = [np.empty_like(lower_a), np.empty_like(upper_a)]
+            if not self.same_set:
+                self._reference += [np.empty_like(lower_b), np.empty_like(upper_b)]
+        else:
+            reference = self._reference
+            moved = _escaped_groups(lower_a, upper_a, reference[0], reference[1], self.group_a, k)
+            if not self.same_set:
+                moved |= _escaped_groups(lower_b, upper_b, reference[2], reference[3], self.group_b, k)
+            if not moved.any():
+                return
+        reference = self._reference
+        _set_references(lower_a, upper_a, reference[0], reference[1], self.group_a, moved, self.slack)
+        if not self.same_set:
+            _set_references(lower_b, upper_b, reference[2], reference[3], self.group_b, moved, self.slack)
+        # the same sweep over the reference boxes, asked only about the group pairs with a moved group
+        touching = np.ascontiguousarray(moved[:, None] | moved[None, :])
+        fresh = _sweep_pairs(reference[0], reference[1], self.elements_a, self.group_a,
+                             *(reference[:2] if self.same_set else reference[2:]), self.elements_b, self.group_b,
+                             self.same_set, self.group_parent, np.ascontiguousarray(self.base_skip | ~touching))
+        if self._kept is None or moved.all():
+            self._kept = fresh
+        else:  # the kept pairs between unmoved groups stand (their boxes are not looked at)
+            unmoved = _kept_rows(self._kept, self.group_a, self.group_b, touching, upper_a, upper_a, upper_b,
+                                 upper_b, False)
+            self._kept = np.concatenate([unmoved, fresh])

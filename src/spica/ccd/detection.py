@@ -31,7 +31,7 @@ from dataclasses import dataclass, field
 import numba
 import numpy as np
 
-from spica.ccd.broad_phase import HashGrid, element_boxes, group_order, sweep_pairs
+from spica.ccd.broad_phase import CoherentSweep, HashGrid, element_boxes, group_order
 from spica.ccd.narrow_phase import _check_distance, pairs_ccd, segments_earliest_toi
 from spica.errors import InputError, TopologyError
 
@@ -209,10 +209,15 @@ class CollisionDetector:
         elements of groups ``g`` and ``h`` with ``group_skip[g, h] or group_skip[h, g]`` are never
         paired, so neither phase spends time on them. Every result is then the one without it, less
         the rows (and group pairs) of those pairs. Needs ``groups``; G as for ``group_parent``.
+    slack : float, default 0.0
+        With the sweep, keep the candidate pairs from step to step
+        (:class:`~spica.ccd.broad_phase.CoherentSweep` with this slack, in the units of the
+        positions): the same candidates, less work when the steps are small and follow each
+        other. 0 sweeps every step afresh.
     """
 
     def __init__(self, faces, n_vertices: int, *, groups=None, min_distance: float = 0.0,
-                 broad_phase: str = "auto", group_parent=None, group_skip=None) -> None:
+                 broad_phase: str = "auto", group_parent=None, group_skip=None, slack: float = 0.0) -> None:
         if broad_phase not in BROAD_PHASES:
             raise InputError(f"expected one of {BROAD_PHASES}, got {broad_phase!r}", parameter="broad_phase")
         if broad_phase == "auto":
@@ -259,6 +264,9 @@ class CollisionDetector:
             self._group_skip = np.ascontiguousarray(skip[:k, :k], dtype=bool)
         self.grid = HashGrid()
         self._sweep = None  # the sweep's vertex and face order, set at the first step
+        self.slack = float(slack)
+        if not (self.slack >= 0 and np.isfinite(self.slack)):
+            raise InputError(f"expected a finite slack >= 0, got {slack}", parameter="slack")
 
     def _positions(self, vertices, name):
         vertices = np.asarray(vertices, dtype=np.float64)
@@ -294,13 +302,19 @@ class CollisionDetector:
     def _swept_vertices_and_faces(self, v0):
         """The vertices and faces in the sweep's order (:func:`group_order` of their positions at the first
         step asked about; the mesh changes shape smoothly, so it stays coherent): (vertex order, face
-        order, their elements and groups in it)."""
+        order, their elements and groups in it), and the vertex-face and edge-edge sweeps
+        (:class:`~spica.ccd.broad_phase.CoherentSweep`, with :attr:`slack`)."""
         if self._sweep is None:
             vertex_order = group_order(self._vertex_groups, v0)
             face_order = group_order(self._face_groups, v0[self.faces].mean(axis=1))
-            self._sweep = (vertex_order, face_order, np.ascontiguousarray(self._vertex_elements[vertex_order]),
-                           self._vertex_groups[vertex_order], np.ascontiguousarray(self.faces[face_order]),
-                           self._face_groups[face_order])
+            vertices, vertex_groups = np.ascontiguousarray(self._vertex_elements[vertex_order]), \
+                self._vertex_groups[vertex_order]
+            faces, face_groups = np.ascontiguousarray(self.faces[face_order]), self._face_groups[face_order]
+            self._sweep = (vertex_order, face_order, vertices, vertex_groups, faces, face_groups,
+                           CoherentSweep(vertices, vertex_groups, faces, face_groups, group_parent=self._group_parent,
+                                         group_skip=self._group_skip, slack=self.slack),
+                           CoherentSweep(self.edges, self._edge_groups, group_parent=self._group_parent,
+                                         group_skip=self._group_skip, slack=self.slack))
         return self._sweep
 
     def _candidates(self, v0, v1, group_skip=None):
@@ -311,15 +325,14 @@ class CollisionDetector:
         if self.broad_phase == "sweep":
             # vertex-face pairs are found a third faster in a coherent order (edges: in mesh order, which
             # lists the edges of neighbouring vertices together, they are faster than in a Morton order)
-            vertex_order, face_order, vertices, vertex_groups, faces, face_groups = self._swept_vertices_and_faces(v0)
+            vertex_order, face_order, vertices, vertex_groups, faces, face_groups, vf_sweep, ee_sweep = \
+                self._swept_vertices_and_faces(v0)
             vertex_lower, vertex_upper = _boxes(v0, v1, vertices, d)
             face_lower, face_upper = _boxes(v0, v1, faces, 0.0)
-            found = sweep_pairs(vertex_lower, vertex_upper, vertices, vertex_groups, face_lower, face_upper, faces,
-                                face_groups, group_parent=self._group_parent, group_skip=group_skip)
+            found = vf_sweep.pairs(vertex_lower, vertex_upper, face_lower, face_upper, group_skip=group_skip)
             vertex_face = np.stack([vertex_order[found[:, 0]], face_order[found[:, 1]]], axis=1)
             vertex_face = np.ascontiguousarray(vertex_face[np.lexsort((vertex_face[:, 1], vertex_face[:, 0]))])
-            edge_edge = sweep_pairs(edge_lower, edge_upper, self.edges, self._edge_groups,
-                                    group_parent=self._group_parent, group_skip=group_skip)
+            edge_edge = ee_sweep.pairs(edge_lower, edge_upper, group_skip=group_skip)
             return vertex_face, edge_edge
         vertex_lower, vertex_upper = _boxes(v0, v1, self._vertex_elements, d)
         face_lower, face_upper = _boxes(v0, v1, self.faces, 0.0)
