@@ -22,6 +22,7 @@ from __future__ import annotations
 import mmap
 import os
 import pickle
+import signal
 import sys
 import threading
 import time
@@ -232,7 +233,7 @@ class _ForkedTargets(PendingTargets):
     def cancel(self) -> None:
         if self._pid > 0:
             try:
-                os.kill(self._pid, 9)
+                os.kill(self._pid, signal.SIGKILL)
             except OSError:  # it has just ended
                 pass
         self._reap()

@@ -666,12 +666,9 @@ _FIELD_NAMES: dict[type, tuple[str, ...]] = {}
 
 
 def _glb_bytes(document: gltf.GLTF2, binary: bytes) -> bytes:
-    """A GLB container (glTF 2.0 section 4.4) with compact JSON: defaults such as
-    ``"normalized": false`` are left out, which saves about a fifth of the JSON chunk."""
+    """A GLB container (glTF 2.0 section 4.4) with compact JSON (the accessors leave out defaults such
+    as ``"normalized": false``, which saves about a fifth of the JSON chunk)."""
     content = _compact(document)
-    for accessor in content.get("accessors", []):
-        if accessor.get("normalized") is False:
-            del accessor["normalized"]
     text = json.dumps(content, separators=(",", ":"), ensure_ascii=False).encode("utf-8")
     text += b" " * (-len(text) % 4)
     binary += b"\0" * (-len(binary) % 4)

@@ -36,9 +36,7 @@ def _plain(value: Any) -> Any:
         return value if math.isfinite(value) else None
     if kind is int or kind is str or kind is bool or value is None:
         return value
-    if kind is dict:
-        return {str(key): _plain(item) for key, item in value.items()}
-    if isinstance(value, Mapping):
+    if kind is dict or isinstance(value, Mapping):
         return {str(key): _plain(item) for key, item in value.items()}
     if isinstance(value, (list, tuple)):
         return [_plain(item) for item in value]
