@@ -8,7 +8,7 @@ from hypothesis import given, settings
 from hypothesis import strategies as st
 
 from spica.ccd import CollisionDetector
-from spica.ccd.broad_phase import CoherentSweep, HashGrid, brute_force_pairs, sweep_pairs
+from spica.ccd.broad_phase import CoherentSweep, HashGrid, brute_force_pairs, element_boxes, sweep_pairs
 from spica.ccd.datasets import packed_organs
 from spica.ccd.detection import _boxes
 from spica.ccd.narrow_phase import pairs_ccd, segments_earliest_toi
@@ -53,38 +53,51 @@ def test_sweep_without_groups_is_a_plain_sweep():
     assert np.array_equal(got, brute_force_pairs(lower, upper, elements, groups))
 
 
-@settings(max_examples=60)
-@given(seed=st.integers(0, 2**32 - 1), na=st.integers(1, 50), nb=st.integers(1, 50), n_groups=st.integers(1, 6),
-       spread=st.integers(1, 12), same_set=st.booleans(), slack=st.sampled_from([0.0, 0.25, 1.0, 3.0]),
-       spanning=st.booleans())
-def test_coherent_sweep_equals_brute_force_at_every_step(seed, na, nb, n_groups, spread, same_set, slack, spanning):
-    """Over steps where some groups stay, some creep and some jump (and each step skips some group pairs
-    of its own), the reused pairs are exactly the brute-force ones of that step's boxes, in order."""
+@settings(max_examples=80)
+@given(seed=st.integers(0, 2**32 - 1), n_vertices=st.integers(8, 80), na=st.integers(4, 50), nb=st.integers(4, 50),
+       n_groups=st.integers(2, 6), spread=st.integers(2, 12), same_set=st.booleans(),
+       slack=st.sampled_from([0.25, 1.0, 3.0, 0.0]), enlarge=st.sampled_from([0.5, 0.0, 1.0]),
+       margin=st.sampled_from([0.0, 2.0**-40]), scale=st.sampled_from([1.0, 1e-6, 1e8]),
+       spanning=st.sampled_from([False, False, False, True]))
+def test_coherent_sweep_equals_brute_force_at_every_step(seed, n_vertices, na, nb, n_groups, spread, same_set, slack,
+                                                          enlarge, margin, scale, spanning):
+    """Over steps where some organs stay, some creep and some jump (and each step skips some group pairs
+    of its own), the reused pairs are exactly the brute-force ones of that step's element boxes, in order."""
     rng = np.random.default_rng(seed)
+    vertex_group = rng.integers(0, n_groups, n_vertices)
 
     def elements_of(n, k):
-        lower, upper, elements, groups = _random_set(rng, n, k, n_groups, spread)
-        return lower, upper, elements, groups if spanning else np.maximum(groups, 0)
+        first = rng.integers(0, n_vertices, n)
+        elements = rng.integers(0, n_vertices, (n, k))
+        if not spanning:  # every vertex of an element in the group of its first one
+            for e, v in enumerate(first):
+                members = np.flatnonzero(vertex_group == vertex_group[v])
+                elements[e] = rng.choice(members, size=k)
+        elements[:, 0] = first
+        return elements.astype(np.int64), vertex_group[first].astype(np.int64)
 
-    first = elements_of(na, 2)
-    second = None if same_set else elements_of(nb, 3)
+    elements_a, group_a = elements_of(na, 2)
+    elements_b, group_b = (None, None) if same_set else elements_of(nb, 3)
     parent = np.where(rng.random(n_groups) < 0.5, -1, rng.integers(0, n_groups, n_groups)).astype(np.int64)
     base = rng.random((n_groups, n_groups)) < 0.15
-    sweep = CoherentSweep(first[2], first[3], *(() if same_set else second[2:]), group_parent=parent,
-                          group_skip=base, slack=slack)
-    boxes = [list(first[:2])] + ([] if same_set else [list(second[:2])])
-    groups = [first[3]] + ([] if same_set else [second[3]])
+    sweep = CoherentSweep(elements_a, group_a, elements_b, group_b, group_parent=parent, group_skip=base,
+                          enlarge_a=enlarge * scale, enlarge_b=0.5 * enlarge * scale, margin=margin,
+                          slack=slack * scale)
+    if not spanning:
+        assert sweep.coherent == (slack > 0)
+    sets = [(elements_a, group_a, enlarge * scale)] + ([] if same_set else [(elements_b, group_b, 0.5 * enlarge * scale)])
+    positions = rng.integers(0, spread, size=(n_vertices, 3)).astype(float) * scale  # a lattice: ties, touching
     for step in range(8):
-        for side, group in zip(boxes, groups):
-            speed = rng.choice([0.0, 0.1, 0.5, 4.0], size=n_groups)[np.maximum(group, 0)]
-            shift = rng.normal(size=side[0].shape) * speed[:, None]
-            grow = np.abs(rng.normal(size=side[0].shape)) * speed[:, None] * 0.2
-            side[0], side[1] = side[0] + shift - grow, side[1] + shift + grow
+        speed = rng.choice([0.0, 0.1, 0.5, 4.0], size=n_groups)[vertex_group][:, None] * scale
+        start = positions + (rng.normal(size=positions.shape) * speed if step % 4 == 3 else 0.0)  # jumps
+        positions = start + rng.normal(size=positions.shape) * speed
         extra = rng.random((n_groups, n_groups)) < 0.2 if step % 3 == 2 else None
         skip = base if extra is None else base | extra
-        arguments = (*boxes[0], first[2], first[3], *(() if same_set else (*boxes[1], second[2], second[3])))
+        arguments = []
+        for elements, group, grow in sets:
+            arguments += [*element_boxes(start, positions, elements, grow, margin), elements, group]
         want = brute_force_pairs(*arguments, group_parent=parent, group_skip=skip)
-        got = sweep.pairs(*boxes[0], *(() if same_set else boxes[1]), group_skip=extra)
+        got = sweep.pairs(start, positions, group_skip=extra)
         assert got.dtype == np.int64 and np.array_equal(got, want), step
 
 

@@ -250,6 +250,21 @@ PARALLEL_GRID_MIN = 8192
 _CHUNKS = 32  # fixed, so the output order does not depend on the number of threads
 
 
+@numba.njit(inline="always")
+def _element_bounds(vertices_t0, vertices_t1, elements, e, d, enlarge, margin):
+    """Element ``e``'s extent along axis ``d`` over both positions, moved outward as in :func:`element_boxes`."""
+    lo = np.inf
+    hi = -np.inf
+    for q in range(elements.shape[1]):
+        v = elements[e, q]
+        lo = min(lo, vertices_t0[v, d], vertices_t1[v, d])
+        hi = max(hi, vertices_t0[v, d], vertices_t1[v, d])
+    if enlarge > 0.0 or margin > 0.0:
+        lo = lo - (enlarge + abs(lo) * margin)
+        hi = hi + (enlarge + abs(hi) * margin)
+    return lo, hi
+
+
 @_jit
 def element_boxes(vertices_t0, vertices_t1, elements, enlarge, margin):
     """Boxes of elements over both positions, moved outward by ``enlarge + |x| margin``.
@@ -268,17 +283,7 @@ def element_boxes(vertices_t0, vertices_t1, elements, enlarge, margin):
     upper = np.empty((elements.shape[0], 3))
     for e in range(elements.shape[0]):
         for d in range(3):
-            lo = np.inf
-            hi = -np.inf
-            for q in range(elements.shape[1]):
-                v = elements[e, q]
-                lo = min(lo, vertices_t0[v, d], vertices_t1[v, d])
-                hi = max(hi, vertices_t0[v, d], vertices_t1[v, d])
-            if enlarge > 0.0 or margin > 0.0:
-                lo = lo - (enlarge + abs(lo) * margin)
-                hi = hi + (enlarge + abs(hi) * margin)
-            lower[e, d] = lo
-            upper[e, d] = hi
+            lower[e, d], upper[e, d] = _element_bounds(vertices_t0, vertices_t1, elements, e, d, enlarge, margin)
     return lower, upper
 
 
@@ -958,35 +963,69 @@ def brute_force_pairs(lower_a, upper_a, elements_a, group_a, lower_b=None, upper
     return np.stack([a, b], axis=1).astype(np.int64)
 
 
+#: relative guard of a reference box over the rounding of the element box formula (see CoherentSweep)
+_REFERENCE_GUARD = 2.0**-36
+
+
 @_jit
-def _escaped_groups(lower, upper, reference_lower, reference_upper, group, k):
-    """(k,) bool: the groups with an element whose box leaves its reference box."""
+def _escaped_vertex_groups(vertices_t0, vertices_t1, reference_lower, reference_upper, vertex_group, k):
+    """(k,) bool: the groups with a vertex whose positions leave its reference box."""
     escaped = np.zeros(k, dtype=np.bool_)
-    for e in range(lower.shape[0]):
-        g = group[e]
-        if escaped[g]:
+    for v in range(vertex_group.shape[0]):
+        g = vertex_group[v]
+        if g < 0 or escaped[g]:
             continue
         for d in range(3):
-            if lower[e, d] < reference_lower[e, d] or upper[e, d] > reference_upper[e, d]:
+            a, b = vertices_t0[v, d], vertices_t1[v, d]
+            if not (min(a, b) >= reference_lower[v, d] and max(a, b) <= reference_upper[v, d]):
                 escaped[g] = True
                 break
     return escaped
 
 
 @_jit
-def _set_references(lower, upper, reference_lower, reference_upper, group, chosen, slack):
-    """The reference boxes of the elements of the chosen groups: their boxes grown by ``slack``."""
-    for e in range(lower.shape[0]):
-        if chosen[group[e]]:
+def _set_vertex_references(vertices_t0, vertices_t1, reference_lower, reference_upper, vertex_group, chosen,
+                           slack):
+    """The reference boxes of the vertices of the chosen groups: their extent over both positions,
+    grown by ``slack``."""
+    for v in range(vertex_group.shape[0]):
+        g = vertex_group[v]
+        if g >= 0 and chosen[g]:
             for d in range(3):
-                reference_lower[e, d] = lower[e, d] - slack
-                reference_upper[e, d] = upper[e, d] + slack
+                a, b = vertices_t0[v, d], vertices_t1[v, d]
+                reference_lower[v, d] = min(a, b) - slack
+                reference_upper[v, d] = max(a, b) + slack
 
 
 @_jit
-def _kept_rows(pairs, group_a, group_b, skip, lower_a, upper_a, lower_b, upper_b, overlapping):
-    """The rows of ``pairs`` whose group pair is not in ``skip`` ((k, k) bool, read both ways) and,
-    with ``overlapping``, whose two boxes overlap (closed boxes, as the sweep)."""
+def _set_element_references(vertex_lower, vertex_upper, elements, group, chosen, enlarge, margin, lower, upper):
+    """The reference boxes of the elements of the chosen groups: the element box formula on their
+    vertices' reference boxes, moved out by a guard over its rounding."""
+    for e in range(elements.shape[0]):
+        if chosen[group[e]]:
+            for d in range(3):
+                lo, hi = _element_bounds(vertex_lower, vertex_upper, elements, e, d, enlarge, margin)
+                lower[e, d] = lo - _REFERENCE_GUARD * (abs(lo) + enlarge + 1.0)
+                upper[e, d] = hi + _REFERENCE_GUARD * (abs(hi) + enlarge + 1.0)
+
+
+@_jit
+def _rows_between(pairs, group_a, group_b, skip):
+    """The rows of ``pairs`` whose group pair is not in ``skip`` ((k, k) bool, read both ways)."""
+    kept = np.empty(pairs.shape[0], dtype=np.int64)
+    count = 0
+    for r in range(pairs.shape[0]):
+        g, h = group_a[pairs[r, 0]], group_b[pairs[r, 1]]
+        if not (skip[g, h] or skip[h, g]):
+            kept[count] = r
+            count += 1
+    return pairs[kept[:count]]
+
+
+@_jit
+def _overlapping_now(pairs, group_a, group_b, skip, vertices_t0, vertices_t1, elements_a, enlarge_a, elements_b,
+                     enlarge_b, margin):
+    """The rows of ``pairs`` not skipped whose two element boxes (:func:`element_boxes`, closed) overlap."""
     kept = np.empty(pairs.shape[0], dtype=np.int64)
     count = 0
     for r in range(pairs.shape[0]):
@@ -994,102 +1033,157 @@ def _kept_rows(pairs, group_a, group_b, skip, lower_a, upper_a, lower_b, upper_b
         g, h = group_a[a], group_b[b]
         if skip[g, h] or skip[h, g]:
             continue
-        if overlapping:
-            meets = True
-            for d in range(3):
-                if lower_a[a, d] > upper_b[b, d] or lower_b[b, d] > upper_a[a, d]:
-                    meets = False
-                    break
-            if not meets:
-                continue
-        kept[count] = r
-        count += 1
+        meets = True
+        for d in range(3):
+            lower_a, upper_a = _element_bounds(vertices_t0, vertices_t1, elements_a, a, d, enlarge_a, margin)
+            lower_b, upper_b = _element_bounds(vertices_t0, vertices_t1, elements_b, b, d, enlarge_b, margin)
+            if lower_a > upper_b or lower_b > upper_a:
+                meets = False
+                break
+        if meets:
+            kept[count] = r
+            count += 1
     return pairs[kept[:count]]
 
 
 class CoherentSweep:
-    """:func:`sweep_pairs` over the steps of one mesh, reusing what the last steps found (Verlet lists).
+    """:func:`sweep_pairs` of the element boxes over the steps of one mesh, reusing what the last steps
+    found (Verlet lists).
 
-    Each element keeps a reference box: its box when last swept, grown by ``slack`` on every
-    side. The pairs of overlapping reference boxes are kept. At a step, every element whose box
-    still lies in its reference box can only overlap, among such elements, a partner it was kept
-    with: the step's pairs among them are the kept pairs whose boxes overlap now. The groups with
-    an element that left its reference box get new reference boxes, and their pairs are swept
-    again (only the group pairs with such a group). The answer is :func:`sweep_pairs`' on the
-    step's boxes, exactly, rows sorted; only the work differs. Where an element spans groups
-    (group -1) every step is a plain :func:`sweep_pairs`.
+    A step gives the vertices' positions at both ends; its boxes are those of :func:`element_boxes`
+    (each set with its own ``enlarge``, one ``margin``), and the answer is :func:`sweep_pairs`' on them,
+    exactly, rows sorted. Only the work differs:
+
+    - Each vertex keeps a reference box: its extent over both positions when last referenced, grown
+      by ``slack``. Each element's reference box is the box formula applied to its vertices'
+      reference boxes, moved out by a guard (below). The pairs of overlapping element reference
+      boxes are kept (the same sweep, on the reference boxes).
+    - At a step, the groups with a vertex outside its reference box get new reference boxes, and the
+      pairs with such a group are swept again. For the others, each element's box lies in its
+      reference box, so two of them can only overlap if they were kept: the step's pairs are the kept
+      pairs whose boxes overlap now, and only those boxes are computed. A step checks n vertices and
+      computes no box of the e elements, beyond the kept pairs' and the moved groups' references.
+
+    The guard: the lower corner's formula ``f(x) = x - (enlarge + |x| margin)`` (the upper one likewise)
+    increases with x in exact arithmetic by at least (1 - margin) times the step, and its
+    floating-point value is within 3 eps (|x| + enlarge) of exact. An element's lower corner now is
+    f at some x >= m, the least lower corner of its vertices' reference boxes. For |x| <= 2|m| +
+    enlarge + 1 the two roundings sum to at most 27 eps (|f(m)| + enlarge + 1); beyond, x > 2|m| and the
+    exact increase, over x / 4, dwarfs them. So the corner lies inside f(m) moved out by
+    ``2**-36 (|f(m)| + enlarge + 1)``, over 2,000 times that bound.
+
+    Where an element spans groups (group -1), or a vertex is in elements of two groups, every step is
+    a plain :func:`sweep_pairs`, as with ``slack`` 0.
 
     Parameters
     ----------
     elements_a, group_a, elements_b, group_b, group_parent
         As for :func:`sweep_pairs` (``elements_b`` None: set a against itself).
+    enlarge_a, enlarge_b, margin : float
+        The :func:`element_boxes` enlargements of each set (``enlarge_b`` unused for one set).
     group_skip : (k, k) bool, optional
         Group pairs never asked about.
     slack : float
-        Growth of the reference boxes (units of the boxes): more reuse against more kept pairs.
+        Growth of the vertices' reference boxes (units of the positions): more reuse against more
+        kept pairs.
     """
 
     def __init__(self, elements_a, group_a, elements_b=None, group_b=None, *, group_parent, group_skip=None,
-                 slack: float) -> None:
+                 enlarge_a: float = 0.0, enlarge_b: float = 0.0, margin: float = 0.0, slack: float) -> None:
         self.same_set = elements_b is None
-        self.elements_a, self.group_a = elements_a, group_a
-        self.elements_b = elements_a if self.same_set else elements_b
-        self.group_b = group_a if self.same_set else group_b
+        self.elements_a = np.ascontiguousarray(elements_a, dtype=np.int64)
+        self.group_a = np.ascontiguousarray(group_a, dtype=np.int64)
+        self.elements_b = self.elements_a if self.same_set else np.ascontiguousarray(elements_b, dtype=np.int64)
+        self.group_b = self.group_a if self.same_set else np.ascontiguousarray(group_b, dtype=np.int64)
+        self.enlarge_a = float(enlarge_a)
+        self.enlarge_b = self.enlarge_a if self.same_set else float(enlarge_b)
+        self.margin = float(margin)
+        if not 0.0 <= self.margin < 0.5:
+            raise ValueError(f"margin: expected a value in [0, 0.5), got {margin}")
         self.group_parent = np.ascontiguousarray(group_parent, dtype=np.int64)
         k = len(self.group_parent)
         self.base_skip = np.zeros((k, k), dtype=bool) if group_skip is None else _skip_matrix(group_skip, k)
         self.slack = float(slack)
-        self.coherent = bool(self.slack > 0 and (self.group_a >= 0).all() and (self.group_b >= 0).all())
+        self.vertex_group = _vertex_groups(self.elements_a, self.group_a, self.elements_b, self.group_b)
+        self.coherent = bool(self.slack > 0 and self.vertex_group is not None)
         self._kept: np.ndarray | None = None  # (K, 2) pairs of overlapping reference boxes, any order
-        self._reference: list[np.ndarray] = []  # lower_a, upper_a, lower_b, upper_b
+        self._reference: list[np.ndarray] = []  # vertex lower, upper; element lower_a, upper_a, lower_b, upper_b
 
-    def pairs(self, lower_a, upper_a, lower_b=None, upper_b=None, group_skip=None) -> np.ndarray:
-        """:func:`sweep_pairs` of these boxes (``group_skip``: more group pairs to skip this step).
+    def boxes(self, vertices_t0, vertices_t1) -> tuple[np.ndarray, ...]:
+        """The step's element boxes: lower_a, upper_a (and lower_b, upper_b for two sets), (e, 3) float64."""
+        boxes = element_boxes(vertices_t0, vertices_t1, self.elements_a, self.enlarge_a, self.margin)
+        if not self.same_set:
+            boxes += element_boxes(vertices_t0, vertices_t1, self.elements_b, self.enlarge_b, self.margin)
+        return boxes
+
+    def pairs(self, vertices_t0, vertices_t1, group_skip=None) -> np.ndarray:
+        """:func:`sweep_pairs` of the step's element boxes (``group_skip``: more group pairs to skip
+        this step).
+
+        Parameters
+        ----------
+        vertices_t0, vertices_t1 : (n, 3) float64
+            Finite positions of every vertex the elements name.
 
         Returns
         -------
         (P, 2) int64
             Sorted rows.
         """
-        if self.same_set:
-            lower_b, upper_b = lower_a, upper_a
         skip = self.base_skip if group_skip is None else self.base_skip | _skip_matrix(group_skip, len(self.base_skip))
         if not self.coherent:
-            return sweep_pairs(lower_a, upper_a, self.elements_a, self.group_a,
-                               *(() if self.same_set else (lower_b, upper_b, self.elements_b, self.group_b)),
+            boxes = self.boxes(vertices_t0, vertices_t1)
+            return sweep_pairs(*boxes[:2], self.elements_a, self.group_a,
+                               *(() if self.same_set else (*boxes[2:], self.elements_b, self.group_b)),
                                group_parent=self.group_parent, group_skip=skip)
-        self._update(lower_a, upper_a, lower_b, upper_b)
-        found = _kept_rows(self._kept, self.group_a, self.group_b, skip, lower_a, upper_a, lower_b, upper_b, True)
-        return _sorted_rows(found, len(lower_b))
+        self._update(vertices_t0, vertices_t1)
+        found = _overlapping_now(self._kept, self.group_a, self.group_b, skip, vertices_t0, vertices_t1,
+                                 self.elements_a, self.enlarge_a, self.elements_b, self.enlarge_b, self.margin)
+        return _sorted_rows(found, len(self.elements_b))
 
-    def _update(self, lower_a, upper_a, lower_b, upper_b) -> None:
-        """Keep the invariant: every box lies in its reference box, and the kept pairs are those of
-        overlapping reference boxes (not skipped by the base)."""
+    def _update(self, vertices_t0, vertices_t1) -> None:
+        """Keep the invariant: every vertex lies in its reference box, and the kept pairs are those of
+        overlapping element reference boxes (not skipped by the base)."""
         k = len(self.group_parent)
         if self._kept is None:
             moved = np.ones(k, dtype=bool)
-            self._reference = [np.empty_like(lower_a), np.empty_like(upper_a)]
+            n = len(self.vertex_group)
+            self._reference = [np.empty((n, 3)), np.empty((n, 3)), np.empty((len(self.elements_a), 3)),
+                               np.empty((len(self.elements_a), 3))]
             if not self.same_set:
-                self._reference += [np.empty_like(lower_b), np.empty_like(upper_b)]
+                self._reference += [np.empty((len(self.elements_b), 3)), np.empty((len(self.elements_b), 3))]
         else:
-            reference = self._reference
-            moved = _escaped_groups(lower_a, upper_a, reference[0], reference[1], self.group_a, k)
-            if not self.same_set:
-                moved |= _escaped_groups(lower_b, upper_b, reference[2], reference[3], self.group_b, k)
+            moved = _escaped_vertex_groups(vertices_t0, vertices_t1, *self._reference[:2], self.vertex_group, k)
             if not moved.any():
                 return
         reference = self._reference
-        _set_references(lower_a, upper_a, reference[0], reference[1], self.group_a, moved, self.slack)
+        _set_vertex_references(vertices_t0, vertices_t1, *reference[:2], self.vertex_group, moved, self.slack)
+        _set_element_references(*reference[:2], self.elements_a, self.group_a, moved, self.enlarge_a, self.margin,
+                                *reference[2:4])
         if not self.same_set:
-            _set_references(lower_b, upper_b, reference[2], reference[3], self.group_b, moved, self.slack)
+            _set_element_references(*reference[:2], self.elements_b, self.group_b, moved, self.enlarge_b,
+                                    self.margin, *reference[4:6])
         # the same sweep over the reference boxes, asked only about the group pairs with a moved group
         touching = np.ascontiguousarray(moved[:, None] | moved[None, :])
-        fresh = _sweep_pairs(reference[0], reference[1], self.elements_a, self.group_a,
-                             *(reference[:2] if self.same_set else reference[2:]), self.elements_b, self.group_b,
+        boxes_b = reference[2:4] if self.same_set else reference[4:6]
+        fresh = _sweep_pairs(*reference[2:4], self.elements_a, self.group_a, *boxes_b, self.elements_b, self.group_b,
                              self.same_set, self.group_parent, np.ascontiguousarray(self.base_skip | ~touching))
         if self._kept is None or moved.all():
             self._kept = fresh
         else:  # the kept pairs between unmoved groups stand (their boxes are not looked at)
-            unmoved = _kept_rows(self._kept, self.group_a, self.group_b, touching, upper_a, upper_a, upper_b,
-                                 upper_b, False)
-            self._kept = np.concatenate([unmoved, fresh])
+            self._kept = np.concatenate([_rows_between(self._kept, self.group_a, self.group_b, touching), fresh])
+
+
+def _vertex_groups(elements_a, group_a, elements_b, group_b) -> np.ndarray | None:
+    """(n,) int64: the group of each vertex, from the elements that name it (-1: none); None when an
+    element spans groups (-1) or a vertex is in elements of two groups."""
+    if (group_a < 0).any() or (group_b < 0).any():
+        return None
+    n = 1 + max(int(elements_a.max(initial=-1)), int(elements_b.max(initial=-1)))
+    vertex_group = np.full(n, -1, dtype=np.int64)
+    for elements, group in ((elements_a, group_a), (elements_b, group_b)):
+        vertex_group[elements] = group[:, None]
+    for elements, group in ((elements_a, group_a), (elements_b, group_b)):
+        if not (vertex_group[elements] == group[:, None]).all():
+            return None
+    return vertex_group
