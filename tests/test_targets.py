@@ -132,6 +132,29 @@ def test_stages_one_to_four_from_a_child_process_are_the_ones_computed_in_line()
     assert result.returncode == 0 and result.stdout.strip() == "ok", result.stderr
 
 
+_COMMAND = """
+import sys
+import spica.targets
+from spica.cli import main
+
+started = []
+real = spica.targets.start_targets
+spica.targets.start_targets = lambda *a, **k: started.append(real(*a, **k)) or started[-1]
+code = main(["grow", "--frames", "3", "--quality", "draft", "--no-render", "--out", sys.argv[1]])
+print(code, [pending.where for pending in started])
+"""
+
+
+def test_the_spica_grow_command_computes_stages_one_to_four_in_a_child_process(tmp_path):
+    """Its progress display starts at the first report, after the fork: the display's refresh thread,
+    started before, would leave the process with two threads, and stages 1-4 in a thread."""
+    result = subprocess.run([sys.executable, "-c", _COMMAND, str(tmp_path / "out")], capture_output=True, text=True,
+                            timeout=300)
+    assert result.returncode == 0, result.stderr
+    assert result.stdout.split("\n")[-2] == "0 ['process']", result.stdout
+    assert (tmp_path / "out" / "run.json").is_file()
+
+
 def test_with_numba_loaded_stages_one_to_four_run_in_a_thread():
     from spica.targets import start_targets
 

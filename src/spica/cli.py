@@ -167,19 +167,24 @@ def _run_grow(args: argparse.Namespace) -> int:
 
     console = Console(stderr=True)
     start = time.perf_counter()
-    with Progress(TextColumn("{task.description:<12}"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"),
-                  TimeElapsedColumn(), console=console, transient=not console.is_terminal) as progress:
-        tasks: dict[str, int] = {}
+    progress = Progress(TextColumn("{task.description:<12}"), BarColumn(), TextColumn("{task.percentage:>3.0f}%"),
+                        TimeElapsedColumn(), console=console, transient=not console.is_terminal)
+    tasks: dict[str, int] = {}
 
-        def report(stage: str, fraction: float) -> None:
-            if stage not in tasks:
-                tasks[stage] = progress.add_task(stage, total=1.0)
-            progress.update(tasks[stage], completed=min(max(fraction, 0.0), 1.0))
+    def report(stage: str, fraction: float) -> None:
+        if not tasks:  # shown from the first report on: its refresh thread, started before, would keep
+            progress.start()  # grow_command from computing stages 1-4 in a forked process
+        if stage not in tasks:
+            tasks[stage] = progress.add_task(stage, total=1.0)
+        progress.update(tasks[stage], completed=min(max(fraction, 0.0), 1.0))
 
+    try:
         result = grow_command(config=args.config, lsystem=args.lsystem, weather=args.weather, seed=args.seed,
                               frames=args.frames, quality=args.quality, out=args.out, render=not args.no_render,
                               collisions=not args.no_collisions, parameters=_parameters(args.parameters),
                               progress=report)
+    finally:
+        progress.stop()
     _print(f"wrote {result.out} ({result.n_frames} frames, {result.n_organs} organs, "
            f"{result.n_faces} triangles) in {time.perf_counter() - start:.1f} s")
     return 0
