@@ -125,7 +125,8 @@ def grow_command(*, config: str | None = None, lsystem: str | None = None, weath
     """``spica grow``: resolve the configuration, grow the ear, write every output atomically.
 
     Stages 1-4 (:mod:`spica.targets`) are computed beside this thread (:func:`spica.targets.start_targets`)
-    while it imports the pipeline, whose numba kernels take about a second to load.
+    while it imports the pipeline and loads numba's registries (:func:`spica.ccd.narrow_phase.preload`),
+    about 0.8 s together.
     """
     from spica.config import Config, load_config
     from spica.targets import resolved_config, start_targets
@@ -150,8 +151,11 @@ def grow_command(*, config: str | None = None, lsystem: str | None = None, weath
     settings = resolved_config(settings)
     pending = start_targets(settings, report)
     try:
+        from spica.ccd.narrow_phase import preload
         from spica.outputs.writer import write_outputs
         from spica.pipeline import grow
+
+        preload()  # numba's registries, while stages 1-4 are computed beside
     except BaseException:
         pending.cancel()
         raise

@@ -186,6 +186,8 @@ numba dispatch and a few array checks (microseconds).
 
 from __future__ import annotations
 
+import functools
+
 import numba
 import numpy as np
 
@@ -207,8 +209,30 @@ _hot = numba.njit(fastmath=False, error_model="numpy", inline="always")  # no ca
 
 
 def _jit_signature(signature, parallel=False):
-    """Kernels compiled for one explicit signature (compiled or loaded from the cache at import)."""
-    return numba.njit(signature, cache=True, nogil=True, fastmath=False, error_model="numpy", parallel=parallel)
+    """Kernels compiled for one explicit signature, when first called (:class:`_OnFirstCall`)."""
+    return lambda function: _OnFirstCall(function, signature, parallel)
+
+
+class _OnFirstCall:
+    """A kernel for one explicit signature, compiled or loaded from numba's cache when first called,
+    not at import: a run loads only the kernels it calls (the default run one of the four, 0.03 s
+    each)."""
+
+    def __init__(self, function, signature, parallel: bool) -> None:
+        functools.update_wrapper(self, function)
+        self._options = dict(cache=True, nogil=True, fastmath=False, error_model="numpy", parallel=parallel)
+        self._signature = signature
+        self._kernel = None
+
+    @property
+    def kernel(self):
+        """The numba dispatcher (compiled or loaded now if not yet)."""
+        if self._kernel is None:
+            self._kernel = numba.njit(self._signature, **self._options)(self.__wrapped__)
+        return self._kernel
+
+    def __call__(self, *arguments):
+        return self.kernel(*arguments)
 
 
 @_inline
@@ -1345,3 +1369,11 @@ def segments_earliest_toi(vertices_t0, vertices_t1, rows, kinds, starts, min_dis
         finally:
             numba.set_parallel_chunksize(previous)
     return earliest
+
+
+def preload() -> None:
+    """Load the kernel that the ear's collision stage calls (:func:`segments_earliest_toi` on one
+    thread) now. The first kernel a process loads also loads numba's target registries (0.3 s,
+    the typing and lowering of numpy, which import scipy.linalg): ``spica grow`` does it while
+    stages 1-4 run beside it, not in the collision stage."""
+    _earliest_serial.kernel
