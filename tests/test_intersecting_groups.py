@@ -341,6 +341,62 @@ def test_hints_out_of_range_are_refused():
         intersecting_groups(vertices, faces, groups, parent, hints=[[-1, 0]])
 
 
+def _separates_exactly(direction, vertices, faces, face_groups, g, h):
+    """Whether direction . a < direction . b for every vertex a of g's faces and b of h's that meet the
+    intersection of the two groups' boxes (only they can meet), in rational arithmetic."""
+    corners = vertices[faces]  # (m, 3, 3)
+    lower, upper = corners.min(axis=1), corners.max(axis=1)
+    meet_lower = np.maximum(lower[face_groups == g].min(axis=0), lower[face_groups == h].min(axis=0))
+    meet_upper = np.minimum(upper[face_groups == g].max(axis=0), upper[face_groups == h].max(axis=0))
+    meets = np.all((lower <= meet_upper) & (upper >= meet_lower), axis=1)
+    exact = [Fraction(float(x)) for x in direction]
+
+    def values(group):
+        points = np.unique(faces[(face_groups == group) & meets].ravel())
+        return [sum(d * Fraction(float(x)) for d, x in zip(exact, vertices[v])) for v in points]
+
+    first, second = values(g), values(h)
+    return not first or not second or max(first) < min(second)
+
+
+@pytest.mark.parametrize("seed", range(6))
+def test_separating_directions_change_nothing_but_the_work(seed):
+    """Whatever the directions array holds (nothing, garbage, zeros, infinities, its own last
+    answers, another scene's) the pairs and witnesses are the same; each direction kept proves its
+    pair apart, exactly."""
+    vertices, faces, groups, parent = random_scene(seed)
+    k = len(parent)
+    want, witnesses = intersecting_groups(vertices, faces, groups, parent, return_witnesses=True)
+    rng = np.random.default_rng(seed)
+    directions = np.full((k, k, 3), np.nan)
+    starts = {"nothing": None, "garbage": rng.normal(size=(k, k, 3)), "zeros": np.zeros((k, k, 3)),
+              "infinities": np.full((k, k, 3), np.inf), "kept": None, "other scene": None}
+    for start, values in starts.items():
+        if values is not None:
+            directions[:] = values
+        elif start == "other scene":
+            intersecting_groups(*random_scene(seed + 100), directions=directions)
+        got, found, stats = intersecting_groups(vertices, faces, groups, parent, directions=directions,
+                                                return_witnesses=True, return_stats=True)
+        assert np.array_equal(got, want) and np.array_equal(found, witnesses)
+        if start == "nothing":
+            kept = np.argwhere(np.isfinite(directions).all(axis=2))
+            assert len(kept) == stats["separated"] > 0 and (kept[:, 0] < kept[:, 1]).all()
+            apart = {tuple(p) for p in want.tolist()}
+            for g, h in kept:
+                assert (g, h) not in apart
+                assert _separates_exactly(directions[g, h], vertices, faces, groups, g, h), (g, h)
+
+
+def test_directions_of_the_wrong_shape_or_type_are_refused():
+    vertices, faces, groups, parent = random_scene(0)
+    k = len(parent)
+    for bad in (np.zeros((k, k, 2)), np.zeros((k, k, 3), dtype=np.float32), np.zeros((k + 1, k + 1, 3)),
+                np.zeros((k, k, 3))[:, :, ::-1], [[[0.0] * 3] * k] * k):
+        with pytest.raises(ValueError, match="directions"):
+            intersecting_groups(vertices, faces, groups, parent, directions=bad)
+
+
 def test_pressing_with_the_last_frames_witnesses_is_pressing_without(ear):
     """press_contacts with hints from another frame gives the same frame; its witnesses intersect."""
     from spica.contact import press_contacts

@@ -263,25 +263,27 @@ def _project(points, start, order, organs, plane_start, normals, limits, toleran
                 break
 
 
-def _intersecting_pressing(vertices, faces, face_organ, groups, parent, hints=None):
+def _intersecting_pressing(vertices, faces, face_organ, groups, parent, hints=None, directions=None):
     """(P, 2) pressing organ pairs (a < b, not attached) whose meshes intersect (exact static test),
     and (P, 2) two intersecting faces (rows of ``faces``) of each.
 
     Only the pairs that press (:func:`presses`) are examined: ``allowed=groups`` of
-    :func:`spica.ccd.intersecting_groups` is that rule. ``hints``: face pairs to try first.
+    :func:`spica.ccd.intersecting_groups` is that rule. ``hints``: face pairs to try first;
+    ``directions``: separating directions to try first, and to keep.
     """
     from spica.ccd import intersecting_groups
 
     if len(faces) == 0:
         return np.zeros((0, 2), dtype=np.int64), np.zeros((0, 2), dtype=np.int64)
     return intersecting_groups(vertices, faces, face_organ, parent, allowed=groups, anvil=ANVIL, hints=hints,
-                               return_witnesses=True)
+                               directions=directions, return_witnesses=True)
 
 
 def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], vertex_organ: NDArray[np.int64],
                    groups: NDArray[np.int64], gap: float, *, parent: NDArray[np.int64] | None = None,
                    present: NDArray[np.bool_] | None = None, max_rounds: int = 6,
-                   hints: NDArray[np.int64] | None = None, return_witnesses: bool = False):
+                   hints: NDArray[np.int64] | None = None, directions: NDArray[np.float64] | None = None,
+                   return_witnesses: bool = False):
     """Press the organs of one frame that intersect others of their group (see the module notes).
 
     Only pairs that intersect (the exact static test of :mod:`spica.ccd`) are pressed; the test is
@@ -307,6 +309,10 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
     hints : (H, 2) int, optional
         Face pairs (rows of ``faces``) that the first intersection test tries first, e.g. the
         witnesses of the previous frame: only faster, the result is the same.
+    directions : (k, k, 3) float64, optional
+        Separating directions of organ pairs, read and updated by every test
+        (:func:`spica.ccd.intersecting_groups`), e.g. one array over all frames of a run: only
+        faster, the result is the same.
     return_witnesses : bool, default False
         Also return the witnesses of the first test: (W, 2) int64 intersecting face pairs (rows of
         ``faces``), one per organ pair found intersecting.
@@ -344,7 +350,8 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
     pressed = np.zeros(0, dtype=np.int64)  # a k + b of the pairs pressed
     witnesses = None  # the first test's, as rows of the caller's faces
     for round_ in range(max_rounds):
-        pairs, found = _intersecting_pressing(out, faces, face_organ, groups, parent, hints if round_ == 0 else None)
+        pairs, found = _intersecting_pressing(out, faces, face_organ, groups, parent, hints if round_ == 0 else None,
+                                              directions)
         if round_ == 0:
             witnesses = chosen[found]
         if len(pairs) == 0:
@@ -373,5 +380,5 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         counts = np.bincount(plane_organ[rows], minlength=k)[moving]
         _project(out, start, order, moving, np.r_[0, np.cumsum(counts)].astype(np.int64),
                  np.ascontiguousarray(plane_normal[rows]), np.ascontiguousarray(plane_limit[rows]), gap / 4, _ROUNDS)
-    unresolved = len(_intersecting_pressing(out, faces, face_organ, groups, parent)[0])
+    unresolved = len(_intersecting_pressing(out, faces, face_organ, groups, parent, directions=directions)[0])
     return (out, len(pressed), unresolved) + ((witnesses,) if return_witnesses else ())

@@ -82,18 +82,20 @@ def _rig(ear: EarArchitecture, vertex_organ: np.ndarray, development: OrganDevel
 
 
 def _press_frame(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present_row: np.ndarray,
-                 settings: ResolutionSettings, hints: list | None = None) -> tuple[np.ndarray, int, int]:
+                 settings: ResolutionSettings, hints: list | None = None,
+                 directions: np.ndarray | None = None) -> tuple[np.ndarray, int, int]:
     """One frame ((n, 3)) with the organs of each press group of the rig pressed (:mod:`spica.contact`),
     the pairs pressed and those left unresolved; the frame itself when nothing presses.
 
     ``hints``: a one-item list holding the intersecting face pairs of the frame pressed last, which
-    this frame tries first and replaces with its own (only faster: frames differ little).
+    this frame tries first and replaces with its own; ``directions``: (k, k, 3) separating
+    directions of organ pairs, kept from frame to frame (both only faster: frames differ little).
     """
     if not settings.enabled or rig.press_group is None:
         return vertices, 0, 0
     pressed, contacts, unresolved, witnesses = press_contacts(
         vertices, faces, rig.vertex_organ, rig.press_group, settings.press_gap, parent=rig.parent,
-        present=present_row, hints=hints[0] if hints else None, return_witnesses=True)
+        present=present_row, hints=hints[0] if hints else None, directions=directions, return_witnesses=True)
     if hints is not None:
         hints[0] = witnesses
     return pressed, contacts, unresolved
@@ -126,12 +128,13 @@ class _Finished:
 
 def _finish_frame(frame: np.ndarray, present_row: np.ndarray, angle: float, rig: OrganRig, faces: np.ndarray,
                   settings: ResolutionSettings, nod: EarNod, measure: SpikeMeasurer,
-                  hints: list | None = None) -> _Finished:
+                  hints: list | None = None, directions: np.ndarray | None = None) -> _Finished:
     """What follows the resolution of one frame ((n, 3) float32, replaced in place by the finished
-    frame): pressing (``hints`` as for :func:`_press_frame`), the nod, the spike measures. It
-    depends on that frame alone, so frames are finished beside the resolution of the next ones."""
+    frame): pressing (``hints`` and ``directions`` as for :func:`_press_frame`), the nod, the spike
+    measures. It depends on that frame alone, so frames are finished beside the resolution of the
+    next ones."""
     start = time.perf_counter()
-    pressed, contacts, unresolved = _press_frame(frame, rig, faces, present_row, settings, hints)
+    pressed, contacts, unresolved = _press_frame(frame, rig, faces, present_row, settings, hints, directions)
     frame[:], axis = nod.frame(pressed, angle)  # nod.frame copies first: pressed may be the frame itself
     middle = time.perf_counter()
     measures = measure(frame, present_row)
@@ -276,8 +279,9 @@ def grow(config: Config | None = None, *, seed: int | None = None, frames: int |
         nod = ear_nod(geometry.vertex_organ, ear.types, ear.organs, schedule.parameters.ear_bend_zone)
         measure = SpikeMeasurer(geometry.faces, geometry.vertex_organ, ear.types)
         hints = [None]  # the last pressed frame's intersecting faces (whichever thread pressed it)
+        directions = np.full((ear.n_organs, ear.n_organs, 3), np.nan)  # organ pairs' last separating directions
         beside = _Beside(lambda frame, rows: _finish_frame(rows, development.present[frame], angles[frame], rig,
-                                                           geometry.faces, settings, nod, measure, hints),
+                                                           geometry.faces, settings, nod, measure, hints, directions),
                          _beside_threads())
         try:
             # each resolved frame is finished in its own row of the returned array

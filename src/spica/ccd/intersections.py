@@ -449,11 +449,31 @@ def _closest_on_simplex(simplex, size, out_point, out_simplex):
 
 
 @numba.njit
-def _separated(points_a, na, points_b, nb):
+def _separated(points_a, na, points_b, nb, directions, g, h):
     """Look for a plane separating the two point sets (GJK on the Minkowski difference B - A, whose
     closest point to the origin is the best direction) and prove it with :func:`_separates`. False
-    means no proof was found (the sets may still be disjoint): the caller tests the triangles."""
+    means no proof was found (the sets may still be disjoint): the caller tests the triangles.
+
+    ``directions`` ((k, k, 3), or (0, 0, 3) for none): a direction that proved groups g and h apart
+    before is tried first, and the one that proves them apart now is stored there."""
+    remember = directions.shape[0] > 0
     direction = np.zeros(3)
+    if remember:
+        for d in range(3):
+            direction[d] = directions[g, h, d]
+        if _separates(direction, points_a, na, points_b, nb):
+            return True
+    found = _gjk_separated(points_a, na, points_b, nb, direction)
+    if found and remember:
+        for d in range(3):
+            directions[g, h, d] = direction[d]
+    return found
+
+
+@numba.njit
+def _gjk_separated(points_a, na, points_b, nb, direction):
+    """:func:`_separated` without remembering: from the centroids' direction, then GJK; the
+    direction proven is left in ``direction`` (3,)."""
     for d in range(3):
         ca = 0.0
         for i in range(na):
@@ -590,11 +610,11 @@ def _sweep_first_hit(vertices, faces, lower, upper, list_a, key_a, na, list_b, k
 
 @_jit
 def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_upper, sides, pairs, certify,
-                   hints, hint_groups):
+                   hints, hint_groups, directions):
     """Status of each group pair: 0 apart, 1 intersecting, 2 undecided by the float filter (its
     uncertain face pairs are rows (pair, f, g) of the returned array); how it was settled; the
     two faces of each sure hit (-1 otherwise). ``hints`` (H, 2) are face pairs tried first, sorted by
-    their groups ``hint_groups`` (H, 2), one per group pair."""
+    their groups ``hint_groups`` (H, 2), one per group pair. ``directions``: as for :func:`_separated`."""
     k = start.shape[0] - 2
     runs = _run_boxes(lower, upper, start, order, k)
     m = faces.shape[0]
@@ -640,7 +660,7 @@ def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_u
         if certify:
             pa = _gather_points(vertices, faces, list_a, na, stamps, 2 * p + 1, points_a)
             pb = _gather_points(vertices, faces, list_b, nb, stamps, 2 * p + 2, points_b)
-            if _separated(points_a, pa, points_b, pb):
+            if _separated(points_a, pa, points_b, pb, directions, g, h):
                 how[p] = 1
                 continue
         how[p] = 2
@@ -679,7 +699,8 @@ def _allowed_pairs(pairs: np.ndarray, allowed, anvil: int, k: int) -> np.ndarray
 
 
 def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=None, anvil: int = -2,
-                        certify: bool = True, hints=None, return_witnesses: bool = False, return_stats: bool = False):
+                        certify: bool = True, hints=None, directions=None, return_witnesses: bool = False,
+                        return_stats: bool = False):
     """Pairs of groups (organs) whose meshes intersect: closed triangles of the two share a point.
 
     The answer is that of :func:`intersecting_triangle_pairs` mapped to the groups of its faces
@@ -718,6 +739,12 @@ def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=N
         settled by it, without its sweep (the witnesses of a previous, similar mesh, e.g. the last
         frame's). Only an accelerator: the answer is the same with any hints or none. Pairs of faces
         of one group or of none are ignored; for a group pair, the first of its hints is used.
+    directions : (k, k, 3) float64 array, optional
+        Separating directions, read and written in place: a direction that proved groups ``g < h``
+        apart in an earlier call (``directions[g, h]``; NaN where none) is tried before GJK, and
+        the direction that proves them apart now is stored. Only an accelerator, as ``hints``:
+        every direction used is proven, so the answer is the same whatever the array holds (it
+        may be shared by calls in several threads). Used with ``certify``.
     return_witnesses : bool, default False
         Also return (P, 2) int64: for each pair returned, two faces (rows of ``faces``, of ``g``
         then ``h``) that intersect.
@@ -758,8 +785,14 @@ def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=N
     stats["group_pairs"] = len(pairs)
     if len(pairs) == 0:
         return answer(empty, empty)
+    if directions is None:
+        directions = np.zeros((0, 0, 3))
+    elif (not isinstance(directions, np.ndarray) or directions.shape != (k, k, 3) or directions.dtype != np.float64
+          or not directions.flags.c_contiguous or not directions.flags.writeable):
+        raise ValueError(f"directions: a writeable C-contiguous ({k}, {k}, 3) float64 array expected")
     status, how, witness, uncertain = _groups_kernel(vertices, faces, lower, upper, start, order, box_lower,
-                                                     box_upper, sides, pairs, bool(certify), hint_faces, hint_groups)
+                                                     box_upper, sides, pairs, bool(certify), hint_faces, hint_groups,
+                                                     directions)
     stats["hinted"] = int(np.sum(how == 3))
     stats["no_faces"] = int(np.sum(how == 0))
     stats["separated"] = int(np.sum(how == 1))
