@@ -395,6 +395,8 @@ def test_directions_of_the_wrong_shape_or_type_are_refused():
                 np.zeros((k, k, 3))[:, :, ::-1], [[[0.0] * 3] * k] * k):
         with pytest.raises(ValueError, match="directions"):
             intersecting_groups(vertices, faces, groups, parent, directions=bad)
+        with pytest.raises(ValueError, match="directions"):  # with no pair to examine too
+            intersecting_groups(vertices, faces, np.zeros(len(faces), dtype=np.int64), parent, directions=bad)
 
 
 def test_pressing_with_the_last_frames_witnesses_is_pressing_without(ear):

@@ -305,7 +305,7 @@ class CollisionDetector:
         order, their elements and groups in it), and the vertex-face and edge-edge sweeps
         (:class:`~spica.ccd.broad_phase.CoherentSweep`, with :attr:`slack`)."""
         if self._sweep is None:
-            d = self.min_distance  # half the thickness on each side, as in _candidates
+            d = self.min_distance  # the boxes of _candidates: vertices d, faces 0, edges d / 2
             vertex_order = group_order(self._vertex_groups, v0)
             face_order = group_order(self._face_groups, v0[self.faces].mean(axis=1))
             vertices, vertex_groups = np.ascontiguousarray(self._vertex_elements[vertex_order]), \

@@ -768,6 +768,11 @@ def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=N
         raise ValueError(f"face_groups: ({len(faces)},) expected, got {face_groups.shape}")
     if len(face_groups) and (face_groups.max() >= k or face_groups.min() < -1):
         raise ValueError(f"face_groups: values in -1 .. {k - 1} expected (one parent per group)")
+    if directions is None:
+        directions = np.zeros((0, 0, 3))
+    elif (not isinstance(directions, np.ndarray) or directions.shape != (k, k, 3) or directions.dtype != np.float64
+          or not directions.flags.c_contiguous or not directions.flags.writeable):
+        raise ValueError(f"directions: a writeable C-contiguous ({k}, {k}, 3) float64 array expected")
     empty = np.zeros((0, 2), dtype=np.int64)
     stats = {"group_pairs": 0, "hinted": 0, "no_faces": 0, "separated": 0, "swept": 0, "hits": 0, "exact": 0}
 
@@ -785,11 +790,6 @@ def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=N
     stats["group_pairs"] = len(pairs)
     if len(pairs) == 0:
         return answer(empty, empty)
-    if directions is None:
-        directions = np.zeros((0, 0, 3))
-    elif (not isinstance(directions, np.ndarray) or directions.shape != (k, k, 3) or directions.dtype != np.float64
-          or not directions.flags.c_contiguous or not directions.flags.writeable):
-        raise ValueError(f"directions: a writeable C-contiguous ({k}, {k}, 3) float64 array expected")
     status, how, witness, uncertain = _groups_kernel(vertices, faces, lower, upper, start, order, box_lower,
                                                      box_upper, sides, pairs, bool(certify), hint_faces, hint_groups,
                                                      directions)
