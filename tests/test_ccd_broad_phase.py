@@ -109,15 +109,15 @@ def test_coherent_sweep_reuses_pairs_while_organs_creep(packed):
     swept = []
     import spica.ccd.broad_phase as module
 
-    real = module._sweep_pairs
+    real = module._swept_pairs
     counted = lambda *arguments: swept.append(1) or real(*arguments)  # noqa: E731
     for v0, v1 in zip(vertices[:-1], vertices[1:]):
         want = plain.candidates(v0, v1)
-        module._sweep_pairs = counted
+        module._swept_pairs = counted
         try:
             got = coherent.candidates(v0, v1)
         finally:
-            module._sweep_pairs = real
+            module._swept_pairs = real
         assert np.array_equal(got[0], want[0]) and np.array_equal(got[1], want[1])
     assert 2 <= len(swept) < 2 * (len(vertices) - 1)  # the first step's two sweeps, then fewer than two a step
 

@@ -721,17 +721,58 @@ def _sweep_runs(g, h, axis, meet_lower, meet_upper, lower_a, upper_a, elements_a
 def _sweep_pairs(lower_a, upper_a, elements_a, group_a, lower_b, upper_b, elements_b, group_b, same_set,
                  group_parent, group_skip):
     k = group_parent.shape[0]
+    structure_a = _sweep_structure(lower_a, upper_a, group_a, k)
+    structure_b = structure_a if same_set else _sweep_structure(lower_b, upper_b, group_b, k)
+    return _swept_pairs(lower_a, upper_a, elements_a, group_a, structure_a, lower_b, upper_b, elements_b, group_b,
+                        structure_b, same_set, group_parent, group_skip)
+
+
+@_jit
+def _sweep_structure(lower, upper, group, k):
+    """What the sweep knows of one set before it pairs: each group's list of elements (CSR ``start``,
+    ``order``), its box and summed element sides, and its runs' boxes."""
+    start, order = _group_lists(group, k)
+    box_lower, box_upper, sides = _group_boxes(lower, upper, start, order, k)
+    return start, order, box_lower, box_upper, sides, _run_boxes(lower, upper, start, order, k)
+
+
+@_jit
+def _refresh_structure(lower, upper, structure, chosen):
+    """:func:`_sweep_structure` again, in place, for the chosen groups ((k,) bool) only: the same
+    values, in the same order of operations, as made afresh."""
+    start, order, box_lower, box_upper, sides, runs = structure
+    first, run_lower, run_upper = runs
+    for g in range(chosen.shape[0]):
+        if not chosen[g]:
+            continue
+        for d in range(3):
+            box_lower[g, d] = np.inf
+            box_upper[g, d] = -np.inf
+            sides[g, d] = 0.0
+        for r in range(first[g], first[g + 1]):
+            for d in range(3):
+                run_lower[r, d] = np.inf
+                run_upper[r, d] = -np.inf
+        for i in range(start[g], start[g + 1]):
+            e = order[i]
+            r = first[g] + (i - start[g]) // _RUN
+            for d in range(3):
+                box_lower[g, d] = min(box_lower[g, d], lower[e, d])
+                box_upper[g, d] = max(box_upper[g, d], upper[e, d])
+                sides[g, d] += upper[e, d] - lower[e, d]
+                run_lower[r, d] = min(run_lower[r, d], lower[e, d])
+                run_upper[r, d] = max(run_upper[r, d], upper[e, d])
+
+
+@_jit
+def _swept_pairs(lower_a, upper_a, elements_a, group_a, structure_a, lower_b, upper_b, elements_b, group_b,
+                 structure_b, same_set, group_parent, group_skip):
+    """The pairs of :func:`sweep_pairs` from the two sets' :func:`_sweep_structure` (the same one
+    for one set)."""
+    k = group_parent.shape[0]
     skipping = group_skip.shape[0] > 0
-    start_a, order_a = _group_lists(group_a, k)
-    box_lower_a, box_upper_a, sides_a = _group_boxes(lower_a, upper_a, start_a, order_a, k)
-    runs_a = _run_boxes(lower_a, upper_a, start_a, order_a, k)
-    if same_set:
-        start_b, order_b, box_lower_b, box_upper_b, sides_b = start_a, order_a, box_lower_a, box_upper_a, sides_a
-        runs_b = runs_a
-    else:
-        start_b, order_b = _group_lists(group_b, k)
-        box_lower_b, box_upper_b, sides_b = _group_boxes(lower_b, upper_b, start_b, order_b, k)
-        runs_b = _run_boxes(lower_b, upper_b, start_b, order_b, k)
+    start_a, order_a, box_lower_a, box_upper_a, sides_a, runs_a = structure_a
+    start_b, order_b, box_lower_b, box_upper_b, sides_b, runs_b = structure_b
     list_a = np.empty(lower_a.shape[0], dtype=np.int64)
     key_a = np.empty(lower_a.shape[0])
     run_list_a = np.empty(runs_a[1].shape[0], dtype=np.int64)
@@ -1108,6 +1149,7 @@ class CoherentSweep:
         self.coherent = bool(self.slack > 0 and self.vertex_group is not None)
         self._kept: np.ndarray | None = None  # (K, 2) pairs of overlapping reference boxes, any order
         self._reference: list[np.ndarray] = []  # vertex lower, upper; element lower_a, upper_a, lower_b, upper_b
+        self._structures: list[tuple] = []  # _sweep_structure of the reference boxes of set a (and of set b)
 
     def boxes(self, vertices_t0, vertices_t1) -> tuple[np.ndarray, ...]:
         """The step's element boxes: lower_a, upper_a (and lower_b, upper_b for two sets), (e, 3) float64."""
@@ -1163,11 +1205,21 @@ class CoherentSweep:
         if not self.same_set:
             _set_element_references(*reference[:2], self.elements_b, self.group_b, moved, self.enlarge_b,
                                     self.margin, *reference[4:6])
-        # the same sweep over the reference boxes, asked only about the group pairs with a moved group
-        touching = np.ascontiguousarray(moved[:, None] | moved[None, :])
+        # the same sweep over the reference boxes, asked only about the group pairs with a moved group (its
+        # group lists and boxes are kept too: only the moved groups' change)
         boxes_b = reference[2:4] if self.same_set else reference[4:6]
-        fresh = _sweep_pairs(*reference[2:4], self.elements_a, self.group_a, *boxes_b, self.elements_b, self.group_b,
-                             self.same_set, self.group_parent, np.ascontiguousarray(self.base_skip | ~touching))
+        if self._kept is None:
+            self._structures = [_sweep_structure(*reference[2:4], self.group_a, k)]
+            if not self.same_set:
+                self._structures.append(_sweep_structure(*boxes_b, self.group_b, k))
+        else:
+            _refresh_structure(*reference[2:4], self._structures[0], moved)
+            if not self.same_set:
+                _refresh_structure(*boxes_b, self._structures[1], moved)
+        touching = np.ascontiguousarray(moved[:, None] | moved[None, :])
+        fresh = _swept_pairs(*reference[2:4], self.elements_a, self.group_a, self._structures[0], *boxes_b,
+                             self.elements_b, self.group_b, self._structures[-1], self.same_set, self.group_parent,
+                             np.ascontiguousarray(self.base_skip | ~touching))
         if self._kept is None or moved.all():
             self._kept = fresh
         else:  # the kept pairs between unmoved groups stand (their boxes are not looked at)
