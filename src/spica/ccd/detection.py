@@ -301,39 +301,36 @@ class CollisionDetector:
 
     def _swept_vertices_and_faces(self, v0):
         """The vertices and faces in the sweep's order (:func:`group_order` of their positions at the first
-        step asked about; the mesh changes shape smoothly, so it stays coherent): (vertex order, face
-        order, their elements and groups in it), and the vertex-face and edge-edge sweeps
-        (:class:`~spica.ccd.broad_phase.CoherentSweep`, with :attr:`slack`)."""
+        step asked about; the mesh changes shape smoothly, so it stays coherent), and the vertex-face and
+        edge-edge sweeps over them (:class:`~spica.ccd.broad_phase.CoherentSweep`, with :attr:`slack`):
+        (vertex order, face order, vertex-face sweep, edge-edge sweep)."""
         if self._sweep is None:
             d = self.min_distance  # the boxes of _candidates: vertices d, faces 0, edges d / 2
             vertex_order = group_order(self._vertex_groups, v0)
             face_order = group_order(self._face_groups, v0[self.faces].mean(axis=1))
-            vertices, vertex_groups = np.ascontiguousarray(self._vertex_elements[vertex_order]), \
-                self._vertex_groups[vertex_order]
-            faces, face_groups = np.ascontiguousarray(self.faces[face_order]), self._face_groups[face_order]
-            self._sweep = (vertex_order, face_order, vertices, vertex_groups, faces, face_groups,
-                           CoherentSweep(vertices, vertex_groups, faces, face_groups, group_parent=self._group_parent,
-                                         group_skip=self._group_skip, enlarge_a=d, enlarge_b=0.0, margin=_MARGIN,
-                                         slack=self.slack),
+            self._sweep = (vertex_order, face_order,
+                           CoherentSweep(self._vertex_elements[vertex_order], self._vertex_groups[vertex_order],
+                                         self.faces[face_order], self._face_groups[face_order],
+                                         group_parent=self._group_parent, group_skip=self._group_skip,
+                                         enlarge_a=d, enlarge_b=0.0, margin=_MARGIN, slack=self.slack),
                            CoherentSweep(self.edges, self._edge_groups, group_parent=self._group_parent,
                                          group_skip=self._group_skip, enlarge_a=0.5 * d, margin=_MARGIN,
                                          slack=self.slack))
         return self._sweep
 
     def _candidates(self, v0, v1, group_skip=None):
-        group_skip = self._group_skip if group_skip is None else group_skip
-        d = self.min_distance
-        if self.broad_phase == "sweep":
+        if self.broad_phase == "sweep":  # the sweeps skip the detector's group_skip themselves
             # vertex-face pairs are found a third faster in a coherent order (edges: in mesh order, which
             # lists the edges of neighbouring vertices together, they are faster than in a Morton order);
             # the sweeps make the boxes of _boxes below (vertices d, faces 0, edges d / 2)
-            vertex_order, face_order, vertices, vertex_groups, faces, face_groups, vf_sweep, ee_sweep = \
-                self._swept_vertices_and_faces(v0)
+            vertex_order, face_order, vf_sweep, ee_sweep = self._swept_vertices_and_faces(v0)
             found = vf_sweep.pairs(v0, v1, group_skip=group_skip)
             vertex_face = np.stack([vertex_order[found[:, 0]], face_order[found[:, 1]]], axis=1)
             vertex_face = np.ascontiguousarray(vertex_face[np.lexsort((vertex_face[:, 1], vertex_face[:, 0]))])
             edge_edge = ee_sweep.pairs(v0, v1, group_skip=group_skip)
             return vertex_face, edge_edge
+        group_skip = self._group_skip if group_skip is None else group_skip
+        d = self.min_distance
         # half the thickness on each side: boxes overlap exactly when their gap is <= d
         edge_lower, edge_upper = _boxes(v0, v1, self.edges, 0.5 * d)
         vertex_lower, vertex_upper = _boxes(v0, v1, self._vertex_elements, d)
