@@ -12,7 +12,8 @@ from typing import Any, Mapping
 
 import numpy as np
 
-__all__ = ["EarRun", "CulmMesh", "PlotRun", "ORGAN_TYPES", "STAGES", "TRAIT_COLUMNS", "stage_frames_of"]
+__all__ = ["EarRun", "CulmMesh", "PlotRun", "ORGAN_TYPES", "STAGES", "TRAIT_COLUMNS", "stage_frames_of",
+           "transform_points", "turned_about_vertical", "organ_runs"]
 
 #: organ types, in a fixed order
 ORGAN_TYPES = ("floret", "glume", "awn", "rachis", "peduncle", "leaf")
@@ -20,6 +21,37 @@ ORGAN_TYPES = ("floret", "glume", "awn", "rachis", "peduncle", "leaf")
 #: named stages and the Zadoks code each one is reached at
 STAGES = {"heading": 55.0, "anthesis": 65.0, "milk": 75.0, "dough": 85.0, "maturity": 92.0}
 
+
+
+def transform_points(points: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """(n, 3) float64: ``points`` (n, 3) moved by the rigid (4, 4) ``matrix``, ``R p + t``.
+
+    Element by element, each coordinate from its own point in a fixed order, so that the points of
+    a slice come out bit for bit as they do in the whole array: a plot's placement tests one
+    organ's points and the outputs write the whole culm's, and they must be the same numbers.
+    """
+    p = np.asarray(points, dtype=np.float64)
+    matrix = np.asarray(matrix, dtype=np.float64)
+    out = np.empty((len(p), 3))
+    for i in range(3):  # ((x r0 + y r1) + z r2) + t
+        column = out[:, i]
+        np.multiply(p[:, 0], matrix[i, 0], out=column)
+        column += p[:, 1] * matrix[i, 1]
+        column += p[:, 2] * matrix[i, 2]
+        column += matrix[i, 3]
+    return out
+
+
+def turned_about_vertical(points: np.ndarray, pivot: np.ndarray, degrees) -> np.ndarray:
+    """(n, 3) float64: ``points`` (n, 3) turned ``degrees`` (scalar or (n,)) about the vertical through
+    ``pivot`` ((3,) or (n, 3)), counter-clockwise seen from above; element by element, as
+    :func:`transform_points`."""
+    p = np.asarray(points, dtype=np.float64)
+    pivot = np.asarray(pivot, dtype=np.float64)
+    angle = np.radians(np.asarray(degrees, dtype=np.float64))
+    cos, sin = np.cos(angle), np.sin(angle)
+    x, y = p[:, 0] - pivot[..., 0], p[:, 1] - pivot[..., 1]
+    return np.stack([pivot[..., 0] + cos * x - sin * y, pivot[..., 1] + sin * x + cos * y, p[:, 2]], axis=1)
 
 
 def stage_frames_of(zadoks: np.ndarray) -> dict[str, int]:
@@ -209,18 +241,21 @@ class CulmMesh:
     def n_organs(self) -> int:
         return len(self.organ_type)
 
-    def vertices_at(self, organ_green: np.ndarray, organ_turn: np.ndarray | None = None) -> np.ndarray:
+    def vertices_at(self, organ_green: np.ndarray, organ_turn: np.ndarray | None = None,
+                    rows: slice = slice(None)) -> np.ndarray:
         """(n, 3) float64 vertices at the green fraction ``organ_green`` (k,) of every organ, each organ turned
-        ``organ_turn`` (k,) degrees about the vertical through its pivot."""
-        g = np.asarray(organ_green, dtype=np.float64)[self.vertex_organ][:, None]
-        dead = self.dead_vertices.astype(np.float64)
-        points = dead + g * (self.green_vertices.astype(np.float64) - dead)
-        if organ_turn is not None and np.any(organ_turn):
-            angle = np.radians(np.asarray(organ_turn, dtype=np.float64))[self.vertex_organ]
-            pivot = self.organ_pivot[self.vertex_organ]
-            x, y = points[:, 0] - pivot[:, 0], points[:, 1] - pivot[:, 1]
-            cos, sin = np.cos(angle), np.sin(angle)
-            points = np.stack([pivot[:, 0] + cos * x - sin * y, pivot[:, 1] + sin * x + cos * y, points[:, 2]], 1)
+        ``organ_turn`` (k,) degrees about the vertical through its pivot; ``rows``: only those vertices
+        (the same numbers as in the whole array: an organ's points depend on its own green fraction and
+        turn alone)."""
+        organ = self.vertex_organ[rows]
+        g = np.asarray(organ_green, dtype=np.float64)[organ][:, None]
+        dead = self.dead_vertices[rows].astype(np.float64)
+        points = dead + g * (self.green_vertices[rows].astype(np.float64) - dead)
+        if organ_turn is not None:
+            turn = np.asarray(organ_turn, dtype=np.float64)[organ]
+            turned = turn != 0.0
+            if turned.any():
+                points[turned] = turned_about_vertical(points[turned], self.organ_pivot[organ[turned]], turn[turned])
         return points
 
     def colours_at(self, organ_green: np.ndarray) -> np.ndarray:
@@ -352,20 +387,32 @@ class PlotRun:
     def n_plants(self) -> int:
         return len(self.plant_ids)
 
-    def ear_points(self, culm: int, frame: int) -> np.ndarray:
-        """(n, 3) float64 vertices of the culm's ear at plot frame ``frame``, plot frame mm, its flag leaf turned."""
+    def ear_points(self, culm: int, frame: int, rows: slice = slice(None), *, transform: np.ndarray | None = None,
+                   leaf_turn: float | None = None) -> np.ndarray:
+        """(n, 3) float64 vertices of the culm's ear at plot frame ``frame``, plot frame mm, its flag leaf
+        turned; ``rows``: only those vertices (the same numbers as in the whole array). ``transform`` and
+        ``leaf_turn`` stand for the culm's own (placement tries turns with them)."""
         ear = self.ears[self.culm_ear[culm]]
-        points = ear.vertices[int(self.ear_frame[frame, culm])].astype(np.float64)
+        leaf_turn = self.leaf_turn[culm] if leaf_turn is None else leaf_turn
+        points = transform_points(ear.vertices[int(self.ear_frame[frame, culm]), rows], self.ear_mount[culm])
+        if leaf_turn:
+            leaf = np.isin(ear.vertex_organ[rows], np.flatnonzero(ear.organ_type == "leaf"))
+            points[leaf] = turned_about_vertical(points[leaf], self.leaf_pivot(culm), leaf_turn)
+        return transform_points(points, self.culm_transform[culm] if transform is None else transform)
+
+    def culm_organ_points(self, culm: int, frame: int, rows: slice = slice(None), *,
+                          transform: np.ndarray | None = None, organ_turn: np.ndarray | None = None) -> np.ndarray:
+        """(n, 3) float64 vertices of the culm's organs below its ear (its culm shape's) at plot frame
+        ``frame``, plot frame mm; ``rows``, ``transform`` and ``organ_turn`` (k,) as in :meth:`ear_points`."""
+        mesh = self.culm_meshes[int(self.culm_shape[culm])]
+        turn = self.organ_turn[culm, :mesh.n_organs] if organ_turn is None else organ_turn
+        points = mesh.vertices_at(self.green[frame, culm][mesh.organ_rank], turn, rows)
+        return transform_points(points, self.culm_transform[culm] if transform is None else transform)
+
+    def leaf_pivot(self, culm: int) -> np.ndarray:
+        """(3,) the flag leaf's ligule on the culm's axis, culm frame mm: the point its turn is about."""
         mount = self.ear_mount[culm]
-        points = points @ mount[:3, :3].T + mount[:3, 3]
-        if self.leaf_turn[culm]:
-            leaf = np.isin(ear.vertex_organ, np.flatnonzero(ear.organ_type == "leaf"))
-            pivot = mount[:3, 3] + mount[:3, :3] @ [0.0, 0.0, self.leaf_foot(culm)]
-            angle = np.radians(self.leaf_turn[culm])
-            turn = np.array([[np.cos(angle), -np.sin(angle), 0.0], [np.sin(angle), np.cos(angle), 0.0], [0, 0, 1.0]])
-            points[leaf] = (points[leaf] - pivot) @ turn.T + pivot
-        transform = self.culm_transform[culm]
-        return points @ transform[:3, :3].T + transform[:3, 3]
+        return mount[:3, 3] + mount[:3, :3] @ [0.0, 0.0, self.leaf_foot(culm)]
 
     def leaf_foot(self, culm: int) -> float:
         """Height (ear frame, mm) of the flag leaf's ligule: the lowest point of its ear's peduncle at heading."""
@@ -375,8 +422,7 @@ class PlotRun:
 
     def leaf_pivot_transform(self, culm: int) -> np.ndarray:
         """(4, 4) the flag leaf's turn in the culm frame: about the vertical through its ligule."""
-        mount = self.ear_mount[culm]
-        pivot = mount[:3, 3] + mount[:3, :3] @ [0.0, 0.0, self.leaf_foot(culm)]
+        pivot = self.leaf_pivot(culm)
         angle = np.radians(self.leaf_turn[culm])
         out = np.eye(4)
         out[:2, :2] = [[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]]
@@ -398,11 +444,7 @@ class PlotRun:
         ear = self.ears[self.culm_ear[culm]]
         shape = int(self.culm_shape[culm])
         mesh = self.culm_meshes[shape]
-        transform = self.culm_transform[culm]
-        organ_green = self.green[frame, culm][mesh.organ_rank]
-        points = np.concatenate([self.ear_points(culm, frame),
-                                 mesh.vertices_at(organ_green, self.organ_turn[culm, :mesh.n_organs]) @ transform[:3, :3].T
-                                 + transform[:3, 3]])
+        points = np.concatenate([self.ear_points(culm, frame), self.culm_organ_points(culm, frame)])
         ear_faces = ear.faces[self.ear_kept(culm, frame)[ear.vertex_organ[ear.faces[:, 0]]]]
         culm_faces = mesh.faces[(self.organ_kept[culm, :mesh.n_organs] & self.culm_kept[culm])[
             mesh.vertex_organ[mesh.faces[:, 0]]]]
@@ -412,35 +454,34 @@ class PlotRun:
         vertex_organ = np.concatenate([ear.vertex_organ, mesh.vertex_organ + ear.n_organs])
         return points, faces, vertex_organ[faces[:, 0]].astype(np.int64)
 
+    def culm_organs(self, culm: int, frame: int) -> tuple[np.ndarray, np.ndarray]:
+        """Names (G,) str and linear RGB colours (G, 3) float32 of the culm's organs at plot frame ``frame``,
+        numbered as :meth:`culm_geometry`'s face organs: the ear's (``floret.16000``), then its culm shape's
+        (``blade.1``)."""
+        ear = self.ears[self.culm_ear[culm]]
+        mesh = self.culm_meshes[int(self.culm_shape[culm])]
+        green = self.green[frame, culm][mesh.organ_rank]
+        names = np.concatenate([ear.organ_name, mesh.organ_name])
+        colours = np.concatenate([ear.organ_colour[int(self.ear_frame[frame, culm])], mesh.colours_at(green)])
+        return names, colours.astype(np.float32)
+
     def culm_parts(self, culm: int, frame: int) -> list[tuple[str, np.ndarray, np.ndarray, np.ndarray]]:
         """Culm ``culm`` at plot frame ``frame``, organ by organ: ``(name, vertices (n, 3) float64 plot frame
         mm, faces (m, 3) int64 into those vertices, colour (3,) float32)``, the ear's present organs first
         (names as in the ear, ``floret.16000``), then the culm's kept organs (``blade.1``)."""
-        ear = self.ears[self.culm_ear[culm]]
-        shape = int(self.culm_shape[culm])
-        mesh = self.culm_meshes[shape]
-        ear_frame = int(self.ear_frame[frame, culm])
-        parts = _organ_parts(self.ear_points(culm, frame), ear.faces, ear.vertex_organ, ear.organ_name,
-                             ear.organ_colour[ear_frame], self.ear_kept(culm, frame))
-        organ_green = self.green[frame, culm][mesh.organ_rank]
-        transform = self.culm_transform[culm]
-        points = mesh.vertices_at(organ_green, self.organ_turn[culm, :mesh.n_organs]) @ transform[:3, :3].T \
-            + transform[:3, 3]
-        parts += _organ_parts(points, mesh.faces, mesh.vertex_organ, mesh.organ_name, mesh.colours_at(organ_green),
-                              self.organ_kept[culm, :mesh.n_organs] & self.culm_kept[culm])
+        points, faces, face_organ = self.culm_geometry(culm, frame, with_organs=True)
+        names, colours = self.culm_organs(culm, frame)
+        parts = []
+        for organ, own in organ_runs(face_organ):
+            used, local = np.unique(faces[own], return_inverse=True)
+            parts.append((str(names[organ]), points[used], local.reshape(-1, 3).astype(np.int64), colours[organ]))
         return parts
 
 
-def _organ_parts(points, faces, vertex_organ, organ_name, colours, keep) -> list:
-    """(name, vertices, faces, colour) of every kept organ with faces, vertices renumbered per organ."""
-    face_organ = vertex_organ[faces[:, 0]]
-    order = np.argsort(face_organ, kind="stable")
-    bounds = np.searchsorted(face_organ[order], np.arange(len(organ_name) + 1))
-    parts = []
-    for organ in np.flatnonzero(keep):
-        own = faces[order[bounds[organ]:bounds[organ + 1]]]
-        if not len(own):
-            continue
-        used, local = np.unique(own, return_inverse=True)
-        parts.append((str(organ_name[organ]), points[used], local.reshape(-1, 3).astype(np.int64), colours[organ]))
-    return parts
+def organ_runs(face_organ: np.ndarray) -> list[tuple[int, slice]]:
+    """(organ, rows) of each run of equal values in a sorted (m,) ``face_organ``."""
+    if not len(face_organ):
+        return []
+    starts = np.flatnonzero(np.r_[True, face_organ[1:] != face_organ[:-1]])
+    ends = np.r_[starts[1:], len(face_organ)]
+    return [(int(face_organ[a]), slice(int(a), int(b))) for a, b in zip(starts, ends)]

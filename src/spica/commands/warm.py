@@ -9,7 +9,7 @@ compilation.
 It grows a tiny ear (3 draft frames, collisions on, no renders) and checks its frames, with the
 production code paths, so exactly the signatures of a real run get compiled; then calls the CCD
 entry points on that ear's first two frames with the types their callers pass (float64
-positions, int64 topology). Last it stores the built-in surface templates of every quality in
+positions, int64 topology), and the plot placement's kernels. Last it stores the built-in surface templates of every quality in
 spica's template cache, which a run then loads instead of re-polygonizing.
 """
 
@@ -23,6 +23,7 @@ import numpy as np
 from spica.commands.check import check_frames
 from spica.commands.grow import grow_command
 from spica.outputs.npz import read_ear_frames
+from spica.plots.placement import warm_placement_kernels
 
 __all__ = ["warm"]
 
@@ -78,6 +79,7 @@ def warm() -> None:
         finally:
             drivers.PARALLEL_MIN, hash_grid.PARALLEL_GRID_MIN = thresholds
         _ccd_entry_points(_tiny_run(Path(folder)))
+    warm_placement_kernels()
     _store_templates()
 
 

@@ -31,7 +31,7 @@ from spica.outputs.folders import output_folder, staging_folder
 from spica.outputs.gltf import UP_TURN, _Blob, glb_container, keyframe_indices, vertex_normals
 from spica.outputs.manifest import GENERATOR
 from spica.outputs.obj import face_lines, float_lines
-from spica.run import STAGES, TRAIT_COLUMNS, PlotRun, stage_frames_of
+from spica.run import STAGES, TRAIT_COLUMNS, PlotRun, organ_runs, stage_frames_of
 
 __all__ = ["plot_json", "plot_traits_table", "write_plot_stage", "build_plot_glb", "write_plot_outputs",
            "PLOT_FILES"]
@@ -126,18 +126,28 @@ def write_plot_stage(run: PlotRun, frame: int, path: Path, stage: str) -> Path:
     written = 0
     for culm in range(run.n_culms):
         prefix = run.culm_ids[culm]
-        for name, points, faces, colour in run.culm_parts(culm, frame):
-            metres = (points * 0.001).astype(np.float32)
-            normals = vertex_normals(points.astype(np.float32), faces)
-            key = "%.4f %.4f %.4f" % tuple(np.clip(colour, 0.0, 1.0).tolist())
+        points, faces, face_organ = run.culm_geometry(culm, frame, with_organs=True)
+        if not len(faces):
+            continue
+        names, colours = run.culm_organs(culm, frame)
+        # the vertices of the organs shown, in organ order (each organ's vertices are its own, and contiguous)
+        used, local = np.unique(faces, return_inverse=True)
+        local = local.reshape(-1, 3)
+        metres = (points[used] * 0.001).astype(np.float32)
+        normals = vertex_normals(points[used].astype(np.float32), local)
+        vertex_text, vertex_ends = float_lines("v", metres, 6)
+        normal_text, normal_ends = float_lines("vn", np.asarray(normals, dtype=np.float32), 5)
+        face_text, face_ends = face_lines(local + written + 1)
+        for organ, rows in organ_runs(face_organ):
+            first, last = int(local[rows].min()), int(local[rows].max()) + 1
+            key = "%.4f %.4f %.4f" % tuple(np.clip(colours[organ], 0.0, 1.0).tolist())
             material = materials.setdefault(key, f"colour.{len(materials)}")
-            group = f"{prefix}.{name}"
-            text, _ = float_lines("v", metres, 6)
-            normal_text, _ = float_lines("vn", np.asarray(normals, dtype=np.float32), 5)
-            face_text, _ = face_lines(faces + written + 1)
-            obj += [f"o {group}\ng {group}\nusemtl {material}\n".encode(), text.tobytes(), normal_text.tobytes(),
-                    face_text.tobytes()]
-            written += len(points)
+            group = f"{prefix}.{names[organ]}"
+            obj += [f"o {group}\ng {group}\nusemtl {material}\n".encode(),
+                    vertex_text[vertex_ends[first]:vertex_ends[last]].tobytes(),
+                    normal_text[normal_ends[first]:normal_ends[last]].tobytes(),
+                    face_text[face_ends[rows.start]:face_ends[rows.stop]].tobytes()]
+        written += len(used)
     mtl = [f"# spica {__version__}: materials of {path.name} (Kd in linear RGB)\n"]
     for colour, material in materials.items():
         mtl.append(f"\nnewmtl {material}\nKa 0.0000 0.0000 0.0000\nKd {colour}\nKs 0.0400 0.0400 0.0400\nNs 20\nd 1\n"

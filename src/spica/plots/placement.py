@@ -26,8 +26,21 @@ How, in two passes.
    reported as such).
 
 The test is exact (:func:`spica.ccd.intersecting_groups`: closed triangles sharing a point, float
-filter with a rational fallback), organ against organ, between the culm (or blade) and the placed
-culms whose boxes meet its box at that frame.
+filter with a rational fallback), organ against organ, and asked only where it can find something:
+
+- every organ of a placed culm keeps its box at every plot frame (float32, rounded outward) and over
+  all frames; a trial's organs are paired with the placed organs whose boxes over all frames meet
+  theirs (sorted and swept along x), and a pair is tested only at the frames where its two boxes meet;
+- a pair found apart at a frame is apart at every frame where the two organs' vertices cannot have
+  moved as far as the gap between them: a culm's pose is the same at every frame, only its organs'
+  growth and senescence move their vertices, and how far each organ's vertices travel from frame to
+  frame is known before placement (:func:`_organ_travel`). The gap is that of the plane that proved
+  the pair apart (or of the line between their centres), else the least gap between the boxes of
+  their faces; either way a positive gap larger than the travel leaves the triangles disjoint.
+
+The vertices tested are those the outputs write, bit for bit: :meth:`spica.run.PlotRun.ear_points`
+and :meth:`~spica.run.PlotRun.culm_organ_points` compute each vertex from its own coordinates alone
+(:func:`spica.run.transform_points`), so an organ's slice is the whole culm's.
 
 Every placed culm is clear of every culm placed before it, so the whole plot is clear: each pair
 is tested when the later of the two is placed, in the pose both keep.
@@ -35,8 +48,9 @@ is tested when the later of the two is placed, in the pose both keep.
 
 from __future__ import annotations
 
-from dataclasses import dataclass, replace
+from dataclasses import dataclass
 
+import numba
 import numpy as np
 
 from spica.ccd import intersecting_groups
@@ -44,15 +58,14 @@ from spica.errors import SpicaError
 from spica.plots.culms import rotation_y, rotation_z
 from spica.run import PlotRun
 
-__all__ = ["turn_candidates", "culm_transform", "place_culms", "Placement", "SPIN_STEP", "LEAN_STEPS"]
+__all__ = ["turn_candidates", "culm_transform", "place_culms", "Placement", "SPIN_STEP", "LEAN_STEPS",
+           "warm_placement_kernels"]
 
 #: turns about the vertical through the base tried, in steps of (degrees), up to half a turn each way
 SPIN_STEP = 20.0
 #: extra leans tried (degrees): a culm leans a little further, or stands a little straighter
 LEAN_STEPS = (0.0, 4.0, -4.0, 8.0, -8.0, 12.0, 16.0, 20.0)
 _ANVIL = -2
-#: placed culms' meshes kept at once (culm, frame), the oldest forgotten first
-CACHED_MESHES = 1000
 
 
 def turn_candidates() -> np.ndarray:
@@ -87,7 +100,7 @@ class Placement:
     leaf_turn: np.ndarray     # (C,) degrees
     leaf_kept: np.ndarray     # (C,) bool
     culm_kept: np.ndarray     # (C,) bool
-    tests: int                # culm- or blade-frame tests made
+    tests: int                # exact tests made (a trial against the organs near it, at one frame)
     turned: int               # culms turned away from their first pose
     blades_turned: int        # blades and flag leaves
     blades_dropped: int
@@ -139,258 +152,580 @@ def place_culms(run: PlotRun, azimuth: np.ndarray, lean: np.ndarray, first_spin:
     SpicaError
         A culm (its ear, flag leaf and stem) that no turn frees.
     """
-    n_culms, n_frames = run.n_culms, run.n_frames
+    n_culms = run.n_culms
     bases = run.culm_transform[:, :3, 3].copy()
     candidates = turn_candidates()
-    transforms = np.array(run.culm_transform)
+    index = _PlacedIndex(run)
     turns = np.zeros((n_culms, 2))
-    full = np.array(run.organ_kept)
-    is_blade = np.zeros_like(full)
-    for c in range(n_culms):
-        mesh = run.culm_meshes[run.culm_shape[c]]
-        is_blade[c, :mesh.n_organs] = mesh.organ_type == "blade"
-    kept = full & ~is_blade  # the first pass places the culms without their canopy blades and flag leaves
-    organ_turn = np.zeros(full.shape)
-    leaf_kept = np.zeros(n_culms, dtype=bool)
-    culm_kept = np.ones(n_culms, dtype=bool)
-    leaf_turn = np.zeros(n_culms)
-    boxes = np.full((n_frames, n_culms, 2, 3), np.nan)
-    tests = turned = blades_turned = dropped = leaves_dropped = crowded_out = 0
-    last_hit = [0]
-    state = {}
+    tests_before = 0
+    turned = blades_turned = dropped = leaves_dropped = crowded_out = 0
 
-    def refresh(changed: int | None = None) -> None:
-        """The placed culms as they stand now; ``changed``: the one culm whose pose or blades changed."""
-        state["run"] = replace(run, culm_transform=transforms.copy(), organ_kept=kept.copy(),
-                               organ_turn=organ_turn.copy(), leaf_kept=leaf_kept.copy(), leaf_turn=leaf_turn.copy(),
-                               culm_kept=culm_kept.copy())
-        cache = state.setdefault("cache", {})
-        for key in [key for key in cache if key[0] == changed]:
-            del cache[key]
-
-    def placed_mesh(culm: int, frame: int):
-        key = (culm, frame)
-        cache = state["cache"]
-        if key not in cache:
-            while len(cache) >= CACHED_MESHES:
-                del cache[next(iter(cache))]  # the oldest first
-            points, faces, face_organ = state["run"].culm_geometry(culm, frame, with_organs=True)
-            cache[key] = _PlacedMesh.of(points, faces, face_organ)
-        return state["cache"][key]
-
-    def set_box(culm: int) -> None:
-        for frame in range(n_frames):
-            points, _ = state["run"].culm_geometry(culm, frame)
-            boxes[frame, culm] = points.min(axis=0), points.max(axis=0)
-
-    def clear_at_all_frames(geometry, culm: int, others: np.ndarray) -> bool:
-        nonlocal tests
-        for frame in [last_hit[0]] + [f for f in range(n_frames) if f != last_hit[0]]:
-            points, faces, face_organ = geometry(frame)
-            tests += 1
-            if _meets_placed(points, faces, face_organ, frame, others, boxes, placed_mesh):
-                last_hit[0] = frame
-                return False
-        return True
-
-    # pass 1: each culm (ear, peduncle, flag leaf, stem) turned clear of the culms placed before it
-    refresh()
-    local_run = replace(run, culm_transform=np.tile(np.eye(4), (n_culms, 1, 1)), organ_kept=kept.copy(),
-                        leaf_kept=leaf_kept.copy())
-    # the main stems first (they stand nearly upright, where their plant is), then the tillers, free to turn about
-    order = np.concatenate([np.flatnonzero(main_stem), np.flatnonzero(~main_stem)])
-    with_leaf_run = replace(local_run, leaf_kept=np.ones(n_culms, dtype=bool))
-    leaf_placed = np.zeros(n_culms, dtype=bool)
-
-    def search(local, culm, others):
+    def search(culm: int, slots: np.ndarray):
         for turn_set in (candidates, _wider_candidates()):
             for spin, extra in turn_set:
                 transform = culm_transform(bases[culm, :2], azimuth[culm] + first_spin[culm] + spin,
                                            max(lean[culm] + extra, 0.0))
-
-                def geometry(frame, transform=transform):
-                    points, faces, face_organ = local[frame]
-                    return points @ transform[:3, :3].T + transform[:3, 3], faces, face_organ
-
-                if clear_at_all_frames(geometry, culm, others):
+                if not index.meets(index.piece(culm, slots, transform)):
                     return spin, extra, transform
         return None
 
+    # pass 1: each culm (ear, peduncle, flag leaf, stem) turned clear of the culms placed before it;
+    # the main stems first (they stand nearly upright, where their plant is), then the tillers, free to turn about
+    order = np.concatenate([np.flatnonzero(main_stem), np.flatnonzero(~main_stem)])
+    leaf_placed = np.zeros(n_culms, dtype=bool)
     for number, culm in enumerate(order.tolist()):
-        others = order[:number]
         found = None
-        if main_stem[culm]:  # a main stem with its flag leaf, if any turn frees both
-            local = [with_leaf_run.culm_geometry(culm, frame, with_organs=True) for frame in range(n_frames)]
-            found = search(local, culm, others)
-            if found is not None:
-                leaf_kept[culm] = leaf_placed[culm] = True
+        if main_stem[culm] and index.leaf_slot(culm) is not None:  # a main stem with its flag leaf, if a turn frees both
+            found = search(culm, index.stem_slots(culm, with_leaf=True))
+            leaf_placed[culm] = found is not None
         if found is None:
-            local = [local_run.culm_geometry(culm, frame, with_organs=True) for frame in range(n_frames)]
-            found = search(local, culm, others)
+            found = search(culm, index.stem_slots(culm, with_leaf=False))
         if found is None and not main_stem[culm]:
-            culm_kept[culm] = False  # crowded out: the tiller dies
-            kept[culm] = False
-            full[culm] = False
+            index.crowd_out(culm)  # the tiller dies
             crowded_out += 1
-            refresh(culm)
-            if progress is not None:
-                progress(0.5 * (number + 1) / n_culms)
-            continue
-        if found is None:
+        elif found is None:
             transform = culm_transform(bases[culm, :2], azimuth[culm] + first_spin[culm], lean[culm])
-            points, faces, face_organ = local[last_hit[0]]
-            met = _meets_placed(points @ transform[:3, :3].T + transform[:3, 3], faces, face_organ, last_hit[0],
-                                others, boxes, placed_mesh, which=True)
-            names = [f"{_organ_name(run, culm, a)} meets {run.culm_ids[c]}.{_organ_name(run, c, b)}"
+            frame, met = index.meets(index.piece(culm, index.stem_slots(culm, with_leaf=False), transform), which=True)
+            names = [f"{index.slot_name(culm, a)} meets {run.culm_ids[c]}.{index.slot_name(c, b)}"
                      for a, c, b in met[:3]]
             raise SpicaError(f"culm {run.culm_ids[culm]}: no turn about its base frees it from the culms placed "
-                             f"before it ({'; '.join(names)} at frame {last_hit[0]}; try a larger plot.row_spacing "
+                             f"before it ({'; '.join(names)} at frame {frame}; try a larger plot.row_spacing "
                              "or a lower plants.density)")
-        spin, extra, transform = found
-        transforms[culm] = transform
-        turns[culm] = (_wrap(first_spin[culm] + spin), extra)
-        turned += bool(spin or extra)
-        refresh(culm)
-        set_box(culm)
+        else:
+            spin, extra, transform = found
+            turns[culm] = (_wrap(first_spin[culm] + spin), extra)
+            turned += bool(spin or extra)
+            index.place(culm, index.stem_slots(culm, with_leaf=bool(leaf_placed[culm])), transform)
         if progress is not None:
             progress(0.5 * (number + 1) / n_culms)
 
-    # pass 2: each blade, from F-1 down, turned about its collar clear of every culm, or dropped
+    # pass 2: each culm's flag leaf (unless placed with it), then its blades from F-1 down, each turned about its
+    # collar clear of every other culm, or dropped
     for culm in range(n_culms):
-        mesh = run.culm_meshes[run.culm_shape[culm]]
-        if not culm_kept[culm]:
-            continue
-        others = np.array([c for c in range(n_culms) if c != culm], dtype=np.int64)
-        # the flag leaf first (the ear's own leaf organ)
-        ear = run.ears[run.culm_ear[culm]]
-        leaf_faces = ear.faces[np.isin(ear.vertex_organ[ear.faces[:, 0]], np.flatnonzero(ear.organ_type == "leaf"))]
-        leaf_faces = leaf_faces.astype(np.int64)
-        for beta in () if leaf_placed[culm] else blade_candidates() if len(leaf_faces) else (0.0,):
-            trial = replace(state["run"], leaf_turn=np.where(np.arange(n_culms) == culm, beta, leaf_turn),
-                            leaf_kept=leaf_kept | (np.arange(n_culms) == culm))
-
-            def geometry(frame, trial=trial):
-                present = trial.ear_kept(culm, frame)[ear.vertex_organ[leaf_faces[:, 0]]]
-                return trial.ear_points(culm, frame), leaf_faces[present], np.zeros(int(present.sum()), np.int64)
-
-            if clear_at_all_frames(geometry, culm, others):
-                leaf_turn[culm], leaf_kept[culm] = beta, True
-                blades_turned += bool(beta)
-                break
-        else:
-            leaves_dropped += not leaf_placed[culm]
-        blades = [j for j in np.argsort(mesh.organ_rank, kind="stable") if is_blade[culm, j] and full[culm, j]]
-        for organ in blades:
-            own = mesh.faces[mesh.vertex_organ[mesh.faces[:, 0]] == organ].astype(np.int64)
-            own_organ = np.zeros(len(own), dtype=np.int64)
-            transform = transforms[culm]
-            placed = False
-            for beta in blade_candidates():
-                turn_row = organ_turn[culm, :mesh.n_organs].copy()
-                turn_row[organ] = beta
-
-                def geometry(frame, turn_row=turn_row, own=own, transform=transform, own_organ=own_organ):
-                    green = run.green[frame, culm][mesh.organ_rank]
-                    points = mesh.vertices_at(green, turn_row) @ transform[:3, :3].T + transform[:3, 3]
-                    return points, own, own_organ
-
-                if clear_at_all_frames(geometry, culm, others):
-                    organ_turn[culm, organ] = beta
-                    kept[culm, organ] = True
-                    blades_turned += bool(beta)
-                    placed = True
-                    break
-            dropped += not placed
-        refresh(culm)
-        set_box(culm)
+        if index.culm_kept[culm]:
+            leaf = index.leaf_slot(culm)
+            if leaf is not None and not leaf_placed[culm]:
+                for beta in blade_candidates():
+                    if not index.meets(index.piece(culm, np.array([leaf]), index.transform[culm], leaf_turn=beta)):
+                        index.place(culm, np.array([leaf]), index.transform[culm], leaf_turn=beta)
+                        blades_turned += bool(beta)
+                        break
+                else:
+                    leaves_dropped += 1
+            for slot in index.blade_slots(culm):
+                for beta in blade_candidates():
+                    if not index.meets(index.piece(culm, np.array([slot]), index.transform[culm], blade_turn=beta)):
+                        index.place(culm, np.array([slot]), index.transform[culm], blade_turn=beta)
+                        blades_turned += bool(beta)
+                        break
+                else:
+                    dropped += 1
         if progress is not None:
             progress(0.5 + 0.5 * (culm + 1) / n_culms)
-    return Placement(turns, transforms, organ_turn, kept, leaf_turn, leaf_kept, culm_kept, tests, turned,
-                     blades_turned, dropped, leaves_dropped, crowded_out)
+    return Placement(turns, index.transform.copy(), index.organ_turn.copy(), index.organ_kept.copy(),
+                     index.leaf_turn.copy(), index.leaf_kept.copy(), index.culm_kept.copy(),
+                     index.tests - tests_before, turned, blades_turned, dropped, leaves_dropped, crowded_out)
 
 
-def _organ_name(run: PlotRun, culm: int, organ: int) -> str:
-    """Name of organ ``organ`` of a culm's geometry (its ear's organs first, then its culm shape's)."""
-    ear = run.ears[run.culm_ear[culm]]
-    if organ < ear.n_organs:
-        return str(ear.organ_name[organ])
-    return str(run.culm_meshes[run.culm_shape[culm]].organ_name[organ - ear.n_organs])
+#: placed organs' meshes kept at once (culm, organ, frame), the oldest forgotten first
+CACHED_MESHES = 200_000
+#: what a gap must exceed beyond the organs' travel (mm) to part them at another frame: far above the rounding
+#: of vertices in float64 (a gap is measured on the vertices the exact test reads)
+TRAVEL_MARGIN = 1e-6
+
+#: boxes are widened by this (mm), so that the box of a box's moved corners holds the moved points whatever
+#: the rounding of either (the exact test decides; the boxes only choose what it is asked)
+BOX_PAD = 1e-3
+
+
+def _organ_starts(vertex_organ: np.ndarray, faces: np.ndarray, k: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """Each organ's rows of a mesh whose vertices and faces are sorted by organ: vertex starts (k + 1,),
+    face starts (k + 1,), and the faces (m, 3) int64 numbered from their organ's first vertex."""
+    face_organ = vertex_organ[faces[:, 0]]
+    if np.any(np.diff(vertex_organ) < 0) or np.any(np.diff(face_organ) < 0):
+        raise ValueError("a mesh whose vertices and faces are sorted by organ expected")
+    vertex_start = np.searchsorted(vertex_organ, np.arange(k + 1))
+    face_start = np.searchsorted(face_organ, np.arange(k + 1))
+    return vertex_start, face_start, faces.astype(np.int64) - vertex_start[face_organ][:, None]
+
+
+def _organ_boxes(vertices: np.ndarray, vertex_start: np.ndarray) -> np.ndarray:
+    """(T, k, 2, 3) float64 box (lower, upper) of every organ in each of the vertex sets ``vertices`` (T, n, 3);
+    an organ without vertices has the empty box (+inf, -inf)."""
+    k = len(vertex_start) - 1
+    out = np.empty((vertices.shape[0], k, 2, 3))
+    out[:, :, 0], out[:, :, 1] = np.inf, -np.inf
+    filled = vertex_start[1:] > vertex_start[:-1]
+    starts = vertex_start[:-1][filled]
+    if len(starts):
+        out[:, filled, 0] = np.minimum.reduceat(vertices, starts, axis=1)
+        out[:, filled, 1] = np.maximum.reduceat(vertices, starts, axis=1)
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _frame_pairs(own_lower, own_upper, own_boxes, their_union, their_boxes):
+    """The slot pairs whose boxes meet at some frame: own columns (P,) int64, their rows (P,) int64, and at which
+    frames (F, P) bool.
+
+    ``own_lower``, ``own_upper`` (S, 3): the own slots' boxes over all frames; ``own_boxes`` (F, S, 2, 3)
+    at each; ``their_union`` (M, 2, 3) float64 and ``their_boxes`` (M, F, 2, 3) float32, the others'. The
+    boxes over all frames are paired by sorting both sets along x and sweeping.
+    """
+    n_frames, n_own, n_theirs = own_boxes.shape[0], own_lower.shape[0], their_union.shape[0]
+    order_own = np.argsort(own_lower[:, 0])
+    order_theirs = np.argsort(their_union[:, 0, 0])
+    active_own = np.empty(n_own, dtype=np.int64)
+    active_theirs = np.empty(n_theirs, dtype=np.int64)
+    n_active_own = n_active_theirs = 0
+    pairs = np.empty((64, 2), dtype=np.int64)
+    count = 0
+    i = j = 0
+    while i < n_own or j < n_theirs:
+        take_own = j >= n_theirs or (i < n_own and own_lower[order_own[i], 0] <= their_union[order_theirs[j], 0, 0])
+        if take_own:
+            a = order_own[i]
+            i += 1
+            if not own_lower[a, 0] <= own_upper[a, 0]:
+                continue  # empty
+            x = own_lower[a, 0]
+            kept = 0
+            for k in range(n_active_theirs):
+                m = active_theirs[k]
+                if their_union[m, 1, 0] < x:
+                    continue  # ended before: drop it
+                active_theirs[kept] = m
+                kept += 1
+                if (own_lower[a, 1] <= their_union[m, 1, 1] and their_union[m, 0, 1] <= own_upper[a, 1]
+                        and own_lower[a, 2] <= their_union[m, 1, 2] and their_union[m, 0, 2] <= own_upper[a, 2]):
+                    if count == pairs.shape[0]:
+                        grown = np.empty((2 * count, 2), dtype=np.int64)
+                        grown[:count] = pairs
+                        pairs = grown
+                    pairs[count, 0], pairs[count, 1] = a, m
+                    count += 1
+            n_active_theirs = kept
+            active_own[n_active_own] = a
+            n_active_own += 1
+        else:
+            m = order_theirs[j]
+            j += 1
+            if not their_union[m, 0, 0] <= their_union[m, 1, 0]:
+                continue
+            x = their_union[m, 0, 0]
+            kept = 0
+            for k in range(n_active_own):
+                a = active_own[k]
+                if own_upper[a, 0] < x:
+                    continue
+                active_own[kept] = a
+                kept += 1
+                if (own_lower[a, 1] <= their_union[m, 1, 1] and their_union[m, 0, 1] <= own_upper[a, 1]
+                        and own_lower[a, 2] <= their_union[m, 1, 2] and their_union[m, 0, 2] <= own_upper[a, 2]):
+                    if count == pairs.shape[0]:
+                        grown = np.empty((2 * count, 2), dtype=np.int64)
+                        grown[:count] = pairs
+                        pairs = grown
+                    pairs[count, 0], pairs[count, 1] = a, m
+                    count += 1
+            n_active_own = kept
+            active_theirs[n_active_theirs] = m
+            n_active_theirs += 1
+    # the pairs that meet at some frame, and where
+    frames = np.zeros((n_frames, count), dtype=np.bool_)
+    kept = 0
+    for p in range(count):
+        a, m = pairs[p, 0], pairs[p, 1]
+        found = False
+        for f in range(n_frames):
+            meets = True
+            for d in range(3):
+                if own_boxes[f, a, 0, d] > their_boxes[m, f, 1, d] or their_boxes[m, f, 0, d] > own_boxes[f, a, 1, d]:
+                    meets = False
+                    break
+            if meets:
+                frames[f, kept] = True
+                found = True
+        if found:
+            pairs[kept] = pairs[p]
+            kept += 1
+    order = np.argsort(pairs[:kept, 0] * n_theirs + pairs[:kept, 1])  # rows in a fixed order
+    return pairs[:kept, 0][order].copy(), pairs[:kept, 1][order].copy(), frames[:, :kept][:, order].copy()
+
+
+@numba.njit(cache=True, nogil=True)
+def _face_box_gap(points_a, faces_a, points_b, faces_b):
+    """The least gap, over the face pairs of two meshes, between their faces' boxes along the axis that parts
+    them most (the largest per-axis gap of a pair; <= 0 for a pair whose boxes meet), +inf without faces."""
+    lower_b = np.empty((faces_b.shape[0], 3))
+    upper_b = np.empty((faces_b.shape[0], 3))
+    for j in range(faces_b.shape[0]):
+        for d in range(3):
+            x, y, z = points_b[faces_b[j, 0], d], points_b[faces_b[j, 1], d], points_b[faces_b[j, 2], d]
+            lower_b[j, d] = min(x, y, z)
+            upper_b[j, d] = max(x, y, z)
+    least = np.inf
+    for i in range(faces_a.shape[0]):
+        lower_a = np.empty(3)
+        upper_a = np.empty(3)
+        for d in range(3):
+            x, y, z = points_a[faces_a[i, 0], d], points_a[faces_a[i, 1], d], points_a[faces_a[i, 2], d]
+            lower_a[d] = min(x, y, z)
+            upper_a[d] = max(x, y, z)
+        for j in range(faces_b.shape[0]):
+            gap = -np.inf
+            for d in range(3):
+                gap = max(gap, lower_b[j, d] - upper_a[d], lower_a[d] - upper_b[j, d])
+            if gap < least:
+                least = gap
+                if least <= 0.0:
+                    return least
+    return least
+
+
+def warm_placement_kernels() -> None:
+    """Compile (or load from numba's cache) the placement's kernels, with the types a plot passes them."""
+    boxes = np.zeros((2, 1, 2, 3))
+    _frame_pairs(np.zeros((1, 3)), np.zeros((1, 3)), boxes, np.zeros((1, 2, 3)), np.zeros((1, 2, 2, 3), np.float32))
+    triangle = np.eye(3)
+    _face_box_gap(triangle, np.array([[0, 1, 2]]), triangle, np.array([[0, 1, 2]]))
+
+
+def _organ_travel(vertices: np.ndarray, vertex_start: np.ndarray) -> np.ndarray:
+    """(T, k) float64: how far the vertices of each organ can have moved from the first of the vertex sets
+    ``vertices`` (T, n, 3) to each: the sum over the steps of the longest step of one of its vertices."""
+    k = len(vertex_start) - 1
+    steps = np.zeros((vertices.shape[0], k))
+    filled = vertex_start[1:] > vertex_start[:-1]
+    if len(vertices) > 1 and filled.any():
+        moves = np.sqrt(np.sum(np.diff(vertices.astype(np.float64), axis=0) ** 2, axis=-1))  # (T - 1, n)
+        steps[1:, filled] = np.maximum.reduceat(moves, vertex_start[:-1][filled], axis=1)
+    return np.cumsum(steps, axis=0)
+
+
+def _moved_boxes(boxes: np.ndarray, matrix: np.ndarray) -> np.ndarray:
+    """(..., 2, 3): boxes holding the boxes ``boxes`` (..., 2, 3) moved by the rigid (4, 4) ``matrix``, widened
+    by :data:`BOX_PAD`; empty boxes stay empty."""
+    lower, upper = boxes[..., 0, :], boxes[..., 1, :]
+    empty = ~np.all(lower <= upper, axis=-1)
+    lower = np.where(empty[..., None], 0.0, lower)
+    upper = np.where(empty[..., None], 0.0, upper)
+    centre, half = 0.5 * (lower + upper), 0.5 * (upper - lower)
+    rotation = matrix[:3, :3]
+    centre = centre @ rotation.T + matrix[:3, 3]
+    half = half @ np.abs(rotation).T + BOX_PAD
+    out = np.stack([centre - half, centre + half], axis=-2)
+    out[empty, 0], out[empty, 1] = np.inf, -np.inf
+    return out
+
+
+def _vertical_turn(pivot: np.ndarray, degrees: float) -> np.ndarray:
+    """(4, 4) the turn of ``degrees`` about the vertical through ``pivot`` (3,)."""
+    out = np.eye(4)
+    out[:3, :3] = rotation_z(degrees)
+    out[:3, 3] = pivot - out[:3, :3] @ pivot
+    return out
+
+
+def _meet(lower_a, upper_a, lower_b, upper_b) -> np.ndarray:
+    """Whether closed boxes meet, broadcast over their leading axes (..., 3) -> (...)."""
+    return np.all((lower_a <= upper_b) & (lower_b <= upper_a), axis=-1)
 
 
 @dataclass(frozen=True)
-class _PlacedMesh:
-    """A placed culm at one frame, its faces sorted by organ, with face and organ boxes."""
+class _Piece:
+    """Organs of one culm in a trial pose: its slots (S,), their boxes at every plot frame (F, S, 2, 3) in the
+    plot frame, how far their vertices have travelled by each frame (F, S), mm, and the pose (the culm's
+    transform, its flag leaf's turn, its culm organs' turns)."""
 
-    points: np.ndarray       # (n, 3)
-    faces: np.ndarray        # (m, 3), sorted by organ
-    face_organ: np.ndarray   # (m,)
-    face_lower: np.ndarray   # (m, 3)
-    face_upper: np.ndarray
-    starts: np.ndarray       # (g + 1,) rows of each organ present
-    organ_lower: np.ndarray  # (g, 3)
-    organ_upper: np.ndarray
-
-    @classmethod
-    def of(cls, points, faces, face_organ) -> "_PlacedMesh":
-        order = np.argsort(face_organ, kind="stable")
-        faces, face_organ = faces[order], face_organ[order]
-        corners = points[faces]
-        lower, upper = corners.min(axis=1), corners.max(axis=1)
-        starts = np.flatnonzero(np.r_[True, face_organ[1:] != face_organ[:-1]]) if len(faces) else np.zeros(0, int)
-        organ_lower = np.minimum.reduceat(lower, starts) if len(faces) else np.zeros((0, 3))
-        organ_upper = np.maximum.reduceat(upper, starts) if len(faces) else np.zeros((0, 3))
-        return cls(points, faces, face_organ, lower, upper, np.r_[starts, len(faces)], organ_lower, organ_upper)
-
-    def faces_meeting(self, lower: np.ndarray, upper: np.ndarray) -> np.ndarray:
-        """Rows of the faces whose boxes meet the box ``lower``..``upper``."""
-        organs = np.flatnonzero(np.all(self.organ_lower <= upper, axis=1) & np.all(self.organ_upper >= lower, axis=1))
-        if not len(organs):
-            return organs
-        rows = np.concatenate([np.arange(self.starts[g], self.starts[g + 1]) for g in organs])
-        meets = np.all(self.face_lower[rows] <= upper, axis=1) & np.all(self.face_upper[rows] >= lower, axis=1)
-        return rows[meets]
+    culm: int
+    slots: np.ndarray
+    boxes: np.ndarray
+    travel: np.ndarray
+    transform: np.ndarray
+    leaf_turn: float
+    organ_turn: np.ndarray
 
 
-def _meets_placed(world: np.ndarray, faces: np.ndarray, face_organ: np.ndarray, frame: int, others: np.ndarray,
-                  boxes: np.ndarray, placed_mesh, *, which: bool = False):
-    """Whether the mesh (``world`` vertices, ``faces``, their organs ``face_organ``) meets an organ of any of
-    the culms ``others`` at ``frame``.
+class _PlacedIndex:
+    """The culms placed so far, by organ: each culm's slots (its ear's organs, then its culm shape's) with
+    their boxes at every plot frame, for the exact test of a trial piece against them.
 
-    Groups are organs: the mesh's organs pair with every organ of the others (the anvil label), the
-    others' organs (each its own label) not with each other.
+    Mutable, and private to :func:`place_culms`: it holds the poses found so far (``transform``,
+    ``leaf_turn``, ``organ_turn``, what is kept), which become the :class:`Placement`.
     """
-    if not len(faces):
-        return False
-    corners = world[faces]
-    lower, upper = corners.min(axis=(0, 1)), corners.max(axis=(0, 1))
-    box = boxes[frame, others]
-    near = others[np.all(box[:, 0] <= upper, axis=1) & np.all(box[:, 1] >= lower, axis=1)]
-    if not len(near):
-        return [] if which else False
-    own_organs, own_groups = np.unique(face_organ, return_inverse=True)
-    own_groups = own_groups.reshape(-1)
-    group_of = [(-1, int(o)) for o in own_organs]
-    n_own = int(own_groups.max()) + 1
-    points, all_faces, groups = [world], [faces], [own_groups]
-    count, n_groups = len(world), n_own
-    for other in near.tolist():
-        placed = placed_mesh(other, frame)
-        rows = placed.faces_meeting(lower, upper)  # only faces that meet the mesh's box can meet the mesh
-        if not len(rows):
-            continue
-        organs, local = np.unique(placed.face_organ[rows], return_inverse=True)
-        points.append(placed.points)
-        all_faces.append(placed.faces[rows] + count)
-        groups.append(local.reshape(-1) + n_groups)
-        group_of += [(other, int(o)) for o in organs]
-        count += len(placed.points)
-        n_groups += len(organs)
-    if len(all_faces) == 1:
-        return [] if which else False
-    labels = np.arange(-n_own, n_groups - n_own, dtype=np.int64)
-    labels[:n_own] = _ANVIL  # the mesh's organs pair with every other organ, the others' not with each other
-    hits = intersecting_groups(np.concatenate(points), np.concatenate(all_faces), np.concatenate(groups),
-                               np.full(n_groups, -1, dtype=np.int64), allowed=labels, anvil=_ANVIL)
-    if which:  # (own organ, other culm, its organ) of every pair that meets
-        return [(group_of[g][1], *group_of[h]) for g, h in hits.tolist()]
-    return len(hits) > 0
+
+    def __init__(self, run: PlotRun):
+        self.run = run
+        n_culms, n_frames = run.n_culms, run.n_frames
+        self.ear_layout = [_organ_starts(ear.vertex_organ, ear.faces, ear.n_organs) for ear in run.ears]
+        self.ear_boxes = [_organ_boxes(ear.vertices, layout[0]) for ear, layout in zip(run.ears, self.ear_layout)]
+        self.ear_travel = [_organ_travel(ear.vertices, layout[0]) for ear, layout in zip(run.ears, self.ear_layout)]
+        self.mesh_layout = [_organ_starts(mesh.vertex_organ, mesh.faces, mesh.n_organs) for mesh in run.culm_meshes]
+        self.transform = np.array(run.culm_transform)
+        self.leaf_turn = np.zeros(n_culms)
+        self.leaf_kept = np.zeros(n_culms, dtype=bool)
+        self.culm_kept = np.ones(n_culms, dtype=bool)
+        self.organ_turn = np.zeros(run.organ_kept.shape)
+        self.organ_kept = np.zeros(run.organ_kept.shape, dtype=bool)  # culm organs placed so far
+        # every culm's slots, culm after culm, in flat arrays: a slot's box over all frames (NaN until placed), its
+        # boxes at each frame (float32 rounded outward, empty until placed) and how far it travels by each frame
+        sizes = [self._n_ear(c) + self._mesh(c).n_organs for c in range(n_culms)]
+        self.slot_start = np.concatenate([[0], np.cumsum(sizes)]).astype(np.int64)
+        self.slot_culm = np.repeat(np.arange(n_culms), sizes)
+        self.slot_union = np.full((self.slot_start[-1], 2, 3), np.nan)
+        self.slot_boxes = np.empty((self.slot_start[-1], n_frames, 2, 3), dtype=np.float32)
+        self.slot_boxes[:, :, 0], self.slot_boxes[:, :, 1] = np.inf, -np.inf
+        self.slot_travel = np.zeros((self.slot_start[-1], n_frames))
+        self.union = np.full((n_culms, 2, 3), np.nan)  # each placed culm's box over all frames
+        self._meshes: dict = {}
+        self.tests = 0
+        self.proven = 0  # (frame, pair) settled by a gap found at another frame, without their exact test
+        self.last_hit = 0
+        self._local: dict = {}
+        self.n_frames = n_frames
+
+    # the slots of a culm
+    def _n_ear(self, culm: int) -> int:
+        return self.run.ears[self.run.culm_ear[culm]].n_organs
+
+    def _mesh(self, culm: int):
+        return self.run.culm_meshes[self.run.culm_shape[culm]]
+
+    def leaf_slot(self, culm: int) -> int | None:
+        leaf = np.flatnonzero(self.run.ears[self.run.culm_ear[culm]].organ_type == "leaf")
+        return int(leaf[0]) if len(leaf) else None
+
+    def stem_slots(self, culm: int, with_leaf: bool) -> np.ndarray:
+        """(S,) the slots placed in pass 1: the ear's organs (its flag leaf if ``with_leaf``) and the culm's kept
+        organs but its blades."""
+        ear = self.run.ears[self.run.culm_ear[culm]]
+        mesh = self._mesh(culm)
+        ear_slots = np.flatnonzero((ear.organ_type != "leaf") | with_leaf)
+        culm_slots = np.flatnonzero(self.run.organ_kept[culm, :mesh.n_organs] & (mesh.organ_type != "blade"))
+        return np.concatenate([ear_slots, culm_slots + ear.n_organs])
+
+    def blade_slots(self, culm: int) -> list[int]:
+        """The culm's kept blades as slots, from the flag leaf down (F-1, F-2, ...)."""
+        mesh = self._mesh(culm)
+        n_ear = self._n_ear(culm)
+        return [n_ear + int(j) for j in np.argsort(mesh.organ_rank, kind="stable")
+                if mesh.organ_type[j] == "blade" and self.run.organ_kept[culm, j]]
+
+    def slot_name(self, culm: int, slot: int) -> str:
+        ear = self.run.ears[self.run.culm_ear[culm]]
+        if slot < ear.n_organs:
+            return str(ear.organ_name[slot])
+        return str(self._mesh(culm).organ_name[slot - ear.n_organs])
+
+    def _local_boxes(self, culm: int) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+        """The culm's slot boxes before its pose: its ear's organs in the ear frame (F, E, 2, 3), empty where
+        absent, and its culm organs unturned in the culm frame (F, K, 2, 3); and how far each slot's vertices
+        have travelled by each plot frame (F, E + K), mm (a bound: the sum of their largest steps)."""
+        if culm not in self._local:
+            run = self.run
+            ear = run.ears[run.culm_ear[culm]]
+            frames = run.ear_frame[:, culm]
+            ear_boxes = self.ear_boxes[run.culm_ear[culm]][frames].copy()
+            absent = ~ear.present[frames]
+            ear_boxes[absent, 0], ear_boxes[absent, 1] = np.inf, -np.inf
+            mesh = self._mesh(culm)
+            vertex_start = self.mesh_layout[run.culm_shape[culm]][0]
+            greens, inverse = np.unique(run.green[:, culm], axis=0, return_inverse=True)
+            unturned = np.stack([mesh.vertices_at(g[mesh.organ_rank]) for g in greens])[inverse.reshape(-1)]
+            culm_boxes = _organ_boxes(unturned, vertex_start)
+            travel = np.concatenate([self.ear_travel[run.culm_ear[culm]][frames],
+                                     _organ_travel(unturned, vertex_start)], axis=1)
+            self._local = {culm: (ear_boxes, culm_boxes, travel)}  # only the culm being placed is kept
+        return self._local[culm]
+
+    def piece(self, culm: int, slots: np.ndarray, transform: np.ndarray, *, leaf_turn: float | None = None,
+              blade_turn: float | None = None) -> _Piece:
+        """The culm's ``slots`` in the pose ``transform``, its flag leaf turned ``leaf_turn`` or one blade (the
+        single slot) turned ``blade_turn`` about its collar; the other turns as placed so far."""
+        ear_boxes, culm_boxes, travel = self._local_boxes(culm)
+        n_ear = ear_boxes.shape[1]
+        mount = self.run.ear_mount[culm]
+        leaf_turn = float(self.leaf_turn[culm] if leaf_turn is None else leaf_turn)
+        organ_turn = self.organ_turn[culm, :culm_boxes.shape[1]].copy()
+        boxes = np.empty((self.n_frames, len(slots), 2, 3))
+        ear_part = slots < n_ear
+        leaf = self.leaf_slot(culm)
+        if ear_part.any():
+            ear_slots = slots[ear_part]
+            moved = _moved_boxes(ear_boxes[:, ear_slots], transform @ mount)
+            if leaf_turn and leaf in ear_slots:
+                turn = _vertical_turn(self.run.leaf_pivot(culm), leaf_turn)
+                column = int(np.flatnonzero(ear_slots == leaf)[0])
+                moved[:, column] = _moved_boxes(ear_boxes[:, leaf], transform @ turn @ mount)
+            boxes[:, ear_part] = moved
+        if (~ear_part).any():
+            organs = slots[~ear_part] - n_ear
+            if blade_turn is not None:
+                organ_turn[organs] = blade_turn
+            columns = np.flatnonzero(~ear_part)
+            turned = organ_turn[organs] != 0.0
+            boxes[:, columns[~turned]] = _moved_boxes(culm_boxes[:, organs[~turned]], transform)
+            for column, organ in zip(columns[turned].tolist(), organs[turned].tolist()):
+                matrix = transform @ _vertical_turn(self._mesh(culm).organ_pivot[organ], organ_turn[organ])
+                boxes[:, column] = _moved_boxes(culm_boxes[:, organ], matrix)
+        slots = np.asarray(slots, dtype=np.int64)
+        return _Piece(culm, slots, boxes, travel[:, slots], transform, leaf_turn, organ_turn)
+
+    def slot_meshes(self, culm: int, slots, frame: int, transform: np.ndarray, leaf_turn: float,
+                    organ_turn: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Slots of a culm at ``frame`` in a pose: for each, its vertices (n, 3) float64, plot frame mm, bit for
+        bit as :meth:`PlotRun.culm_geometry` gives them in that pose, and its faces (m, 3) into them."""
+        run = self.run
+        n_ear = self._n_ear(culm)
+        slots = np.asarray(slots, dtype=np.int64)
+        out: list = [None] * len(slots)
+        for part in (slots < n_ear, slots >= n_ear):
+            chosen = slots[part]
+            if not len(chosen):
+                continue
+            if chosen[0] < n_ear:
+                vertex_start, face_start, faces = self.ear_layout[run.culm_ear[culm]]
+            else:
+                chosen = chosen - n_ear
+                vertex_start, face_start, faces = self.mesh_layout[run.culm_shape[culm]]
+            counts = vertex_start[chosen + 1] - vertex_start[chosen]
+            rows = np.repeat(vertex_start[chosen] - np.cumsum(np.r_[0, counts[:-1]]), counts) + np.arange(counts.sum())
+            if slots[part][0] < n_ear:
+                points = run.ear_points(culm, frame, rows, transform=transform, leaf_turn=leaf_turn)
+            else:
+                points = run.culm_organ_points(culm, frame, rows, transform=transform, organ_turn=organ_turn)
+            ends = np.cumsum(counts)
+            for column, organ, end, count in zip(np.flatnonzero(part).tolist(), chosen.tolist(), ends.tolist(),
+                                                 counts.tolist()):
+                out[column] = points[end - count:end], faces[face_start[organ]:face_start[organ + 1]]
+        return out
+
+    def place(self, culm: int, slots: np.ndarray, transform: np.ndarray, *, leaf_turn: float | None = None,
+              blade_turn: float | None = None) -> None:
+        """Keep ``slots`` of the culm in that pose (pass 1: its stem; pass 2: one leaf)."""
+        piece = self.piece(culm, slots, transform, leaf_turn=leaf_turn, blade_turn=blade_turn)
+        n_ear = self._n_ear(culm)
+        rows = self.slot_start[culm] + piece.slots
+        lower = np.nextafter(piece.boxes[..., 0, :].astype(np.float32), np.float32(-np.inf))  # rounded outward
+        upper = np.nextafter(piece.boxes[..., 1, :].astype(np.float32), np.float32(np.inf))
+        self.slot_boxes[rows, :, 0], self.slot_boxes[rows, :, 1] = lower.swapaxes(0, 1), upper.swapaxes(0, 1)
+        self.slot_union[rows, 0] = lower.min(axis=0)
+        self.slot_union[rows, 1] = upper.max(axis=0)
+        self.slot_travel[rows] = piece.travel.T
+        self.transform[culm] = transform
+        if leaf_turn is not None:
+            self.leaf_turn[culm] = leaf_turn
+        leaf = self.leaf_slot(culm)
+        if leaf is not None and leaf in piece.slots:
+            self.leaf_kept[culm] = True
+        organs = piece.slots[piece.slots >= n_ear] - n_ear
+        self.organ_kept[culm, organs] = True
+        if blade_turn is not None:
+            self.organ_turn[culm, organs] = blade_turn
+        own = self.slot_union[self.slot_start[culm]:self.slot_start[culm + 1]]
+        filled = np.all(own[:, 0] <= own[:, 1], axis=1)
+        self.union[culm] = own[filled, 0].min(axis=0), own[filled, 1].max(axis=0)
+
+    def crowd_out(self, culm: int) -> None:
+        self.culm_kept[culm] = False
+
+    def meets(self, piece: _Piece, *, which: bool = False):
+        """Whether an organ of ``piece`` meets an organ of another placed culm at some frame. With ``which``:
+        (frame, [(slot, culm, its slot), ...]) of the first frame found with a hit, (-1, []) if none.
+
+        Organ pairs whose boxes meet at a frame are tested exactly there, unless a plane proven to part
+        them at another frame parts them still: it does while the gap it leaves exceeds how far the two
+        organs' vertices can have moved since (their travel, :meth:`_local_boxes`), as a culm's pose is
+        the same at every frame and only its organs' growth moves them.
+        """
+        own_lower = piece.boxes[..., 0, :].min(axis=0)  # (S, 3) over all frames, by column of piece.slots
+        own_upper = piece.boxes[..., 1, :].max(axis=0)
+        lower, upper = own_lower.min(axis=0), own_upper.max(axis=0)
+        placed = _meet(self.union[:, 0], self.union[:, 1], lower, upper)  # NaN (not placed) never meets
+        placed[piece.culm] = False
+        if not placed.any():
+            return (-1, []) if which else False
+        near = np.flatnonzero(placed)
+        counts = self.slot_start[near + 1] - self.slot_start[near]
+        rows = np.repeat(self.slot_start[near] - np.cumsum(np.r_[0, counts[:-1]]), counts) + np.arange(counts.sum())
+        columns, theirs, pending = _frame_pairs(own_lower, own_upper, piece.boxes, self.slot_union[rows],
+                                                self.slot_boxes[rows])
+        if not len(columns):
+            return (-1, []) if which else False
+        theirs = rows[theirs]
+        others = self.slot_culm[theirs]
+        slots = theirs - self.slot_start[others]
+        own_travel = piece.travel[:, columns]  # (F, P)
+        their_travel = self.slot_travel[theirs].T
+        while pending.any():
+            frames = np.flatnonzero(pending.any(axis=1))
+            frame = int(self.last_hit) if pending[self.last_hit].any() else int(frames[0])
+            rows = np.flatnonzero(pending[frame])
+            met, gaps = self._exact(piece, frame, columns[rows], others[rows], slots[rows])
+            if met:
+                self.last_hit = frame
+                return (frame, met) if which else True
+            pending[frame, rows] = False
+            # a gap of g at this frame parts the pair at every frame where their travels since sum to less
+            moved = (np.abs(own_travel[:, rows] - own_travel[frame, rows]) +
+                     np.abs(their_travel[:, rows] - their_travel[frame, rows]))
+            parted = moved + TRAVEL_MARGIN < gaps
+            self.proven += int(np.count_nonzero(pending[:, rows] & parted))
+            pending[:, rows] &= ~parted
+        return (-1, []) if which else False
+
+    def _placed_meshes(self, pairs: np.ndarray, frame: int) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Placed slots (culm, slot) (P, 2) at ``frame`` (:meth:`slot_meshes`), kept for the next trials near them."""
+        missing = [(c, b) for c, b in pairs.tolist() if (c, b, frame) not in self._meshes]
+        for culm in sorted({c for c, _ in missing}):
+            slots = [b for c, b in missing if c == culm]
+            meshes = self.slot_meshes(culm, slots, frame, self.transform[culm], self.leaf_turn[culm],
+                                      self.organ_turn[culm, :self._mesh(culm).n_organs])
+            for slot, mesh in zip(slots, meshes):
+                if len(self._meshes) >= CACHED_MESHES:
+                    del self._meshes[next(iter(self._meshes))]  # the oldest first
+                self._meshes[(culm, slot, frame)] = mesh
+        return [self._meshes[(c, b, frame)] for c, b in pairs.tolist()]
+
+    def _exact(self, piece: _Piece, frame: int, columns: np.ndarray, others: np.ndarray, slots: np.ndarray):
+        """The exact test at ``frame`` of the organ pairs (the piece's slot at ``columns``, culm ``others``' slot
+        ``slots``), (P,) each: every own slot named against every other organ named (the predicate of
+        :func:`spica.ccd.intersecting_groups`). Returns the pairs (slot, culm, its slot) that intersect, and
+        (P,) the gap a plane leaves between the two organs of each pair (-inf where none was found)."""
+        self.tests += 1
+        own, own_group = np.unique(columns, return_inverse=True)
+        theirs, their_group = np.unique(np.stack([others, slots], axis=1), axis=0, return_inverse=True)
+        own_group, their_group = own_group.reshape(-1), their_group.reshape(-1) + len(own)
+        meshes = self.slot_meshes(piece.culm, piece.slots[own], frame, piece.transform, piece.leaf_turn,
+                                  piece.organ_turn)
+        meshes += self._placed_meshes(theirs, frame)
+        counts = np.array([len(points) for points, _ in meshes])
+        offsets = np.concatenate([[0], np.cumsum(counts)])
+        points = np.concatenate([points for points, _ in meshes])
+        faces = np.concatenate([faces + offsets[g] for g, (_, faces) in enumerate(meshes)])
+        groups = np.repeat(np.arange(len(meshes)), [len(faces) for _, faces in meshes])
+        labels = np.arange(-len(own), len(theirs), dtype=np.int64)
+        labels[:len(own)] = _ANVIL  # own organs pair with every other organ, the others' not with each other
+        directions = np.full((len(meshes), len(meshes), 3), np.nan)
+        hits = intersecting_groups(points, faces, groups, np.full(len(meshes), -1, dtype=np.int64), allowed=labels,
+                                   anvil=_ANVIL, directions=directions)
+        if len(hits):
+            return [(int(piece.slots[own[g]]), *map(int, theirs[h - len(own)])) for g, h in hits.tolist()], None
+        # the gap along the proving direction, or else along the line between the two organs' centres
+        centres = np.add.reduceat(points, offsets[:-1]) / counts[:, None]
+        direction = directions[own_group, their_group]
+        fallback = ~np.all(np.isfinite(direction), axis=1)
+        direction[fallback] = centres[their_group[fallback]] - centres[own_group[fallback]]
+        gaps = np.full(len(columns), -np.inf)
+        for p, (g, h) in enumerate(zip(own_group.tolist(), their_group.tolist())):
+            n = direction[p]
+            a = points[offsets[g]:offsets[g + 1]] @ n
+            b = points[offsets[h]:offsets[h + 1]] @ n
+            norm = float(np.sqrt(n @ n))
+            if norm > 0.0:
+                gaps[p] = max(b.min() - a.max(), a.min() - b.max()) / norm
+            if gaps[p] <= 0.0:  # no plane found: the faces' boxes may still stand apart (a curved blade by a stem)
+                gaps[p] = _face_box_gap(points[offsets[g]:offsets[g + 1]], meshes[g][1],
+                                        points[offsets[h]:offsets[h + 1]], meshes[h][1])
+        return [], gaps

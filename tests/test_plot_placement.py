@@ -1,0 +1,171 @@
+"""The placement's parts: slice-exact transforms, boxes and travel that hold what they bound, and the
+organ-by-organ test with its travel proofs against a brute-force test of whole culms."""
+
+from __future__ import annotations
+
+import logging
+from dataclasses import replace
+
+import numpy as np
+import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
+from hypothesis.extra.numpy import arrays
+
+from spica.canopy.config import load_plot_config
+from spica.ccd import intersecting_groups
+from spica.plots.culms import rotation_y, rotation_z
+from spica.plots.placement import _face_box_gap, _moved_boxes, _organ_boxes, _organ_travel, _PlacedIndex, culm_transform
+from spica.run import transform_points, turned_about_vertical
+
+coordinates = st.floats(-2000.0, 2000.0, allow_nan=False, width=32)
+
+
+def _rigid(spin: float, lean: float, shift) -> np.ndarray:
+    out = np.eye(4)
+    out[:3, :3] = rotation_z(spin) @ rotation_y(lean)
+    out[:3, 3] = shift
+    return out
+
+
+@settings(max_examples=60)
+@given(arrays(np.float64, (17, 3), elements=coordinates), st.floats(-180, 180), st.floats(-40, 40),
+       arrays(np.float64, 3, elements=coordinates), st.integers(0, 16), st.integers(1, 17))
+def test_transform_points_gives_a_slice_the_numbers_of_the_whole_array(points, spin, lean, shift, start, size):
+    matrix = _rigid(spin, lean, shift)
+    whole = transform_points(points, matrix)
+    rows = slice(start, start + size)
+    assert np.array_equal(transform_points(points[rows], matrix), whole[rows])
+    index = np.arange(17)[::-3]
+    assert np.array_equal(transform_points(points[index], matrix), whole[index])
+    np.testing.assert_allclose(whole, points @ matrix[:3, :3].T + matrix[:3, 3], rtol=0, atol=1e-9)
+    turned = turned_about_vertical(points, shift, spin)
+    assert np.array_equal(turned_about_vertical(points[rows], shift, spin), turned[rows])
+    np.testing.assert_allclose(turned[:, 2], points[:, 2])
+    np.testing.assert_allclose(np.hypot(*(turned - shift)[:, :2].T), np.hypot(*(points - shift)[:, :2].T), atol=1e-9)
+
+
+@settings(max_examples=60)
+@given(arrays(np.float32, (3, 12, 3), elements=coordinates), st.floats(-180, 180), st.floats(-60, 60),
+       arrays(np.float64, 3, elements=coordinates))
+def test_moved_boxes_hold_the_moved_points(vertices, spin, lean, shift):
+    starts = np.array([0, 5, 5, 12])  # three organs, the second without vertices
+    boxes = _organ_boxes(vertices, starts)
+    assert np.all(np.isinf(boxes[:, 1])) and np.all(boxes[:, 1, 0] > boxes[:, 1, 1])  # empty stays empty
+    matrix = _rigid(spin, lean, shift)
+    moved = _moved_boxes(boxes, matrix)
+    assert np.all(moved[:, 1, 0] > moved[:, 1, 1])
+    for frame in range(3):
+        for organ, rows in ((0, slice(0, 5)), (2, slice(5, 12))):
+            points = transform_points(vertices[frame, rows], matrix)
+            assert np.all(points >= moved[frame, organ, 0]) and np.all(points <= moved[frame, organ, 1])
+
+
+@settings(max_examples=60)
+@given(arrays(np.float32, (6, 9, 3), elements=st.floats(-50, 50, width=32)))
+def test_organ_travel_bounds_how_far_every_vertex_moves_between_any_two_frames(vertices):
+    starts = np.array([0, 4, 9])
+    travel = _organ_travel(vertices, starts)
+    assert travel.shape == (6, 2) and np.all(travel[0] == 0) and np.all(np.diff(travel, axis=0) >= 0)
+    for first in range(6):
+        for last in range(6):
+            moved = np.linalg.norm(vertices[last].astype(np.float64) - vertices[first], axis=1)
+            assert moved[:4].max() <= abs(travel[last, 0] - travel[first, 0]) + 1e-9
+            assert moved[4:].max() <= abs(travel[last, 1] - travel[first, 1]) + 1e-9
+
+
+def test_face_box_gap_is_the_least_gap_between_face_boxes():
+    square = np.array([[0.0, 0, 0], [1, 0, 0], [1, 1, 0], [0, 1, 0]])
+    faces = np.array([[0, 1, 2], [0, 2, 3]])
+    assert _face_box_gap(square, faces, square + [0, 0, 2.5], faces) == pytest.approx(2.5)
+    assert _face_box_gap(square, faces, square + [3, 0.5, 0.2], faces) == pytest.approx(2.0)
+    assert _face_box_gap(square, faces, square + [0.5, 0.5, 0], faces) <= 0.0
+    assert _face_box_gap(square, faces, square, faces[:0]) == np.inf
+
+
+#: a small plot, with frames enough that organs grow and blades droop between the tests
+SMALL = ["plot.width=0.3", "plot.length=0.1", "plot.rows=2", "culms.distinct_ears=2"]
+
+
+@pytest.fixture(scope="module")
+def grown():
+    """A small plot's culms before placement, and the placement found for them."""
+    from distributed import Client, LocalCluster
+
+    import spica.plots.grower as grower
+
+    captured = {}
+    real = grower.place_culms
+
+    def capture(run, azimuth, lean, first_spin, main_stem, progress=None):
+        captured["inputs"] = (run, azimuth, lean, first_spin, main_stem)
+        captured["placement"] = real(run, azimuth, lean, first_spin, main_stem, progress)
+        return captured["placement"]
+
+    grower.place_culms = capture
+    try:
+        with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0",
+                          silence_logs=logging.CRITICAL) as cluster, Client(cluster) as client:
+            grower.grow_plot(load_plot_config(None, SMALL), seed=1, frames=10, quality="draft", client=client)
+    finally:
+        grower.place_culms = real
+    return captured
+
+
+def _brute_meets(run, culm: int, slots: np.ndarray) -> bool:
+    """Whether the culm's ``slots`` meet any organ of another culm at any frame: the whole culms, one call."""
+    for frame in range(run.n_frames):
+        points, faces, groups, owner = [], [], [], []
+        count = number = 0
+        for other in range(run.n_culms):
+            p, f, organ = run.culm_geometry(other, frame, with_organs=True)
+            if other == culm:
+                keep = np.isin(organ, slots)
+                f, organ = f[keep], organ[keep]
+            used, local = np.unique(organ, return_inverse=True)
+            points.append(p), faces.append(f + count), groups.append(local.reshape(-1) + number)
+            owner += [other] * len(used)
+            count, number = count + len(p), number + len(used)
+        owner = np.array(owner)
+        allowed = (owner[:, None] == culm) != (owner[None, :] == culm)  # the culm's organs against the others'
+        if len(intersecting_groups(np.concatenate(points), np.concatenate(faces), np.concatenate(groups),
+                                   np.full(number, -1), allowed=allowed)):
+            return True
+    return False
+
+
+@pytest.mark.slow
+def test_the_organ_test_with_travel_proofs_answers_as_a_brute_force_test_of_whole_culms(grown):
+    run, azimuth, lean, first_spin, main_stem = grown["inputs"]
+    placement = grown["placement"]
+    final = replace(run, culm_transform=placement.transform, organ_turn=placement.organ_turn,
+                    organ_kept=placement.organ_kept, leaf_turn=placement.leaf_turn, leaf_kept=placement.leaf_kept,
+                    culm_kept=placement.culm_kept)
+    assert run.n_frames == 10 and run.n_culms > 6
+    index = _PlacedIndex(final)
+    for culm in range(run.n_culms):  # every culm as placed, with its leaves and blades
+        if not placement.culm_kept[culm]:
+            continue
+        index.place(culm, index.stem_slots(culm, with_leaf=bool(placement.leaf_kept[culm])), placement.transform[culm],
+                    leaf_turn=placement.leaf_turn[culm])
+        for slot in index.blade_slots(culm):
+            if placement.organ_kept[culm, slot - index._n_ear(culm)]:
+                index.place(culm, np.array([slot]), placement.transform[culm],
+                            blade_turn=placement.organ_turn[culm, slot - index._n_ear(culm)])
+    rng = np.random.default_rng(7)
+    answers = []
+    for culm in rng.permutation(np.flatnonzero(placement.culm_kept))[:8].tolist():
+        slots = index.stem_slots(culm, with_leaf=bool(placement.leaf_kept[culm]))
+        for spin in (0.0, float(rng.uniform(-60, 60))):  # as placed (clear), and turned (often not)
+            transform = placement.transform[culm] if spin == 0.0 else culm_transform(
+                run.culm_transform[culm, :2, 3], azimuth[culm] + spin, lean[culm])
+            keep = index.union[culm].copy()
+            index.union[culm] = np.nan  # the culm itself out of the index while it is tried
+            found = index.meets(index.piece(culm, slots, transform, leaf_turn=placement.leaf_turn[culm]))
+            index.union[culm] = keep
+            trial = replace(final, culm_transform=np.where(np.arange(run.n_culms)[:, None, None] == culm, transform,
+                                                           final.culm_transform))
+            assert found == _brute_meets(trial, culm, slots), f"culm {culm} turned {spin:.1f}"
+            answers.append(found)
+    assert any(answers) and not all(answers)  # both answers were asked for
+    assert index.proven > 0  # and pairs were settled at frames without their exact test, by a gap and the travel
