@@ -76,6 +76,25 @@ def small_grown_run(tmp_path_factory) -> Path:
     return grow_in_subprocess(tmp_path_factory.mktemp("small-run") / "run")
 
 
+#: a small plot (two rows 15 cm apart, 10 cm long, tillers and all, two distinct ears), as tests/test_plot_grow.py's
+SMALL_PLOT = ("plot.width=0.3", "plot.length=0.1", "plot.rows=2", "culms.distinct_ears=2")
+
+
+@pytest.fixture(scope="session")
+def small_plot_folder(tmp_path_factory) -> Path:
+    """One small `spica plot` output (SMALL_PLOT, 4 frames, draft, seed 1, one worker, no renders), grown once per
+    session with the CLI in its own process; it holds plot.usdc when usd-core is installed."""
+    import subprocess
+
+    out = tmp_path_factory.mktemp("small-plot") / "plot"
+    env = {**os.environ, "VTK_DEFAULT_OPENGL_WINDOW": "vtkEGLRenderWindow"}
+    result = subprocess.run([sys.executable, "-m", "spica", "plot", *sum((["--set", s] for s in SMALL_PLOT), []),
+                             "--frames", "4", "--quality", "draft", "--seed", "1", "--workers", "1", "--no-render",
+                             "--out", str(out)], capture_output=True, text=True, env=env, timeout=1800)
+    assert result.returncode == 0, result.stderr
+    return out
+
+
 def _stopped_in_group(group: int) -> bool:
     """Whether a process of process group ``group`` is stopped (state T in /proc; Linux)."""
     for stat in Path("/proc").glob("[0-9]*/stat"):

@@ -224,7 +224,10 @@ def test_spica_plot_writes_every_file_and_the_same_seed_gives_the_same_bytes(tmp
     assert main(arguments + ["--out", str(tmp_path / "b")]) == 0
     assert "1 plants, 1 culms" in capsys.readouterr().out
     files = sorted(p.relative_to(tmp_path / "a") for p in (tmp_path / "a").rglob("*") if p.is_file())
-    assert {"plot.json", "plot_traits.parquet", "plot.glb", "run.json"} <= {str(f) for f in files}
+    from spica.outputs.usd import usd_available
+
+    expected = {"plot.json", "plot_traits.parquet", "plot.glb", "run.json"} | ({"plot.usdc"} if usd_available() else set())
+    assert expected <= {str(f) for f in files}  # and every one of them the same bytes again
     assert {f"stages/{s}.obj" for s in ("heading", "anthesis", "milk", "dough", "maturity")} <= {str(f) for f in files}
     for name in files:
         if str(name) != "run.json":  # run.json holds timings

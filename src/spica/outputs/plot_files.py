@@ -1,5 +1,5 @@
 """The files of ``spica plot`` (docs/plots.md): ``plot.json``, ``plot_traits.parquet``, ``stages/<stage>.obj``,
-``plot.glb`` and ``run.json``, written into a fresh folder swapped into place whole
+``plot.glb``, ``plot.usdc`` (with ``usd-core``) and ``run.json``, written into a fresh folder swapped into place whole
 (:func:`write_plot_outputs`).
 
 - ``plot.json``: the stand's document (:func:`spica.canopy.stand.stand_json`) with, per culm, where its
@@ -10,6 +10,7 @@
 - ``stages/<stage>.obj``: the whole plot at each stage, metres, +z up, one group per organ named
   ``<plant>.<culm>.<organ>`` (``p012.c1.floret.16000``), a material per colour (``.mtl``).
 - ``plot.glb``: :func:`build_plot_glb`.
+- ``plot.usdc``: :mod:`spica.outputs.plot_usd` (USD, instanceable prims, metres, +z up).
 """
 
 from __future__ import annotations
@@ -36,7 +37,7 @@ from spica.run import STAGES, TRAIT_COLUMNS, PlotRun, organ_runs, stage_frames_o
 __all__ = ["plot_json", "plot_traits_table", "write_plot_stage", "build_plot_glb", "write_plot_outputs",
            "PLOT_FILES"]
 
-PLOT_FILES = ("plot.json", "plot_traits.parquet", "stages", "plot.glb", "renders", "run.json")
+PLOT_FILES = ("plot.json", "plot_traits.parquet", "stages", "plot.glb", "plot.usdc", "renders", "run.json")
 _UNITS_LINE = "# units: metres; up axis: +Z (spica's plot frame: origin at the plot's centre on the ground)"
 
 
@@ -347,8 +348,19 @@ def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: fl
     return glb_container(document, binary)
 
 
-def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = True) -> tuple[Path, tuple[str, ...]]:
-    """Write every plot file into a fresh folder and swap it into place (``out_dir``); returns it and the files."""
+def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = True,
+                       usd: bool | None = None) -> tuple[Path, tuple[str, ...]]:
+    """Write every plot file into a fresh folder and swap it into place (``out_dir``); returns it and the files.
+
+    ``usd``: write ``plot.usdc``; None (the default) writes it when ``usd-core`` is installed, True
+    without it raises :class:`~spica.errors.MissingDependencyError` before anything is written.
+    """
+    from spica.outputs.usd import pxr_modules, usd_available
+
+    if usd is None:
+        usd = usd_available()
+    elif usd:
+        pxr_modules()
     target = output_folder(out_dir)
     temporary = staging_folder(target)
     timings: dict[str, float] = {}
@@ -374,6 +386,10 @@ def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = 
 
         timed("stages", stages)
         timed("plot.glb", lambda: write_atomic(temporary / "plot.glb", build_plot_glb(run)))
+        if usd:
+            from spica.outputs.plot_usd import write_plot_usd
+
+            timed("plot.usdc", lambda: write_plot_usd(run, temporary / "plot.usdc"))
         if render:
             from spica.outputs.plot_renders import render_plot
 

@@ -19,7 +19,7 @@ from spica.errors import MissingDependencyError
 from spica.outputs.gltf import FRAMES_PER_SECOND, organ_layout
 from spica.run import EarRun
 
-__all__ = ["write_usd", "usd_available"]
+__all__ = ["write_usd", "usd_available", "pxr_modules", "define_sampled_mesh", "prim_name"]
 
 
 def usd_available() -> bool:
@@ -31,8 +31,8 @@ def usd_available() -> bool:
     return True
 
 
-def write_usd(run: EarRun, path: str | PathLike) -> Path:
-    """Write the run to ``path`` (``.usdc`` binary, or ``.usda`` text by the suffix).
+def pxr_modules():
+    """``(Usd, UsdGeom)`` of ``pxr``.
 
     Raises
     ------
@@ -43,6 +43,18 @@ def write_usd(run: EarRun, path: str | PathLike) -> Path:
         from pxr import Usd, UsdGeom
     except ImportError:
         raise MissingDependencyError("USD output needs usd-core: pip install 'spica[usd]'") from None
+    return Usd, UsdGeom
+
+
+def write_usd(run: EarRun, path: str | PathLike) -> Path:
+    """Write the run to ``path`` (``.usdc`` binary, or ``.usda`` text by the suffix).
+
+    Raises
+    ------
+    MissingDependencyError
+        ``usd-core`` is not installed (``pip install 'spica[usd]'``).
+    """
+    Usd, UsdGeom = pxr_modules()
     path = Path(path)
     stage = Usd.Stage.CreateNew(str(path))
     stage.SetStartTimeCode(0)
@@ -60,36 +72,67 @@ def write_usd(run: EarRun, path: str | PathLike) -> Path:
 
 
 def _define_organs(run, stage, vertices, vertex_start, faces, face_start) -> None:
-    from pxr import Gf, Sdf, Usd, UsdGeom, Vt
-
     for organ in range(run.n_organs):
         start, stop = int(vertex_start[organ]), int(vertex_start[organ + 1])
         organ_faces = faces[face_start[organ]:face_start[organ + 1]] - start
         if stop == start or organ_faces.size == 0:
             continue
         name = str(run.organ_name[organ])
-        mesh = UsdGeom.Mesh.Define(stage, f"/Ear/{name.replace('.', '_')}")
-        prim = mesh.GetPrim()
-        prim.CreateAttribute("spica:name", Sdf.ValueTypeNames.String).Set(name)
-        prim.CreateAttribute("spica:organ_type", Sdf.ValueTypeNames.String).Set(str(run.organ_type[organ]))
         parent = int(run.organ_parent[organ])
-        prim.CreateAttribute("spica:parent", Sdf.ValueTypeNames.String).Set(
-            str(run.organ_name[parent]) if parent >= 0 else "")
-        mesh.CreateSubdivisionSchemeAttr().Set(UsdGeom.Tokens.none)
-        mesh.CreateFaceVertexCountsAttr().Set(Vt.IntArray.FromNumpy(np.full(len(organ_faces), 3, np.int32)))
-        mesh.CreateFaceVertexIndicesAttr().Set(Vt.IntArray.FromNumpy(organ_faces.astype(np.int32).ravel()))
-        points, extent = mesh.CreatePointsAttr(), mesh.CreateExtentAttr()
-        colour = mesh.CreateDisplayColorPrimvar(UsdGeom.Tokens.constant)
-        visibility = mesh.CreateVisibilityAttr()
-        organ_points = vertices[:, start:stop]
-        low, high = organ_points.min(axis=1), organ_points.max(axis=1)
-        previous_visible = None
-        for frame in range(run.n_frames):
-            time = Usd.TimeCode(frame)
-            points.Set(Vt.Vec3fArray.FromNumpy(np.ascontiguousarray(organ_points[frame])), time)
-            extent.Set(Vt.Vec3fArray([Gf.Vec3f(*low[frame].tolist()), Gf.Vec3f(*high[frame].tolist())]), time)
-            colour.Set(Vt.Vec3fArray([Gf.Vec3f(*run.organ_colour[frame, organ].tolist())]), time)
-            visible = bool(run.present[frame, organ])
-            if visible != previous_visible:  # visibility is held between samples
-                visibility.Set(UsdGeom.Tokens.inherited if visible else UsdGeom.Tokens.invisible, time)
-                previous_visible = visible
+        define_sampled_mesh(stage, f"/Ear/{prim_name(name)}", organ_faces, vertices[:, start:stop],
+                            run.organ_colour[:, organ], run.present[:, organ],
+                            {"spica:name": name, "spica:organ_type": str(run.organ_type[organ]),
+                             "spica:parent": str(run.organ_name[parent]) if parent >= 0 else ""})
+
+
+def prim_name(name: str) -> str:
+    """A spica name as a USD prim name: its dots (which USD names cannot hold) made ``_``."""
+    return name.replace(".", "_")
+
+
+def define_sampled_mesh(stage, path: str, faces: np.ndarray, points: np.ndarray, colour: np.ndarray | None,
+                        visible: np.ndarray | None, names: dict[str, str]):
+    """A ``UsdGeom.Mesh`` at ``path`` of triangles, sampled at time codes 0, 1, ...
+
+    Parameters
+    ----------
+    faces : (m, 3) int
+        Triangles into ``points``.
+    points : (T, n, 3) float
+        The vertices at each time code (``points`` and ``extent`` are sampled at every one); with
+        T = 1 they are the attributes' default, without time samples (a mesh that does not move).
+    colour : (T, 3) float or None
+        Constant ``displayColor`` (linear RGB) at each time code; None leaves it unauthored (a reader
+        then takes the one an ancestor, such as an instance, gives).
+    visible : (T,) bool or None
+        ``visibility`` at each time code, authored where it changes (held between samples); None: always.
+    names : dict of str -> str
+        String attributes to add (``spica:name``, ...).
+    """
+    from pxr import Gf, Sdf, Usd, UsdGeom, Vt
+
+    mesh = UsdGeom.Mesh.Define(stage, path)
+    prim = mesh.GetPrim()
+    for attribute, value in names.items():
+        prim.CreateAttribute(attribute, Sdf.ValueTypeNames.String).Set(value)
+    mesh.CreateSubdivisionSchemeAttr().Set(UsdGeom.Tokens.none)
+    mesh.CreateFaceVertexCountsAttr().Set(Vt.IntArray.FromNumpy(np.full(len(faces), 3, np.int32)))
+    mesh.CreateFaceVertexIndicesAttr().Set(Vt.IntArray.FromNumpy(np.asarray(faces).astype(np.int32).ravel()))
+    points_attribute, extent = mesh.CreatePointsAttr(), mesh.CreateExtentAttr()
+    colour_primvar = mesh.CreateDisplayColorPrimvar(UsdGeom.Tokens.constant) if colour is not None else None
+    visibility = mesh.CreateVisibilityAttr() if visible is not None else None
+    low, high = points.min(axis=1), points.max(axis=1)
+    sampled = len(points) > 1
+    previous_visible = None
+    for frame in range(len(points)):
+        time = Usd.TimeCode(frame) if sampled else Usd.TimeCode.Default()
+        points_attribute.Set(Vt.Vec3fArray.FromNumpy(np.ascontiguousarray(points[frame], dtype=np.float32)), time)
+        extent.Set(Vt.Vec3fArray([Gf.Vec3f(*low[frame].tolist()), Gf.Vec3f(*high[frame].tolist())]), time)
+    for frame in range(len(colour) if colour is not None else 0):
+        colour_primvar.Set(Vt.Vec3fArray([Gf.Vec3f(*colour[frame].tolist())]), Usd.TimeCode(frame))
+    for frame in range(len(visible) if visible is not None else 0):
+        shown = bool(visible[frame])
+        if shown != previous_visible:  # visibility is held between samples
+            visibility.Set(UsdGeom.Tokens.inherited if shown else UsdGeom.Tokens.invisible, Usd.TimeCode(frame))
+            previous_visible = shown
+    return mesh
