@@ -301,3 +301,113 @@ def test_batch_folder_shows_its_run_picker(browser, small_grown_run, tmp_path, s
     finally:
         server.shutdown()
         server.server_close()
+
+
+# ---------------------------------------------------------------- a plot folder (spica plot)
+def _stage_obj(path):
+    """{group: (vertices (n, 3) m, faces (m, 3))} of a spica plot stage OBJ, read line by line."""
+    groups, name, vertices, offset = {}, None, [], 0
+    for line in path.read_text().splitlines():
+        if line.startswith("o "):
+            name = line[2:]
+            groups[name] = ([], [])
+            offset = len(vertices)
+        elif line.startswith("v "):
+            vertices.append([float(x) for x in line.split()[1:]])
+            groups[name][0].append(len(vertices) - 1)
+        elif line.startswith("f "):
+            groups[name][1].append([int(word.split("/")[0]) - 1 - offset for word in line.split()[1:]])
+    points = np.array(vertices)
+    return {n: (points[ids], np.array(faces)) for n, (ids, faces) in groups.items()}
+
+
+@pytest.fixture(scope="module")
+def plot_run(small_plot_folder):
+    """The small plot's facts from its own files: plot.json, the meshes of plot.glb."""
+    document = json.loads((small_plot_folder / "plot.json").read_text())
+    glb = (small_plot_folder / "plot.glb").read_bytes()
+    gltf = json.loads(glb[20:20 + int.from_bytes(glb[12:16], "little")])
+    culms = [c for c in document["culms"] if not c["crowded_out"]]
+    return {"folder": small_plot_folder, "json": document, "culms": culms,
+            "organs": {name for c in culms for name in c["organs"]},
+            "n_meshes": len(gltf["meshes"]), "n_mesh_nodes": sum("mesh" in node for node in gltf["nodes"]),
+            "stage_frames": document["frames"]["stage_frames"], "n_frames": len(document["frames"]["thermal_time"])}
+
+
+@pytest.fixture(scope="module")
+def plot_viewer(browser, plot_run):
+    server = serve(plot_run["folder"])
+    page = Page(browser, server.url)
+    yield page
+    page.page.close()
+    server.shutdown()
+    server.server_close()
+
+
+def test_a_plot_loads_instanced_without_errors(plot_viewer, plot_run, shots):
+    assert plot_viewer.problems == []
+    status = plot_viewer.js("document.querySelector('#status').textContent")
+    assert f"plot of {len(plot_run['culms'])} culms" in status
+    instances = plot_viewer.js("window.spicaViewer.instances()")
+    # one drawn object per glTF node with a mesh, all sharing one geometry per glTF mesh: no copies
+    assert len(instances) == plot_run["n_mesh_nodes"] > plot_run["n_meshes"]
+    assert len({i["geometry"] for i in instances}) == plot_run["n_meshes"]
+    assert sorted(i["name"][:-len(".ear")] for i in instances if i["part"] == "ear") == sorted(
+        c["id"] for c in plot_run["culms"])
+    image = plot_viewer.canvas(shots / "plot-heading.png")
+    assert 0.02 < foreground(image).mean() < 0.8 and not foreground(image)[:5, :5].any()
+
+
+def test_a_plots_instances_develop_each_their_own_way(plot_viewer, plot_run, shots):
+    """Culms sharing a blade mesh senesce at their own pace (their heading offsets differ): their weights differ."""
+    plot_viewer.page.locator("#stages button[data-stage='milk']").click()
+    by_geometry = {}
+    for instance in plot_viewer.js("window.spicaViewer.instances()"):
+        if instance["part"] == "blade":
+            by_geometry.setdefault(instance["geometry"], set()).add(tuple(round(w, 6) for w in instance["influences"]))
+    assert any(len(weights) > 1 for weights in by_geometry.values())
+    plot_viewer.page.locator("#stages button[data-stage='maturity']").click()
+    ripe = plot_viewer.canvas(shots / "plot-maturity.png")
+    # golden at maturity: more red than green in the plants' pixels, not so at heading
+    plot_viewer.page.locator("#stages button[data-stage='heading']").click()
+    green = plot_viewer.canvas()
+    for image, golden in ((ripe, True), (green, False)):
+        pixels = image[foreground(image)].astype(int)
+        assert (pixels[:, 0].mean() > pixels[:, 1].mean()) == golden
+
+
+def test_a_plots_slider_and_stage_buttons_move_its_frame(plot_viewer, plot_run):
+    last = plot_run["n_frames"] - 1
+    plot_viewer.page.locator("#time").fill(str(last))
+    state = plot_viewer.js("window.spicaViewer.state()")
+    assert state["kind"] == "plot" and state["frame"] == last and state["n_frames"] == plot_run["n_frames"]
+    assert state["thermal_time"] == pytest.approx(plot_run["json"]["frames"]["thermal_time"][last])
+    for stage, frame in plot_run["stage_frames"].items():
+        plot_viewer.page.locator(f"#stages button[data-stage='{stage}']").click()
+        state = plot_viewer.js("window.spicaViewer.state()")
+        assert state["frame"] == frame, stage
+    shown = plot_viewer.js("[...document.querySelectorAll('#stages button')].map(b => b.dataset.stage)")
+    assert sorted(shown) == sorted(plot_run["stage_frames"])
+    assert [plot_run["stage_frames"][s] for s in shown] == sorted(plot_run["stage_frames"].values())
+
+
+def test_a_click_on_a_plot_names_plant_culm_and_organ_where_the_stage_obj_has_it(plot_viewer, plot_run, shots):
+    import ipctk
+
+    for stage in ("milk", "heading"):
+        plot_viewer.page.locator(f"#stages button[data-stage='{stage}']").click()
+        image = plot_viewer.canvas(shots / f"plot-pick-{stage}.png")
+        x, y = solid_pixel(foreground(image))
+        left, top = canvas_origin(plot_viewer)
+        plot_viewer.page.mouse.click(left + x + 0.5, top + y + 0.5)
+        panel = plot_viewer.js("document.querySelector('#picked').textContent")
+        picked = plot_viewer.js(f"window.spicaViewer.pick({left + x + 0.5}, {top + y + 0.5})")
+        assert picked is not None and picked["name"] in plot_run["organs"], picked
+        assert re.fullmatch(r"p\d{3}\.c\d+\.[a-z]+\.[0-9.]+", picked["name"]) and picked["name"] in panel
+        assert picked["name"] == f"{picked['culm']}.{picked['organ']}" and picked["culm"].startswith(picked["plant"] + ".")
+        # the hit point lies on that organ as the stage OBJ has it (metres, +z up)
+        vertices, faces = _stage_obj(plot_run["folder"] / "stages" / f"{stage}.obj")[picked["name"]]
+        point = np.asarray(picked["point"], dtype=np.float64)
+        distance = min(ipctk.point_triangle_distance(point, *vertices[face]) for face in faces) ** 0.5  # squared
+        assert distance < 5e-4, (picked, distance)
+    assert plot_viewer.js(f"window.spicaViewer.pick({left + 2}, {top + 2})") is None

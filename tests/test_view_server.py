@@ -93,7 +93,8 @@ def test_serves_the_page_its_assets_and_the_run(server, layout):
         status, body, _ = request(server, "/" + asset)
         assert status == 200 and body == (static_folder() / asset).read_bytes()
     status, body, _ = request(server, "/runs.json")
-    assert status == 200 and json.loads(body) == {"kind": "run", "runs": [{"name": "ear-run", "base": "runs/ear-run/"}]}
+    assert status == 200 and json.loads(body) == {"kind": "run", "runs": [{"name": "ear-run", "base": "runs/ear-run/",
+                                                                            "kind": "ear"}]}
     status, body, headers = request(server, "/runs/ear-run/ear.glb")
     assert status == 200 and body == (run / "ear.glb").read_bytes()
     assert headers["Content-Type"] == "model/gltf-binary"
@@ -156,6 +157,40 @@ def test_a_foreign_host_name_is_refused(server):
     # a page on another site that rebinds its name to 127.0.0.1 must not read the run
     assert request(server, "/runs/ear-run/ear.glb", headers={"Host": "evil.example:80"})[0] == 403
     assert request(server, "/", headers={"Host": f"localhost:{server.server_address[1]}"})[0] == 200
+
+
+def make_plot(folder: Path) -> Path:
+    """A minimal spica plot output folder: run.json of kind plot, plot.glb (a glTF of a synthetic ear), plot.json."""
+    folder.mkdir(parents=True)
+    write_gltf(synthetic_ear_run(n_frames=2, n_spikelets=1), folder / "plot.glb", n_keyframes=None)
+    (folder / "run.json").write_text(json.dumps({"generator": "spica", "kind": "plot", "frames": 2}))
+    (folder / "plot.json").write_text(json.dumps({"culms": []}))
+    return folder
+
+
+def test_a_plot_folder_is_served_as_a_plot_and_a_batch_lists_plots_too(tmp_path):
+    plot = make_plot(tmp_path / "field")
+    found = find_runs(plot)
+    assert found.kind == "plot" and [(e.name, e.kind) for e in found.runs] == [("field", "plot")]
+    server = open_server(plot, port=0)
+    serve_in_thread(server)
+    try:
+        assert json.loads(request(server, "/runs.json")[1]) == {
+            "kind": "plot", "runs": [{"name": "field", "base": "runs/field/", "kind": "plot"}]}
+        status, body, headers = request(server, "/runs/field/plot.glb")
+        assert status == 200 and body == (plot / "plot.glb").read_bytes()
+        assert headers["Content-Type"] == "model/gltf-binary"
+        assert request(server, "/runs/field/plot.json")[0] == 200
+    finally:
+        server.shutdown()
+        server.server_close()
+    # a plot's run.json beside an ear.glb is neither an ear run nor a plot
+    (plot / "plot.glb").rename(plot / "ear.glb")
+    with pytest.raises(InputError, match="plot.glb"):
+        find_runs(plot)
+    make_plot(tmp_path / "batch" / "runs" / "p")
+    make_run(tmp_path / "batch" / "runs" / "e")
+    assert [(e.name, e.kind) for e in find_runs(tmp_path / "batch").runs] == [("e", "ear"), ("p", "plot")]
 
 
 def test_batch_folder_lists_its_runs(tmp_path):

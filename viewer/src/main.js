@@ -1,7 +1,8 @@
 // spica view: the growing ear (ear.glb) with a time slider, organ toggles and picking, and the traits
-// chart (traits.csv). Served by `spica view`; everything is local (no CDN).
+// chart (traits.csv); or a plot (plot.glb, plot.json): every culm an instance of shared meshes, picking
+// naming the plant, culm and organ. Served by `spica view`; everything is local (no CDN).
 //
-// For automation the page exposes window.spicaViewer = { ready, setFrame(i), state(), pick(x, y) }.
+// For automation the page exposes window.spicaViewer = { ready, setFrame(i), state(), pick(x, y), instances() }.
 import * as THREE from "three";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
@@ -67,7 +68,7 @@ function resize() {
 new ResizeObserver(resize).observe(canvas.parentElement);
 
 // ---------------------------------------------------------------- the loaded run
-let run = null;  // { gltf, root, mixer, meshes, nFrames, fps, duration, thermal, zadoks, stages, traits, colourTracks }
+let run = null;  // { kind, gltf, root, mixer, meshes, nFrames, fps, duration, thermal, zadoks, stages, traits, colourTracks, keyFrames }
 let frame = 0;
 let playing = null;
 let firstDraw = null;  // resolves the current load's promise after its first render
@@ -203,8 +204,17 @@ function worldScale(object) {
 }
 
 function frameTime(f) {
+  // a plot's animation has a key per keyframe (run.keyFrames, plot frames): frame f sits between two keys
+  let key = f;
+  if (run.keyFrames) {
+    const keys = run.keyFrames;
+    let i = 0;
+    while (i < keys.length - 2 && keys[i + 1] <= f) i++;
+    const span = keys[i + 1] - keys[i];
+    key = keys.length < 2 || span <= 0 ? 0 : i + Math.min(Math.max((f - keys[i]) / span, 0), 1);
+  }
   // LoopRepeat wraps at the clip's end: stay just inside it
-  return Math.min(f / run.fps, run.duration * (1 - 1e-6));
+  return Math.min(key / run.fps, run.duration * (1 - 1e-6));
 }
 
 function showFrame(f) {
@@ -241,7 +251,7 @@ function setFrame(i) {
 
 function state() {
   if (!run) return null;
-  return { frame, n_frames: run.nFrames, thermal_time: run.thermal[frame], zadoks: run.zadoks[frame],
+  return { kind: run.kind, frame, n_frames: run.nFrames, thermal_time: run.thermal[frame], zadoks: run.zadoks[frame],
     stage: stageOf(frame) };
 }
 
@@ -264,6 +274,7 @@ function organOf(mesh) {
 }
 
 function pick(x, y) {
+  if (run?.kind === "plot") return plotPick(plotHit(x, y));
   const mesh = meshAt(x, y);
   if (!mesh) return null;
   const organ = organOf(mesh);
@@ -343,6 +354,11 @@ canvas.addEventListener("pointerdown", (event) => { pressed = [event.clientX, ev
 canvas.addEventListener("pointerup", (event) => {
   if (!pressed || Math.hypot(event.clientX - pressed[0], event.clientY - pressed[1]) > 4) return;
   pressed = null;
+  if (run?.kind === "plot") {
+    pickedPlot = plotPick(plotHit(event.clientX, event.clientY));
+    showPlotPicked(pickedPlot);
+    return;
+  }
   const mesh = meshAt(event.clientX, event.clientY);
   pickedMesh = mesh;
   if (mesh) showPicked(mesh);
@@ -350,10 +366,14 @@ canvas.addEventListener("pointerup", (event) => {
 });
 
 // ---------------------------------------------------------------- organ toggles
+function kindOf(mesh) {
+  return run.kind === "plot" ? mesh.userData.part : organOf(mesh).organ_type;
+}
+
 function buildToggles() {
   const counts = new Map();
   for (const mesh of run.meshes) {
-    const type = organOf(mesh).organ_type;
+    const type = kindOf(mesh);
     counts.set(type, (counts.get(type) ?? 0) + 1);
   }
   const boxes = [...counts].sort().map(([type, count]) => {
@@ -361,7 +381,7 @@ function buildToggles() {
     const input = Object.assign(document.createElement("input"), { type: "checkbox", checked: true, id: `toggle-${type}` });
     input.dataset.type = type;
     input.addEventListener("change", () => {
-      for (const mesh of run.meshes) if (organOf(mesh).organ_type === type) mesh.visible = input.checked;
+      for (const mesh of run.meshes) if (kindOf(mesh) === type) mesh.visible = input.checked;
       requestRender();
     });
     label.append(input, `${type} (${count})`);
@@ -498,9 +518,160 @@ function dispose() {
   });
   run = null;
   pickedMesh = null;
+  pickedPlot = null;
+}
+
+async function fetchBuffer(url) {
+  const response = await fetch(url);
+  if (!response.ok) throw new Error(`${url}: HTTP ${response.status}`);
+  return response.arrayBuffer();
+}
+
+// ---------------------------------------------------------------- plots
+// plot.glb: one mesh per distinct organ shape; GLTFLoader gives every node that uses a mesh its own
+// Mesh object sharing the one BufferGeometry and material (no copy of the vertices), with its own
+// morph weights, which the growth animation sets per culm (its ear's frame, its leaves' senescence).
+let pickedPlot = null;
+
+// the box a shared geometry can fill at any weights: spica's plot targets blend at most two keyframes
+// (weights summing to at most 1), so the base and each base + target bound it
+function morphBounds(geometry) {
+  const position = geometry.attributes.position;
+  const box = new THREE.Box3().setFromBufferAttribute(position);
+  const point = new THREE.Vector3();
+  for (const target of geometry.morphAttributes.position ?? []) {
+    for (let i = 0; i < position.count; i++) {
+      point.fromBufferAttribute(position, i);
+      point.x += target.getX(i); point.y += target.getY(i); point.z += target.getZ(i);
+      box.expandByPoint(point);
+    }
+  }
+  geometry.boundingBox = box;
+  geometry.boundingSphere = box.getBoundingSphere(new THREE.Sphere());
+}
+
+// three.js's frame: metres, +Y up; spica's plot frame: +z up, glTF's -Z is spica's +y
+const toPlotFrame = (point) => [point.x, -point.z, point.y];
+
+function plotHit(x, y) {
+  if (!run) return null;
+  const rect = canvas.getBoundingClientRect();
+  if (x < rect.left || x > rect.right || y < rect.top || y > rect.bottom) return null;
+  const ndc = new THREE.Vector2(((x - rect.left) / rect.width) * 2 - 1, -((y - rect.top) / rect.height) * 2 + 1);
+  raycaster.setFromCamera(ndc, camera);
+  run.root.updateMatrixWorld(true);
+  return raycaster.intersectObjects(run.meshes.filter((mesh) => mesh.visible), false)[0] ?? null;
+}
+
+function plotPick(hit) {
+  if (!hit) return null;
+  const mesh = hit.object;
+  const geometry = mesh.geometry;
+  const index = Math.round(geometry.attributes._organ?.getX(hit.face.a) ?? 0);
+  const organ = geometry.userData.organs?.[index] ?? mesh.userData.part;
+  const culm = mesh.userData.culm;
+  return { name: `${culm.culm}.${organ}`, plant: culm.plant, culm: culm.culm, organ, type: organ.split(".")[0],
+    ear: culm.ear, point: toPlotFrame(hit.point) };
+}
+
+function showPlotPicked(picked) {
+  if (!picked) {
+    $("picked").replaceChildren(Object.assign(document.createElement("p"), { className: "hint", textContent: "Click an organ." }));
+    return;
+  }
+  const rows = [["name", picked.name], ["plant", picked.plant], ["culm", picked.culm], ["organ", picked.organ],
+    ["type", picked.type], ["distinct ear", picked.ear]];
+  const list = document.createElement("dl");
+  for (const [term, value] of rows) {
+    const dt = document.createElement("dt");
+    const dd = document.createElement("dd");
+    dt.textContent = term;
+    dd.textContent = String(value);
+    list.append(dt, dd);
+  }
+  $("picked").replaceChildren(list);
+}
+
+function framePlot() {
+  const box = new THREE.Box3();
+  run.root.updateMatrixWorld(true);
+  for (const mesh of run.meshes) box.expandByObject(mesh, false);
+  const centre = box.getCenter(new THREE.Vector3());
+  const radius = box.getBoundingSphere(new THREE.Sphere()).radius;
+  const fov = THREE.MathUtils.degToRad(camera.fov);
+  const distance = 0.85 * radius / Math.sin(fov / 2) / Math.min(Math.max(camera.aspect, 1e-3), 1);
+  camera.position.copy(centre).addScaledVector(new THREE.Vector3(0.8, 0.9, 1.2).normalize(), distance);
+  camera.near = distance / 200;
+  camera.far = distance * 10;
+  camera.updateProjectionMatrix();
+  controls.target.copy(centre);
+  controls.update();
+  key.position.copy(centre).add(new THREE.Vector3(distance, 2 * distance, distance));
+  fill.position.copy(centre).add(new THREE.Vector3(-distance, distance * 0.3, -distance * 0.5));
+  key.target.position.copy(centre);
+  fill.target.position.copy(centre);
+}
+
+// every drawn instance: its node's name, its shared geometry and its morph weights now (for tests)
+function instances() {
+  if (!run) return [];
+  return run.meshes.map((mesh) => ({ name: mesh.userData.name, geometry: mesh.geometry.uuid,
+    part: run.kind === "plot" ? mesh.userData.part : organOf(mesh).organ_type,
+    influences: [...(mesh.morphTargetInfluences ?? [])] }));
+}
+
+async function loadPlot(entry) {
+  $("status").textContent = `loading ${entry.name}…`;
+  const [glb, plot] = await Promise.all([
+    fetchBuffer(entry.base + "plot.glb"),
+    fetch(entry.base + "plot.json").then((response) => {
+      if (!response.ok) throw new Error(`${entry.base}plot.json: HTTP ${response.status}`);
+      return response.json();
+    }),
+  ]);
+  const gltf = await new GLTFLoader().parseAsync(glb, entry.base);
+  dispose();
+  const root = gltf.scene.children[0];
+  const meshes = [];
+  const geometries = new Set();
+  gltf.scene.traverse((object) => {
+    if (!object.isMesh) return;
+    const culm = object.parent.userData;  // the culm node: { name, plant, culm, ear }
+    object.userData.culm = culm;
+    object.userData.part = object.userData.name.slice(culm.culm.length + 1).split(".")[0];
+    meshes.push(object);
+    geometries.add(object.geometry);
+  });
+  for (const geometry of geometries) morphBounds(geometry);
+  const mixer = new THREE.AnimationMixer(gltf.scene);
+  for (const clip of gltf.animations) mixer.clipAction(clip).play();
+  const frames = plot.frames;
+  const nFrames = frames.thermal_time.length;
+  const keyFrames = root.userData.frames ?? [...Array(nFrames).keys()];
+  const fps = 24;
+  run = {
+    kind: "plot", name: entry.name, gltf, root, mixer, meshes, nFrames, fps, keyFrames,
+    duration: Math.max((keyFrames.length - 1) / fps, ...gltf.animations.map((clip) => clip.duration), 1e-6),
+    thermal: frames.thermal_time, zadoks: frames.zadoks, stageFrames: frames.stage_frames ?? {},
+    traits: null, colourTracks: [], rootScale: root.scale.x,
+  };
+  scene.add(gltf.scene);
+  $("time").max = String(nFrames - 1);
+  buildToggles();
+  buildStageButtons();
+  buildChart();
+  resize();
+  framePlot();
+  showPlotPicked(null);
+  const drawn = new Promise((resolve) => { firstDraw = resolve; });
+  setFrame(0);
+  await drawn;
+  const culms = new Set(meshes.map((mesh) => mesh.userData.culm.culm)).size;
+  $("status").textContent = `${entry.name}: plot of ${culms} culms, ${meshes.length} instances of ${geometries.size} meshes, ${nFrames} frames`;
 }
 
 async function loadRun(entry) {
+  if (entry.kind === "plot") return loadPlot(entry);
   $("status").textContent = `loading ${entry.name}…`;
   const [glb, traitsText] = await Promise.all([
     fetch(entry.base + "ear.glb").then((response) => {
@@ -513,6 +684,7 @@ async function loadRun(entry) {
   dispose();
   const root = gltf.scene.children[0];
   const extras = root.userData;
+  const kind = "ear";
   const meshes = [];
   gltf.scene.traverse((object) => { if (object.isMesh) meshes.push(object); });
   const mixer = new THREE.AnimationMixer(gltf.scene);
@@ -520,7 +692,7 @@ async function loadRun(entry) {
   const nFrames = extras.frames ?? extras.thermal_time.length;
   const fps = extras.frames_per_second ?? 24;
   run = {
-    name: entry.name, gltf, root, mixer, meshes, nFrames, fps,
+    kind, name: entry.name, gltf, root, mixer, meshes, nFrames, fps, keyFrames: null,
     duration: Math.max((nFrames - 1) / fps, ...gltf.animations.map((clip) => clip.duration), 1e-6),
     thermal: extras.thermal_time, zadoks: extras.zadoks, stageFrames: extras.stage_frames ?? {},
     traits: traitsText ? parseCsv(traitsText) : null, colourTracks: await colourTracks(gltf),
@@ -569,4 +741,4 @@ function fail(error) {
 
 const ready = start();
 ready.catch(fail);
-window.spicaViewer = { ready: ready.then(() => undefined), setFrame, state, pick };
+window.spicaViewer = { ready: ready.then(() => undefined), setFrame, state, pick, instances };

@@ -178,19 +178,27 @@ class _Buffer:
 
 
 def _mesh(buffer: _Buffer, name: str, positions: np.ndarray, faces: np.ndarray, colours: np.ndarray,
-          targets: list[tuple[np.ndarray, np.ndarray]], material: int) -> gltf.Mesh:
-    """A mesh of one primitive: float positions and vertex colours, morph targets of both."""
+          targets: list[tuple[np.ndarray, np.ndarray]], material: int, organs: list[str],
+          vertex_organ: np.ndarray) -> gltf.Mesh:
+    """A mesh of one primitive: float positions and vertex colours, morph targets of both.
+
+    Its organs: the primitive's ``extras.organs`` names them (``floret.16000``) and the application attribute ``_ORGAN``
+    (float, one per vertex) gives each vertex's index in that list, so a viewer names the organ a ray hits.
+    """
     attributes = gltf.Attributes(POSITION=buffer.add(positions.astype(np.float32), "VEC3", gltf.FLOAT,
                                                      target=gltf.ARRAY_BUFFER, bounds=True),
                                  COLOR_0=buffer.add(colours.astype(np.float32), "VEC3", gltf.FLOAT,
                                                     target=gltf.ARRAY_BUFFER))
+    attributes._ORGAN = buffer.add(np.asarray(vertex_organ, dtype=np.float32), "SCALAR", gltf.FLOAT,
+                                   target=gltf.ARRAY_BUFFER)
     indices = buffer.add(faces.astype(np.uint32).reshape(-1), "SCALAR", gltf.UNSIGNED_INT,
                          target=gltf.ELEMENT_ARRAY_BUFFER)
     morphs = [{"POSITION": buffer.add(d.astype(np.float32), "VEC3", gltf.FLOAT, target=gltf.ARRAY_BUFFER, bounds=True),
                "COLOR_0": buffer.add(c.astype(np.float32), "VEC3", gltf.FLOAT, target=gltf.ARRAY_BUFFER)}
               for d, c in targets]
     primitive = gltf.Primitive(attributes=attributes, indices=indices, material=material,
-                               targets=[gltf.Attributes(**m) for m in morphs] or None)
+                               targets=[gltf.Attributes(**m) for m in morphs] or None,
+                               extras={"organs": list(organs)})
     return gltf.Mesh(name=name, primitives=[primitive], weights=[0.0] * len(targets) or None)
 
 
@@ -246,7 +254,9 @@ def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: fl
             base_points, base_colours = frames[0][0][used], frames[0][1][used]
             targets = [(p[used] - base_points, c[used] - base_colours) for p, c in frames[1:]]
             parts[part] = len(meshes)
-            meshes.append(_mesh(buffer, f"{part}.{d}", base_points, faces, base_colours, targets, 0))
+            meshes.append(_mesh(buffer, f"{part}.{d}", base_points, faces, base_colours, targets, 0,
+                                [str(n) for n in ear.organ_name[organs]],
+                                np.searchsorted(organs, ear.vertex_organ[used])))
         ear_mesh.append(parts)
     stem_mesh, blade_mesh = [], []
     for s, mesh in enumerate(run.culm_meshes):
@@ -264,7 +274,8 @@ def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: fl
         stem_mesh.append(len(meshes))
         stem_faces = remap[mesh.faces[np.isin(face_organ, stem_organs)]]
         meshes.append(_mesh(buffer, f"culm.{s}.stem", mesh.green_vertices[used], stem_faces,
-                            mesh.green_colour[organ], targets, 0))
+                            mesh.green_colour[organ], targets, 0, [str(n) for n in mesh.organ_name[stem_organs]],
+                            np.searchsorted(stem_organs, organ)))
         blades = {}
         for j in np.flatnonzero(is_blade):
             used = np.flatnonzero(mesh.vertex_organ == j)
@@ -275,7 +286,8 @@ def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: fl
             blades[int(j)] = len(meshes)
             meshes.append(_mesh(buffer, f"culm.{s}.{mesh.organ_name[j]}", mesh.green_vertices[used],
                                 remap[mesh.faces[face_organ == j]], colour,
-                                [(mesh.dead_vertices[used].astype(np.float64) - mesh.green_vertices[used], dead)], 0))
+                                [(mesh.dead_vertices[used].astype(np.float64) - mesh.green_vertices[used], dead)], 0,
+                                [str(mesh.organ_name[j])], np.zeros(len(used))))
         blade_mesh.append(blades)
 
     plot_keys = keyframe_indices(run.n_frames, n_keyframes, stage_frames_of(run.zadoks).values())

@@ -1,4 +1,4 @@
-"""Which runs a folder holds: one ``spica grow`` output, or a ``spica batch`` output (``runs/*/``)."""
+"""Which runs a folder holds: one ``spica grow`` or ``spica plot`` output, or a ``spica batch`` output (``runs/*/``)."""
 
 from __future__ import annotations
 
@@ -11,7 +11,7 @@ from pathlib import Path
 from spica.errors import InputError
 from spica.outputs.manifest import GENERATOR
 
-__all__ = ["RunEntry", "RunFolder", "find_runs", "is_run", "RUN_NAME"]
+__all__ = ["RunEntry", "RunFolder", "find_runs", "is_run", "is_plot", "RUN_NAME"]
 
 #: names a run may have in a URL (a batch run's folder name); others are not served
 RUN_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.+-]*")
@@ -19,15 +19,19 @@ RUN_NAME = re.compile(r"[A-Za-z0-9_][A-Za-z0-9_.+-]*")
 
 @dataclass(frozen=True)
 class RunEntry:
-    """One run the page can show: its URL name and its folder (resolved, absolute)."""
+    """One run the page can show: its URL name, its folder (resolved, absolute) and its kind.
+
+    ``kind`` is ``"ear"`` (``spica grow``: ``ear.glb``) or ``"plot"`` (``spica plot``: ``plot.glb``).
+    """
 
     name: str
     folder: Path
+    kind: str = "ear"
 
 
 @dataclass(frozen=True)
 class RunFolder:
-    """What ``spica view`` was given: ``kind`` is ``"run"`` or ``"batch"``; runs sorted by name."""
+    """What ``spica view`` was given: ``kind`` is ``"run"``, ``"plot"`` or ``"batch"``; runs sorted by name."""
 
     kind: str
     folder: Path
@@ -38,13 +42,25 @@ class RunFolder:
         return next((entry for entry in self.runs if entry.name == name), None)
 
 
-def is_run(folder: Path) -> bool:
-    """True when ``folder`` holds a ``spica grow`` output (a spica ``run.json`` and ``ear.glb``)."""
+def _manifest(folder: Path) -> dict | None:
+    """``folder/run.json`` when spica wrote it, else None."""
     try:
         manifest = json.loads((folder / "run.json").read_text(encoding="utf-8"))
     except (OSError, ValueError):
-        return False
-    return isinstance(manifest, dict) and manifest.get("generator") == GENERATOR and (folder / "ear.glb").is_file()
+        return None
+    return manifest if isinstance(manifest, dict) and manifest.get("generator") == GENERATOR else None
+
+
+def is_run(folder: Path) -> bool:
+    """True when ``folder`` holds a ``spica grow`` output (a spica ``run.json`` and ``ear.glb``)."""
+    manifest = _manifest(folder)
+    return manifest is not None and manifest.get("kind") != "plot" and (folder / "ear.glb").is_file()
+
+
+def is_plot(folder: Path) -> bool:
+    """True when ``folder`` holds a ``spica plot`` output (a spica ``run.json`` of kind plot and ``plot.glb``)."""
+    manifest = _manifest(folder)
+    return manifest is not None and manifest.get("kind") == "plot" and (folder / "plot.glb").is_file()
 
 
 def _url_name(name: str) -> str:
@@ -53,7 +69,7 @@ def _url_name(name: str) -> str:
 
 
 def find_runs(folder: str | PathLike) -> RunFolder:
-    """The runs under ``folder``: itself if it is a run, else every run in ``folder/runs/*/``.
+    """The runs under ``folder``: itself if it is a run or a plot, else every run or plot in ``folder/runs/*/``.
 
     Raises
     ------
@@ -63,18 +79,20 @@ def find_runs(folder: str | PathLike) -> RunFolder:
     path = Path(folder).expanduser()
     if not path.is_dir():
         what = "does not exist" if not path.exists() else "is not a folder"
-        raise InputError(f"{what}; give a folder written by `spica grow` or `spica batch`", path=path,
+        raise InputError(f"{what}; give a folder written by `spica grow`, `spica plot` or `spica batch`", path=path,
                          parameter="RUN_DIR")
     path = path.resolve()
     if is_run(path):
         return RunFolder("run", path, (RunEntry(_url_name(path.name), path),))
+    if is_plot(path):
+        return RunFolder("plot", path, (RunEntry(_url_name(path.name), path, "plot"),))
     runs = []
     batch_runs = path / "runs"
     if batch_runs.is_dir():
         for child in sorted(batch_runs.iterdir()):
-            if child.is_dir() and RUN_NAME.fullmatch(child.name) and is_run(child):
-                runs.append(RunEntry(child.name, child.resolve()))
+            if child.is_dir() and RUN_NAME.fullmatch(child.name) and (is_run(child) or is_plot(child)):
+                runs.append(RunEntry(child.name, child.resolve(), "plot" if is_plot(child) else "ear"))
     if not runs:
-        raise InputError("is not spica output: no run.json and ear.glb from `spica grow`, and no "
-                         "runs/<name>/ of `spica batch`", path=path, parameter="RUN_DIR")
+        raise InputError("is not spica output: no run.json and ear.glb from `spica grow` (or plot.glb from "
+                         "`spica plot`), and no runs/<name>/ of `spica batch`", path=path, parameter="RUN_DIR")
     return RunFolder("batch", path, tuple(runs))

@@ -3,7 +3,7 @@
 It answers GET and HEAD for exactly three kinds of path, and 404 for everything else:
 
 - ``/`` and the files of the built page (``spica/view/static``), a fixed set read at start;
-- ``/runs.json``: ``{"kind": "run" | "batch", "runs": [{"name", "base"}]}``;
+- ``/runs.json``: ``{"kind": "run" | "plot" | "batch", "runs": [{"name", "base", "kind": "ear" | "plot"}]}``;
 - ``/runs/<name>/<file>``: a regular file inside that run's folder, after following symlinks
   (a link that leads out of the run is not served); hidden files are not served.
 
@@ -185,9 +185,10 @@ class ViewServer(ThreadingHTTPServer):
         return name in _LOOPBACK_NAMES or name.startswith("127.")
 
     def runs_document(self) -> bytes:
-        """``runs.json``: the kind of folder and each run's name and URL base."""
+        """``runs.json``: the kind of folder and each run's name, URL base and kind (ear or plot)."""
         return json.dumps({"kind": self.runs.kind, "runs": [
-            {"name": entry.name, "base": f"runs/{entry.name}/"} for entry in self.runs.runs]}).encode()
+            {"name": entry.name, "base": f"runs/{entry.name}/", "kind": entry.kind}
+            for entry in self.runs.runs]}).encode()
 
     def resolve(self, raw_path: str) -> Path | bytes | None:
         """What a request path serves: a file, the bytes of ``runs.json``, or None (404)."""
@@ -214,7 +215,7 @@ def open_server(run_dir: str | os.PathLike = "spica-out", *, host: str = "127.0.
     Parameters
     ----------
     run_dir : path
-        A ``spica grow`` output folder, or a ``spica batch`` output folder (its ``runs/*/``).
+        A ``spica grow`` or ``spica plot`` output folder, or a ``spica batch`` output folder (its ``runs/*/``).
     host : str, default: "127.0.0.1"
     port : int, default: 8765
         0 picks a free port (see ``ViewServer.url``).
