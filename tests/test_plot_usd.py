@@ -15,7 +15,12 @@ import pytest
 pxr = pytest.importorskip("pxr", reason="usd-core is an optional extra")
 from pxr import Usd, UsdGeom, UsdValidation  # noqa: E402
 
-pytestmark = pytest.mark.slow  # the plot is grown once per session, in minutes on a busy machine
+from hypothesis import given  # noqa: E402
+from hypothesis import strategies as st  # noqa: E402
+
+from spica.outputs.plot_usd import culm_time_shift, write_plot_usd  # noqa: E402
+
+# the tests on the plot are slow: it is grown once per session, in minutes on a busy machine
 
 
 @pytest.fixture(scope="module")
@@ -70,6 +75,7 @@ def _obj_groups(path):
             for name, (vertices, colour) in groups.items()}
 
 
+@pytest.mark.slow
 def test_the_stage_opens_in_metres_z_up_over_the_plots_frames(plot):
     stage = plot["stage"]
     assert UsdGeom.GetStageUpAxis(stage) == UsdGeom.Tokens.z
@@ -82,6 +88,7 @@ def test_the_stage_opens_in_metres_z_up_over_the_plots_frames(plot):
     assert not errors, [error.GetMessage() for error in errors]
 
 
+@pytest.mark.slow
 def test_every_culm_is_a_prim_of_instances_and_its_organs_are_plot_jsons(plot):
     stage = plot["stage"]
     placed = [p for p in stage.Traverse() if p.GetAttribute("spica:plant").IsValid()]
@@ -100,6 +107,7 @@ def test_every_culm_is_a_prim_of_instances_and_its_organs_are_plot_jsons(plot):
     assert not [p for p in stage.Traverse() if p.IsA(UsdGeom.Mesh)]
 
 
+@pytest.mark.slow
 def test_instances_share_prototypes_each_distinct_shape_once(plot):
     stage = plot["stage"]
     by_source: dict = {}
@@ -125,6 +133,7 @@ def test_instances_share_prototypes_each_distinct_shape_once(plot):
     assert shared  # a stem organ of one culm shape is the same prototype on every culm of that shape
 
 
+@pytest.mark.slow
 def test_every_organ_at_every_stage_is_the_stage_objs_in_metres(plot):
     stage = plot["stage"]
     stage_frames = plot["json"]["frames"]["stage_frames"]
@@ -160,3 +169,28 @@ def test_every_organ_at_every_stage_is_the_stage_objs_in_metres(plot):
             weight = float(np.dot((points - dead).ravel(), span) / max(np.dot(span, span), 1e-30))
             assert -1e-4 <= weight <= 1 + 1e-4, (stage_name, name, weight)
             assert np.abs(points - (dead + weight * (green - dead))).max() < 2e-6, (stage_name, name)
+
+
+@given(st.integers(1, 30), st.integers(-40, 40))
+def test_a_whole_frame_shift_is_found_again(n_frames, shift):
+    """The shift found reproduces the clamped mapping exactly (several shifts may, when all frames clamp)."""
+    ear_frame = np.clip(np.arange(n_frames) - shift, 0, n_frames - 1)
+    found = culm_time_shift(ear_frame, n_frames)
+    assert np.array_equal(np.clip(np.arange(n_frames) - found, 0, n_frames - 1), ear_frame)
+    assert abs(found) <= abs(shift)
+
+
+def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path, monkeypatch):
+    import spica.outputs.plot_usd as plot_usd
+
+    path = tmp_path / "plot.usdc"
+    path.write_bytes(b"the previous plot")
+
+    def broken(run, target):
+        target.write_bytes(b"half a stage")
+        raise OSError("disk full")
+
+    monkeypatch.setattr(plot_usd, "_stage", broken)
+    with pytest.raises(OSError, match="disk full"):
+        write_plot_usd(None, path)
+    assert path.read_bytes() == b"the previous plot" and sorted(tmp_path.iterdir()) == [path]
