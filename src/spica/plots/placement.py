@@ -230,8 +230,8 @@ def place_culms(run: PlotRun, azimuth: np.ndarray, lean: np.ndarray, first_spin:
 #: placed organs' meshes kept at once (culm, organ, frame), the oldest forgotten first
 CACHED_MESHES = 200_000
 #: what a gap must exceed beyond the organs' travel (mm) to part them at another frame: far above the rounding
-#: of vertices in float64 (a gap is measured on the vertices the exact test reads)
-TRAVEL_MARGIN = 1e-6
+#: of vertices in float64 and of travels stored in float32 (a gap is measured on the vertices the exact test reads)
+TRAVEL_MARGIN = 1e-3
 
 #: boxes are widened by this (mm), so that the box of a box's moved corners holds the moved points whatever
 #: the rounding of either (the exact test decides; the boxes only choose what it is asked)
@@ -403,6 +403,15 @@ def _organ_travel(vertices: np.ndarray, vertex_start: np.ndarray) -> np.ndarray:
     return np.cumsum(steps, axis=0)
 
 
+def _vertex_travel(vertices: np.ndarray) -> np.ndarray:
+    """(T, n) float32: how far each vertex has moved along the vertex sets ``vertices`` (T, n, 3) by each, the
+    sum of its steps (rounded up)."""
+    travel = np.zeros(vertices.shape[:2])
+    if len(vertices) > 1:
+        travel[1:] = np.cumsum(np.sqrt(np.sum(np.diff(vertices.astype(np.float64), axis=0) ** 2, axis=-1)), axis=0)
+    return np.nextafter(travel.astype(np.float32), np.float32(np.inf))
+
+
 def _moved_boxes(boxes: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     """(..., 2, 3): boxes holding the boxes ``boxes`` (..., 2, 3) moved by the rigid (4, 4) ``matrix``, widened
     by :data:`BOX_PAD`; empty boxes stay empty."""
@@ -461,6 +470,8 @@ class _PlacedIndex:
         self.ear_layout = [_organ_starts(ear.vertex_organ, ear.faces, ear.n_organs) for ear in run.ears]
         self.ear_boxes = [_organ_boxes(ear.vertices, layout[0]) for ear, layout in zip(run.ears, self.ear_layout)]
         self.ear_travel = [_organ_travel(ear.vertices, layout[0]) for ear, layout in zip(run.ears, self.ear_layout)]
+        self.ear_vertex_travel = [_vertex_travel(ear.vertices) for ear in run.ears]
+        self.culm_vertex_travel: list = [None] * n_culms  # placed culm: (F, n) its culm organs' vertices' travel
         self.mesh_layout = [_organ_starts(mesh.vertex_organ, mesh.faces, mesh.n_organs) for mesh in run.culm_meshes]
         self.transform = np.array(run.culm_transform)
         self.leaf_turn = np.zeros(n_culms)
@@ -481,7 +492,6 @@ class _PlacedIndex:
         self._meshes: dict = {}
         self.tests = 0
         self.proven = 0  # (frame, pair) settled by a gap found at another frame, without their exact test
-        self.last_hit = 0
         self._local: dict = {}
         self.n_frames = n_frames
 
@@ -536,14 +546,15 @@ class _PlacedIndex:
             culm_boxes = _organ_boxes(unturned, vertex_start)
             travel = np.concatenate([self.ear_travel[run.culm_ear[culm]][frames],
                                      _organ_travel(unturned, vertex_start)], axis=1)
-            self._local = {culm: (ear_boxes, culm_boxes, travel)}  # only the culm being placed is kept
+            # only the culm being placed is kept
+            self._local = {culm: (ear_boxes, culm_boxes, travel, _vertex_travel(unturned))}
         return self._local[culm]
 
     def piece(self, culm: int, slots: np.ndarray, transform: np.ndarray, *, leaf_turn: float | None = None,
               blade_turn: float | None = None) -> _Piece:
         """The culm's ``slots`` in the pose ``transform``, its flag leaf turned ``leaf_turn`` or one blade (the
         single slot) turned ``blade_turn`` about its collar; the other turns as placed so far."""
-        ear_boxes, culm_boxes, travel = self._local_boxes(culm)
+        ear_boxes, culm_boxes, travel, _ = self._local_boxes(culm)
         n_ear = ear_boxes.shape[1]
         mount = self.run.ear_mount[culm]
         leaf_turn = float(self.leaf_turn[culm] if leaf_turn is None else leaf_turn)
@@ -613,6 +624,8 @@ class _PlacedIndex:
         self.slot_union[rows, 0] = lower.min(axis=0)
         self.slot_union[rows, 1] = upper.max(axis=0)
         self.slot_travel[rows] = piece.travel.T
+        if self.culm_vertex_travel[culm] is None:
+            self.culm_vertex_travel[culm] = self._local_boxes(culm)[3]
         self.transform[culm] = transform
         if leaf_turn is not None:
             self.leaf_turn[culm] = leaf_turn
@@ -659,18 +672,14 @@ class _PlacedIndex:
         own_travel = piece.travel[:, columns]  # (F, P)
         their_travel = self.slot_travel[theirs].T
         while pending.any():
-            frames = np.flatnonzero(pending.any(axis=1))
-            frame = int(self.last_hit) if pending[self.last_hit].any() else int(frames[0])
+            frame = int(np.argmax(pending.sum(axis=1)))  # the frame with the most pairs to settle first
             rows = np.flatnonzero(pending[frame])
-            met, gaps = self._exact(piece, frame, columns[rows], others[rows], slots[rows])
-            if met:
-                self.last_hit = frame
-                return (frame, met) if which else True
-            pending[frame, rows] = False
-            # a gap of g at this frame parts the pair at every frame where their travels since sum to less
             moved = (np.abs(own_travel[:, rows] - own_travel[frame, rows]) +
                      np.abs(their_travel[:, rows] - their_travel[frame, rows]))
-            parted = moved + TRAVEL_MARGIN < gaps
+            met, parted = self._exact(piece, frame, columns[rows], others[rows], slots[rows], moved)
+            if met:
+                return (frame, met) if which else True
+            pending[frame, rows] = False
             self.proven += int(np.count_nonzero(pending[:, rows] & parted))
             pending[:, rows] &= ~parted
         return (-1, []) if which else False
@@ -688,11 +697,29 @@ class _PlacedIndex:
                 self._meshes[(culm, slot, frame)] = mesh
         return [self._meshes[(c, b, frame)] for c, b in pairs.tolist()]
 
-    def _exact(self, piece: _Piece, frame: int, columns: np.ndarray, others: np.ndarray, slots: np.ndarray):
+    def _slot_vertex_travel(self, culm: int, slot: int) -> np.ndarray:
+        """(F, n) float64 how far each vertex of a slot has moved by each plot frame (:func:`_vertex_travel`)."""
+        run = self.run
+        n_ear = self._n_ear(culm)
+        if slot < n_ear:
+            vertex_start = self.ear_layout[run.culm_ear[culm]][0]
+            rows = slice(vertex_start[slot], vertex_start[slot + 1])
+            return self.ear_vertex_travel[run.culm_ear[culm]][:, rows][run.ear_frame[:, culm]].astype(np.float64)
+        vertex_start = self.mesh_layout[run.culm_shape[culm]][0]
+        travel = self.culm_vertex_travel[culm] if self.culm_vertex_travel[culm] is not None else self._local_boxes(culm)[3]
+        return travel[:, vertex_start[slot - n_ear]:vertex_start[slot - n_ear + 1]].astype(np.float64)
+
+    def _exact(self, piece: _Piece, frame: int, columns: np.ndarray, others: np.ndarray, slots: np.ndarray,
+               moved: np.ndarray):
         """The exact test at ``frame`` of the organ pairs (the piece's slot at ``columns``, culm ``others``' slot
         ``slots``), (P,) each: every own slot named against every other organ named (the predicate of
-        :func:`spica.ccd.intersecting_groups`). Returns the pairs (slot, culm, its slot) that intersect, and
-        (P,) the gap a plane leaves between the two organs of each pair (-inf where none was found)."""
+        :func:`spica.ccd.intersecting_groups`). ``moved`` (F, P): how far the two organs' vertices can have
+        travelled from this frame to each, together.
+
+        Returns the pairs (slot, culm, its slot) that intersect, and (F, P) bool the frames at which a gap
+        found here still parts each pair: the plane that proved it apart (or the line between the centres),
+        with each vertex's own travel, or else the least gap between their faces' boxes, with ``moved``.
+        """
         self.tests += 1
         own, own_group = np.unique(columns, return_inverse=True)
         theirs, their_group = np.unique(np.stack([others, slots], axis=1), axis=0, return_inverse=True)
@@ -712,20 +739,28 @@ class _PlacedIndex:
                                    anvil=_ANVIL, directions=directions)
         if len(hits):
             return [(int(piece.slots[own[g]]), *map(int, theirs[h - len(own)])) for g, h in hits.tolist()], None
-        # the gap along the proving direction, or else along the line between the two organs' centres
         centres = np.add.reduceat(points, offsets[:-1]) / counts[:, None]
         direction = directions[own_group, their_group]
         fallback = ~np.all(np.isfinite(direction), axis=1)
         direction[fallback] = centres[their_group[fallback]] - centres[own_group[fallback]]
-        gaps = np.full(len(columns), -np.inf)
+        parted = np.zeros(moved.shape, dtype=bool)
+        travel = {}
         for p, (g, h) in enumerate(zip(own_group.tolist(), their_group.tolist())):
             n = direction[p]
-            a = points[offsets[g]:offsets[g + 1]] @ n
-            b = points[offsets[h]:offsets[h + 1]] @ n
             norm = float(np.sqrt(n @ n))
-            if norm > 0.0:
-                gaps[p] = max(b.min() - a.max(), a.min() - b.max()) / norm
-            if gaps[p] <= 0.0:  # no plane found: the faces' boxes may still stand apart (a curved blade by a stem)
-                gaps[p] = _face_box_gap(points[offsets[g]:offsets[g + 1]], meshes[g][1],
-                                        points[offsets[h]:offsets[h + 1]], meshes[h][1])
-        return [], gaps
+            a = points[offsets[g]:offsets[g + 1]] @ n / norm if norm > 0.0 else None
+            b = points[offsets[h]:offsets[h + 1]] @ n / norm if norm > 0.0 else None
+            if a is not None and (b.min() > a.max() or a.min() > b.max()):
+                if a.min() > b.max():
+                    a, b, g, h = -a, -b, g, h  # b on the plane's far side
+                if g not in travel:
+                    travel[g] = self._slot_vertex_travel(piece.culm, int(piece.slots[own[g]]))
+                if h not in travel:
+                    travel[h] = self._slot_vertex_travel(*map(int, theirs[h - len(own)]))
+                ta, tb = np.abs(travel[g] - travel[g][frame]), np.abs(travel[h] - travel[h][frame])
+                parted[:, p] = (b[None, :] - tb).min(axis=1) - (a[None, :] + ta).max(axis=1) > TRAVEL_MARGIN
+            else:  # no plane: the faces' boxes may still stand apart (a curved blade by a stem)
+                gap = _face_box_gap(points[offsets[g]:offsets[g + 1]], meshes[g][1],
+                                    points[offsets[h]:offsets[h + 1]], meshes[h][1])
+                parted[:, p] = moved[:, p] + TRAVEL_MARGIN < gap
+        return [], parted
