@@ -135,7 +135,10 @@ def _brute_meets(run, culm: int, slots: np.ndarray) -> bool:
 
 
 @pytest.mark.slow
-def test_the_organ_test_with_travel_proofs_answers_as_a_brute_force_test_of_whole_culms(grown):
+def test_the_organ_test_with_travel_proofs_answers_as_a_brute_force_test_of_whole_culms(grown, monkeypatch):
+    import spica.plots.placement as placement_module
+
+    monkeypatch.setattr(placement_module, "CACHED_MESHES", 40)  # the placed organs' meshes forgotten all along
     run, azimuth, lean, first_spin, main_stem = grown["inputs"]
     placement = grown["placement"]
     final = replace(run, culm_transform=placement.transform, organ_turn=placement.organ_turn,

@@ -686,16 +686,18 @@ class _PlacedIndex:
 
     def _placed_meshes(self, pairs: np.ndarray, frame: int) -> list[tuple[np.ndarray, np.ndarray]]:
         """Placed slots (culm, slot) (P, 2) at ``frame`` (:meth:`slot_meshes`), kept for the next trials near them."""
-        missing = [(c, b) for c, b in pairs.tolist() if (c, b, frame) not in self._meshes]
+        found = {(c, b): self._meshes.get((c, b, frame)) for c, b in pairs.tolist()}
+        missing = [key for key, mesh in found.items() if mesh is None]
         for culm in sorted({c for c, _ in missing}):
             slots = [b for c, b in missing if c == culm]
             meshes = self.slot_meshes(culm, slots, frame, self.transform[culm], self.leaf_turn[culm],
                                       self.organ_turn[culm, :self._mesh(culm).n_organs])
             for slot, mesh in zip(slots, meshes):
-                if len(self._meshes) >= CACHED_MESHES:
+                found[(culm, slot)] = mesh
+                while len(self._meshes) >= CACHED_MESHES:
                     del self._meshes[next(iter(self._meshes))]  # the oldest first
                 self._meshes[(culm, slot, frame)] = mesh
-        return [self._meshes[(c, b, frame)] for c, b in pairs.tolist()]
+        return [found[(c, b)] for c, b in pairs.tolist()]
 
     def _slot_vertex_travel(self, culm: int, slot: int) -> np.ndarray:
         """(F, n) float64 how far each vertex of a slot has moved by each plot frame (:func:`_vertex_travel`)."""
