@@ -153,3 +153,17 @@ def test_cameras_json_round_trips_every_number(tmp_path):
         np.testing.assert_array_equal(again.K, camera.K)
         np.testing.assert_array_equal(again.world_to_camera, camera.world_to_camera)
         assert entry["image"] == f"{camera.name}/rgb.png"
+
+
+@pytest.mark.parametrize("name", ["gwhd", "uav", "oblique", "side"])
+def test_a_preset_sees_the_same_field_at_every_image_width(name):
+    """The size changes the pixels, not the view: a world point lands at the same fraction of the image."""
+    point = np.asarray(BOUNDS.centre) + [0.05, 0.03, 0.0]
+    fractions = []
+    for width in (256, 1024):
+        camera = preset_camera(name, BOUNDS, size=(width, width))
+        pixels, _ = camera.project(point[None])
+        fractions.append((pixels[0] + 0.5) / width)
+    np.testing.assert_allclose(fractions[0], fractions[1], atol=1e-9)
+    nadir = preset_camera("gwhd", BOUNDS, size=(512, 512))
+    assert 1e3 * (nadir.position[2] - BOUNDS.ground) / nadir.K[0, 0] == pytest.approx(2 * 0.45)  # mm/pixel

@@ -248,8 +248,8 @@ def preset_camera(name: str, bounds: SceneBounds, *, size: tuple[int, int] | Non
             gsd = 1e-3 * float(rng.uniform(*gsds))
         position = np.array([centre[0], centre[1], bounds.ground + height_m])
         pose = look_at(position, position - [0.0, 0.0, 1.0], up=front)
-        return Camera(_intrinsics(height_m / gsd / scale, width, height), pose, width, height, name)
-    focal_gwhd = GWHD_HEIGHT / GWHD_GSD / scale
+        return Camera(_intrinsics(height_m / gsd * scale, width, height), pose, width, height, name)
+    focal_gwhd = GWHD_HEIGHT / GWHD_GSD * scale
     if name == "oblique":
         tilt = np.radians(OBLIQUE_TILT)
         position = centre - OBLIQUE_DISTANCE * (np.sin(tilt) * front - np.cos(tilt) * np.array([0.0, 0.0, 1.0]))
