@@ -20,7 +20,8 @@ import numpy as np
 from spica.errors import InputError
 from spica.run import ORGAN_TYPES, EarRun
 
-__all__ = ["write_ear_frames", "write_arrays", "read_ear_frames", "REQUIRED_ARRAYS", "DEFAULT_COLOUR"]
+__all__ = ["write_ear_frames", "write_arrays", "read_ear_frames", "read_arrays", "ear_run_from_arrays",
+           "REQUIRED_ARRAYS", "DEFAULT_COLOUR"]
 
 #: arrays every ``ear_frames.npz`` must hold; ``organ_colour`` is optional
 REQUIRED_ARRAYS = ("vertices", "faces", "vertex_organ", "organ_type", "organ_name",
@@ -118,17 +119,36 @@ def read_ear_frames(path: str | PathLike) -> EarRun:
     path = Path(path)
     if not path.is_file():
         raise InputError("no such file (expected an ear_frames.npz)", path=path)
+    return ear_run_from_arrays(read_arrays(path), path=path)
+
+
+def read_arrays(path: str | PathLike) -> dict[str, np.ndarray]:
+    """Every array of an ``.npz`` (without pickle), by name.
+
+    Raises
+    ------
+    InputError
+        Not a readable ``.npz``, or an object array.
+    """
+    path = Path(path)
     try:
         # an open handle of our own: np.load leaks its handle when the zip is corrupt
         with open(path, "rb") as handle, np.load(handle, allow_pickle=False) as archive:
-            arrays = {name: archive[name] for name in archive.files}
+            return {name: archive[name] for name in archive.files}
     except ValueError as error:  # object arrays need pickle, which a data file must not use
         raise InputError(f"unreadable array ({error})", path=path) from None
     except (OSError, zipfile.BadZipFile, EOFError) as error:
         raise InputError(f"not a readable .npz file ({error})", path=path) from None
 
+
+def ear_run_from_arrays(arrays: Mapping[str, np.ndarray], *, path: str | PathLike | None = None,
+                        prefix: str = "") -> EarRun:
+    """An :class:`EarRun` of the arrays of an ``ear_frames.npz`` (named ``prefix + name``), checked as
+    :func:`read_ear_frames` checks them; errors name ``path`` and the array."""
+    arrays = {name[len(prefix):]: array for name, array in arrays.items() if name.startswith(prefix)}
+
     def fail(name: str, message: str) -> InputError:
-        return InputError(message, path=path, parameter=name)
+        return InputError(message, path=path, parameter=prefix + name)
 
     missing = [name for name in REQUIRED_ARRAYS if name not in arrays]
     if missing:

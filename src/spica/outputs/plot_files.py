@@ -1,10 +1,12 @@
-"""The files of ``spica plot`` (docs/plots.md): ``plot.json``, ``plot_traits.parquet``, ``stages/<stage>.obj``,
-``plot.glb``, ``plot.usdc`` (with ``usd-core``) and ``run.json``, written into a fresh folder swapped into place whole
-(:func:`write_plot_outputs`).
+"""The files of ``spica plot`` (docs/plots.md): ``plot.json``, ``plot_frames.npz``, ``plot_traits.parquet``,
+``stages/<stage>.obj``, ``plot.glb``, ``plot.usdc`` (with ``usd-core``) and ``run.json``, written into a fresh folder
+swapped into place whole (:func:`write_plot_outputs`).
 
 - ``plot.json``: the stand's document (:func:`spica.canopy.stand.stand_json`) with, per culm, where its
   base stands (m), its final azimuth and lean and the turn that keeps it clear, the distinct ear it
   instances and that ear's seed, and its organs (``<culm>.<organ>``); per blade turned or dropped, so.
+- ``plot_frames.npz``: the plot's geometry at every frame (:mod:`spica.outputs.plot_frames`), what
+  ``spica render`` draws a plot from.
 - ``plot_traits.parquet``: one row per culm and plot frame: the ``traits.csv`` columns of the frame of its
   ear it shows (``frame`` and ``thermal_time`` are the plot's, ``ear_frame`` the ear's), plant and culm.
 - ``stages/<stage>.obj``: the whole plot at each stage, metres, +z up, one group per organ named
@@ -32,12 +34,14 @@ from spica.outputs.folders import output_folder, staging_folder
 from spica.outputs.gltf import UP_TURN, _Blob, glb_container, keyframe_indices, vertex_normals
 from spica.outputs.manifest import GENERATOR
 from spica.outputs.obj import face_lines, float_lines
+from spica.outputs.plot_frames import write_plot_frames
 from spica.run import STAGES, TRAIT_COLUMNS, PlotRun, organ_runs, stage_frames_of
 
 __all__ = ["plot_json", "plot_traits_table", "write_plot_stage", "build_plot_glb", "write_plot_outputs",
            "PLOT_FILES"]
 
-PLOT_FILES = ("plot.json", "plot_traits.parquet", "stages", "plot.glb", "plot.usdc", "renders", "run.json")
+PLOT_FILES = ("plot.json", "plot_frames.npz", "plot_traits.parquet", "stages", "plot.glb", "plot.usdc", "renders",
+              "run.json")
 _UNITS_LINE = "# units: metres; up axis: +Z (spica's plot frame: origin at the plot's centre on the ground)"
 
 
@@ -388,6 +392,7 @@ def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = 
             files.append(name)
 
         timed("plot.json", lambda: write_atomic(temporary / "plot.json", plot_json(run)))
+        timed("plot_frames.npz", lambda: write_plot_frames(run, temporary / "plot_frames.npz"))
         timed("plot_traits.parquet", lambda: write_atomic(temporary / "plot_traits.parquet",
                                                          _parquet_bytes(plot_traits_table(run))))
 
