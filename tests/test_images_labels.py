@@ -2,6 +2,8 @@
 
 import numpy as np
 import pytest
+from hypothesis import given, settings
+from hypothesis import strategies as st
 
 from spica.images.camera import Camera, look_at
 from spica.images.labels import (SEMANTIC_CLASSES, Scene, ear_hierarchy, ear_scene, face_normals_in_camera, label_maps,
@@ -124,3 +126,25 @@ def test_ear_hierarchy_groups_spikelets_by_their_node_and_awns_by_their_floret()
     np.testing.assert_array_equal(hierarchy.ear, [0, 0, 1, 1, 1, 1, 1, 1, 1, 1])
     assert [SEMANTIC_CLASSES[s] for s in hierarchy.semantic[:5]] == ["stem", "leaf", "ear", "ear", "awn"]
     assert hierarchy.n_spikelets == 2
+
+
+@settings(max_examples=60, deadline=None)
+@given(st.integers(1, 9), st.integers(1, 9), st.integers(0, 2 ** 32 - 1), st.data())
+@pytest.mark.filterwarnings("ignore:__array__ implementation doesn't accept a copy keyword")
+def test_rle_of_a_box_is_pycocotools_rle_of_the_whole_mask(height, width, seed, data):
+    """The RLE of a mask given as its part in a box (an instance's crop) is the COCO API's RLE of the whole
+    image's mask, boxes as tall or as wide as the image and masks touching every edge included."""
+    from pycocotools import mask as coco_mask
+
+    from spica.images.annotations import rle_encode
+
+    rng = np.random.default_rng(seed)
+    top, left = data.draw(st.integers(0, height - 1)), data.draw(st.integers(0, width - 1))
+    rows, columns = data.draw(st.integers(1, height - top)), data.draw(st.integers(1, width - left))
+    crop = rng.random((rows, columns)) < data.draw(st.sampled_from([0.2, 0.7, 1.0]))
+    whole = np.zeros((height, width), bool)
+    whole[top:top + rows, left:left + columns] = crop
+    theirs = coco_mask.encode(np.asfortranarray(whole.astype(np.uint8)))
+    ours = rle_encode(crop, origin=(top, left), shape=(height, width))
+    assert ours["counts"] == theirs["counts"].decode() and ours["size"] == [height, width]
+    assert rle_encode(whole)["counts"] == theirs["counts"].decode()

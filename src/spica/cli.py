@@ -182,11 +182,14 @@ def _build_parser() -> argparse.ArgumentParser:
     lsystem.set_defaults(run=_run_lsystem)
 
     render = commands.add_parser(
-        "render", help="synthetic camera images of a grown ear, with exact labels (masks, boxes, COCO, YOLO)",
-        description="Render frames of a `spica grow` folder with a pinhole camera (a preset or a JSON/TOML "
+        "render",
+        help="synthetic camera images of a grown ear or a plot, with exact labels (masks, boxes, COCO, YOLO)",
+        description="Render frames of a `spica grow` or `spica plot` folder with a pinhole camera (a preset or a "
+                    "JSON/TOML "
                     "file): DIR/<frame>/rgb.png, with --labels the id, semantic, depth and normal maps and "
                     "coco.json, yolo/, gwhd.csv; always DIR/cameras.json (K, world_to_camera, size, metres).")
-    render.add_argument("input", metavar="INPUT", help="a spica grow folder (or its ear_frames.npz)")
+    render.add_argument("input", metavar="INPUT",
+                        help="a spica grow folder (or its ear_frames.npz), or a spica plot folder")
     render.add_argument("--out", required=True, metavar="DIR", help="output folder")
     render.add_argument("--camera", default="gwhd", metavar="PRESET|FILE",
                         help="gwhd, uav, oblique, side, closeup, or a .json/.toml camera (default gwhd)")
@@ -219,7 +222,7 @@ def _build_parser() -> argparse.ArgumentParser:
         "plot", help="grow a field plot: plants, tillers, culms and ears, nothing through anything",
         description="Grow a plot of wheat (see `spica config --plot`): its distinct ears grown once on Dask, every "
                     "culm an instance turned clear of the others; writes plot.json, plot_traits.parquet, "
-                    "stages/<stage>.obj, plot.glb, renders/ and run.json.")
+                    "plot_frames.npz, stages/<stage>.obj, plot.glb, renders/ and run.json.")
     plot.add_argument("--config", metavar="PLOT.toml", help="plot configuration (see `spica config --plot`)")
     plot.add_argument("--set", dest="settings", action="append", default=[], metavar="KEY=VALUE",
                       help="set a dotted plot key, e.g. plot.width=0.5 (repeatable)")

@@ -1,4 +1,4 @@
-"""``spica render``: pictures and exact labels of a grown ear, frame by frame.
+"""``spica render``: pictures and exact labels of a grown ear or a plot, frame by frame.
 
 :func:`render_command` reads a ``spica grow`` folder (its ``ear_frames.npz`` through
 :func:`spica.outputs.npz.read_ear_frames`), checks every input before it draws anything, then
@@ -8,7 +8,10 @@ annotation files of :mod:`spica.images.annotations`.
 
 The scene of an ear is its organs present at the frame; under every preset but ``closeup`` a
 soil plane lies at the lowest point of the frame (the cut end of the culm: the ear's base on the
-ground). A plot will hand its own scene and bounds to the same functions.
+ground). A ``spica plot`` folder (it holds ``plot.json``) is read through
+:func:`spica.outputs.plot_frames.read_plot_folder`; its scene is every culm at the frame on soil
+(:func:`spica.images.plot_scene.plot_scene`), its id maps add leaves and stems and are numbered
+per image (:func:`write_plot_labels`).
 """
 
 from __future__ import annotations
@@ -34,7 +37,8 @@ from spica.run import EarRun
 __all__ = ["RenderedImage", "RenderReport", "parse_size", "read_grown_ear", "ear_bounds", "grain_florets",
            "flowering_florets", "ANTHERS_SHOWN", "render_frame", "photoreal_frame", "image_lighting", "write_labels",
            "render_command", "LABEL_FILES", "SPIKE_TYPES", "ENGINES", "DRAFT_SIZE", "PHOTO_BACKDROP",
-           "PHOTO_CLOSEUP_FILL"]
+           "PHOTO_CLOSEUP_FILL", "PLOT_LABEL_FILES", "compact_ids", "write_plot_labels", "render_plot_frame",
+           "plot_camera", "plot_ear_grains"]
 
 #: organ types a preset frames (the spike; awns, peduncle and leaf may leave the picture)
 SPIKE_TYPES = ("floret", "glume", "rachis")
@@ -154,15 +158,23 @@ def _floret_anthesis(folder: Path, run: EarRun):
     """The florets' anthesis as the pipeline times it: ``(setting, fertile, anthesis)``, (k,) each
     (grain-setting florets, fertile florets, Cd after heading; 0.5-position dummies elsewhere), or
     None when the folder has no spica ``run.json`` or its L-system draws other organs."""
+    try:
+        manifest = json.loads((folder / "run.json").read_text(encoding="utf-8"))
+    except (OSError, ValueError):
+        return None
+    return _anthesis_of(manifest, run)
+
+
+def _anthesis_of(manifest, run: EarRun):
+    """:func:`_floret_anthesis` of a run's seed and configuration (``{"seed", "config"}``)."""
     from spica.config import config_from_mapping
     from spica.organs import derive_ear
     from spica.phenology.florets import floret_anthesis
 
     try:
-        manifest = json.loads((folder / "run.json").read_text(encoding="utf-8"))
         config = config_from_mapping(manifest["config"])
         ear = derive_ear(config, int(manifest["seed"]))
-    except (OSError, ValueError, KeyError, TypeError):
+    except (ValueError, KeyError, TypeError):
         return None
     if not np.array_equal(ear.names, run.organ_name):
         return None
@@ -181,12 +193,21 @@ def grain_florets(folder: Path, run: EarRun) -> np.ndarray | None:
     seed: the L-system is derived again from ``run.json`` (no growth). None when the folder has
     no spica ``run.json``, or its L-system cannot be derived again, or it draws other organs.
     """
-    florets = _floret_anthesis(folder, run)
+    return _grains_of(_floret_anthesis(folder, run), run)
+
+
+def _grains_of(florets, run: EarRun) -> np.ndarray | None:
     if florets is None:
         return None
     setting, _, anthesis = florets
     after = run.thermal_time[:, None] - anthesis[None, :] > 0
     return setting[None, :] & after & run.present
+
+
+def plot_ear_grains(run) -> list[np.ndarray | None]:
+    """Per distinct ear of a :class:`~spica.run.PlotRun`, :func:`grain_florets` of it, (T_d, k_d) bool,
+    from the seed and configuration it was grown with (its ``metadata``); None where they cannot be told."""
+    return [_grains_of(_anthesis_of(ear.metadata, ear), ear) for ear in run.ears]
 
 
 #: how long a floret's anthers hang out after its anthesis (Cd): about five days of pollen
@@ -314,16 +335,188 @@ def write_labels(image: RenderedImage, folder: Path, run: EarRun, hierarchy: Ear
 def _frames(run: EarRun, frame: int | None, stages: bool) -> list[int]:
     from spica.outputs.stages import stage_frames
 
+    return _frames_of(run.n_frames, stage_frames(run), frame, stages)
+
+
+def _frames_of(n_frames: int, stage_frames: dict[str, int], frame: int | None, stages: bool) -> list[int]:
     if stages:
         if frame is not None:
             raise InputError("give --frame or --stages, not both", parameter="--stages")
-        return sorted(set(stage_frames(run).values())) or [run.n_frames - 1]
+        return sorted(set(stage_frames.values())) or [n_frames - 1]
     if frame is None:
-        return [run.n_frames - 1]
-    if not -run.n_frames <= frame < run.n_frames:
-        raise InputError(f"expected a frame in [{-run.n_frames}, {run.n_frames - 1}] (the run has "
-                         f"{run.n_frames} frames), got {frame}", parameter="--frame")
-    return [frame % run.n_frames]
+        return [n_frames - 1]
+    if not -n_frames <= frame < n_frames:
+        raise InputError(f"expected a frame in [{-n_frames}, {n_frames - 1}] (the run has "
+                         f"{n_frames} frames), got {frame}", parameter="--frame")
+    return [frame % n_frames]
+
+
+#: the label files of every image of a plot: :data:`LABEL_FILES` and the leaf and stem id maps
+PLOT_LABEL_FILES = LABEL_FILES[:5] + ("leaf.png", "stem.png") + LABEL_FILES[5:]
+#: the id maps of a plot's images, each with the hierarchy level it numbers
+_PLOT_LEVELS = ("organ", "ear", "spikelet", "floret", "awn", "leaf", "stem")
+
+
+def compact_ids(ids: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """Ids of a map renumbered 1..n in the order of the ids shown, 0 kept.
+
+    Parameters
+    ----------
+    ids : (H, W) int, non-negative
+
+    Returns
+    -------
+    compact : (H, W) int64
+    shown : (n,) int64
+        The original id of every new id (``shown[i - 1]`` is new id ``i``'s).
+    """
+    top = int(ids.max(initial=0))
+    seen = np.zeros(top + 1, dtype=bool)
+    seen[ids.ravel()] = True
+    seen[0] = False
+    rank = np.cumsum(seen)
+    return np.where(ids > 0, rank[ids], 0), np.flatnonzero(seen)
+
+
+def _members(per_organ: np.ndarray, chosen: np.ndarray) -> dict[int, np.ndarray]:
+    organs = np.flatnonzero(chosen & (per_organ > 0))
+    values = per_organ[organs]
+    order = np.argsort(values, kind="stable")
+    unique, first = np.unique(values[order], return_index=True)
+    return {int(i): organs[order[a:b]] for i, a, b in zip(unique, first, np.append(first[1:], len(order)))}
+
+
+def write_plot_labels(image: RenderedImage, folder: Path, organs, record: dict) -> None:
+    """Write the label files of one image of a plot (:data:`PLOT_LABEL_FILES`) into ``folder``.
+
+    The id maps are renumbered per image (:func:`compact_ids`: a plot has more florets than 16 bits
+    hold, an image shows far fewer) and ``labels.json`` names what every id of every map is made of.
+    """
+    maps, hierarchy = image.maps, organs.hierarchy
+    document = {**record, "semantic": list(SEMANTIC_CLASSES)}
+    not_awn = hierarchy.awn == 0
+    for level in _PLOT_LEVELS:
+        compact, shown = compact_ids(getattr(maps, level))
+        if len(shown) > np.iinfo(np.uint16).max:
+            raise InputError(f"more than 65535 {level} ids in one image", parameter=level)
+        write_png(compact.astype(np.uint16), folder / f"{level}.png")
+        if level == "organ":
+            document[level] = {str(i + 1): str(organs.names[s - 1]) for i, s in enumerate(shown.tolist())}
+            continue
+        chosen = organs.present & (not_awn if level in ("ear", "spikelet", "floret") else True)
+        members = _members(getattr(hierarchy, level), chosen)
+        document[level] = {str(i + 1): [str(n) for n in organs.names[members[s]]] for i, s in enumerate(shown.tolist())}
+    write_png(maps.semantic, folder / "semantic.png")
+    write_npz({"depth": maps.depth, "normals": maps.normals}, folder / "geometry.npz")
+    document.update({"nothing": 0, "files": {
+        "ids": "16-bit grey PNG, 0 = none, numbered per image (what each id is made of: this file)",
+        "semantic": "8-bit grey PNG", "geometry.npz": "depth (H, W) float32 m, NaN = nothing hit; normals (H, W, 3) "
+                                                     "float32, camera frame, facing the camera"}})
+    write_atomic(folder / "labels.json", (json.dumps(document, indent=1) + "\n").encode("utf-8"))
+
+
+def render_plot_frame(run, frame: int, camera: Camera, *, name: str, lighting: Lighting, grains=None,
+                      closeup: bool = False, sowing_direction: float = 0.0,
+                      soil: tuple[float, float, float] | None = None) -> tuple[RenderedImage, np.ndarray, object]:
+    """Rasterize one frame of a plot (:func:`spica.images.plot_scene.plot_scene`): the image's maps, its
+    sRGB picture ((H, W, 3) uint8) and the :class:`~spica.images.plot_scene.PlotScene`.
+
+    ``closeup`` draws the head of the culm nearest the plot's centre alone, without soil.
+    """
+    from spica.images.plot_scene import HEAD_TYPES, central_culm, plot_scene
+    from spica.images.shading import SOIL_REFLECTANCE
+
+    if closeup:
+        culm = central_culm(run, frame)
+        drawn = plot_scene(run, frame, grains=grains, culms=[culm] if culm >= 0 else [], ground=False)
+        keep = np.isin(drawn.organs.types, HEAD_TYPES + ("awn",))[drawn.scene.face_organ]
+        drawn = replace(drawn, scene=Scene(drawn.scene.vertices, drawn.scene.faces[keep],
+                                           drawn.scene.face_organ[keep]))
+    else:
+        drawn = plot_scene(run, frame, grains=grains)
+    scene = drawn.scene
+    raster = rasterize(scene.vertices, scene.faces, camera)
+    maps = label_maps(raster, scene, drawn.organs.hierarchy, camera)
+    rgb = to_srgb8(shade(raster, scene, drawn.colour, camera, lighting, soil=soil or SOIL_REFLECTANCE))
+    image = RenderedImage(name=name, frame=frame, camera=camera, scene=scene, raster=raster, maps=maps)
+    return image, rgb, drawn
+
+
+def plot_camera(run, frame: int, camera: str, *, size, rng, sowing_direction: float = 0.0,
+                height: float | None = None, tilt: float | None = None) -> Camera:
+    """The preset camera ``camera`` framing plot frame ``frame`` (:func:`spica.images.plot_scene.plot_bounds`;
+    the close-up frames the central culm's head). ``height`` (m above the ground) moves a nadir preset up
+    or down at the same ground sampling distance per metre of height (the lens kept); ``tilt`` (degrees
+    from the vertical) turns the ``oblique`` preset."""
+    from spica.images.camera import OBLIQUE_DISTANCE, look_at
+    from spica.images.plot_scene import central_culm, culm_head_bounds, plot_bounds
+
+    if camera == "closeup":
+        bounds = culm_head_bounds(run, central_culm(run, frame), frame, sowing_direction=sowing_direction)
+    else:
+        bounds = plot_bounds(run, frame, sowing_direction=sowing_direction)
+    chosen = preset_camera(camera, bounds, size=size, rng=rng)
+    if height is not None and camera in ("gwhd", "uav"):
+        position = chosen.position.copy()
+        position[2] = bounds.ground + height
+        pose = chosen.world_to_camera.copy()
+        pose[:3, 3] = -pose[:3, :3] @ position
+        chosen = Camera(chosen.K, pose, chosen.width, chosen.height, chosen.name)
+    if tilt is not None and camera == "oblique":
+        angle = np.radians(tilt)
+        front = np.asarray(bounds.front, dtype=np.float64)
+        centre = bounds.centre
+        position = centre - OBLIQUE_DISTANCE * (np.sin(angle) * front - np.cos(angle) * np.array([0.0, 0.0, 1.0]))
+        up = (0.0, 0.0, 1.0) if tilt > 0.5 else tuple(front)
+        chosen = Camera(chosen.K, look_at(position, centre, up=up), chosen.width, chosen.height, chosen.name)
+    return chosen
+
+
+def _render_plot(folder: Path, out: Path, *, camera: str, user_camera: Camera | None, frame: int | None, stages: bool,
+                 size, labels: bool, seed: int | None, border_rule: float, lighting_of, progress,
+                 soil=None, height=None, tilt=None) -> RenderReport:
+    """:func:`render_command` for a ``spica plot`` folder (see there)."""
+    from spica.images.annotations import image_record, scene_instances, write_annotations
+    from spica.images.camera import PLOT_WORLD
+    from spica.outputs.plot_frames import read_plot_folder
+    from spica.run import stage_frames_of
+
+    run, document = read_plot_folder(folder)
+    frames = _frames_of(run.n_frames, stage_frames_of(run.zadoks), frame, stages)
+    if out.exists() and not out.is_dir():
+        raise InputError("exists and is not a folder", path=out, parameter="--out")
+    sowing = float(document["config"].get("plot", {}).get("sowing_direction", 0.0))
+    grains = plot_ear_grains(run) if labels else None
+    rng = np.random.default_rng(seed) if seed is not None else None
+    out.mkdir(parents=True, exist_ok=True)
+    images, entries, seconds, instances, records = [], [], [], [], []
+    for number, shown in enumerate(frames):
+        closeup = user_camera is None and camera == "closeup"
+        camera_of_image = user_camera or plot_camera(run, shown, camera, size=size, rng=rng, sowing_direction=sowing,
+                                                      height=height, tilt=tilt)
+        name = f"frame_{shown:03d}"
+        started = time.perf_counter()
+        image, rgb, drawn = render_plot_frame(run, shown, camera_of_image, name=name, lighting=lighting_of(closeup),
+                                              grains=grains, closeup=closeup, sowing_direction=sowing, soil=soil)
+        seconds.append(time.perf_counter() - started)
+        image_folder = out / name
+        image_folder.mkdir(exist_ok=True)
+        write_png(rgb, image_folder / "rgb.png")
+        record = image_record(shown, run.thermal_time[shown], run.zadoks[shown])
+        if labels:
+            write_plot_labels(image, image_folder, drawn.organs, record)
+            instances.append(scene_instances(image, drawn.organs))
+            records.append(record)
+        images.append(replace(image, raster=None, scene=None, maps=None))
+        entries.append((camera_of_image, {"image": f"{name}/rgb.png", "frame": shown,
+                                          "thermal_time": float(run.thermal_time[shown]), "seed": seed}))
+        if progress is not None:
+            progress((number + 1) / len(frames))
+    write_cameras_json(entries, out / "cameras.json", world=PLOT_WORLD)
+    if labels:
+        write_annotations(images, instances, records, out, border_rule=border_rule)
+    return RenderReport(out=out, images=tuple(image.name for image in images), labels=labels, engine="preview",
+                        seconds=tuple(seconds))
 
 
 def render_command(input: str | PathLike, out: str | PathLike, *, camera: str = "gwhd", frame: int | None = None,
@@ -373,7 +566,7 @@ def render_command(input: str | PathLike, out: str | PathLike, *, camera: str = 
     progress : callable, optional
         Called with the fraction of images done.
     """
-    from spica.images.annotations import write_annotations
+    from spica.images.annotations import image_instances, image_record, write_annotations
 
     if not 0.0 <= border_rule <= 1.0:
         raise InputError(f"expected a fraction in [0, 1], got {border_rule}", parameter="--border-rule")
@@ -405,6 +598,17 @@ def render_command(input: str | PathLike, out: str | PathLike, *, camera: str = 
             sensor_dict(user_camera, samples=1, seed=0)  # refuses a camera Mitsuba cannot represent
         base = DRAFT if draft else Quality()
         quality = replace(base, samples=samples or base.samples, seed=seed or 0, variant=chosen_variant)
+    from spica.outputs.plot_frames import is_plot_folder
+
+    if is_plot_folder(input):
+        if engine != "preview":
+            raise InputError("a plot is drawn by the preview engine (the photoreal engine draws a grown ear)",
+                             parameter="--engine")
+        return _render_plot(Path(input), Path(out), camera=camera, user_camera=user_camera, frame=frame,
+                            stages=stages, size=size, labels=labels, seed=seed, border_rule=border_rule,
+                            lighting_of=lambda closeup: image_lighting(closeup, sun_elevation=sun_elevation,
+                                                                       sun_azimuth=sun_azimuth, overcast=overcast),
+                            progress=progress)
     folder, run = read_grown_ear(input)
     frames = _frames(run, frame, stages)
     out = Path(out)
@@ -449,6 +653,9 @@ def render_command(input: str | PathLike, out: str | PathLike, *, camera: str = 
             progress((number + 1) / len(frames))
     write_cameras_json(entries, out / "cameras.json")
     if labels:
-        write_annotations(images, run, hierarchy, grains, out, border_rule=border_rule)
+        instances = [image_instances(image, run, hierarchy, grains) for image in images]
+        records = [image_record(image.frame, run.thermal_time[image.frame], run.zadoks[image.frame])
+                   for image in images]
+        write_annotations(images, instances, records, out, border_rule=border_rule)
     return RenderReport(out=out, images=tuple(image.name for image in images), labels=labels, engine=engine,
                         seconds=tuple(seconds), variant=chosen_variant)

@@ -37,8 +37,9 @@ from spica.images.camera import Camera
 from spica.images.labels import EarHierarchy, rasterize
 from spica.run import STAGES, EarRun
 
-__all__ = ["CATEGORIES", "Instance", "rle_encode", "mask_box", "image_instances", "coco_document",
-           "yolo_lines", "yolo_polygon_lines", "mask_polygon", "gwhd_boxes_string", "write_annotations", "stage_at"]
+__all__ = ["CATEGORIES", "Instance", "SceneOrgans", "rle_encode", "mask_box", "scene_instances", "ear_organs",
+           "image_instances", "image_record", "coco_document", "yolo_lines", "yolo_polygon_lines", "mask_polygon",
+           "gwhd_boxes_string", "write_annotations", "stage_at"]
 
 #: COCO categories: (id, name); YOLO classes are id - 1
 CATEGORIES = ((1, "wheat head"), (2, "spikelet"), (3, "grain"))
@@ -56,9 +57,14 @@ class Instance:
     category : int
         Id in :data:`CATEGORIES`.
     organs : tuple of str
-        Its organ names, exactly as ``organ_name`` of ``ear_frames.npz``.
-    mask : (H, W) bool
-        Its visible pixels.
+        Its organ names, exactly as ``organ_name`` of ``ear_frames.npz`` (``<plant>.<culm>.<organ>``
+        in a plot).
+    mask : (h, w) bool
+        Its visible pixels within its tight box (the box's rows and columns, from ``origin``).
+    origin : (int, int)
+        Row and column of the box's top-left pixel in the image.
+    image_size : (int, int)
+        The image's (height, width).
     visible_fraction : float
         Visible pixels over the pixels it would cover with nothing in front of it.
     in_image_fraction : float
@@ -71,10 +77,57 @@ class Instance:
     category: int
     organs: tuple[str, ...]
     mask: np.ndarray
+    origin: tuple[int, int]
+    image_size: tuple[int, int]
     visible_fraction: float
     in_image_fraction: float
     spikelets: int
     grains: int | None
+
+    @property
+    def area(self) -> int:
+        return int(self.mask.sum())
+
+    @property
+    def box(self) -> tuple[int, int, int, int]:
+        """Tight box ``(x, y, width, height)`` in pixel-edge coordinates (as :func:`mask_box`)."""
+        x, y, w, h = mask_box(self.mask)
+        return x + self.origin[1], y + self.origin[0], w, h
+
+    def full_mask(self) -> np.ndarray:
+        """(H, W) bool: the mask in the whole image."""
+        out = np.zeros(self.image_size, dtype=bool)
+        (row, column), (h, w) = self.origin, self.mask.shape
+        out[row:row + h, column:column + w] = self.mask
+        return out
+
+    def rle(self) -> dict:
+        """COCO compressed RLE of the mask in the whole image (:func:`rle_encode`)."""
+        return rle_encode(self.mask, origin=self.origin, shape=self.image_size)
+
+
+@dataclass(frozen=True, eq=False)
+class SceneOrgans:
+    """The organs a scene's ``face_organ`` points into: what the instances are made of.
+
+    Attributes
+    ----------
+    names : (k,) str
+        ``organ_name`` of an ear, ``<plant>.<culm>.<organ>`` in a plot.
+    types : (k,) str
+    present : (k,) bool
+        Shown at the frame.
+    hierarchy : EarHierarchy
+        Head (``ear``), spikelet, floret and awn ids of every organ.
+    grain : (k,) bool or None
+        Florets that carry a grain at the frame; None when they cannot be told.
+    """
+
+    names: np.ndarray
+    types: np.ndarray
+    present: np.ndarray
+    hierarchy: EarHierarchy
+    grain: np.ndarray | None
 
 
 def stage_at(zadoks: float) -> str:
@@ -83,12 +136,17 @@ def stage_at(zadoks: float) -> str:
     return reached[-1] if reached else "before heading"
 
 
-def rle_encode(mask: np.ndarray) -> dict:
+def rle_encode(mask: np.ndarray, *, origin: tuple[int, int] = (0, 0), shape: tuple[int, int] | None = None) -> dict:
     """COCO compressed run-length encoding of a mask.
 
     Parameters
     ----------
     mask : (H, W) bool
+        The mask, or with ``shape`` the part of it in a box whose top-left pixel is ``origin``
+        (row, column); the image outside the box is empty.
+    origin : (int, int), default: (0, 0)
+    shape : (int, int), optional
+        The image's (height, width); default the mask's.
 
     Returns
     -------
@@ -98,12 +156,22 @@ def rle_encode(mask: np.ndarray) -> dict:
         characters from 48 on (the scheme of the COCO API's ``rleToString``).
     """
     mask = np.asarray(mask, dtype=bool)
-    flat = mask.ravel(order="F")
+    height, width = mask.shape if shape is None else shape
+    rows, columns = mask.shape
+    # a row of zeros above and below the box: no run of the box joins the next column's
+    padded = np.zeros((rows + 2, columns), dtype=bool)
+    padded[1:-1] = mask
+    flat = padded.ravel(order="F")
     changes = np.flatnonzero(flat[1:] != flat[:-1]) + 1
-    edges = np.concatenate([[0], changes, [flat.size]])
+    column, row = np.divmod(changes, rows + 2)
+    positions = (column + origin[1]) * height + row - 1 + origin[0]
+    # a box as tall as the image: a run ending at the foot of a column and one starting at the head of
+    # the next are one run of the image (an end and a start at the same pixel cancel)
+    same = np.flatnonzero(positions[1:] == positions[:-1])
+    positions = np.delete(positions, np.concatenate([same, same + 1]))
+    positions = positions[positions < height * width]
+    edges = np.concatenate([[0], positions, [height * width]])
     counts = np.diff(edges).tolist()
-    if flat.size and flat[0]:
-        counts = [0] + counts
     characters = []
     for i, count in enumerate(counts):
         x = count - counts[i - 2] if i > 2 else count
@@ -115,7 +183,7 @@ def rle_encode(mask: np.ndarray) -> dict:
             if more:
                 c |= 0x20
             characters.append(chr(c + 48))
-    return {"size": [int(mask.shape[0]), int(mask.shape[1])], "counts": "".join(characters)}
+    return {"size": [int(height), int(width)], "counts": "".join(characters)}
 
 
 def mask_box(mask: np.ndarray) -> tuple[int, int, int, int]:
@@ -125,32 +193,117 @@ def mask_box(mask: np.ndarray) -> tuple[int, int, int, int]:
     return int(columns[0]), int(rows[0]), int(columns[-1] - columns[0] + 1), int(rows[-1] - rows[0] + 1)
 
 
-def _unoccluded(scene, organs: np.ndarray, camera: Camera) -> tuple[int, float]:
-    """Pixels the organs' own triangles cover in the image, and the part of their whole projection
-    (beyond the border too, on a canvas of at most :data:`_CANVAS_LIMIT` image sides) inside it."""
-    chosen = scene.faces[np.isin(scene.face_organ, organs)]
-    inside = int(rasterize(scene.vertices, chosen, camera, barycentric=False).hit.sum())
-    pixels, depth = camera.project(scene.vertices[np.unique(chosen)])
-    pixels = pixels[depth > 0]
-    if not len(pixels):
-        return inside, 1.0
-    low = np.floor(pixels.min(axis=0)).astype(int)
-    high = np.ceil(pixels.max(axis=0)).astype(int)
-    size = np.array([camera.width, camera.height])
-    if (low >= 0).all() and (high <= size - 1).all():
-        return inside, 1.0
-    low = np.maximum(np.minimum(low, 0), -(_CANVAS_LIMIT - 1) * size // 2)
-    high = np.minimum(np.maximum(high, size - 1), size - 1 + (_CANVAS_LIMIT - 1) * size // 2)
-    K = camera.K.copy()
-    K[0, 2] -= low[0]
-    K[1, 2] -= low[1]
-    canvas = Camera(K, camera.world_to_camera, int(high[0] - low[0] + 1), int(high[1] - low[1] + 1))
-    total = int(rasterize(scene.vertices, chosen, canvas, barycentric=False).hit.sum())
-    return inside, (inside / total if total else 1.0)
+class _OwnCoverage:
+    """What a set of organs' own triangles cover with nothing in front: pixels inside the image, and
+    the part of their whole projection (beyond the border too, on a canvas of at most
+    :data:`_CANVAS_LIMIT` image sides) inside it.
+
+    Each set is rasterized alone on a canvas of its own box, so the cost follows the set's size, not
+    the image's or the scene's."""
+
+    def __init__(self, scene, camera: Camera) -> None:
+        self.scene, self.camera = scene, camera
+        self.order = np.argsort(scene.face_organ, kind="stable")
+        self.sorted = scene.face_organ[self.order]
+
+    def __call__(self, organs: np.ndarray) -> tuple[int, float]:
+        camera = self.camera
+        starts = np.searchsorted(self.sorted, organs, side="left")
+        stops = np.searchsorted(self.sorted, organs, side="right")
+        chosen = self.scene.faces[np.concatenate([self.order[a:b] for a, b in zip(starts, stops)])]
+        if not len(chosen):
+            return 0, 1.0
+        used, local = np.unique(chosen, return_inverse=True)
+        points = self.scene.vertices[used]
+        pixels, depth = camera.project(points)
+        pixels = pixels[depth > 0]
+        if not len(pixels):
+            return 0, 1.0
+        size = np.array([camera.width, camera.height])
+        reach = (_CANVAS_LIMIT - 1) * size // 2
+        low = np.maximum(np.floor(pixels.min(axis=0)).astype(int), -reach)
+        high = np.minimum(np.ceil(pixels.max(axis=0)).astype(int), size - 1 + reach)
+        if (high < low).any():
+            return 0, 1.0
+        K = camera.K.copy()
+        K[0, 2] -= low[0]
+        K[1, 2] -= low[1]
+        canvas = Camera(K, camera.world_to_camera, int(high[0] - low[0] + 1), int(high[1] - low[1] + 1))
+        hit = rasterize(points, local.reshape(-1, 3), canvas, barycentric=False).hit
+        first = np.maximum(-low, 0)
+        last = np.minimum(size - low, high - low + 1)
+        inside = int(hit[first[1]:last[1], first[0]:last[0]].sum()) if (last > first).all() else 0
+        total = int(hit.sum())
+        return inside, (inside / total if total else 1.0)
+
+
+def _grouped(ids: np.ndarray, chosen: np.ndarray) -> dict[int, np.ndarray]:
+    """The organs (indices) of every non-zero id among the ``chosen`` organs, in id order."""
+    organs = np.flatnonzero(chosen & (ids > 0))
+    values = ids[organs]
+    order = np.argsort(values, kind="stable")
+    unique, first = np.unique(values[order], return_index=True)
+    return {int(i): organs[order[a:b]] for i, a, b in zip(unique, first, np.append(first[1:], len(order)))}
+
+
+def scene_instances(image, organs: SceneOrgans) -> list[Instance]:
+    """The instances of one rendered image, heads first, then spikelets, then grains.
+
+    Parameters
+    ----------
+    image : RenderedImage
+        Of :mod:`spica.commands.render` (its camera, scene and label maps).
+    organs : SceneOrgans
+        The organs ``image.scene.face_organ`` points into.
+
+    Instances with no visible pixel are left out (COCO has no empty masks).
+    """
+    from scipy import ndimage
+
+    maps, camera = image.maps, image.camera
+    hierarchy, present, names = organs.hierarchy, organs.present, organs.names
+    not_awn = hierarchy.awn == 0
+    coverage = _OwnCoverage(image.scene, camera)
+    image_size = (camera.height, camera.width)
+    instances = []
+
+    def grain_count(members):
+        return None if organs.grain is None else int(organs.grain[members].sum())
+
+    def add(category, ids, boxes, number, members, spikelets, grains, border=False):
+        box = boxes[number - 1] if number - 1 < len(boxes) else None
+        if box is None:
+            return
+        mask = ids[box] == number
+        inside, in_image = coverage(members)
+        instances.append(Instance(category=category, organs=tuple(str(n) for n in names[members]), mask=mask,
+                                  origin=(box[0].start, box[1].start), image_size=image_size,
+                                  visible_fraction=float(mask.sum()) / max(inside, 1),
+                                  in_image_fraction=in_image if border else 1.0, spikelets=spikelets,
+                                  grains=grains))
+
+    boxes = ndimage.find_objects(maps.ear)
+    for head, members in _grouped(hierarchy.ear, present & not_awn).items():
+        spikelets = len(np.unique(hierarchy.spikelet[members][hierarchy.spikelet[members] > 0]))
+        add(1, maps.ear, boxes, head, members, spikelets, grain_count(members), border=True)
+    boxes = ndimage.find_objects(maps.spikelet)
+    for spikelet, members in _grouped(hierarchy.spikelet, present & not_awn).items():
+        add(2, maps.spikelet, boxes, spikelet, members, 1, grain_count(members))
+    if organs.grain is not None:
+        boxes = ndimage.find_objects(maps.floret)
+        for organ in np.flatnonzero(organs.grain & present & (organs.types == "floret")):
+            add(3, maps.floret, boxes, int(hierarchy.floret[organ]), np.array([organ]), 0, 1)
+    return instances
+
+
+def ear_organs(run: EarRun, frame: int, hierarchy: EarHierarchy, grains: np.ndarray | None) -> SceneOrgans:
+    """The :class:`SceneOrgans` of one frame of an ear (``grains``: (T, k) bool or None)."""
+    return SceneOrgans(names=run.organ_name, types=run.organ_type, present=run.present[frame], hierarchy=hierarchy,
+                       grain=None if grains is None else grains[frame])
 
 
 def image_instances(image, run: EarRun, hierarchy: EarHierarchy, grains: np.ndarray | None) -> list[Instance]:
-    """The instances of one rendered image, head first, then spikelets, then grains.
+    """:func:`scene_instances` of an image of an ear.
 
     Parameters
     ----------
@@ -160,61 +313,34 @@ def image_instances(image, run: EarRun, hierarchy: EarHierarchy, grains: np.ndar
     hierarchy : EarHierarchy
     grains : (T, k) bool or None
         Florets with a grain at every frame (:func:`spica.commands.render.grain_florets`).
-
-    Instances with no visible pixel are left out (COCO has no empty masks).
     """
-    frame, maps, scene, camera = image.frame, image.maps, image.scene, image.camera
-    present = run.present[frame]
-    with_grain = grains[frame] if grains is not None else None
-    not_awn = hierarchy.awn == 0
-    spikelet_ids = sorted({int(s) for s in hierarchy.spikelet[present & (hierarchy.spikelet > 0)]})
-    names = run.organ_name
-    instances = []
-
-    def add(category, organs, mask, spikelets, grain_count, border=False):
-        if not mask.any():
-            return
-        inside, in_image = _unoccluded(scene, organs, camera)
-        instances.append(Instance(category=category, organs=tuple(str(n) for n in names[organs]), mask=mask,
-                                  visible_fraction=float(mask.sum()) / max(inside, 1),
-                                  in_image_fraction=in_image if border else 1.0, spikelets=spikelets,
-                                  grains=grain_count))
-
-    def grain_count(organs):
-        return None if with_grain is None else int(with_grain[organs].sum())
-
-    head = np.flatnonzero(present & (hierarchy.ear > 0) & not_awn)
-    add(1, head, maps.ear == 1, len(spikelet_ids), grain_count(head), border=True)
-    for s in spikelet_ids:
-        organs = np.flatnonzero(present & (hierarchy.spikelet == s) & not_awn)
-        add(2, organs, maps.spikelet == s, 1, grain_count(organs))
-    if with_grain is not None:
-        for organ in np.flatnonzero(with_grain & (run.organ_type == "floret")):
-            add(3, np.array([organ]), maps.floret == hierarchy.floret[organ], 0, 1)
-    return instances
+    return scene_instances(image, ear_organs(run, image.frame, hierarchy, grains))
 
 
-def coco_document(images: Sequence, instances: Sequence[Sequence[Instance]], run: EarRun) -> dict:
+def image_record(frame: int, thermal_time: float, zadoks: float) -> dict:
+    """What the COCO entry of an image says of the moment it shows."""
+    return {"frame": int(frame), "thermal_time": float(thermal_time), "zadoks": float(zadoks),
+            "stage": stage_at(float(zadoks))}
+
+
+def coco_document(images: Sequence, instances: Sequence[Sequence[Instance]], records: Sequence[dict]) -> dict:
     """The COCO document of rendered images and their instances.
 
-    Every image records its frame, thermal time, Zadoks code and stage; every annotation its
+    Every image records its frame, thermal time, Zadoks code and stage (``records``, of
+    :func:`image_record`, one per image); every annotation its
     RLE mask, box, area, ``organs``, ``stage``, ``spikelets``, ``grains``,
     ``visible_fraction`` and ``in_image_fraction``.
     """
     coco_images, annotations = [], []
-    for number, (image, found) in enumerate(zip(images, instances), start=1):
-        frame = image.frame
-        stage = stage_at(float(run.zadoks[frame]))
+    for number, (image, found, record) in enumerate(zip(images, instances, records), start=1):
         coco_images.append({"id": number, "file_name": f"{image.name}/rgb.png", "width": image.camera.width,
-                            "height": image.camera.height, "frame": frame,
-                            "thermal_time": float(run.thermal_time[frame]), "zadoks": float(run.zadoks[frame]),
-                            "stage": stage})
+                            "height": image.camera.height, **record})
         for instance in found:
             annotations.append({
                 "id": len(annotations) + 1, "image_id": number, "category_id": instance.category,
-                "segmentation": rle_encode(instance.mask), "area": int(instance.mask.sum()),
-                "bbox": list(mask_box(instance.mask)), "iscrowd": 0, "organs": list(instance.organs),
-                "stage": stage, "spikelets": instance.spikelets, "grains": instance.grains,
+                "segmentation": instance.rle(), "area": instance.area,
+                "bbox": list(instance.box), "iscrowd": 0, "organs": list(instance.organs),
+                "stage": record["stage"], "spikelets": instance.spikelets, "grains": instance.grains,
                 "visible_fraction": round(instance.visible_fraction, 6),
                 "in_image_fraction": round(instance.in_image_fraction, 6)})
     return {"info": {"description": "spica synthetic images", "version": "1.0"},
@@ -232,7 +358,7 @@ def yolo_lines(instances: Sequence[Instance], width: int, height: int, border_ru
     for instance in instances:
         if not _kept(instance, border_rule):
             continue
-        x, y, w, h = mask_box(instance.mask)
+        x, y, w, h = instance.box
         lines.append(f"{instance.category - 1} {(x + w / 2) / width:.6f} {(y + h / 2) / height:.6f} "
                      f"{w / width:.6f} {h / height:.6f}")
     return lines
@@ -274,7 +400,7 @@ def yolo_polygon_lines(instances: Sequence[Instance], width: int, height: int, b
     for instance in instances:
         if not _kept(instance, border_rule):
             continue
-        outline = mask_polygon(instance.mask)
+        outline = mask_polygon(instance.mask) + [instance.origin[1], instance.origin[0]]
         if outline[0].tolist() == outline[-1].tolist():
             outline = outline[:-1]
         scaled = np.clip(outline / [width, height], 0.0, 1.0)
@@ -287,21 +413,21 @@ def gwhd_boxes_string(instances: Sequence[Instance], border_rule: float) -> str:
     boxes = []
     for instance in instances:
         if instance.category == 1 and _kept(instance, border_rule):
-            x, y, w, h = mask_box(instance.mask)
+            x, y, w, h = instance.box
             boxes.append(f"{x} {y} {x + w} {y + h}")
     return ";".join(boxes) if boxes else "no_box"
 
 
-def write_annotations(images: Sequence, run: EarRun, hierarchy: EarHierarchy, grains: np.ndarray | None,
+def write_annotations(images: Sequence, instances: Sequence[Sequence[Instance]], records: Sequence[dict],
                       out: Path, *, border_rule: float = 0.3) -> None:
     """Write ``coco.json``, ``yolo/`` (boxes) and ``yolo-seg/`` (polygons), each with ``images/``,
     ``labels/`` and ``data.yaml``, and ``gwhd.csv`` into ``out``.
 
+    ``instances`` and ``records`` are each image's (:func:`scene_instances`, :func:`image_record`).
     YOLO finds an image's labels by the path (``images`` -> ``labels``), so each YOLO folder's
     ``images`` holds a copy of every ``rgb.png``.
     """
-    instances = [image_instances(image, run, hierarchy, grains) for image in images]
-    text = json.dumps(coco_document(images, instances, run), separators=(",", ":")) + "\n"
+    text = json.dumps(coco_document(images, instances, records), separators=(",", ":")) + "\n"
     write_atomic(out / "coco.json", text.encode("utf-8"))
     names = "".join(f"  {i - 1}: {name}\n" for i, name in CATEGORIES)
     for folder, lines_of in (("yolo", yolo_lines), ("yolo-seg", yolo_polygon_lines)):

@@ -26,7 +26,7 @@ from spica.errors import InputError, did_you_mean
 
 __all__ = ["Camera", "SceneBounds", "PRESETS", "GWHD_SUBDATASETS", "GWHD_HEIGHT", "GWHD_GSD", "GWHD_SIZE", "UAV_HEIGHT",
            "UAV_GSD", "OBLIQUE_TILT", "OBLIQUE_DISTANCE", "SIDE_DISTANCE", "CLOSEUP_FILL", "look_at", "preset_camera",
-           "camera_from_mapping", "load_camera", "cameras_document", "write_cameras_json"]
+           "camera_from_mapping", "load_camera", "cameras_document", "write_cameras_json", "EAR_WORLD", "PLOT_WORLD"]
 
 #: names of the camera presets
 PRESETS = ("gwhd", "uav", "oblique", "side", "closeup")
@@ -395,26 +395,35 @@ def load_camera(path: str | PathLike, *, size: tuple[int, int] | None = None) ->
     return camera_from_mapping(data, path=path, size=size)
 
 
-def cameras_document(entries: Sequence[tuple[Camera, Mapping[str, Any]]]) -> dict[str, Any]:
+#: the world frame of an ear's images ...
+EAR_WORLD = "spica's frame in metres: ear_frames.npz coordinates x 0.001, +z up"
+#: ... and of a plot's
+PLOT_WORLD = "the frame of plot.json in metres: origin at the plot's centre on the ground, +z up"
+
+
+def cameras_document(entries: Sequence[tuple[Camera, Mapping[str, Any]]], *, world: str = EAR_WORLD) -> dict[str, Any]:
     """The ``cameras.json`` document: every camera with its image and the conventions.
 
     Parameters
     ----------
     entries : sequence of (Camera, dict)
         Each camera and what to record beside it (image path, frame index, ...).
+    world : str
+        What the world frame is (:data:`EAR_WORLD` or :data:`PLOT_WORLD`).
     """
     return {
         "units": {"length": "m", "K": "pixels", "pixel_centre": "integer (u, v) = (column, row)"},
         "convention": "OpenCV: camera x right, y down, z forward; [u v 1]^T ~ K (R X + t) with "
                       "[R t] = world_to_camera[:3]",
-        "world": "spica's frame in metres: ear_frames.npz coordinates x 0.001, +z up",
+        "world": world,
         "cameras": [{**dict(extra), **camera.as_dict()} for camera, extra in entries],
     }
 
 
-def write_cameras_json(entries: Sequence[tuple[Camera, Mapping[str, Any]]], path: str | PathLike) -> Path:
+def write_cameras_json(entries: Sequence[tuple[Camera, Mapping[str, Any]]], path: str | PathLike, *,
+                       world: str = EAR_WORLD) -> Path:
     """Write :func:`cameras_document` to ``path`` atomically; returns the path."""
     path = Path(path)
-    text = json.dumps(cameras_document(entries), indent=2) + "\n"
+    text = json.dumps(cameras_document(entries, world=world), indent=2) + "\n"
     write_atomic(path, text.encode("utf-8"))
     return path

@@ -26,9 +26,11 @@ __all__ = ["Raster", "EarHierarchy", "Scene", "SEMANTIC_CLASSES", "SEMANTIC_OF_T
 
 #: semantic class names, in id order (0: nothing hit, sky or the backdrop of a close-up)
 SEMANTIC_CLASSES = ("sky", "soil", "ear", "awn", "leaf", "stem")
-#: semantic class of every organ type of ``ear_frames.npz``: the spike's florets, glumes and
-#: rachis make the ear; the peduncle is the stem
-SEMANTIC_OF_TYPE = {"floret": 2, "glume": 2, "rachis": 2, "awn": 3, "leaf": 4, "peduncle": 5}
+#: semantic class of every organ type of ``ear_frames.npz`` and of a plot's culms: the spike's florets,
+#: glumes and rachis make the ear; leaves are the flag leaf and the culm's blades; the peduncle, the
+#: internodes and the leaf sheaths wrapped round them are the stem
+SEMANTIC_OF_TYPE = {"floret": 2, "glume": 2, "rachis": 2, "awn": 3, "leaf": 4, "blade": 4, "peduncle": 5,
+                    "internode": 5, "sheath": 5}
 #: the face organ of the ground plane
 SOIL = -1
 #: nearest camera-space depth (m) a triangle may reach
@@ -214,6 +216,9 @@ class EarHierarchy:
         Awn id of an awn.
     semantic : (k,) uint8
         Class of :data:`SEMANTIC_CLASSES`.
+    leaf, stem : (k,) int64, optional
+        Leaf id of a leaf (each blade its own) and stem id of a stem organ (a culm's peduncle,
+        internodes and sheaths one stem): given for a plot's culms, None for one ear.
     """
 
     ear: np.ndarray
@@ -221,6 +226,8 @@ class EarHierarchy:
     floret: np.ndarray
     awn: np.ndarray
     semantic: np.ndarray
+    leaf: np.ndarray | None = None
+    stem: np.ndarray | None = None
 
     @property
     def n_spikelets(self) -> int:
@@ -338,6 +345,8 @@ class LabelMaps:
     normals : (H, W, 3) float32
         Unit normal of the triangle hit, in the camera frame (x right, y down, z forward),
         turned to face the camera (negative z); 0 where nothing is hit.
+    leaf, stem : (H, W) int64 or None
+        Leaf and stem ids (:class:`EarHierarchy`), when the hierarchy has them.
     """
 
     organ: np.ndarray
@@ -348,6 +357,8 @@ class LabelMaps:
     semantic: np.ndarray
     depth: np.ndarray
     normals: np.ndarray
+    leaf: np.ndarray | None = None
+    stem: np.ndarray | None = None
 
 
 def face_normals_in_camera(scene: Scene, camera: Camera) -> np.ndarray:
@@ -391,7 +402,9 @@ def label_maps(raster: Raster, scene: Scene, hierarchy: EarHierarchy, camera: Ca
     return LabelMaps(organ=np.where(on_organ, index + 1, 0), ear=level(hierarchy.ear, not_awn),
                      spikelet=level(hierarchy.spikelet, not_awn), floret=level(hierarchy.floret, not_awn),
                      awn=level(hierarchy.awn, on_organ),
-                     semantic=semantic, depth=depth, normals=normals)
+                     semantic=semantic, depth=depth, normals=normals,
+                     leaf=None if hierarchy.leaf is None else level(hierarchy.leaf, on_organ),
+                     stem=None if hierarchy.stem is None else level(hierarchy.stem, on_organ))
 
 
 def instance_masks(ids: np.ndarray) -> dict[int, np.ndarray]:

@@ -94,7 +94,7 @@ def mottle(points: np.ndarray, cells: tuple[float, ...] = (0.012, 0.003)) -> np.
 
 
 def shade(raster: Raster, scene: Scene, organ_colour: np.ndarray, camera: Camera,
-          lighting: Lighting = DEFAULT_LIGHTING) -> np.ndarray:
+          lighting: Lighting = DEFAULT_LIGHTING, *, soil: tuple[float, float, float] = SOIL_REFLECTANCE) -> np.ndarray:
     """Linear RGB of every pixel.
 
     Parameters
@@ -106,6 +106,8 @@ def shade(raster: Raster, scene: Scene, organ_colour: np.ndarray, camera: Camera
         Linear RGB of every organ at the frame shown.
     camera : Camera
     lighting : Lighting
+    soil : (3,) float, default: :data:`SOIL_REFLECTANCE`
+        Linear RGB of the soil (before its mottle).
 
     Returns
     -------
@@ -130,7 +132,7 @@ def shade(raster: Raster, scene: Scene, organ_colour: np.ndarray, camera: Camera
     irradiance = (lighting.sun * np.clip(normal @ lighting.sun_direction, 0.0, None)
                   + lighting.sky * 0.5 * (1.0 + normal[:, 2]))
     organ = scene.face_organ[face]
-    colour = np.where((organ == SOIL)[:, None], np.asarray(SOIL_REFLECTANCE) * mottle(points)[:, None],
+    colour = np.where((organ == SOIL)[:, None], np.asarray(soil, dtype=np.float64) * mottle(points)[:, None],
                       np.asarray(organ_colour, dtype=np.float64)[np.maximum(organ, 0)])
     image[rows, columns] = colour * irradiance[:, None]
     return image
