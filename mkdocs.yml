@@ -73,6 +73,7 @@ nav:
       - "Any L-system model: spica lsystem": lsystems.md
       - "Plants and plots (in progress)": plots.md
       - "Synthetic labelled images: spica render": images.md
+      - "A labelled dataset: spica synth": guide/synth.md
       - "Photoreal images: --engine photoreal": guide/photoreal.md
   - Reference data: reference-data.md
   - Explanation:

@@ -148,3 +148,12 @@ def test_rle_of_a_box_is_pycocotools_rle_of_the_whole_mask(height, width, seed, 
     ours = rle_encode(crop, origin=(top, left), shape=(height, width))
     assert ours["counts"] == theirs["counts"].decode() and ours["size"] == [height, width]
     assert rle_encode(whole)["counts"] == theirs["counts"].decode()
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(1, 12), st.integers(1, 12), st.integers(0, 2 ** 32 - 1))
+def test_rle_decode_inverts_rle_encode(height, width, seed):
+    from spica.images.annotations import rle_decode, rle_encode
+
+    mask = np.random.default_rng(seed).random((height, width)) < 0.4
+    assert np.array_equal(rle_decode(rle_encode(mask)), mask)

@@ -1,4 +1,5 @@
-"""Command line of spica: ``spica grow | plot | mesh | check | profile | batch | fit | view | export | lsystem | render | config``.
+"""Command line of spica: ``spica grow | plot | mesh | check | profile | batch | synth | fit | view | export | lsystem |
+render | config``.
 
 This is the only module that writes to the terminal. Exit codes: 0 success,
 1 failure while running, 2 bad input or usage, with one clear line and no traceback.
@@ -114,6 +115,28 @@ def _build_parser() -> argparse.ArgumentParser:
                        help="write only these outputs per run: npz,traits,glb,stages,growth,renders,usd "
                             "(traits and run.json always)")
     batch.set_defaults(run=_run_batch)
+
+    synth = commands.add_parser(
+        "synth", help="a labelled image dataset of plots sampled by a design (cameras, light, soil), on Dask",
+        description="Sample plots, cameras, light and soil with a design (a TOML [sample] like spica batch's, or "
+                    "a CSV), grow each distinct plot once, render every image with its labels on Dask and gather "
+                    "DIR/coco.json, DIR/yolo/, DIR/gwhd*.csv, DIR/contact_sheet.png and DIR/dataset.json. "
+                    "Rerunning resumes. Exit 0 when every image is rendered, 1 when some fail.")
+    synth.add_argument("design", metavar="DESIGN", help="design file (.toml or .csv)")
+    synth.add_argument("--out", required=True, metavar="DIR", help="dataset folder (new, empty, or one to resume)")
+    synth.add_argument("--scheduler", metavar="ADDRESS",
+                       help="a running Dask scheduler, e.g. tcp://host:8786 (default: a local cluster)")
+    synth.add_argument("--workers", type=int, default=None, metavar="N",
+                       help="local worker processes (default: the cores); with --scheduler, wait for N workers")
+    synth.add_argument("--frames", type=int, default=20, help="frames of every plot (default 20)")
+    synth.add_argument("--quality", choices=QUALITIES, default="draft", help="mesh density (default draft)")
+    synth.add_argument("--size", default="1024x1024", metavar="WxH", help="image size (default 1024x1024)")
+    synth.add_argument("--split", default="0.8,0.1,0.1", metavar="TRAIN,VAL,TEST",
+                       help="fractions of the images in each split (default 0.8,0.1,0.1)")
+    synth.add_argument("--split-seed", type=int, default=0, metavar="N", help="seed of the split (default 0)")
+    synth.add_argument("--border-rule", type=float, default=0.3, metavar="F",
+                       help="GWHD rule: keep a head cut by the border when this fraction is inside (default 0.3)")
+    synth.set_defaults(run=_run_synth)
 
     view = commands.add_parser(
         "view", help="open a run or a plot in the browser: time slider, organ picking, traits",
@@ -497,6 +520,34 @@ def _run_render(args: argparse.Namespace) -> int:
            + (" with labels" if report.labels else "")
            + (f" ({report.engine}, Mitsuba {report.variant})" if report.variant else f" ({report.engine})"))
     return 0
+
+
+def _run_synth(args: argparse.Namespace) -> int:
+    from rich.console import Console
+    from rich.progress import BarColumn, MofNCompleteColumn, Progress, TextColumn, TimeElapsedColumn
+
+    from spica.commands.render import parse_size
+    from spica.commands.synth import parse_split, synth_command
+
+    console = Console(stderr=True)
+    size, split = parse_size(args.size), parse_split(args.split)
+    bars: dict[str, int] = {}
+    with Progress(TextColumn("{task.description}"), BarColumn(), MofNCompleteColumn(), TimeElapsedColumn(),
+                  console=console, transient=not console.is_terminal) as progress:
+        def report(stage: str, done: int, total: int) -> None:
+            if stage not in bars:
+                bars[stage] = progress.add_task(stage, total=max(total, 1))
+            progress.update(bars[stage], completed=done, total=max(total, 1))
+
+        result = synth_command(args.design, args.out, scheduler=args.scheduler, workers=args.workers,
+                               frames=args.frames, quality=args.quality, size=size, split=split,
+                               split_seed=args.split_seed, border_rule=args.border_rule, progress=report)
+    for line in result.failed:
+        sys.stderr.write(f"spica: {line}\n")
+    _print(f"wrote {result.out}: {result.images} images ({result.rendered} rendered, {result.resumed} kept), "
+           f"{result.plots_grown} plot{'s' if result.plots_grown != 1 else ''} grown"
+           + (f", {len(result.failed)} failed" if result.failed else ""))
+    return 1 if result.failed else 0
 
 
 def _run_config(args: argparse.Namespace) -> int:

@@ -38,7 +38,7 @@ __all__ = ["RenderedImage", "RenderReport", "parse_size", "read_grown_ear", "ear
            "flowering_florets", "ANTHERS_SHOWN", "render_frame", "photoreal_frame", "image_lighting", "write_labels",
            "render_command", "LABEL_FILES", "SPIKE_TYPES", "ENGINES", "DRAFT_SIZE", "PHOTO_BACKDROP",
            "PHOTO_CLOSEUP_FILL", "PLOT_LABEL_FILES", "compact_ids", "write_plot_labels", "render_plot_frame",
-           "plot_camera", "plot_ear_grains"]
+           "plot_camera", "plot_ear_grains", "render_plot_folder"]
 
 #: organ types a preset frames (the spike; awns, peduncle and leaf may leave the picture)
 SPIKE_TYPES = ("floret", "glume", "rachis")
@@ -472,10 +472,11 @@ def plot_camera(run, frame: int, camera: str, *, size, rng, sowing_direction: fl
     return chosen
 
 
-def _render_plot(folder: Path, out: Path, *, camera: str, user_camera: Camera | None, frame: int | None, stages: bool,
-                 size, labels: bool, seed: int | None, border_rule: float, lighting_of, progress,
-                 soil=None, height=None, tilt=None) -> RenderReport:
-    """:func:`render_command` for a ``spica plot`` folder (see there)."""
+def render_plot_folder(folder: Path, out: Path, *, camera: str, user_camera: Camera | None, frame: int | None,
+                       stages: bool, size, labels: bool, seed: int | None, border_rule: float, lighting_of,
+                       progress=None, soil=None, height=None, tilt=None) -> RenderReport:
+    """:func:`render_command` for a ``spica plot`` folder (see there); ``lighting_of(closeup)`` gives the light,
+    ``soil`` the soil colour (linear RGB), ``height`` and ``tilt`` move the preset (:func:`plot_camera`)."""
     from spica.images.annotations import image_record, scene_instances, write_annotations
     from spica.images.camera import PLOT_WORLD
     from spica.outputs.plot_frames import read_plot_folder
@@ -604,7 +605,7 @@ def render_command(input: str | PathLike, out: str | PathLike, *, camera: str = 
         if engine != "preview":
             raise InputError("a plot is drawn by the preview engine (the photoreal engine draws a grown ear)",
                              parameter="--engine")
-        return _render_plot(Path(input), Path(out), camera=camera, user_camera=user_camera, frame=frame,
+        return render_plot_folder(Path(input), Path(out), camera=camera, user_camera=user_camera, frame=frame,
                             stages=stages, size=size, labels=labels, seed=seed, border_rule=border_rule,
                             lighting_of=lambda closeup: image_lighting(closeup, sun_elevation=sun_elevation,
                                                                        sun_azimuth=sun_azimuth, overcast=overcast),

@@ -37,7 +37,7 @@ from spica.images.camera import Camera
 from spica.images.labels import EarHierarchy, rasterize
 from spica.run import STAGES, EarRun
 
-__all__ = ["CATEGORIES", "Instance", "SceneOrgans", "rle_encode", "mask_box", "scene_instances", "ear_organs",
+__all__ = ["CATEGORIES", "Instance", "SceneOrgans", "rle_encode", "rle_decode", "mask_box", "scene_instances", "ear_organs",
            "image_instances", "image_record", "coco_document", "yolo_lines", "yolo_polygon_lines", "mask_polygon",
            "gwhd_boxes_string", "write_annotations", "stage_at"]
 
@@ -184,6 +184,32 @@ def rle_encode(mask: np.ndarray, *, origin: tuple[int, int] = (0, 0), shape: tup
                 c |= 0x20
             characters.append(chr(c + 48))
     return {"size": [int(height), int(width)], "counts": "".join(characters)}
+
+
+def rle_decode(rle: dict) -> np.ndarray:
+    """(H, W) bool mask of a compressed RLE (the inverse of :func:`rle_encode`)."""
+    height, width = rle["size"]
+    counts: list[int] = []
+    text = rle["counts"]
+    position = 0
+    while position < len(text):
+        x, shift, more = 0, 0, True
+        while more:
+            c = ord(text[position]) - 48
+            x |= (c & 0x1F) << (5 * shift)
+            more = bool(c & 0x20)
+            position += 1
+            shift += 1
+            if not more and c & 0x10:
+                x |= -1 << (5 * shift)
+        if len(counts) > 2:
+            x += counts[-2]
+        counts.append(x)
+    flat = np.zeros(height * width, dtype=bool)
+    edges = np.cumsum([0] + counts)
+    for start, stop in zip(edges[1::2], edges[2::2]):
+        flat[start:stop] = True
+    return flat.reshape((width, height)).T
 
 
 def mask_box(mask: np.ndarray) -> tuple[int, int, int, int]:
