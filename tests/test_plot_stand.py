@@ -7,9 +7,12 @@ import numpy as np
 import pytest
 from hypothesis import given, settings
 from hypothesis import strategies as st
+from scipy.spatial.distance import pdist
 
 from spica.canopy.config import PlotConfig, plot_config_from_mapping
-from spica.canopy.stand import build_stand, plants_per_row, stand_json, tillers_per_plant, write_stand
+from spica.canopy.config import with_values
+from spica.canopy.stand import build_stand, keep_apart, plants_per_row, stand_json, tillers_per_plant, write_stand
+from spica.errors import InputError
 
 SEEDS = range(300)
 #: a mean over seeds must lie within this many standard errors (a normal tail of 7e-6)
@@ -96,10 +99,14 @@ def test_fixed_tillers_have_the_mean_and_the_least_spread():
        spacing=st.floats(0.08, 0.3), width=st.floats(0.3, 1.5), length=st.floats(0.2, 1.5),
        density=st.floats(50, 400), layout=st.sampled_from(["grid", "random"]), seed=st.integers(0, 2**32))
 def test_plants_lie_on_their_rows_within_the_noise(direction, along, across, spacing, width, length, density, layout, seed):
+    least = min(0.01, 0.4 / (density * spacing))  # at most 0.4 of the mean in-row spacing: a stand can keep it
     config = _config(plot={"width": width, "length": length, "row_spacing": spacing, "sowing_direction": direction},
-                     plants={"noise_along": along, "noise_across": across, "density": density, "layout": layout},
+                     plants={"noise_along": along, "noise_across": across, "density": density, "layout": layout,
+                             "least_distance": least},
                      tillers={"ears_density": 1.8 * density})
     stand = build_stand(config, seed)
+    if stand.n_plants > 1:
+        assert pdist(stand.positions).min() >= least
     along_plot, across_plot = _local(stand)
     line = (stand.row - 0.5 * (config.n_rows - 1)) * spacing
     assert np.all(np.abs(across_plot - line) <= across + 1e-9)
@@ -110,6 +117,61 @@ def test_plants_lie_on_their_rows_within_the_noise(direction, along, across, spa
     assert np.all(np.diff(stand.culm_plant) >= 0)
     assert np.array_equal(np.bincount(stand.culm_plant, minlength=stand.n_plants), stand.culm_counts)
     assert np.all(stand.culm_rank[np.searchsorted(stand.culm_plant, np.arange(stand.n_plants))] == 0)
+
+
+@pytest.mark.parametrize("layout", ["grid", "random"])
+def test_no_two_plant_bases_are_closer_than_the_least_distance_and_counts_are_unchanged(layout):
+    config = _config(plants={"layout": layout})
+    free = with_values(config, plants__least_distance=0.0)
+    least = config["plants.least_distance"]
+    assert least == pytest.approx(0.01)  # the documented default: two sheath diameters
+    closer_without = 0
+    for seed in range(100):
+        stand, loose = build_stand(config, seed), build_stand(free, seed)
+        assert pdist(stand.positions).min() >= least
+        closer_without += pdist(loose.positions).min() < least
+        # the same plants and culms: only places move (the redraws have their own generator)
+        assert stand.n_plants == loose.n_plants
+        if layout == "grid":
+            assert np.array_equal(stand.culm_counts, loose.culm_counts)
+            assert np.array_equal(stand.heading_offset, loose.heading_offset)
+            assert np.array_equal(stand.row, loose.row)
+            moved = np.any(stand.positions != loose.positions, axis=1)
+            assert moved.sum() <= len(moved) // 4  # the few plants that were too close, not the stand
+    assert closer_without > 50  # the setting matters: most stands had two plants closer than that
+
+
+def test_a_stand_whose_plants_stand_apart_is_the_same_with_a_least_distance():
+    free = _config(plants={"least_distance": 0.0})
+    stand = build_stand(free, 4)
+    closest = pdist(stand.positions).min()
+    apart = build_stand(with_values(free, plants__least_distance=0.999 * closest), 4)
+    document, same = json.loads(stand_json(stand)), json.loads(stand_json(apart))
+    assert document["plants"] == same["plants"] and document["culms"] == same["culms"]
+    closer = build_stand(with_values(free, plants__least_distance=1.001 * closest), 4)
+    assert not np.array_equal(closer.positions, stand.positions)
+    assert np.array_equal(closer.culm_counts, stand.culm_counts)
+
+
+def test_keep_apart_redraws_only_what_is_too_close():
+    points = np.array([[0.0, 0.0], [0.004, 0.0], [0.02, 0.0], [0.0205, 0.0]])
+    redraws = iter([[0.003, 0.0], [0.0, 0.011], [0.031, 0.0]])
+    out = keep_apart(points, 0.01, lambda i: np.array(next(redraws)))
+    np.testing.assert_array_equal(out, [[0.0, 0.0], [0.0, 0.011], [0.02, 0.0], [0.031, 0.0]])
+    assert pdist(out).min() >= 0.01
+
+
+def test_a_least_distance_the_stand_cannot_keep_is_refused_naming_the_key():
+    # 20 plants in a 10 cm row without noise: 5 mm apart, closer than 1 cm
+    config = _config(plot={"width": 0.15, "length": 0.1}, tillers={"ears_density": 0.0},
+                     plants={"density": 20 / 0.015, "noise_along": 0.0, "noise_across": 0.0})
+    with pytest.raises(InputError, match="least distance") as error:
+        build_stand(config, 0)
+    assert error.value.parameter == "plants.least_distance"
+    with pytest.raises(InputError) as error:  # with noise too small to part them, after the last draw
+        build_stand(with_values(config, plants__noise_along=0.001), 0)
+    assert error.value.parameter == "plants.least_distance"
+    assert build_stand(with_values(config, plants__least_distance=0.004), 0).n_plants == 20
 
 
 def test_tillers_lean_more_and_head_later_by_the_published_lag():

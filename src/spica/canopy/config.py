@@ -48,6 +48,11 @@ PLOT_SETTINGS = (
              "of the two noise radii)", 0.0, 1.0), "ADEL-Wheat stand noise, 0.03-0.04 m"),
     (Setting("plants", "noise_across", 0.03, "m", "largest shift of a plant across its row", 0.0, 1.0),
      "ADEL-Wheat stand noise, 0.03-0.04 m"),
+    (Setting("plants", "least_distance", 0.01, "m", "least distance between two plants' bases: a plant closer than "
+             "this to one sown before it is shifted again (a new draw in its noise ellipse; a new place along its row "
+             "for random sowing); 0: no least distance", 0.0, 0.5),
+     "two sheath diameters (0.40-0.50 cm, ADEL-Wheat dimT): the stems of two crowns side by side; the mean "
+     "in-row spacing is 2.7 cm at 250 plants/m2 in 15 cm rows"),
     (Setting("plants", "azimuth", "uniform", "-", "plant azimuths: 'uniform' on 0-360 deg or 'von_mises' about azimuth_mean",
              choices=("uniform", "von_mises")), "ADEL-Wheat"),
     (Setting("plants", "azimuth_mean", 0.0, "deg", "mean plant azimuth of the von Mises choice", -360.0, 360.0), ""),

@@ -15,6 +15,14 @@ Each plant is then moved by a point uniform in the ellipse of semi-axes ``noise_
 ``noise_across`` (ADEL-Wheat's disc when the two are equal), so a plant is never further than
 ``noise_across`` from its row's line.
 
+Least distance (``plants.least_distance``): two plants' bases cannot share a place, and a culm
+turned about its base cannot part two bases that touch. In the stand's order, a plant closer than
+the least distance to one before it is shifted again, a new draw in its noise ellipse (random
+sowing: also a new place along its row), until it is clear (:func:`keep_apart`), so every shift
+stays in the ellipse. The new draws come from a second generator (seeded ``(seed, 1)``), so the
+first generator's draws, and a stand whose plants all stand apart already, are the same as without
+a least distance; the plants are then sorted by row and place along it again.
+
 Culms: the main stem (rank 0) and the fertile tillers T1..Tk (ranks 1..k; the earliest tillers
 are the ones that survive). A tiller leans toward alternate sides of the plant (180 degrees
 apart, as the leaves in whose axils the tillers grow) with a normal azimuth jitter; its heading
@@ -33,11 +41,15 @@ from numpy.typing import NDArray
 
 from spica.atomic import write_atomic
 from spica.canopy.config import PlotConfig
+from spica.errors import InputError
 
-__all__ = ["Stand", "build_stand", "stand_json", "write_stand", "plants_per_row", "tillers_per_plant", "STAND_FORMAT"]
+__all__ = ["Stand", "build_stand", "stand_json", "write_stand", "plants_per_row", "tillers_per_plant", "keep_apart",
+           "STAND_FORMAT", "MAX_DRAWS"]
 
 #: the layout of plot.json; bump when it changes
 STAND_FORMAT = "spica-plot-1"
+#: new draws tried for a plant too close to the ones before it before the stand is refused
+MAX_DRAWS = 1000
 
 
 @dataclass(frozen=True, eq=False)
@@ -171,6 +183,61 @@ def _ellipse_noise(rng: np.random.Generator, n: int, along: float, across: float
     return np.stack([along * radius * np.cos(angle), across * radius * np.sin(angle)], axis=1)
 
 
+def keep_apart(points: NDArray[np.float64], least: float, redraw) -> NDArray[np.float64]:
+    """Points no two closer than ``least``: each, in order, redrawn until it is clear of the ones before it.
+
+    Parameters
+    ----------
+    points : (P, 2) float64
+        First draws, m.
+    least : float
+        Least distance, m (0: the points as given).
+    redraw : callable (index) -> (2,) float64 or None
+        A new draw for point ``index``; None when it cannot move (no noise).
+
+    Returns
+    -------
+    (P, 2) float64
+        A copy, the points too close to one before them replaced by their first clear redraw.
+
+    Raises
+    ------
+    InputError
+        A point still too close after :data:`MAX_DRAWS` redraws (or one that cannot move), naming
+        ``plants.least_distance``.
+    """
+    out = np.array(points, dtype=np.float64, copy=True)
+    if not least > 0 or len(out) < 2:
+        return out
+    cells: dict[tuple[int, int], list[int]] = {}
+
+    def cell(point) -> tuple[int, int]:
+        return int(np.floor(point[0] / least)), int(np.floor(point[1] / least))
+
+    def clear(point) -> bool:
+        cx, cy = cell(point)
+        for dx in (-1, 0, 1):
+            for dy in (-1, 0, 1):
+                for j in cells.get((cx + dx, cy + dy), ()):
+                    if (out[j, 0] - point[0]) ** 2 + (out[j, 1] - point[1]) ** 2 < least * least:
+                        return False
+        return True
+
+    for i in range(len(out)):
+        draws = 0
+        while not clear(out[i]):
+            new = redraw(i) if draws < MAX_DRAWS else None
+            if new is None:
+                raise InputError(f"expected a least distance the stand can keep: plant {i} stays closer than {least:g} m "
+                                 f"to a plant sown before it after {draws} new draws in its noise; lower "
+                                 "plants.least_distance or plants.density, or widen plants.noise_along / noise_across",
+                                 parameter="plants.least_distance")
+            out[i] = new
+            draws += 1
+        cells.setdefault(cell(out[i]), []).append(i)
+    return out
+
+
 def build_stand(config: PlotConfig, seed: int | None = None) -> Stand:
     """Sow the plot: plant positions and every culm's rank, azimuth, lean, heading and ear seed.
 
@@ -190,9 +257,28 @@ def build_stand(config: PlotConfig, seed: int | None = None) -> Stand:
 
     row, along = _plant_rows(rng, config)
     n_plants = len(row)
-    shift = _ellipse_noise(rng, n_plants, config["plants.noise_along"], config["plants.noise_across"])
-    along_plot = along - 0.5 * config["plot.length"] + shift[:, 0]
-    across_plot = (row - 0.5 * (n_rows - 1)) * spacing + shift[:, 1]
+    noise_along, noise_across = config["plants.noise_along"], config["plants.noise_across"]
+    length = config["plot.length"]
+    shift = _ellipse_noise(rng, n_plants, noise_along, noise_across)
+    line = (row - 0.5 * (n_rows - 1)) * spacing
+    # the plot's own frame (along, across the rows): the sowing direction's turn keeps distances
+    local = np.stack([along - 0.5 * length + shift[:, 0], line + shift[:, 1]], 1)
+    spread = np.random.default_rng([seed, 1])
+    random_sowing = config["plants.layout"] == "random"
+
+    def redraw(i: int):
+        if not random_sowing and noise_along == 0 and noise_across == 0:
+            return None
+        place = spread.uniform(0.0, length) if random_sowing else along[i]
+        new_shift = _ellipse_noise(spread, 1, noise_along, noise_across)[0]
+        along[i] = place
+        return np.array([place - 0.5 * length + new_shift[0], line[i] + new_shift[1]])
+
+    local = keep_apart(local, config["plants.least_distance"], redraw)
+    if random_sowing:  # new places along the rows: sorted by row and place along it again
+        order = np.lexsort((along, row))
+        row, local = row[order], local[order]
+    along_plot, across_plot = local[:, 0], local[:, 1]
     direction = np.radians(config["plot.sowing_direction"])
     rows_axis = np.array([np.cos(direction), np.sin(direction)])
     across_axis = np.array([-np.sin(direction), np.cos(direction)])
