@@ -5,6 +5,7 @@ Bernstein matrices nor the construction's quadrature); the mesh by trimesh.
 """
 
 import math
+from dataclasses import replace
 
 import numpy as np
 import pytest
@@ -152,6 +153,31 @@ def test_pendulous_blade_hangs_below_its_ligule():
     assert grid[_HALF, -1, 2] / shape.length == pytest.approx(-0.56, abs=2e-3)
 
 
+@pytest.mark.parametrize("roll, tolerance", [(60.0, 0.01), (150.0, 0.02), (250.0, 0.1)])
+def test_a_rolled_blade_keeps_its_width_on_the_chord_of_its_arc(roll, tolerance):
+    flat = BladeShape(1, 200.0, 16.0, fold=0.0)
+    rolled = replace(flat, roll=roll)
+    length, width, area, grid = _measured(rolled)
+    assert length == pytest.approx(200.0, rel=1e-3) and width == pytest.approx(16.0, rel=1e-3)
+    assert area / (length * width) == pytest.approx(form_factor(flat), rel=0.02)
+    # the widest section: margin to margin the chord of a circular arc of that angle and length (one cubic
+    # across draws the arc: it closes a little tighter than the circle at large angles)
+    sections = np.linalg.norm(grid[-1] - grid[0], axis=-1)
+    widest = int(np.argmax(np.linalg.norm(np.diff(grid, axis=0), axis=-1).sum(axis=0)))
+    theta = math.radians(roll)
+    assert sections[widest] == pytest.approx(2.0 * (16.0 / theta) * math.sin(0.5 * theta), rel=tolerance)
+    # the margins curl toward the adaxial side: the same side the V of a folded blade lifts them to
+    margin = 0.5 * (grid[0, widest] + grid[-1, widest]) - grid[_HALF, widest]
+    folded = _measured(replace(flat, fold=0.3))[3]
+    lift = 0.5 * (folded[0, widest] + folded[-1, widest]) - folded[_HALF, widest]
+    assert margin @ lift > 0
+    net = blade_net(rolled)
+    mesh = blade_mesh(flat, "draft", blade_net(flat), roll=roll)
+    _check_mesh(mesh.evaluate(net), mesh.faces, net[0], mesh.uv)
+    rolled_area = trimesh.Trimesh(mesh.evaluate(net), mesh.faces, process=False).area
+    assert rolled_area / (length * width) == pytest.approx(form_factor(flat), rel=0.02)
+
+
 @settings(max_examples=12, deadline=None)
 @given(length=st.floats(60.0, 300.0), width=st.floats(5.0, 25.0), base=st.floats(0.0, 40.0),
        tip=st.floats(-0.5, 0.99), twist=st.floats(-90.0, 90.0), fold=st.floats(0.0, 0.4))
@@ -173,6 +199,7 @@ def test_any_blade_is_built_to_its_dimensions(length, width, base, tip, twist, f
     (dict(length=-1.0), "blade.length"), (dict(max_width=0.0), "blade.max_width"),
     (dict(base_angle=95.0), "blade.base_angle"), (dict(tip_height=0.99), "blade.tip_height"),
     (dict(tip_height=-0.8), "blade.tip_height"), (dict(fold=2.0), "blade.fold"),
+    (dict(roll=-10.0), "blade.roll"), (dict(roll=400.0), "blade.roll"),
     (dict(profile_s=(0.0, 0.5, 0.4, 1.0), profile_r=(1.0, 1.0, 1.0, 0.1)), "blade.profile_s"),
     (dict(profile_r=(0.7,) * 10 + (0.0,)), "blade.profile_r"),
 ])

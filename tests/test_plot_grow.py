@@ -301,9 +301,8 @@ def _plot_blades():
 def test_every_blade_of_a_culm_at_maturity_has_the_asked_length_width_and_form_factor(tiller):
     import trimesh
 
-    from spica.canopy.blades import DEFAULT_BLADES, blade_mesh, blade_net, form_factor
-    from spica.plots.culms import (DEAD_BASE_ANGLE, DEAD_TIP_HEIGHT, TILLER_LENGTH, TILLER_WIDTH, CulmKind,
-                                   build_culm_mesh)
+    from spica.canopy.blades import DEFAULT_BLADES, blade_mesh, blade_net, form_factor, senescence_shapes
+    from spica.plots.culms import TILLER_LENGTH, TILLER_WIDTH, CulmKind, build_culm_mesh
 
     measured = _plot_blades()._measured
     culm = build_culm_mesh(CulmKind(tiller, 60.0 if tiller else 0.0, 0, 7), "draft")
@@ -311,9 +310,10 @@ def test_every_blade_of_a_culm_at_maturity_has_the_asked_length_width_and_form_f
         asked = DEFAULT_BLADES[int(culm.organ_rank[j])]
         if tiller:
             asked = replace(asked, length=asked.length * TILLER_LENGTH, max_width=asked.max_width * TILLER_WIDTH)
-        dead = replace(asked, base_angle=DEAD_BASE_ANGLE, tip_height=DEAD_TIP_HEIGHT)
+        (green, _), (dead_green, dead) = senescence_shapes(asked)[0], senescence_shapes(asked)[-1]
+        assert (green, dead_green) == (1.0, 0.0) and dead.roll > 0  # the dead pose: rolled, drooping
         # the dead pose (green fraction 0, as at maturity) is the dead shape's surface, moved rigidly
-        template = blade_mesh(asked, "draft", blade_net(asked)).evaluate(blade_net(dead))
+        template = blade_mesh(asked, "draft", blade_net(asked), roll=dead.roll).evaluate(blade_net(dead))
         own = culm.dead_vertices[culm.vertex_organ == j].astype(np.float64)
         sample = np.linspace(0, len(own) - 1, 60).astype(int)
         distances = np.linalg.norm(own[sample, None] - own[None, sample], axis=-1)
@@ -325,3 +325,67 @@ def test_every_blade_of_a_culm_at_maturity_has_the_asked_length_width_and_form_f
         faces = culm.faces[culm.vertex_organ[culm.faces[:, 0]] == j]
         mesh_area = trimesh.Trimesh(culm.dead_vertices, faces, process=False).area
         assert mesh_area / (asked.length * asked.max_width) == pytest.approx(form_factor(asked), rel=0.02)
+
+
+def _section_diameters(points, uv):
+    """(rows,) the largest distance between two vertices of each row of a blade mesh (vertices of one v)."""
+    rows = np.unique(np.round(uv[:, 1], 9), return_inverse=True)[1]
+    out = []
+    for r in range(rows.max() + 1):
+        section = points[rows == r]
+        out.append(np.linalg.norm(section[:, None] - section[None], axis=-1).max())
+    return np.array(out)
+
+
+@pytest.mark.parametrize("tiller", [False, True], ids=["main stem", "tiller"])
+def test_dead_blades_are_rolled_narrow_hang_below_their_ligule_and_brown(tiller):
+    import colorsys
+
+    from spica.canopy.blades import DEFAULT_BLADES, blade_mesh, blade_net, green_fraction, senescence_shapes
+    from spica.outputs.renders import linear_to_srgb
+    from spica.plots.culms import TILLER_LENGTH, TILLER_WIDTH, CulmKind, build_culm_mesh
+
+    culm = build_culm_mesh(CulmKind(tiller, 60.0 if tiller else 0.0, 0, 7), "draft")
+    blades = np.flatnonzero(culm.organ_type == "blade")
+    assert len(blades) == 3
+    for j in blades:
+        asked = DEFAULT_BLADES[int(culm.organ_rank[j])]
+        if tiller:
+            asked = replace(asked, length=asked.length * TILLER_LENGTH, max_width=asked.max_width * TILLER_WIDTH)
+        uv = blade_mesh(asked, "draft", blade_net(asked), roll=max(s.roll for _, s in senescence_shapes(asked))).uv
+        own = culm.vertex_organ == j
+        green, dead = culm.green_vertices[own].astype(np.float64), culm.dead_vertices[own].astype(np.float64)
+        # seen across: the widest section of the green blade is its width; the dead one rolled to under half
+        green_width = _section_diameters(green, uv).max()
+        assert green_width == pytest.approx(asked.max_width, rel=0.02)
+        assert _section_diameters(dead, uv).max() < 0.5 * green_width
+        # the tip (v = 1) stands above the ligule when green and hangs below it when dead
+        tip = np.argmax(uv[:, 1])
+        ligule = culm.organ_pivot[j, 2]
+        assert green[tip, 2] > ligule + 0.5 * asked.length and dead[tip, 2] < ligule
+        # every pose between is a blend of the key poses: halfway between two, halfway between their vertices
+        organ_green = np.ones(culm.n_organs)
+        for g in (0.25, 0.75):
+            organ_green[j] = g
+            low = [p for p in range(len(culm.pose_green) - 1) if culm.pose_green[p] >= g >= culm.pose_green[p + 1]][0]
+            high = low + 1
+            share = (g - culm.pose_green[high]) / (culm.pose_green[low] - culm.pose_green[high])
+            expected = share * culm.pose_vertices[low][own] + (1 - share) * culm.pose_vertices[high][own]
+            np.testing.assert_allclose(culm.vertices_at(organ_green)[own], expected, atol=1e-4)
+    # colours: from green through yellow to a brown straw, each blade in its turn from the bottom up
+    times = np.linspace(0.0, 800.0, 161)
+    ratio, hue = [], []
+    for j in blades:
+        colours = np.array([culm.colours_at(np.where(np.arange(culm.n_organs) == j,
+                                                     green_fraction(t, culm.organ_rank[j]), 1.0))[j] for t in times])
+        srgb = linear_to_srgb(np.clip(colours, 0, 1))
+        hsv = np.array([colorsys.rgb_to_hsv(*c) for c in srgb])
+        ratio.append(colours[:, 1] / colours[:, 0])
+        hue.append(hsv[:, 0] * 360.0)
+        assert np.all(np.diff(ratio[-1]) <= 1e-6) and np.all(np.diff(hue[-1]) <= 1e-6)  # monotone toward brown
+        assert ratio[-1][0] > 1.1 and ratio[-1][-1] < 0.8  # green canopies G/R > 1.2 (Adamsen 1999); brown < 1
+        assert hue[-1][0] > 65 and hue[-1][-1] < 45  # yellow-green to orange-brown
+        yellow = (hue[-1] > 50) & (hue[-1] < 60) & (hsv[:, 1] > 0.45)
+        assert yellow.any()  # on the way: a saturated yellow
+    ratio = np.array(ratio)  # (blade, time), blades from F-1 down
+    assert np.all(ratio[2] <= ratio[1] + 1e-6) and np.all(ratio[1] <= ratio[0] + 1e-6)  # the lowest turns first

@@ -12,7 +12,7 @@ from typing import Any, Mapping
 
 import numpy as np
 
-__all__ = ["EarRun", "CulmMesh", "PlotRun", "ORGAN_TYPES", "STAGES", "TRAIT_COLUMNS", "stage_frames_of",
+__all__ = ["EarRun", "CulmMesh", "PlotRun", "pose_weights", "ORGAN_TYPES", "STAGES", "TRAIT_COLUMNS", "stage_frames_of",
            "transform_points", "turned_about_vertical", "organ_runs"]
 
 #: organ types, in a fixed order
@@ -191,12 +191,16 @@ class CulmMesh:
     """The organs of one distinct culm shape below its ear (internodes, sheaths, leaf blades), fixed topology.
 
     In the culm's frame: millimetres, origin at the culm's base, +z up, a tiller's base lean toward +x.
-    A blade has two poses, green and dead (drooping); at green fraction ``g`` it stands at
-    ``dead + g (green - dead)``, and every other organ has the same vertices in both.
+    Every organ has the same key poses, at the green fractions ``pose_green`` (falling from 1, green,
+    to 0, dead): a blade's are its senescence poses (yellowing, rolled, drooping), a stem's are all
+    alike but for their colour. At green fraction ``g`` an organ is the blend of its two poses
+    either side of ``g`` (:func:`pose_weights`), vertices and colour alike, so that any pose is a
+    blend of the key poses (morph targets).
 
     Parameters
     ----------
-    green_vertices, dead_vertices : (n, 3) float32
+    pose_vertices : (P, n, 3) float32
+        Every vertex at each key pose.
     faces : (m, 3) int32
     vertex_organ : (n,) int32
     organ_type : (k,) str
@@ -204,42 +208,67 @@ class CulmMesh:
     organ_name : (k,) str
         ``internode.<rank>``, ``sheath.<rank>``, ``blade.<rank>`` (rank 0 is the flag leaf's, which is the ear's).
     organ_rank : (k,) int32
-        The rank whose green fraction colours (and, for a blade, droops) the organ.
-    green_colour, dead_colour : (k, 3) float32
-        Linear RGB of each organ when green and when dead.
+        The rank whose green fraction colours (and, for a blade, poses) the organ.
+    pose_colour : (P, k, 3) float32
+        Linear RGB of each organ at each key pose.
     organ_pivot : (k, 3) float64
         The point on the culm's axis an organ turns about (a blade's collar), culm frame.
+    pose_green : (P,) float64
+        Green fraction of each key pose, from 1 down to 0.
     """
 
-    green_vertices: np.ndarray
-    dead_vertices: np.ndarray
+    pose_vertices: np.ndarray
     faces: np.ndarray
     vertex_organ: np.ndarray
     organ_type: np.ndarray
     organ_name: np.ndarray
     organ_rank: np.ndarray
-    green_colour: np.ndarray
-    dead_colour: np.ndarray
+    pose_colour: np.ndarray
     organ_pivot: np.ndarray
+    pose_green: np.ndarray = (1.0, 0.0)
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
-        for name, dtype in (("organ_pivot", np.float64), ("green_vertices", np.float32), ("dead_vertices", np.float32), ("faces", np.int32),
-                            ("vertex_organ", np.int32), ("organ_rank", np.int32), ("green_colour", np.float32),
-                            ("dead_colour", np.float32)):
+        for name, dtype in (("organ_pivot", np.float64), ("pose_vertices", np.float32), ("faces", np.int32),
+                            ("vertex_organ", np.int32), ("organ_rank", np.int32), ("pose_colour", np.float32),
+                            ("pose_green", np.float64)):
             set_(self, name, np.ascontiguousarray(getattr(self, name), dtype=dtype))
             getattr(self, name).flags.writeable = False
         set_(self, "organ_type", np.asarray(self.organ_type, dtype=str))
         set_(self, "organ_name", np.asarray(self.organ_name, dtype=str))
-        n, k = len(self.green_vertices), len(self.organ_type)
-        if (self.dead_vertices.shape != (n, 3) or self.vertex_organ.shape != (n,) or self.organ_name.shape != (k,)
-                or self.organ_rank.shape != (k,) or self.green_colour.shape != (k, 3)
-                or self.dead_colour.shape != (k, 3) or self.organ_pivot.shape != (k, 3)):
+        n, k, poses = self.pose_vertices.shape[1], len(self.organ_type), len(self.pose_green)
+        if (self.pose_vertices.shape != (poses, n, 3) or self.vertex_organ.shape != (n,) or self.organ_name.shape != (k,)
+                or self.organ_rank.shape != (k,) or self.pose_colour.shape != (poses, k, 3)
+                or self.organ_pivot.shape != (k, 3) or poses < 2 or self.pose_green[0] != 1 or self.pose_green[-1] != 0
+                or np.any(np.diff(self.pose_green) >= 0)):
             raise ValueError("CulmMesh fields with inconsistent shapes")
 
     @property
     def n_organs(self) -> int:
         return len(self.organ_type)
+
+    @property
+    def green_vertices(self) -> np.ndarray:
+        """(n, 3) float32 the green pose."""
+        return self.pose_vertices[0]
+
+    @property
+    def dead_vertices(self) -> np.ndarray:
+        """(n, 3) float32 the dead pose (green fraction 0, as at maturity)."""
+        return self.pose_vertices[-1]
+
+    @property
+    def green_colour(self) -> np.ndarray:
+        return self.pose_colour[0]
+
+    @property
+    def dead_colour(self) -> np.ndarray:
+        return self.pose_colour[-1]
+
+    def pose_weights(self, green: np.ndarray) -> np.ndarray:
+        """(..., P) float64 weights of the key poses at green fractions (...,): the two poses either side
+        of each fraction share it linearly, the others weigh 0 (weights sum to 1)."""
+        return pose_weights(green, self.pose_green)
 
     def vertices_at(self, organ_green: np.ndarray, organ_turn: np.ndarray | None = None,
                     rows: slice = slice(None)) -> np.ndarray:
@@ -248,9 +277,10 @@ class CulmMesh:
         (the same numbers as in the whole array: an organ's points depend on its own green fraction and
         turn alone)."""
         organ = self.vertex_organ[rows]
-        g = np.asarray(organ_green, dtype=np.float64)[organ][:, None]
-        dead = self.dead_vertices[rows].astype(np.float64)
-        points = dead + g * (self.green_vertices[rows].astype(np.float64) - dead)
+        weights = self.pose_weights(np.asarray(organ_green, dtype=np.float64))[organ]  # (n, P)
+        points = self.pose_vertices[0][rows].astype(np.float64) * weights[:, :1]
+        for p in range(1, len(self.pose_green)):
+            points += self.pose_vertices[p][rows] * weights[:, p:p + 1]
         if organ_turn is not None:
             turn = np.asarray(organ_turn, dtype=np.float64)[organ]
             turned = turn != 0.0
@@ -260,8 +290,17 @@ class CulmMesh:
 
     def colours_at(self, organ_green: np.ndarray) -> np.ndarray:
         """(k, 3) float32 colours at the green fraction (k,) of every organ."""
-        g = np.asarray(organ_green, dtype=np.float32)[:, None]
-        return self.dead_colour + g * (self.green_colour - self.dead_colour)
+        weights = self.pose_weights(np.asarray(organ_green, dtype=np.float64))  # (k, P)
+        return np.einsum("kp,pkc->kc", weights, self.pose_colour).astype(np.float32)
+
+
+def pose_weights(green: np.ndarray, pose_green: np.ndarray) -> np.ndarray:
+    """(..., P) weights of key poses at the green fractions ``pose_green`` (P,) (falling from 1 to 0) for
+    green fractions (...,) in [0, 1]: piecewise linear (hat functions), summing to 1."""
+    green = np.clip(np.asarray(green, dtype=np.float64), 0.0, 1.0)
+    knots = np.asarray(pose_green, dtype=np.float64)[::-1]  # rising
+    eye = np.eye(len(knots))
+    return np.stack([np.interp(green, knots, eye[p][::-1]) for p in range(len(knots))], -1)
 
 
 @dataclass(frozen=True, eq=False)

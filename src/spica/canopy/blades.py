@@ -19,9 +19,19 @@ ligule to tip. The width along the midrib follows ``profile_r`` at relative dist
 ``profile_s`` from the ligule (a monotone cubic through them, normalized to a maximum of 1), so
 the blade's developed width (margin to margin along the section) is ``max_width * r(s)``.
 
+A drying blade rolls: ``roll`` degrees bend the section into a circular arc of that angle (margins
+toward the adaxial side, as wheat leaves roll), the same developed width on a narrower chord, drawn
+by one cubic across (its end tangents those of the arc); 0 is the flat V.
+
 The net is a least-squares fit of that surface at ``v = s`` (relative arc length), then rescaled
 so that its midrib length and its widest developed section are exactly the asked ones; the form
 factor (area / (length * max width)) follows from the profile (0.778 for the default).
+
+Senescence poses (:func:`senescence_shapes`): a blade is drawn at three key poses, green (its
+published shape), yellowing (half its area senescent) and dead, each a net of the same layout, with
+:data:`BLADE_COLOURS`: the dying blade rolls across its width, droops below its ligule and twists,
+and turns from green through yellow to a brown straw. Its length and developed width stay (a
+rolling section keeps its arc), so the measured length, width and form factor hold at every pose.
 
 Senescence (:func:`green_fraction`): the green leaf number of a main stem falls from its value at
 flag-leaf ligulation to zero ``dead_at`` Cd later as ``n0 (1 - (t / dead_at)^p)``, and leaves die
@@ -44,7 +54,7 @@ from spica.surfaces.bezier import basis_matrix, bernstein, bernstein_derivative
 
 __all__ = ["BladeShape", "DEFAULT_BLADES", "default_blade", "blade_net", "blade_mesh", "midrib_turn",
            "profile_curve", "form_factor", "Senescence", "green_leaf_number", "green_fraction",
-           "PROFILE_S", "PROFILE_R"]
+           "senescence_shapes", "SENESCENCE_POSES", "BLADE_COLOURS", "PROFILE_S", "PROFILE_R"]
 
 #: relative distance from the ligule of the published width profile (Mercia upper leaves)
 PROFILE_S = (0.0, 0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0)
@@ -59,6 +69,9 @@ _ACROSS = np.array([-1.0, -1.0 / 3.0, 1.0 / 3.0, 1.0])
 _LIFT = np.array([0.75, -0.25, -0.25, 0.75])
 #: weights of the four rows at u = 1/2: the midrib is their sum
 _MIDRIB_WEIGHTS = np.array([1.0, 3.0, 3.0, 1.0]) / 8.0
+#: the most a section rolls, degrees: one cubic across draws the arc (its chord within 2 % of the circle's up
+#: to 150 degrees, closing 8 % tighter at 250)
+MAX_ROLL = 300.0
 
 
 @dataclass(frozen=True)
@@ -81,6 +94,9 @@ class BladeShape:
         Turn of the section about the midrib from ligule to tip, degrees.
     fold : float
         Lift of the margins over the midrib (the V of the section), in half widths.
+    roll : float
+        Angle of the circular arc the section is rolled into (margins toward the adaxial side),
+        degrees, 0 (flat) to 300; a drying blade rolls.
     profile_s, profile_r : tuple of float
         Width profile: relative widths ``profile_r`` at relative distances ``profile_s`` from the
         ligule (0 and 1 included, increasing); normalized to a maximum of 1.
@@ -93,6 +109,7 @@ class BladeShape:
     tip_height: float = 0.9
     twist: float = 20.0
     fold: float = 0.15
+    roll: float = 0.0
     profile_s: tuple[float, ...] = PROFILE_S
     profile_r: tuple[float, ...] = PROFILE_R
 
@@ -102,7 +119,7 @@ class BladeShape:
 
         if isinstance(self.rank, bool) or not isinstance(self.rank, int) or self.rank < 0:
             fail("rank", f"expected a whole number >= 0 (0 for the flag leaf), got {self.rank!r}")
-        for name in ("length", "max_width", "base_angle", "tip_height", "twist", "fold"):
+        for name in ("length", "max_width", "base_angle", "tip_height", "twist", "fold", "roll"):
             value = getattr(self, name)
             if isinstance(value, bool) or not isinstance(value, (int, float)) or not math.isfinite(value):
                 fail(name, f"expected a number, got {value!r}")
@@ -119,6 +136,8 @@ class BladeShape:
             fail("twist", f"expected -360 to 360 degrees, got {self.twist!r}")
         if not 0 <= self.fold <= 1:
             fail("fold", f"expected 0 to 1 half widths, got {self.fold!r}")
+        if not 0 <= self.roll <= MAX_ROLL:
+            fail("roll", f"expected 0 to {MAX_ROLL:g} degrees, got {self.roll!r}")
         s, r = np.asarray(self.profile_s, dtype=float), np.asarray(self.profile_r, dtype=float)
         if s.shape != r.shape or len(s) < 3 or s[0] != 0 or s[-1] != 1 or np.any(np.diff(s) <= 0):
             fail("profile_s", "expected at least 3 increasing positions from 0 to 1, one per profile_r value")
@@ -240,10 +259,31 @@ def _frames(shape: BladeShape, s: NDArray[np.float64]):
     return midrib, cos * across + sin * normal, -sin * across + cos * normal
 
 
-def _section_arc(fold: float) -> float:
-    """Developed width of the unit section (half width 1) of the given fold, by quadrature."""
+def _section(fold: float, roll: float) -> NDArray[np.float64]:
+    """(4, 2) control points of the unit section (about half width 1), across and lift, u = 1/2 at the origin.
+
+    Flat (``roll`` 0): the V of ``_ACROSS`` and ``fold * _LIFT``. Rolled: the cubic of an arc of ``roll``
+    degrees and length 2 (end points on the arc, handles along its end tangents, of length
+    ``4/3 tan(roll / 4)`` radii), lowered so that its middle is the midrib, plus the fold's V; as the
+    roll goes to 0 its control points go to the flat ones.
+    """
+    if roll == 0:
+        return np.stack([_ACROSS, fold * _LIFT], 1)
+    angle = math.radians(roll)
+    radius = 2.0 / angle
+    half = 0.5 * angle
+    end = np.array([radius * math.sin(half), radius * (1.0 - math.cos(half))])
+    handle = 4.0 / 3.0 * math.tan(0.25 * angle) * radius
+    inner = end - handle * np.array([math.cos(half), math.sin(half)])
+    points = np.array([[-end[0], end[1]], [-inner[0], inner[1]], [inner[0], inner[1]], end])
+    points[:, 1] += fold * _LIFT - _MIDRIB_WEIGHTS @ points[:, 1]
+    return points
+
+
+def _section_arc(fold: float, roll: float = 0.0) -> float:
+    """Developed width of the unit section (half width about 1) of the given fold and roll, by quadrature."""
     nodes, weights = _GAUSS
-    derivative = bernstein_derivative(3, nodes) @ np.stack([_ACROSS, fold * _LIFT], 1)
+    derivative = bernstein_derivative(3, nodes) @ _section(fold, roll)
     return float(np.sum(weights * np.linalg.norm(derivative, axis=1)))
 
 
@@ -266,9 +306,10 @@ def blade_net(shape: BladeShape, n_columns: int = 12) -> NDArray[np.float64]:
         raise InputError(f"expected at least 4 columns, got {n_columns}", parameter="n_columns")
     s = np.linspace(0.0, 1.0, 801)
     midrib, across, lift = _frames(shape, s)
-    half = 0.5 * shape.max_width * profile_curve(shape)(s) / (0.5 * _section_arc(shape.fold))
-    targets = (midrib[None] + half[None, :, None] * (_ACROSS[:, None, None] * across[None]
-                                                     + shape.fold * _LIFT[:, None, None] * lift[None]))  # (4, k, 3)
+    section = _section(shape.fold, shape.roll)
+    half = 0.5 * shape.max_width * profile_curve(shape)(s) / (0.5 * _section_arc(shape.fold, shape.roll))
+    targets = (midrib[None] + half[None, :, None] * (section[:, 0, None, None] * across[None]
+                                                     + section[:, 1, None, None] * lift[None]))  # (4, k, 3)
     # least squares at v = s with the end columns on the targets (a Bezier curve passes through its
     # end points), so the ligule stays at the origin
     basis = bernstein(n_columns - 1, s)
@@ -300,12 +341,16 @@ def _measure(net: NDArray[np.float64]) -> tuple[float, float]:
 
 #: vertices across the widest row at least: the margins, the midrib and one between each margin and the midrib
 _MIN_ACROSS = 5
+#: the most arc of a rolled section one edge across spans, degrees: its chord is within 1 % of the arc
+_ROLL_PER_EDGE = 25.0
 
 
-def blade_mesh(shape: BladeShape, quality: str = "normal", net: NDArray[np.float64] | None = None) -> ParameterMesh:
+def blade_mesh(shape: BladeShape, quality: str = "normal", net: NDArray[np.float64] | None = None,
+               roll: float | None = None) -> ParameterMesh:
     """Re-polygonize a blade once: the sheet chart (rows across the blade), the rows spaced by the
     quality's preset for surfaces, and per row the measured row length's share of vertices, but
-    at least ``1 + 4 r(s)`` (five across the widest row, so the fold and the midrib are drawn).
+    at least ``1 + 4 r(s)`` (five across the widest row, so the fold and the midrib are drawn) and,
+    for a rolled section, an edge per :data:`_ROLL_PER_EDGE` degrees of its arc in every row.
 
     Parameters
     ----------
@@ -313,15 +358,51 @@ def blade_mesh(shape: BladeShape, quality: str = "normal", net: NDArray[np.float
     quality : {"draft", "normal", "fine"}
     net : (1, 4, q, 3) float64, optional
         The pose to mesh (:func:`blade_net` of ``shape`` when omitted).
+    roll : float, optional
+        The most the section rolls in any pose the mesh serves, degrees (``shape.roll`` when omitted).
     """
     net = blade_net(shape) if net is None else net
     density = surface_density(None, quality, local_patches=net)
     profile = profile_curve(shape)
+    roll = shape.roll if roll is None else roll
+    rolled = 1.0 + math.ceil(roll / _ROLL_PER_EDGE)  # the arc's angle is the same in every row, however narrow
 
     def count(s):
-        return np.maximum(density.count(s), 1.0 + (_MIN_ACROSS - 1) * profile(np.asarray(s, dtype=np.float64)))
+        across = np.maximum(1.0 + (_MIN_ACROSS - 1) * profile(np.asarray(s, dtype=np.float64)), rolled)
+        return np.maximum(density.count(s), across)
 
     return repolygonize(net, density.spacing, count, charts=[(SHEET, None)])
+
+
+#: the key poses of a senescing blade: (green fraction, base angle deg, tip height in blade lengths, twist
+#: added deg, roll deg). Chosen (the droop, roll and twist of dying leaves are not measured, plot-data gaps):
+#: a yellowing blade opens and bends a little and starts to roll; a dead one hangs below its ligule
+#: (toward the pendulous end of the published range, -0.56), rolled to a narrow ribbon, twisted half a turn
+SENESCENCE_POSES = (
+    (1.0, None, None, 0.0, 0.0),
+    (0.5, 26.0, 0.55, 50.0, 110.0),
+    (0.0, 36.0, -0.3, 170.0, 250.0),
+)
+#: linear RGB of a blade at those poses: green (the ear's green), yellow, brown straw. Chosen: no spectra of
+#: senescent leaves were retrieved (plot-data, optical properties); the green / red ratio falls through them
+#: (1.15, 0.91, 0.71), as a canopy's G/R falls during senescence (Adamsen et al. 1999)
+BLADE_COLOURS = ((0.27, 0.31, 0.13), (0.55, 0.50, 0.12), (0.42, 0.30, 0.14))
+
+
+def senescence_shapes(shape: BladeShape) -> tuple[tuple[float, BladeShape], ...]:
+    """The blade's key poses from green to dead: ``(green fraction, shape)``, the green fraction falling
+    from 1 (``shape`` itself) to 0 (:data:`SENESCENCE_POSES`); the same length, width and profile."""
+    from dataclasses import replace
+
+    out = []
+    for green, base_angle, tip_height, twist, roll in SENESCENCE_POSES:
+        if base_angle is None:
+            out.append((green, shape))
+            continue
+        out.append((green, replace(shape, base_angle=max(base_angle, shape.base_angle),
+                                   tip_height=min(tip_height, shape.tip_height), twist=shape.twist + twist,
+                                   roll=max(roll, shape.roll))))
+    return tuple(out)
 
 
 @dataclass(frozen=True)

@@ -221,7 +221,9 @@ def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: fl
     can turn it; the base its heading frame, one morph target per further
     keyframe of its run: the frame minus the base, positions and colours, an organ not yet present
     collapsed onto its first vertex), each distinct culm shape's stem (internodes and sheaths; one colour
-    target per rank, from green to dead) and each of its blades (one target: the dead pose and colour).
+    target per rank and key pose after the green one) and each of its blades (one target per key pose after
+    the green one: that pose and colour minus the green; at any keyframe the weights of the two poses either
+    side of its green fraction, :meth:`spica.run.CulmMesh.pose_weights`).
     Nodes: the root ``plot`` turns spica's +z to +Y and scales millimetres to metres; one node per culm
     (``p012.c1``, its matrix the culm's place, azimuth, lean and turn) holds its ear (mounted on its flag
     collar), its flag leaf, its stem and its kept blades (each turned about its ligule). Animation: at each plot
@@ -272,9 +274,11 @@ def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: fl
         remap[used] = np.arange(len(used))
         organ = mesh.vertex_organ[used]
         n_ranks = run.green.shape[2]
-        dying = mesh.dead_colour[organ] - mesh.green_colour[organ]
-        targets = [(np.zeros((len(used), 3)), np.where((mesh.organ_rank[organ] == r)[:, None], dying, 0.0))
-                   for r in range(n_ranks)]
+        n_poses = len(mesh.pose_green)
+        # one colour target per rank and further key pose (the stems keep their shape)
+        targets = [(np.zeros((len(used), 3)), np.where((mesh.organ_rank[organ] == r)[:, None],
+                                                       mesh.pose_colour[p][organ] - mesh.green_colour[organ], 0.0))
+                   for r in range(n_ranks) for p in range(1, n_poses)]
         stem_mesh.append(len(meshes))
         stem_faces = remap[mesh.faces[np.isin(face_organ, stem_organs)]]
         meshes.append(_mesh(buffer, f"culm.{s}.stem", mesh.green_vertices[used], stem_faces,
@@ -286,11 +290,12 @@ def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: fl
             remap = np.full(len(mesh.vertex_organ), -1)
             remap[used] = np.arange(len(used))
             colour = np.tile(mesh.green_colour[j], (len(used), 1))
-            dead = np.tile(mesh.dead_colour[j] - mesh.green_colour[j], (len(used), 1))
             blades[int(j)] = len(meshes)
+            targets = [(mesh.pose_vertices[p][used].astype(np.float64) - mesh.green_vertices[used],
+                        np.tile(mesh.pose_colour[p][j] - mesh.green_colour[j], (len(used), 1)))
+                       for p in range(1, len(mesh.pose_green))]
             meshes.append(_mesh(buffer, f"culm.{s}.{mesh.organ_name[j]}", mesh.green_vertices[used],
-                                remap[mesh.faces[face_organ == j]], colour,
-                                [(mesh.dead_vertices[used].astype(np.float64) - mesh.green_vertices[used], dead)], 0,
+                                remap[mesh.faces[face_organ == j]], colour, targets, 0,
                                 [str(mesh.organ_name[j])], np.zeros(len(used))))
         blade_mesh.append(blades)
 
@@ -338,10 +343,11 @@ def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: fl
                                    matrix=_matrix(mount)))
             animate(len(nodes) - 1, weights)
         mesh = run.culm_meshes[s]
-        dead = 1.0 - run.green[plot_keys, c].astype(np.float64)
+        # (T, R, P - 1): the weights of the further key poses of each rank's organs at each keyframe
+        poses = mesh.pose_weights(run.green[plot_keys, c].astype(np.float64))[..., 1:]
         nodes[culm_node].children.append(len(nodes))
         nodes.append(gltf.Node(name=f"{run.culm_ids[c]}.stem", mesh=stem_mesh[s]))
-        animate(len(nodes) - 1, dead)
+        animate(len(nodes) - 1, poses.reshape(len(plot_keys), -1))
         for j, mesh_index in blade_mesh[s].items():
             if not run.organ_kept[c, j]:
                 continue
@@ -353,7 +359,7 @@ def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: fl
             nodes[culm_node].children.append(len(nodes))
             nodes.append(gltf.Node(name=f"{run.culm_ids[c]}.{mesh.organ_name[j]}", mesh=mesh_index,
                                    matrix=_matrix(turn)))
-            animate(len(nodes) - 1, dead[:, [int(mesh.organ_rank[j])]])
+            animate(len(nodes) - 1, poses[:, int(mesh.organ_rank[j])])
     document = gltf.GLTF2(asset=gltf.Asset(version="2.0", generator=f"spica {__version__}"), scene=0,
                           scenes=[gltf.Scene(name="plot", nodes=[0])], nodes=nodes, meshes=meshes, materials=materials,
                           accessors=buffer.accessors, bufferViews=buffer.blob.views,

@@ -4,10 +4,12 @@ A culm shape (:class:`spica.run.CulmMesh`) holds the elongated internodes and th
 rank (:func:`spica.canopy.culm.culm_cylinders`) and the blades F-1 to F-3
 (:data:`spica.canopy.blades.DEFAULT_BLADES`); the flag leaf and the peduncle above its collar are
 the ear's own (the ear run is placed with its peduncle's foot, the flag leaf's ligule, on the flag
-collar: :func:`ear_mount`). Every blade has a green pose (its published shape) and a dead one
-(:data:`DEAD_BASE_ANGLE`, :data:`DEAD_TIP_HEIGHT`: the droop of a dying leaf is not measured,
-these are chosen), meshed once on the green pose and evaluated on both nets, so the two have the
-same vertices and faces and a culm blends between them by its green fraction.
+collar: :func:`ear_mount`). Every blade has the key poses of
+:func:`spica.canopy.blades.senescence_shapes` (green, yellowing, dead: rolled, drooping, twisted)
+and their colours (:data:`spica.canopy.blades.BLADE_COLOURS`), meshed once on the green pose and
+evaluated on every net, so the poses have the same vertices and faces and a culm blends between
+them by its green fraction. Stems (internodes, sheaths) keep one shape and dry from a paler green
+through a yellow to straw with their rank's leaf.
 
 Kinds: a main stem stands straight (its small base lean is the instance's rigid turn); a tiller
 leans ``lean`` degrees at its base and turns upright above it, its axis's angle from vertical
@@ -31,23 +33,19 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import NDArray
 
-from spica.canopy.blades import DEFAULT_BLADES, BladeShape, blade_mesh, blade_net
+from spica.canopy.blades import BLADE_COLOURS, DEFAULT_BLADES, BladeShape, blade_mesh, blade_net, senescence_shapes
 from spica.canopy.culm import DEFAULT_CULM, CulmDimensions, collar_heights, culm_cylinders
 from spica.phenology.parameters import DevelopmentParameters
 from spica.run import CulmMesh
 
 __all__ = ["CulmKind", "build_culm_mesh", "ear_mount", "bent_axis", "rotation_z", "rotation_y",
-           "BEND_LENGTH", "TILLER_LENGTH", "TILLER_WIDTH", "DEAD_BASE_ANGLE", "DEAD_TIP_HEIGHT",
-           "BLADE_AZIMUTH_JITTER", "CROWN_RADIUS", "CYLINDER_SIDES", "RING_SPACING"]
+           "BEND_LENGTH", "TILLER_LENGTH", "TILLER_WIDTH", "BLADE_AZIMUTH_JITTER", "CROWN_RADIUS", "CYLINDER_SIDES", "RING_SPACING"]
 
 #: arc length (mm) over which a tiller's base lean falls by e: it turns upright in its lowest internodes
 BEND_LENGTH = 40.0
 #: ADEL-Wheat's regressive tillers: organ lengths -11.5 %, widths -9.4 %
 TILLER_LENGTH = 0.885
 TILLER_WIDTH = 0.906
-#: the dead pose of a blade (chosen: the droop of a dying leaf is not measured)
-DEAD_BASE_ANGLE = 30.0
-DEAD_TIP_HEIGHT = 0.2
 #: uniform jitter of a blade's azimuth about its side, degrees (ADEL-Wheat: 180 +- 30 for the top leaves)
 BLADE_AZIMUTH_JITTER = 30.0
 #: sides of the internode and sheath cylinders, and their ring spacing (mm), per quality
@@ -151,24 +149,28 @@ def build_culm_mesh(kind: CulmKind, quality: str) -> CulmMesh:
     collars = collar_heights(culm)
     grid = bent_axis(kind.lean, float(collars.max()) + 1.0)
     development = DevelopmentParameters()
-    green_colour, dead_colour = np.array(development.green_colour), np.array(development.ripe_colour)
+    straw = np.array(development.ripe_colour)
+    blade_colours = np.array(BLADE_COLOURS)
+    pose_green = np.array([g for g, _ in senescence_shapes(blades[0])])
+    # stems keep a paler green and dry through a paler yellow to straw as their rank's leaf dies
+    stem_colours = np.stack([0.8 * blade_colours[0] + 0.2 * straw, 0.5 * blade_colours[1] + 0.5 * straw, straw])
     rng = np.random.default_rng(kind.seed)
-    green_parts, dead_parts, faces, vertex_organ = [], [], [], []
+    parts, faces, vertex_organ, colours = [], [], [], []
     types, names, ranks, pivots = [], [], [], []
     count = 0
 
-    def add(green: NDArray, dead: NDArray, own_faces: NDArray, kind_name: str, name: str, rank: int,
+    def add(poses: list, own_faces: NDArray, kind_name: str, name: str, rank: int, organ_colours: NDArray,
             pivot=(0.0, 0.0, 0.0)) -> None:
         nonlocal count
-        green_parts.append(green)
-        dead_parts.append(dead)
+        parts.append(np.stack(poses))
         faces.append(own_faces + count)
-        vertex_organ.append(np.full(len(green), len(types)))
+        vertex_organ.append(np.full(len(poses[0]), len(types)))
+        colours.append(organ_colours)
         types.append(kind_name)
         names.append(name)
         ranks.append(rank)
         pivots.append(pivot)
-        count += len(green)
+        count += len(poses[0])
 
     cylinders = culm_cylinders(culm, sides=CYLINDER_SIDES[quality], ring_spacing=RING_SPACING[quality])
     for name in sorted(cylinders, key=lambda n: (n.split(".")[0] != "internode", int(n.split(".")[1])
@@ -178,27 +180,22 @@ def build_culm_mesh(kind: CulmKind, quality: str) -> CulmMesh:
         organ_type, rank = name.split(".")
         cylinder = cylinders[name]
         points = _bend(cylinder.vertices, cylinder.vertices[:, 2], kind.lean, grid)
-        add(points, points, cylinder.faces, organ_type, name, int(rank))
+        add([points] * len(pose_green), cylinder.faces, organ_type, name, int(rank), stem_colours)
     for blade in blades:
         if blade.rank not in BLADE_RANKS or blade.rank >= culm.n_ranks:
             continue
-        dead_shape = replace(blade, base_angle=DEAD_BASE_ANGLE, tip_height=DEAD_TIP_HEIGHT)
-        green_net, dead_net = _net(blade), _net(dead_shape)
-        mesh = blade_mesh(blade, quality, green_net)
+        shapes = senescence_shapes(blade)
+        nets = [_net(shape) for _, shape in shapes]
+        mesh = blade_mesh(blade, quality, nets[0], roll=max(shape.roll for _, shape in shapes))
         side = 0.0 if blade.rank % 2 else 180.0  # F-1 and F-3 toward +y, F-2 toward -y (the flag leaf's side)
         turn = rotation_z(side + rng.uniform(-BLADE_AZIMUTH_JITTER, BLADE_AZIMUTH_JITTER))
         radius = 0.5 * culm.sheath_diameter
         frame = _frame_at(float(collars[blade.rank]), kind.lean, grid)
         poses = []
-        for net in (green_net, dead_net):
+        for net in nets:
             local = mesh.evaluate(net) + [0.0, radius, 0.0]  # the ligule on the sheath's surface
             poses.append((local @ turn.T) @ frame[:3, :3].T + frame[:3, 3])
-        add(poses[0], poses[1], np.asarray(mesh.faces), "blade", f"blade.{blade.rank}", blade.rank, frame[:3, 3])
-    k = len(types)
-    is_blade = np.array([t == "blade" for t in types])
-    # stems keep a paler green and dry to straw as their rank's leaf dies
-    stem_green = 0.8 * green_colour + 0.2 * dead_colour
-    return CulmMesh(np.concatenate(green_parts), np.concatenate(dead_parts), np.concatenate(faces),
-                    np.concatenate(vertex_organ), np.array(types), np.array(names), np.array(ranks),
-                    np.where(is_blade[:, None], green_colour, stem_green).reshape(k, 3),
-                    np.tile(dead_colour, (k, 1)), np.array(pivots, dtype=np.float64).reshape(k, 3))
+        add(poses, np.asarray(mesh.faces), "blade", f"blade.{blade.rank}", blade.rank, blade_colours, frame[:3, 3])
+    return CulmMesh(np.concatenate(parts, axis=1), np.concatenate(faces), np.concatenate(vertex_organ), np.array(types),
+                    np.array(names), np.array(ranks), np.stack(colours, axis=1),
+                    np.array(pivots, dtype=np.float64).reshape(-1, 3), pose_green)
