@@ -81,6 +81,37 @@ def test_bad_plot_config_exits_2_with_one_line_naming_the_key(tmp_path, capsys):
     error = capsys.readouterr().err.strip().splitlines()
     assert len(error) == 1 and "plants.densty" in error[0]
     assert not (tmp_path / "out").exists()
+    # an ear parameter the model does not have, before any ear grows
+    assert main(["plot", "--set", "culms.ear_spread.SPIKLETS=0.1", "--out", str(tmp_path / "out")]) == 2
+    error = capsys.readouterr().err.strip().splitlines()
+    assert len(error) == 1 and "culms.ear_spread.SPIKLETS" in error[0] and "SPIKELETS" in error[0]
+    assert not (tmp_path / "out").exists()
+
+
+def test_each_distinct_ear_grows_with_the_ear_factors_of_the_culm_it_takes_its_seed_from():
+    import re
+
+    from spica.canopy.stand import build_stand
+    from spica.plots.grower import _culm_assignment, ear_settings
+
+    model = (Path(__file__).resolve().parents[1] / "src/spica/data/models/default_ear.lsys").read_text()
+    base = {name: float(re.search(rf"^extern {name} = ([0-9.]+)", model, re.M).group(1))
+            for name in ("SPIKELETS", "GLUME_LENGTH")}
+    config = load_plot_config(None, SMALL + ["culms.ear_spread.SPIKELETS=0.1", "culms.ear_spread.GLUME_LENGTH=0.05"])
+    stand = build_stand(config, 1)
+    assert stand.ear_parameters == ("GLUME_LENGTH", "SPIKELETS")
+    culm_ear, sources = _culm_assignment(stand, 2)
+    values = []
+    for d, (genotype, seed, culm) in enumerate(sources):
+        assert seed == stand.ear_seed[culm] and culm_ear[culm] == d
+        factors = dict(zip(stand.ear_parameters, stand.ear_factors[culm]))
+        settings = ear_settings(config, genotype, seed, 4, "draft", factors)
+        # a length scaled by its factor; a count (a whole number in the model) scaled and rounded
+        assert settings.lsystem_parameters["GLUME_LENGTH"] == pytest.approx(7.5 * factors["GLUME_LENGTH"], rel=1e-12)
+        assert settings.lsystem_parameters["SPIKELETS"] == round(base["SPIKELETS"] * factors["SPIKELETS"])
+        values.append(settings.lsystem_parameters["GLUME_LENGTH"])
+    assert len(set(values)) == len(values) == 2  # the distinct ears differ
+    assert ear_settings(config, 0, 5, 4, "draft").lsystem_parameters == {}  # no factors, the genotype's ear
 
 
 def _frame_mesh(run, frame):

@@ -312,8 +312,9 @@ def default_plot_config_text(config: PlotConfig | None = None) -> str:
         if section == "culms":
             out.append("")
             out.append("[culms.ear_spread]")
-            out.append("# relative standard deviation among culms of named ear (L-system extern) parameters, e.g.")
-            out.append("# N_SPIKELETS = 0.05")
+            out.append("# relative standard deviation among culms of named ear (L-system extern) parameters: each")
+            out.append("# distinct ear grows with its culm's factor (log-normal, mean 1) on the genotype's value, e.g.")
+            out.append("# SPIKELETS = 0.05")
             out.extend(f"{name} = {_toml_value(value)}" for name, value in sorted(config.ear_spread.items()))
         out.append("")
     out.append("# the genotype mixture: one table per genotype, a spica ear configuration (see `spica config`;")

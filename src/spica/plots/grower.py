@@ -5,7 +5,8 @@ Steps (each timed in ``metadata["timings"]``):
 1. ``stand``      plant positions and every culm (:func:`spica.canopy.stand.build_stand`);
 2. ``ears``       the distinct ears, grown once each like ``spica batch`` runs, on Dask: for each genotype
                   ``culms.distinct_ears`` of them (fewer if it has fewer culms), the d-th with the ear seed
-                  of the genotype's d-th culm; the n-th culm of a genotype shows ear ``n mod D``;
+                  and the ear parameter factors (``[culms.ear_spread]``) of the genotype's d-th culm; the
+                  n-th culm of a genotype shows ear ``n mod D``;
 3. ``culms``      the distinct culm shapes (:mod:`spica.plots.culms`): main stems and tillers, in
                   :data:`SHAPE_VARIANTS` variants each (their blades' azimuth jitter), culm c of a kind taking
                   variant ``c mod SHAPE_VARIANTS``;
@@ -23,7 +24,7 @@ from __future__ import annotations
 
 import time
 from os import PathLike
-from typing import Any
+from typing import Any, Mapping
 
 import numpy as np
 
@@ -31,7 +32,7 @@ from spica._version import __version__
 from spica.canopy.blades import green_fraction
 from spica.canopy.config import PlotConfig, load_plot_config
 from spica.canopy.stand import Stand, build_stand
-from spica.errors import InputError, SpicaError
+from spica.errors import InputError, SpicaError, did_you_mean
 from spica.plots.culms import CROWN_RADIUS, CulmKind, build_culm_mesh, ear_mount
 from spica.plots.placement import place_culms
 from spica.run import EarRun, PlotRun
@@ -42,15 +43,44 @@ __all__ = ["grow_plot", "ear_settings", "SHAPE_VARIANTS"]
 SHAPE_VARIANTS = 2
 
 
-def ear_settings(config: PlotConfig, genotype: int, seed: int, frames: int, quality: str):
+def ear_settings(config: PlotConfig, genotype: int, seed: int, frames: int, quality: str,
+                 factors: Mapping[str, float] | None = None):
     """The ear configuration (:class:`spica.config.Config`) of one distinct ear: the genotype's file (or the
-    built-in ear), its seed, the plot's frames and quality, no outputs of its own."""
+    built-in ear), its seed, the plot's frames and quality, no outputs of its own, and each L-system
+    parameter named in ``factors`` (``[culms.ear_spread]``) at its value in the genotype's model times its
+    factor (a whole number stays whole: rounded).
+
+    Raises
+    ------
+    InputError
+        A name that is no parameter of the genotype's model, naming ``culms.ear_spread.<name>``.
+    """
     from spica.config import Config, load_config
 
     path = config.genotypes[genotype].config
     settings = load_config(config.resolve_path(path)) if path else Config()
-    return settings.with_values(run__seed=int(seed), run__frames=int(frames), run__quality=quality,
-                                outputs__render=False)
+    settings = settings.with_values(run__seed=int(seed), run__frames=int(frames), run__quality=quality,
+                                    outputs__render=False)
+    if not factors:
+        return settings
+    values = _model_parameters(settings)
+    changed = {}
+    for name, factor in sorted(factors.items()):
+        if name not in values:
+            raise InputError(f"expected a parameter of the ear model{did_you_mean(name, sorted(values))}",
+                             parameter=f"culms.ear_spread.{name}")
+        value = values[name] * float(factor)
+        changed[name] = float(round(value)) if float(values[name]).is_integer() else value
+    return settings.with_lsystem_parameters(changed)
+
+
+def _model_parameters(settings) -> dict[str, float]:
+    """The overridable parameters of an ear configuration's L-system, at the configuration's values."""
+    from spica.lsystem import LSystem
+    from spica.organs.architecture import default_lsystem_path
+
+    path = settings.resolve_path(settings["lsystem.file"]) if settings["lsystem.file"] else default_lsystem_path()
+    return LSystem.from_file(path, parameters=dict(settings.lsystem_parameters)).parameters
 
 
 def _grow_ear(settings) -> EarRun:
@@ -81,8 +111,9 @@ def _grow_ears(tasks: list, client, scheduler: str | None, workers: int | None, 
         return run(active)
 
 
-def _culm_assignment(stand: Stand, distinct: int) -> tuple[np.ndarray, list[tuple[int, int]]]:
-    """(C,) distinct ear of every culm and, per distinct ear, (genotype, seed)."""
+def _culm_assignment(stand: Stand, distinct: int) -> tuple[np.ndarray, list[tuple[int, int, int]]]:
+    """(C,) distinct ear of every culm and, per distinct ear, (genotype, seed, the culm it takes its seed and
+    ear factors from)."""
     genotype = stand.culm_genotype
     culm_ear = np.zeros(stand.n_culms, dtype=np.int64)
     sources: list[tuple[int, int]] = []
@@ -92,7 +123,7 @@ def _culm_assignment(stand: Stand, distinct: int) -> tuple[np.ndarray, list[tupl
             continue
         count = min(distinct, len(members))
         first = len(sources)
-        sources += [(g, int(stand.ear_seed[members[d]])) for d in range(count)]
+        sources += [(g, int(stand.ear_seed[members[d]]), int(members[d])) for d in range(count)]
         culm_ear[members] = first + np.arange(len(members)) % count
     return culm_ear, sources
 
@@ -148,7 +179,8 @@ def grow_plot(config: PlotConfig | str | PathLike | None = None, *, seed: int | 
     stand = build_stand(config, seed)
     lap("stand")
     culm_ear, sources = _culm_assignment(stand, int(config["culms.distinct_ears"]))
-    tasks = [ear_settings(config, g, s, int(frames), quality) for g, s in sources]
+    tasks = [ear_settings(config, g, s, int(frames), quality, dict(zip(stand.ear_parameters, stand.ear_factors[c])))
+             for g, s, c in sources]
     ears, cluster = _grow_ears(tasks, client, scheduler, workers, report)
     lap("ears")
 
@@ -225,7 +257,9 @@ def grow_plot(config: PlotConfig | str | PathLike | None = None, *, seed: int | 
         "counts": {"plants": stand.n_plants, "culms": int(placement.culm_kept.sum()),
                    "ears": int(placement.culm_kept.sum()), "culms_sown": stand.n_culms,
                    "distinct_ears": len(ears), "culm_shapes": len(meshes)},
-        "distinct_ears": [{"genotype": config.genotypes[g].name, "seed": s} for g, s in sources],
+        "distinct_ears": [{"genotype": config.genotypes[g].name, "seed": s,
+                           "ear_parameters": dict(sorted(tasks[d].lsystem_parameters.items()))}
+                          for d, (g, s, _) in enumerate(sources)],
         "placement": {"tests": placement.tests, "culms_turned": placement.turned,
                       "blades_turned": placement.blades_turned, "blades_dropped": placement.blades_dropped,
                       "flag_leaves_dropped": placement.flag_leaves_dropped,
