@@ -156,19 +156,40 @@ def test_every_organ_at_every_stage_is_the_stage_objs_in_metres(plot):
                 continue
             # the OBJ's 6 decimals (1 um) against float32 metres
             assert points.shape == expected.shape and np.abs(points - expected).max() < 2e-6, (stage_name, name)
-    # blades: their green pose at heading and dead one at maturity exactly; between, a blend of the two
+    # blades: as the stage OBJ at heading and at maturity; between, a blend of two successive key poses of the
+    # blade's culm shape (the blade's pose at the plot's reference green fraction), each pose placed as the
+    # culm places the blade (plot_frames.npz)
     assert blades
+    from spica.outputs.plot_frames import read_plot_folder
+    from spica.run import transform_points
+
+    run, _ = read_plot_folder(plot["folder"])
     exact = {stage_frames["heading"], stage_frames["maturity"]}
+    blends = 0
     for name, at in blades.items():
-        green, dead = at["heading"][1], at["maturity"][1]
+        plant, own, _, rank = name.split(".")
+        culm = run.culm_ids.index(f"{plant}.{own}")
+        mesh = run.culm_meshes[run.culm_shape[culm]]
+        organ = int(np.flatnonzero(mesh.organ_name == f"blade.{rank}")[0])
+        used = np.flatnonzero(mesh.vertex_organ == organ)
+        poses = []
+        for green in mesh.pose_green:
+            organ_green = np.ones(mesh.n_organs)
+            organ_green[organ] = green
+            points = mesh.vertices_at(organ_green, run.organ_turn[culm, :mesh.n_organs])[used]
+            poses.append(transform_points(points, run.culm_transform[culm]) * 0.001)
         for stage_name, (points, expected) in at.items():
             if stage_frames[stage_name] in exact:
                 assert np.abs(points - expected).max() < 2e-6, (stage_name, name)
                 continue
-            span = (green - dead).ravel()
-            weight = float(np.dot((points - dead).ravel(), span) / max(np.dot(span, span), 1e-30))
-            assert -1e-4 <= weight <= 1 + 1e-4, (stage_name, name, weight)
-            assert np.abs(points - (dead + weight * (green - dead))).max() < 2e-6, (stage_name, name)
+            residuals = []
+            for first, second in zip(poses[:-1], poses[1:]):
+                span = (first - second).ravel()
+                weight = float(np.clip(np.dot((points - second).ravel(), span) / max(np.dot(span, span), 1e-30), 0, 1))
+                residuals.append(np.abs(points - (second + weight * (first - second))).max())
+            assert min(residuals) < 2e-6, (stage_name, name, residuals)
+            blends += 1
+    assert blends
 
 
 @given(st.integers(1, 30), st.integers(-40, 40))

@@ -29,10 +29,10 @@ __all__ = ["plot_frames_arrays", "write_plot_frames", "read_plot_frames", "is_pl
            "INSTANCE_FIELDS"]
 
 #: the ``format`` member of the file
-PLOT_FRAMES_FORMAT = "spica-plot-frames-1"
+PLOT_FRAMES_FORMAT = "spica-plot-frames-2"
 #: the fields of a distinct culm shape, in file order
-CULM_FIELDS = ("green_vertices", "dead_vertices", "faces", "vertex_organ", "organ_type", "organ_name", "organ_rank",
-               "green_colour", "dead_colour", "organ_pivot")
+CULM_FIELDS = ("pose_vertices", "faces", "vertex_organ", "organ_type", "organ_name", "organ_rank", "pose_colour",
+               "organ_pivot", "pose_green")
 #: the per-culm (and per-frame) fields of the plot, in file order
 INSTANCE_FIELDS = ("ear_mount", "culm_ear", "culm_shape", "culm_transform", "ear_frame", "green", "organ_turn",
                    "organ_kept", "leaf_turn", "leaf_kept", "culm_kept", "thermal_time", "zadoks", "plant_ids",
