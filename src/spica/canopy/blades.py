@@ -375,7 +375,7 @@ def blade_mesh(shape: BladeShape, quality: str = "normal", net: NDArray[np.float
 
 
 #: the key poses of a senescing blade: (green fraction, base angle deg, tip height in blade lengths, twist
-#: added deg, roll deg). Chosen (the droop, roll and twist of dying leaves are not measured, plot-data gaps):
+#: added deg, roll deg). Chosen (no measurement of the droop, roll and twist of dying leaves was found):
 #: a yellowing blade opens and bends a little and starts to roll; a dead one hangs below its ligule
 #: (toward the pendulous end of the published range, -0.56), rolled to a narrow ribbon, twisted half a turn
 SENESCENCE_POSES = (
@@ -384,7 +384,7 @@ SENESCENCE_POSES = (
     (0.0, 36.0, -0.3, 170.0, 250.0),
 )
 #: linear RGB of a blade at those poses: green (the ear's green), yellow, brown straw. Chosen: no spectra of
-#: senescent leaves were retrieved (plot-data, optical properties); the green / red ratio falls through them
+#: senescent leaves were found; the green / red ratio falls through them
 #: (1.15, 0.91, 0.71), as a canopy's G/R falls during senescence (Adamsen et al. 1999)
 BLADE_COLOURS = ((0.27, 0.31, 0.13), (0.55, 0.50, 0.12), (0.42, 0.30, 0.14))
 
