@@ -166,3 +166,15 @@ def _ray_cast(origins, directions, triangles, chunk: int = 256):
 def ray_cast():
     """:func:`_ray_cast`: nearest ray hits on triangles, the tests' own oracle."""
     return _ray_cast
+
+
+@pytest.fixture(scope="module")
+def one_worker_client():
+    """A Dask client on a LocalCluster of one worker process, one per test module (plots and datasets)."""
+    import logging
+
+    from distributed import Client, LocalCluster
+
+    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0",
+                      silence_logs=logging.CRITICAL) as cluster, Client(cluster) as active:
+        yield active

@@ -7,7 +7,6 @@ the slow part, so every test that grows is marked slow.
 from __future__ import annotations
 
 import json
-import logging
 import shutil
 import subprocess
 from dataclasses import replace
@@ -31,26 +30,17 @@ FRAMES = 4
 
 
 @pytest.fixture(scope="module")
-def client():
-    from distributed import Client, LocalCluster
+def small_plot(one_worker_client):
+    import spica
 
-    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0",
-                      silence_logs=logging.CRITICAL) as cluster, Client(cluster) as active:
-        yield active
+    return spica.plot(load_plot_config(None, SMALL), seed=1, frames=FRAMES, quality="draft", client=one_worker_client)
 
 
 @pytest.fixture(scope="module")
-def small_plot(client):
+def single_plot(one_worker_client):
     import spica
 
-    return spica.plot(load_plot_config(None, SMALL), seed=1, frames=FRAMES, quality="draft", client=client)
-
-
-@pytest.fixture(scope="module")
-def single_plot(client):
-    import spica
-
-    return spica.plot(load_plot_config(None, SINGLE), seed=3, frames=FRAMES, quality="draft", client=client)
+    return spica.plot(load_plot_config(None, SINGLE), seed=3, frames=FRAMES, quality="draft", client=one_worker_client)
 
 
 def test_turn_candidates_start_with_no_turn_and_grow():
@@ -156,12 +146,12 @@ def test_no_organ_of_one_culm_meets_another_culm_at_any_frame_by_ipctk(small_plo
 
 
 @pytest.mark.slow
-def test_a_grid_plot_without_noise_has_exactly_the_asked_plants_culms_and_ears(client):
+def test_a_grid_plot_without_noise_has_exactly_the_asked_plants_culms_and_ears(one_worker_client):
     import spica
 
     config = load_plot_config(None, SMALL + ["plants.noise_along=0", "plants.noise_across=0", "plants.density=200",
                                              "tillers.distribution=fixed", "tillers.ears_density=400"])
-    run = spica.plot(config, seed=5, frames=2, quality="draft", client=client)
+    run = spica.plot(config, seed=5, frames=2, quality="draft", client=one_worker_client)
     # 200 plants/m2 on 0.03 m2, one tiller each (400 ears/m2)
     assert run.n_plants == 6 and run.n_culms == 12 and run.metadata["counts"]["ears"] == 12
     assert run.culm_ids == tuple(run.stand.culm_ids())

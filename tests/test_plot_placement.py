@@ -3,7 +3,6 @@ organ-by-organ test with its travel proofs against a brute-force test of whole c
 
 from __future__ import annotations
 
-import logging
 from dataclasses import replace
 
 import numpy as np
@@ -88,10 +87,8 @@ SMALL = ["plot.width=0.3", "plot.length=0.1", "plot.rows=2", "culms.distinct_ear
 
 
 @pytest.fixture(scope="module")
-def grown():
+def grown(one_worker_client):
     """A small plot's culms before placement, and the placement found for them."""
-    from distributed import Client, LocalCluster
-
     import spica.plots.grower as grower
 
     captured = {}
@@ -104,9 +101,7 @@ def grown():
 
     grower.place_culms = capture
     try:
-        with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0",
-                          silence_logs=logging.CRITICAL) as cluster, Client(cluster) as client:
-            grower.grow_plot(load_plot_config(None, SMALL), seed=1, frames=10, quality="draft", client=client)
+        grower.grow_plot(load_plot_config(None, SMALL), seed=1, frames=10, quality="draft", client=one_worker_client)
     finally:
         grower.place_culms = real
     return captured

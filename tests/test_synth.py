@@ -4,7 +4,6 @@
 import contextlib
 import io
 import json
-import logging
 import shutil
 from pathlib import Path
 
@@ -42,21 +41,12 @@ OPTIONS = dict(frames=4, quality="draft", size=(256, 256), split=(0.34, 0.33, 0.
 
 
 @pytest.fixture(scope="module")
-def client():
-    from distributed import Client, LocalCluster
-
-    with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0",
-                      silence_logs=logging.CRITICAL) as cluster, Client(cluster) as active:
-        yield active
-
-
-@pytest.fixture(scope="module")
-def dataset(tmp_path_factory, client):
+def dataset(tmp_path_factory, one_worker_client):
     from spica.commands.synth import synth_command
 
     folder = tmp_path_factory.mktemp("synth")
     (folder / "design.toml").write_text(DESIGN)
-    report = synth_command(folder / "design.toml", folder / "out", client=client, **OPTIONS)
+    report = synth_command(folder / "design.toml", folder / "out", client=one_worker_client, **OPTIONS)
     assert report.images == 3 and report.rendered == 3 and report.plots_grown == 1 and not report.failed
     return folder
 
@@ -104,16 +94,16 @@ def test_the_dataset_records_every_image_and_its_merged_labels_load(dataset):
         assert picture.size == (4 * 256, 256)
 
 
-def test_a_second_run_renders_nothing_and_a_lost_image_comes_back_byte_for_byte(dataset, client):
+def test_a_second_run_renders_nothing_and_a_lost_image_comes_back_byte_for_byte(dataset, one_worker_client):
     from spica.commands.synth import synth_command
 
     out = dataset / "out"
     before = _files(out)
-    again = synth_command(dataset / "design.toml", out, client=client, **OPTIONS)
+    again = synth_command(dataset / "design.toml", out, client=one_worker_client, **OPTIONS)
     assert again.rendered == 0 and again.resumed == 3 and again.plots_grown == 0
     assert _files(out) == before
     shutil.rmtree(out / "images" / "run-2")
-    third = synth_command(dataset / "design.toml", out, client=client, **OPTIONS)
+    third = synth_command(dataset / "design.toml", out, client=one_worker_client, **OPTIONS)
     assert third.rendered == 1 and third.plots_grown == 0
     assert _files(out) == before  # the same design and seed: the same label files, byte for byte
 

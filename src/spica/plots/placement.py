@@ -263,6 +263,21 @@ def _organ_boxes(vertices: np.ndarray, vertex_start: np.ndarray) -> np.ndarray:
     return out
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def _pair_if_meeting(a, m, own_lower, own_upper, their_union, pairs, count):
+    """Append (a, m) to ``pairs`` (growing it) when own box a and their box m, already overlapping along x, meet
+    along y and z; returns the pairs and their count."""
+    if (own_lower[a, 1] <= their_union[m, 1, 1] and their_union[m, 0, 1] <= own_upper[a, 1]
+            and own_lower[a, 2] <= their_union[m, 1, 2] and their_union[m, 0, 2] <= own_upper[a, 2]):
+        if count == pairs.shape[0]:
+            grown = np.empty((2 * count, 2), dtype=np.int64)
+            grown[:count] = pairs
+            pairs = grown
+        pairs[count, 0], pairs[count, 1] = a, m
+        count += 1
+    return pairs, count
+
+
 @numba.njit(cache=True, nogil=True)
 def _frame_pairs(own_lower, own_upper, own_boxes, their_union, their_boxes):
     """The slot pairs whose boxes meet at some frame: own columns (P,) int64, their rows (P,) int64, and at which
@@ -296,14 +311,7 @@ def _frame_pairs(own_lower, own_upper, own_boxes, their_union, their_boxes):
                     continue  # ended before: drop it
                 active_theirs[kept] = m
                 kept += 1
-                if (own_lower[a, 1] <= their_union[m, 1, 1] and their_union[m, 0, 1] <= own_upper[a, 1]
-                        and own_lower[a, 2] <= their_union[m, 1, 2] and their_union[m, 0, 2] <= own_upper[a, 2]):
-                    if count == pairs.shape[0]:
-                        grown = np.empty((2 * count, 2), dtype=np.int64)
-                        grown[:count] = pairs
-                        pairs = grown
-                    pairs[count, 0], pairs[count, 1] = a, m
-                    count += 1
+                pairs, count = _pair_if_meeting(a, m, own_lower, own_upper, their_union, pairs, count)
             n_active_theirs = kept
             active_own[n_active_own] = a
             n_active_own += 1
@@ -320,14 +328,7 @@ def _frame_pairs(own_lower, own_upper, own_boxes, their_union, their_boxes):
                     continue
                 active_own[kept] = a
                 kept += 1
-                if (own_lower[a, 1] <= their_union[m, 1, 1] and their_union[m, 0, 1] <= own_upper[a, 1]
-                        and own_lower[a, 2] <= their_union[m, 1, 2] and their_union[m, 0, 2] <= own_upper[a, 2]):
-                    if count == pairs.shape[0]:
-                        grown = np.empty((2 * count, 2), dtype=np.int64)
-                        grown[:count] = pairs
-                        pairs = grown
-                    pairs[count, 0], pairs[count, 1] = a, m
-                    count += 1
+                pairs, count = _pair_if_meeting(a, m, own_lower, own_upper, their_union, pairs, count)
             n_active_own = kept
             active_theirs[n_active_theirs] = m
             n_active_theirs += 1
