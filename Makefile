@@ -22,9 +22,11 @@ $(STAMP): pyproject.toml Makefile
 demo: $(STAMP)
 	$(BIN)/spica grow
 
+# every test, spread over the machine's cores (at most 4 processes), a test file to a process: a file's
+# shared grows (module fixtures) are made once
 test: $(STAMP)
 	bash tools/setup-test-tools.sh
-	VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow NUMBA_CACHE_DIR=$(CURDIR)/$(VENV)/numba-cache $(BIN)/python -m pytest -q
+	VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow NUMBA_CACHE_DIR=$(CURDIR)/$(VENV)/numba-cache $(BIN)/python -m pytest -q -n auto --maxprocesses 4 --dist loadfile
 
 # the quick loop: every test but those marked slow (the full grows, clusters, browser, Blender),
 # spread over the machine's cores (pytest-xdist)
