@@ -1,5 +1,6 @@
-"""The placement's parts: slice-exact transforms, boxes and travel that hold what they bound, and the
-organ-by-organ test with its travel proofs against a brute-force test of whole culms."""
+"""The placement's parts: slice-exact transforms, boxes and travel that hold what they bound, planes tested at
+every frame on the vertices the exact test reads, and the organ-by-organ test with its proofs against a
+brute-force test of whole culms."""
 
 from __future__ import annotations
 
@@ -14,7 +15,8 @@ from hypothesis.extra.numpy import arrays
 from spica.canopy.config import load_plot_config
 from spica.ccd import intersecting_groups
 from spica.plots.culms import rotation_y, rotation_z
-from spica.plots.placement import _face_box_gap, _moved_boxes, _organ_boxes, _organ_travel, _PlacedIndex, culm_transform
+from spica.plots.placement import (TRAVEL_MARGIN, _face_box_gap, _moved_boxes, _organ_boxes, _organ_travel, _PlacedIndex,
+                                   _plane_parts, culm_transform)
 from spica.run import transform_points, turned_about_vertical
 
 coordinates = st.floats(-2000.0, 2000.0, allow_nan=False, width=32)
@@ -82,6 +84,32 @@ def test_face_box_gap_is_the_least_gap_between_face_boxes():
     assert _face_box_gap(square, faces, square, faces[:0]) == np.inf
 
 
+@settings(max_examples=80)
+@given(arrays(np.float32, (3, 7, 3), elements=st.floats(-50, 50, width=32)),
+       arrays(np.float32, (2, 5, 3), elements=st.floats(-50, 50, width=32)),
+       arrays(np.float64, (4, 3), elements=st.floats(0, 1)), arrays(np.float64, (4, 2), elements=st.floats(0, 1)),
+       st.floats(-180, 180), st.floats(-40, 40), arrays(np.float64, 3, elements=st.floats(-60, 60)),
+       arrays(np.float64, 3, elements=st.floats(-1, 1)))
+def test_plane_parts_says_where_the_plane_parts_the_blended_moved_vertices(basis_a, basis_b, weights_a, weights_b,
+                                                                           spin, lean, shift, direction):
+    weights_a[1] = 0.0  # a frame that shows one vertex set alone
+    weights_a[1, 2] = 1.0
+    matrix_a, matrix_b = _rigid(spin, lean, shift), _rigid(-spin, 0.0, -shift)
+    parted = _plane_parts(basis_a[:, 1:], weights_a, matrix_a, basis_b[:, 1:], weights_b, matrix_b, direction,
+                          TRAVEL_MARGIN)
+    assert parted.shape == (4,)
+    length = np.sqrt(direction @ direction)
+    for frame in range(4):
+        a = transform_points(np.einsum("q,qnd->nd", weights_a[frame], basis_a[:, 1:].astype(np.float64)), matrix_a)
+        b = transform_points(np.einsum("q,qnd->nd", weights_b[frame], basis_b[:, 1:].astype(np.float64)), matrix_b)
+        if length == 0.0:
+            assert not parted[frame]
+            continue
+        a, b = a @ direction / length, b @ direction / length
+        gap = max(b.min() - a.max(), a.min() - b.max())  # the plane's gap between the two point sets, either way
+        assert parted[frame] == (gap > TRAVEL_MARGIN) or abs(gap - TRAVEL_MARGIN) < 1e-9
+
+
 #: a small plot, with frames enough that organs grow and blades droop between the tests
 SMALL = ["plot.width=0.3", "plot.length=0.1", "plot.rows=2", "culms.distinct_ears=2"]
 
@@ -105,6 +133,25 @@ def grown(one_worker_client):
     finally:
         grower.place_culms = real
     return captured
+
+
+def test_a_slots_motion_gives_at_every_frame_the_vertices_its_exact_test_reads(grown):
+    run = grown["inputs"][0]
+    placement = grown["placement"]
+    index = _PlacedIndex(run)
+    rng = np.random.default_rng(3)
+    for culm in rng.permutation(run.n_culms)[:4].tolist():
+        n_ear, mesh = index._n_ear(culm), index._mesh(culm)
+        leaf = index.leaf_slot(culm)
+        organ_turn = rng.uniform(-90, 90, mesh.n_organs)  # every culm organ turned, and its flag leaf
+        transform, leaf_turn = placement.transform[culm], 35.0
+        slots = [leaf, *rng.choice(n_ear, 6, replace=False).tolist(), *(n_ear + np.arange(mesh.n_organs)).tolist()]
+        for frame in range(run.n_frames):
+            meshes = index.slot_meshes(culm, slots, frame, transform, leaf_turn, organ_turn)
+            for slot, (points, _) in zip(slots, meshes):
+                basis, weights, matrix = index._slot_motion(culm, slot, transform, leaf_turn, organ_turn)
+                blended = np.einsum("q,qnd->nd", weights[frame], basis.astype(np.float64))
+                np.testing.assert_allclose(transform_points(blended, matrix), points, rtol=0, atol=1e-6)
 
 
 def _brute_meets(run, culm: int, slots: np.ndarray) -> bool:

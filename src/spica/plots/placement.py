@@ -31,12 +31,14 @@ filter with a rational fallback), organ against organ, and asked only where it c
 - every organ of a placed culm keeps its box at every plot frame (float32, rounded outward) and over
   all frames; a trial's organs are paired with the placed organs whose boxes over all frames meet
   theirs (sorted and swept along x), and a pair is tested only at the frames where its two boxes meet;
-- a pair found apart at a frame is apart at every frame where the two organs' vertices cannot have
-  moved as far as the gap between them: a culm's pose is the same at every frame, only its organs'
-  growth and senescence move their vertices, and how far each organ's vertices travel from frame to
-  frame is known before placement (:func:`_organ_travel`). The gap is that of the plane that proved
-  the pair apart (or of the line between their centres), else the least gap between the boxes of
-  their faces; either way a positive gap larger than the travel leaves the triangles disjoint.
+- a pair found apart at a frame is apart at every frame where the plane that proved it apart there (or the
+  plane across the line between their centres) still parts their vertices there: a culm's pose is the same
+  at every frame and only its organs' growth and senescence move their vertices, so every organ's vertices
+  at every frame are a known blend of stored vertex sets in a fixed pose (:meth:`_PlacedIndex._slot_motion`),
+  and their projections on the plane's normal are cheap at all frames at once (:func:`_plane_parts`). A pair
+  that no plane parts (a curved blade over a stem) is apart at every frame where the least gap between the
+  boxes of their faces exceeds how far their vertices can have moved since (:func:`_organ_travel`);
+- the pairs that met in a culm's latest trials are tested first in its next one (its witnesses).
 
 The vertices tested are those the outputs write, bit for bit: :meth:`spica.run.PlotRun.ear_points`
 and :meth:`~spica.run.PlotRun.culm_organ_points` compute each vertex from its own coordinates alone
@@ -233,6 +235,9 @@ CACHED_MESHES = 200_000
 #: of vertices in float64 and of travels stored in float32 (a gap is measured on the vertices the exact test reads)
 TRAVEL_MARGIN = 1e-3
 
+#: pairs that met in a culm's latest trials, tested first in its next one
+WITNESSES = 4
+
 #: boxes are widened by this (mm), so that the box of a box's moved corners holds the moved points whatever
 #: the rounding of either (the exact test decides; the boxes only choose what it is asked)
 BOX_PAD = 1e-3
@@ -279,15 +284,37 @@ def _pair_if_meeting(a, m, own_lower, own_upper, their_union, pairs, count):
 
 
 @numba.njit(cache=True, nogil=True)
-def _frame_pairs(own_lower, own_upper, own_boxes, their_union, their_boxes):
-    """The slot pairs whose boxes meet at some frame: own columns (P,) int64, their rows (P,) int64, and at which
-    frames (F, P) bool.
+def _frame_pairs(own_lower, own_upper, own_boxes, slot_union, slot_boxes, rows):
+    """The slot pairs whose boxes meet at some frame: own columns (P,) int64, their slot rows (P,) int64, and at
+    which frames (F, P) bool.
 
     ``own_lower``, ``own_upper`` (S, 3): the own slots' boxes over all frames; ``own_boxes`` (F, S, 2, 3)
-    at each; ``their_union`` (M, 2, 3) float64 and ``their_boxes`` (M, F, 2, 3) float32, the others'. The
-    boxes over all frames are paired by sorting both sets along x and sweeping.
+    at each. ``slot_union`` (N, 2, 3) float64 and ``slot_boxes`` (N, F, 2, 3) float32: every slot's boxes,
+    of which the rows ``rows`` (M,) are the others'. Their boxes over all frames that meet the own slots' box
+    over all frames are paired with the own ones by sorting both sets along x and sweeping.
     """
-    n_frames, n_own, n_theirs = own_boxes.shape[0], own_lower.shape[0], their_union.shape[0]
+    n_frames, n_own = own_boxes.shape[0], own_lower.shape[0]
+    lower = np.full(3, np.inf)
+    upper = np.full(3, -np.inf)
+    for a in range(n_own):
+        for d in range(3):
+            lower[d] = min(lower[d], own_lower[a, d])
+            upper[d] = max(upper[d], own_upper[a, d])
+    near = np.empty(len(rows), dtype=np.int64)
+    n_theirs = 0
+    for r in rows:
+        meets = True
+        for d in range(3):
+            if not (slot_union[r, 0, d] <= upper[d] and lower[d] <= slot_union[r, 1, d]):
+                meets = False  # also for an empty box (NaN or +inf, -inf)
+                break
+        if meets:
+            near[n_theirs] = r
+            n_theirs += 1
+    near = near[:n_theirs]
+    their_union = np.empty((n_theirs, 2, 3))
+    for m in range(n_theirs):
+        their_union[m] = slot_union[near[m]]
     order_own = np.argsort(own_lower[:, 0])
     order_theirs = np.argsort(their_union[:, 0, 0])
     active_own = np.empty(n_own, dtype=np.int64)
@@ -318,8 +345,6 @@ def _frame_pairs(own_lower, own_upper, own_boxes, their_union, their_boxes):
         else:
             m = order_theirs[j]
             j += 1
-            if not their_union[m, 0, 0] <= their_union[m, 1, 0]:
-                continue
             x = their_union[m, 0, 0]
             kept = 0
             for k in range(n_active_own):
@@ -336,21 +361,21 @@ def _frame_pairs(own_lower, own_upper, own_boxes, their_union, their_boxes):
     frames = np.zeros((n_frames, count), dtype=np.bool_)
     kept = 0
     for p in range(count):
-        a, m = pairs[p, 0], pairs[p, 1]
+        a, r = pairs[p, 0], near[pairs[p, 1]]
         found = False
         for f in range(n_frames):
             meets = True
             for d in range(3):
-                if own_boxes[f, a, 0, d] > their_boxes[m, f, 1, d] or their_boxes[m, f, 0, d] > own_boxes[f, a, 1, d]:
+                if own_boxes[f, a, 0, d] > slot_boxes[r, f, 1, d] or slot_boxes[r, f, 0, d] > own_boxes[f, a, 1, d]:
                     meets = False
                     break
             if meets:
                 frames[f, kept] = True
                 found = True
         if found:
-            pairs[kept] = pairs[p]
+            pairs[kept, 0], pairs[kept, 1] = a, r
             kept += 1
-    order = np.argsort(pairs[:kept, 0] * n_theirs + pairs[:kept, 1])  # rows in a fixed order
+    order = np.argsort(pairs[:kept, 0] * slot_union.shape[0] + pairs[:kept, 1])  # rows in a fixed order
     return pairs[:kept, 0][order].copy(), pairs[:kept, 1][order].copy(), frames[:, :kept][:, order].copy()
 
 
@@ -384,10 +409,70 @@ def _face_box_gap(points_a, faces_a, points_b, faces_b):
     return least
 
 
+@numba.njit(cache=True, nogil=True)
+def _projected_range(basis, weights, matrix, direction):
+    """(F, 2) least and greatest projection on the unit ``direction`` (3,) of a slot's vertices at each frame:
+    at frame f they are ``matrix`` (4, 4) applied to the sum over q of ``weights[f, q]`` (F, Q) times
+    ``basis[q]`` (Q, n, 3)."""
+    n_frames, n_sets, n_points = weights.shape[0], weights.shape[1], basis.shape[1]
+    axis = np.empty(3)
+    for d in range(3):
+        axis[d] = matrix[0, d] * direction[0] + matrix[1, d] * direction[1] + matrix[2, d] * direction[2]
+    offset = matrix[0, 3] * direction[0] + matrix[1, 3] * direction[1] + matrix[2, 3] * direction[2]
+    used = np.zeros(n_sets, dtype=np.bool_)
+    for f in range(n_frames):
+        for q in range(n_sets):
+            if weights[f, q] != 0.0:
+                used[q] = True
+    projected = np.zeros((n_sets, n_points))
+    for q in range(n_sets):
+        if used[q]:
+            for v in range(n_points):
+                projected[q, v] = basis[q, v, 0] * axis[0] + basis[q, v, 1] * axis[1] + basis[q, v, 2] * axis[2]
+    out = np.empty((n_frames, 2))
+    sets = np.empty(n_sets, dtype=np.int64)
+    for f in range(n_frames):
+        n_used = 0
+        for q in range(n_sets):
+            if weights[f, q] != 0.0:
+                sets[n_used] = q
+                n_used += 1
+        low, high = np.inf, -np.inf
+        for v in range(n_points):
+            value = offset
+            for k in range(n_used):
+                value += weights[f, sets[k]] * projected[sets[k], v]
+            low = min(low, value)
+            high = max(high, value)
+        out[f, 0], out[f, 1] = low, high
+    return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _plane_parts(basis_a, weights_a, matrix_a, basis_b, weights_b, matrix_b, direction, margin):
+    """(F,) bool: the frames at which the planes normal to ``direction`` (3,) part two slots' vertices (each as
+    in :func:`_projected_range`) by more than ``margin``, one on either side; then their convex hulls, and so
+    their triangles, are disjoint."""
+    length = np.sqrt(direction[0] ** 2 + direction[1] ** 2 + direction[2] ** 2)
+    out = np.zeros(weights_a.shape[0], dtype=np.bool_)
+    if not length > 0.0:
+        return out
+    unit = direction / length
+    a = _projected_range(basis_a, weights_a, matrix_a, unit)
+    b = _projected_range(basis_b, weights_b, matrix_b, unit)
+    for f in range(len(out)):
+        out[f] = b[f, 0] - a[f, 1] > margin or a[f, 0] - b[f, 1] > margin
+    return out
+
+
 def warm_placement_kernels() -> None:
     """Compile (or load from numba's cache) the placement's kernels, with the types a plot passes them."""
     boxes = np.zeros((2, 1, 2, 3))
-    _frame_pairs(np.zeros((1, 3)), np.zeros((1, 3)), boxes, np.zeros((1, 2, 3)), np.zeros((1, 2, 2, 3), np.float32))
+    _frame_pairs(np.zeros((1, 3)), np.zeros((1, 3)), boxes, np.zeros((1, 2, 3)), np.zeros((1, 2, 2, 3), np.float32),
+                 np.zeros(1, dtype=np.int64))
+    _moved_boxes(boxes, np.eye(4))
+    basis = np.zeros((2, 3, 3), dtype=np.float32)[:, 1:]  # a slice of a slot's rows, as the placement passes them
+    _plane_parts(basis, np.ones((2, 2)), np.eye(4), basis, np.ones((2, 2)), np.eye(4), np.ones(3), 1e-3)
     triangle = np.eye(3)
     _face_box_gap(triangle, np.array([[0, 1, 2]]), triangle, np.array([[0, 1, 2]]))
 
@@ -404,28 +489,38 @@ def _organ_travel(vertices: np.ndarray, vertex_start: np.ndarray) -> np.ndarray:
     return np.cumsum(steps, axis=0)
 
 
-def _vertex_travel(vertices: np.ndarray) -> np.ndarray:
-    """(T, n) float32: how far each vertex has moved along the vertex sets ``vertices`` (T, n, 3) by each, the
-    sum of its steps (rounded up)."""
-    travel = np.zeros(vertices.shape[:2])
-    if len(vertices) > 1:
-        travel[1:] = np.cumsum(np.sqrt(np.sum(np.diff(vertices.astype(np.float64), axis=0) ** 2, axis=-1)), axis=0)
-    return np.nextafter(travel.astype(np.float32), np.float32(np.inf))
-
-
 def _moved_boxes(boxes: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     """(..., 2, 3): boxes holding the boxes ``boxes`` (..., 2, 3) moved by the rigid (4, 4) ``matrix``, widened
     by :data:`BOX_PAD`; empty boxes stay empty."""
-    lower, upper = boxes[..., 0, :], boxes[..., 1, :]
-    empty = ~np.all(lower <= upper, axis=-1)
-    lower = np.where(empty[..., None], 0.0, lower)
-    upper = np.where(empty[..., None], 0.0, upper)
-    centre, half = 0.5 * (lower + upper), 0.5 * (upper - lower)
-    rotation = matrix[:3, :3]
-    centre = centre @ rotation.T + matrix[:3, 3]
-    half = half @ np.abs(rotation).T + BOX_PAD
-    out = np.stack([centre - half, centre + half], axis=-2)
-    out[empty, 0], out[empty, 1] = np.inf, -np.inf
+    flat = np.ascontiguousarray(boxes, dtype=np.float64).reshape(-1, 2, 3)
+    return _moved_box_kernel(flat, np.ascontiguousarray(matrix, dtype=np.float64)).reshape(boxes.shape)
+
+
+@numba.njit(cache=True, nogil=True)
+def _moved_box_kernel(boxes, matrix):
+    """:func:`_moved_boxes` of (N, 2, 3) boxes: each box's centre moved, its half sizes by the rotation's
+    absolute values, plus the pad."""
+    out = np.empty_like(boxes)
+    centre = np.empty(3)
+    half = np.empty(3)
+    for n in range(boxes.shape[0]):
+        empty = False
+        for d in range(3):
+            if not boxes[n, 0, d] <= boxes[n, 1, d]:
+                empty = True
+        if empty:
+            out[n, 0], out[n, 1] = np.inf, -np.inf
+            continue
+        for d in range(3):
+            centre[d] = 0.5 * (boxes[n, 0, d] + boxes[n, 1, d])
+            half[d] = 0.5 * (boxes[n, 1, d] - boxes[n, 0, d])
+        for e in range(3):
+            c = matrix[e, 3]
+            h = BOX_PAD
+            for d in range(3):
+                c += matrix[e, d] * centre[d]
+                h += abs(matrix[e, d]) * half[d]
+            out[n, 0, e], out[n, 1, e] = c - h, c + h
     return out
 
 
@@ -471,8 +566,7 @@ class _PlacedIndex:
         self.ear_layout = [_organ_starts(ear.vertex_organ, ear.faces, ear.n_organs) for ear in run.ears]
         self.ear_boxes = [_organ_boxes(ear.vertices, layout[0]) for ear, layout in zip(run.ears, self.ear_layout)]
         self.ear_travel = [_organ_travel(ear.vertices, layout[0]) for ear, layout in zip(run.ears, self.ear_layout)]
-        self.ear_vertex_travel = [_vertex_travel(ear.vertices) for ear in run.ears]
-        self.culm_vertex_travel: list = [None] * n_culms  # placed culm: (F, n) its culm organs' vertices' travel
+        self._weights: dict = {}  # culm: its ear's frame by plot frame (F, T), its organs' key pose weights (F, k, P)
         self.mesh_layout = [_organ_starts(mesh.vertex_organ, mesh.faces, mesh.n_organs) for mesh in run.culm_meshes]
         self.transform = np.array(run.culm_transform)
         self.leaf_turn = np.zeros(n_culms)
@@ -495,6 +589,9 @@ class _PlacedIndex:
         self.proven = 0  # (frame, pair) settled by a gap found at another frame, without their exact test
         self._local: dict = {}
         self.n_frames = n_frames
+        self._local_culm = -1
+        self._witnesses: list = []  # (slot, their row, frame) of the latest hits of the culm being placed
+        self.witness_hits = 0  # trials ended by a witness
 
     # the slots of a culm
     def _n_ear(self, culm: int) -> int:
@@ -548,14 +645,14 @@ class _PlacedIndex:
             travel = np.concatenate([self.ear_travel[run.culm_ear[culm]][frames],
                                      _organ_travel(unturned, vertex_start)], axis=1)
             # only the culm being placed is kept
-            self._local = {culm: (ear_boxes, culm_boxes, travel, _vertex_travel(unturned))}
+            self._local = {culm: (ear_boxes, culm_boxes, travel)}
         return self._local[culm]
 
     def piece(self, culm: int, slots: np.ndarray, transform: np.ndarray, *, leaf_turn: float | None = None,
               blade_turn: float | None = None) -> _Piece:
         """The culm's ``slots`` in the pose ``transform``, its flag leaf turned ``leaf_turn`` or one blade (the
         single slot) turned ``blade_turn`` about its collar; the other turns as placed so far."""
-        ear_boxes, culm_boxes, travel, _ = self._local_boxes(culm)
+        ear_boxes, culm_boxes, travel = self._local_boxes(culm)
         n_ear = ear_boxes.shape[1]
         mount = self.run.ear_mount[culm]
         leaf_turn = float(self.leaf_turn[culm] if leaf_turn is None else leaf_turn)
@@ -625,8 +722,6 @@ class _PlacedIndex:
         self.slot_union[rows, 0] = lower.min(axis=0)
         self.slot_union[rows, 1] = upper.max(axis=0)
         self.slot_travel[rows] = piece.travel.T
-        if self.culm_vertex_travel[culm] is None:
-            self.culm_vertex_travel[culm] = self._local_boxes(culm)[3]
         self.transform[culm] = transform
         if leaf_turn is not None:
             self.leaf_turn[culm] = leaf_turn
@@ -652,7 +747,21 @@ class _PlacedIndex:
         them at another frame parts them still: it does while the gap it leaves exceeds how far the two
         organs' vertices can have moved since (their travel, :meth:`_local_boxes`), as a culm's pose is
         the same at every frame and only its organs' growth moves them.
+
+        The pairs that met in this culm's latest trials (its witnesses, :data:`WITNESSES`) are tested first, one
+        by one, at the frame they met: a culm turned a little further often still meets where it met.
         """
+        if self._local_culm != piece.culm:
+            self._witnesses, self._local_culm = [], piece.culm
+        for slot, row, frame in self._witnesses:
+            column = np.flatnonzero(piece.slots == slot)
+            if len(column) and bool(_meet(piece.boxes[frame, column[0], 0], piece.boxes[frame, column[0], 1],
+                                          self.slot_boxes[row, frame, 0], self.slot_boxes[row, frame, 1])):
+                met, _ = self._exact(piece, frame, column, np.array([row]), np.zeros((self.n_frames, 1)))
+                if met:
+                    self.witness_hits += 1
+                    self._remember(frame, met)
+                    return (frame, met) if which else True
         own_lower = piece.boxes[..., 0, :].min(axis=0)  # (S, 3) over all frames, by column of piece.slots
         own_upper = piece.boxes[..., 1, :].max(axis=0)
         lower, upper = own_lower.min(axis=0), own_upper.max(axis=0)
@@ -663,13 +772,10 @@ class _PlacedIndex:
         near = np.flatnonzero(placed)
         counts = self.slot_start[near + 1] - self.slot_start[near]
         rows = np.repeat(self.slot_start[near] - np.cumsum(np.r_[0, counts[:-1]]), counts) + np.arange(counts.sum())
-        columns, theirs, pending = _frame_pairs(own_lower, own_upper, piece.boxes, self.slot_union[rows],
-                                                self.slot_boxes[rows])
+        columns, theirs, pending = _frame_pairs(own_lower, own_upper, piece.boxes, self.slot_union, self.slot_boxes,
+                                                rows)
         if not len(columns):
             return (-1, []) if which else False
-        theirs = rows[theirs]
-        others = self.slot_culm[theirs]
-        slots = theirs - self.slot_start[others]
         own_travel = piece.travel[:, columns]  # (F, P)
         their_travel = self.slot_travel[theirs].T
         while pending.any():
@@ -677,13 +783,19 @@ class _PlacedIndex:
             rows = np.flatnonzero(pending[frame])
             moved = (np.abs(own_travel[:, rows] - own_travel[frame, rows]) +
                      np.abs(their_travel[:, rows] - their_travel[frame, rows]))
-            met, parted = self._exact(piece, frame, columns[rows], others[rows], slots[rows], moved)
+            met, parted = self._exact(piece, frame, columns[rows], theirs[rows], moved)
             if met:
+                self._remember(frame, met)
                 return (frame, met) if which else True
             pending[frame, rows] = False
             self.proven += int(np.count_nonzero(pending[:, rows] & parted))
             pending[:, rows] &= ~parted
         return (-1, []) if which else False
+
+    def _remember(self, frame: int, met: list) -> None:
+        """Keep the pairs ``met`` at ``frame`` (slot, culm, its slot) as the first witnesses of the next trials."""
+        found = [(slot, int(self.slot_start[culm]) + their, frame) for slot, culm, their in met[:WITNESSES]]
+        self._witnesses = (found + [w for w in self._witnesses if w not in found])[:WITNESSES]
 
     def _placed_meshes(self, pairs: np.ndarray, frame: int) -> list[tuple[np.ndarray, np.ndarray]]:
         """Placed slots (culm, slot) (P, 2) at ``frame`` (:meth:`slot_meshes`), kept for the next trials near them."""
@@ -700,22 +812,35 @@ class _PlacedIndex:
                 self._meshes[(culm, slot, frame)] = mesh
         return [found[(c, b)] for c, b in pairs.tolist()]
 
-    def _slot_vertex_travel(self, culm: int, slot: int) -> np.ndarray:
-        """(F, n) float64 how far each vertex of a slot has moved by each plot frame (:func:`_vertex_travel`)."""
+    def _slot_motion(self, culm: int, slot: int, transform: np.ndarray, leaf_turn: float, organ_turn: np.ndarray):
+        """A slot's vertices over the plot frames, in a pose, as :func:`_plane_parts` reads them: (Q, n, 3) float32
+        vertex sets, (F, Q) float64 weights (at plot frame f the vertices are the sum over q of weight times set)
+        and the (4, 4) matrix to the plot frame, the same motions as :meth:`slot_meshes`."""
         run = self.run
         n_ear = self._n_ear(culm)
+        if culm not in self._weights:
+            ear = run.ears[run.culm_ear[culm]]
+            by_frame = np.zeros((self.n_frames, len(ear.vertices)))
+            by_frame[np.arange(self.n_frames), run.ear_frame[:, culm]] = 1.0  # the ear shows its own frame
+            mesh = self._mesh(culm)
+            self._weights[culm] = by_frame, mesh.pose_weights(run.green[:, culm][:, mesh.organ_rank])  # (F, k, P)
         if slot < n_ear:
-            vertex_start = self.ear_layout[run.culm_ear[culm]][0]
-            rows = slice(vertex_start[slot], vertex_start[slot + 1])
-            return self.ear_vertex_travel[run.culm_ear[culm]][:, rows][run.ear_frame[:, culm]].astype(np.float64)
-        vertex_start = self.mesh_layout[run.culm_shape[culm]][0]
-        travel = self.culm_vertex_travel[culm] if self.culm_vertex_travel[culm] is not None else self._local_boxes(culm)[3]
-        return travel[:, vertex_start[slot - n_ear]:vertex_start[slot - n_ear + 1]].astype(np.float64)
+            start = self.ear_layout[run.culm_ear[culm]][0]
+            matrix = transform @ run.ear_mount[culm]
+            if leaf_turn and slot == self.leaf_slot(culm):
+                matrix = transform @ _vertical_turn(run.leaf_pivot(culm), leaf_turn) @ run.ear_mount[culm]
+            return run.ears[run.culm_ear[culm]].vertices[:, start[slot]:start[slot + 1]], self._weights[culm][0], matrix
+        organ = slot - n_ear
+        mesh = self._mesh(culm)
+        start = self.mesh_layout[run.culm_shape[culm]][0]
+        if organ_turn[organ]:
+            transform = transform @ _vertical_turn(mesh.organ_pivot[organ], organ_turn[organ])
+        return (mesh.pose_vertices[:, start[organ]:start[organ + 1]], np.ascontiguousarray(self._weights[culm][1][:, organ]),
+                transform)
 
-    def _exact(self, piece: _Piece, frame: int, columns: np.ndarray, others: np.ndarray, slots: np.ndarray,
-               moved: np.ndarray):
-        """The exact test at ``frame`` of the organ pairs (the piece's slot at ``columns``, culm ``others``' slot
-        ``slots``), (P,) each: every own slot named against every other organ named (the predicate of
+    def _exact(self, piece: _Piece, frame: int, columns: np.ndarray, theirs: np.ndarray, moved: np.ndarray):
+        """The exact test at ``frame`` of the organ pairs (the piece's slot at ``columns``, the placed slot of flat
+        row ``theirs``), (P,) each: every own slot named against every other organ named (the predicate of
         :func:`spica.ccd.intersecting_groups`). ``moved`` (F, P): how far the two organs' vertices can have
         travelled from this frame to each, together.
 
@@ -725,7 +850,8 @@ class _PlacedIndex:
         """
         self.tests += 1
         own, own_group = np.unique(columns, return_inverse=True)
-        theirs, their_group = np.unique(np.stack([others, slots], axis=1), axis=0, return_inverse=True)
+        theirs, their_group = np.unique(theirs, return_inverse=True)
+        theirs = np.stack([self.slot_culm[theirs], theirs - self.slot_start[self.slot_culm[theirs]]], axis=1)
         own_group, their_group = own_group.reshape(-1), their_group.reshape(-1) + len(own)
         meshes = self.slot_meshes(piece.culm, piece.slots[own], frame, piece.transform, piece.leaf_turn,
                                   piece.organ_turn)
@@ -747,23 +873,19 @@ class _PlacedIndex:
         fallback = ~np.all(np.isfinite(direction), axis=1)
         direction[fallback] = centres[their_group[fallback]] - centres[own_group[fallback]]
         parted = np.zeros(moved.shape, dtype=bool)
-        travel = {}
         for p, (g, h) in enumerate(zip(own_group.tolist(), their_group.tolist())):
             n = direction[p]
-            norm = float(np.sqrt(n @ n))
-            a = points[offsets[g]:offsets[g + 1]] @ n / norm if norm > 0.0 else None
-            b = points[offsets[h]:offsets[h + 1]] @ n / norm if norm > 0.0 else None
-            if a is not None and (b.min() > a.max() or a.min() > b.max()):
-                if a.min() > b.max():
-                    a, b, g, h = -a, -b, g, h  # b on the plane's far side
-                if g not in travel:
-                    travel[g] = self._slot_vertex_travel(piece.culm, int(piece.slots[own[g]]))
-                if h not in travel:
-                    travel[h] = self._slot_vertex_travel(*map(int, theirs[h - len(own)]))
-                ta, tb = np.abs(travel[g] - travel[g][frame]), np.abs(travel[h] - travel[h][frame])
-                parted[:, p] = (b[None, :] - tb).min(axis=1) - (a[None, :] + ta).max(axis=1) > TRAVEL_MARGIN
-            else:  # no plane: the faces' boxes may still stand apart (a curved blade by a stem)
+            a = points[offsets[g]:offsets[g + 1]] @ n
+            b = points[offsets[h]:offsets[h + 1]] @ n
+            if b.min() > a.max() or a.min() > b.max():  # a plane parts them here: test it at every frame
+                own_motion = self._slot_motion(piece.culm, int(piece.slots[own[g]]), piece.transform,
+                                               piece.leaf_turn, piece.organ_turn)
+                culm, slot = map(int, theirs[h - len(own)])
+                their_motion = self._slot_motion(culm, slot, self.transform[culm], self.leaf_turn[culm],
+                                                 self.organ_turn[culm, :self._mesh(culm).n_organs])
+                parted[:, p] = _plane_parts(*own_motion, *their_motion, n, TRAVEL_MARGIN)
+            if not parted[frame, p]:  # no plane: the faces' boxes may still stand apart (a curved blade by a stem)
                 gap = _face_box_gap(points[offsets[g]:offsets[g + 1]], meshes[g][1],
                                     points[offsets[h]:offsets[h + 1]], meshes[h][1])
-                parted[:, p] = moved[:, p] + TRAVEL_MARGIN < gap
+                parted[:, p] |= moved[:, p] + TRAVEL_MARGIN < gap
         return [], parted
