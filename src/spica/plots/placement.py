@@ -492,36 +492,35 @@ def _organ_travel(vertices: np.ndarray, vertex_start: np.ndarray) -> np.ndarray:
 def _moved_boxes(boxes: np.ndarray, matrix: np.ndarray) -> np.ndarray:
     """(..., 2, 3): boxes holding the boxes ``boxes`` (..., 2, 3) moved by the rigid (4, 4) ``matrix``, widened
     by :data:`BOX_PAD`; empty boxes stay empty."""
-    flat = np.ascontiguousarray(boxes, dtype=np.float64).reshape(-1, 2, 3)
-    return _moved_box_kernel(flat, np.ascontiguousarray(matrix, dtype=np.float64)).reshape(boxes.shape)
+    flat = np.ascontiguousarray(boxes, dtype=np.float64).reshape(1, -1, 2, 3)
+    out = np.empty_like(flat)
+    every = np.arange(flat.shape[1])
+    _move_slot_boxes(flat, every, every, np.ascontiguousarray(matrix, dtype=np.float64), out)
+    return out.reshape(boxes.shape)
 
 
 @numba.njit(cache=True, nogil=True)
-def _moved_box_kernel(boxes, matrix):
-    """:func:`_moved_boxes` of (N, 2, 3) boxes: each box's centre moved, its half sizes by the rotation's
-    absolute values, plus the pad."""
-    out = np.empty_like(boxes)
+def _move_slot_boxes(local, slots, columns, matrix, out):
+    """Write into ``out[:, c]`` (F, S, 2, 3) the boxes ``local[:, slots[c]]`` (F, K, 2, 3) moved by the rigid
+    ``matrix`` (4, 4), for each column c of ``columns``, as :func:`_moved_boxes` moves them."""
     centre = np.empty(3)
     half = np.empty(3)
-    for n in range(boxes.shape[0]):
-        empty = False
-        for d in range(3):
-            if not boxes[n, 0, d] <= boxes[n, 1, d]:
-                empty = True
-        if empty:
-            out[n, 0], out[n, 1] = np.inf, -np.inf
-            continue
-        for d in range(3):
-            centre[d] = 0.5 * (boxes[n, 0, d] + boxes[n, 1, d])
-            half[d] = 0.5 * (boxes[n, 1, d] - boxes[n, 0, d])
-        for e in range(3):
-            c = matrix[e, 3]
-            h = BOX_PAD
+    for f in range(local.shape[0]):
+        for c in columns:
+            box = local[f, slots[c]]
+            if not (box[0, 0] <= box[1, 0] and box[0, 1] <= box[1, 1] and box[0, 2] <= box[1, 2]):
+                out[f, c, 0], out[f, c, 1] = np.inf, -np.inf
+                continue
             for d in range(3):
-                c += matrix[e, d] * centre[d]
-                h += abs(matrix[e, d]) * half[d]
-            out[n, 0, e], out[n, 1, e] = c - h, c + h
-    return out
+                centre[d] = 0.5 * (box[0, d] + box[1, d])
+                half[d] = 0.5 * (box[1, d] - box[0, d])
+            for e in range(3):
+                middle = matrix[e, 3]
+                size = BOX_PAD
+                for d in range(3):
+                    middle += matrix[e, d] * centre[d]
+                    size += abs(matrix[e, d]) * half[d]
+                out[f, c, 0, e], out[f, c, 1, e] = middle - size, middle + size
 
 
 def _vertical_turn(pivot: np.ndarray, degrees: float) -> np.ndarray:
@@ -566,6 +565,8 @@ class _PlacedIndex:
         self.ear_layout = [_organ_starts(ear.vertex_organ, ear.faces, ear.n_organs) for ear in run.ears]
         self.ear_boxes = [_organ_boxes(ear.vertices, layout[0]) for ear, layout in zip(run.ears, self.ear_layout)]
         self.ear_travel = [_organ_travel(ear.vertices, layout[0]) for ear, layout in zip(run.ears, self.ear_layout)]
+        self.ear_leaf = [int(np.flatnonzero(ear.organ_type == "leaf")[0]) if np.any(ear.organ_type == "leaf") else None
+                         for ear in run.ears]  # each distinct ear's flag leaf organ
         self._weights: dict = {}  # culm: its ear's frame by plot frame (F, T), its organs' key pose weights (F, k, P)
         self.mesh_layout = [_organ_starts(mesh.vertex_organ, mesh.faces, mesh.n_organs) for mesh in run.culm_meshes]
         self.transform = np.array(run.culm_transform)
@@ -601,8 +602,7 @@ class _PlacedIndex:
         return self.run.culm_meshes[self.run.culm_shape[culm]]
 
     def leaf_slot(self, culm: int) -> int | None:
-        leaf = np.flatnonzero(self.run.ears[self.run.culm_ear[culm]].organ_type == "leaf")
-        return int(leaf[0]) if len(leaf) else None
+        return self.ear_leaf[self.run.culm_ear[culm]]
 
     def stem_slots(self, culm: int, with_leaf: bool) -> np.ndarray:
         """(S,) the slots placed in pass 1: the ear's organs (its flag leaf if ``with_leaf``) and the culm's kept
@@ -657,28 +657,26 @@ class _PlacedIndex:
         mount = self.run.ear_mount[culm]
         leaf_turn = float(self.leaf_turn[culm] if leaf_turn is None else leaf_turn)
         organ_turn = self.organ_turn[culm, :culm_boxes.shape[1]].copy()
+        slots = np.asarray(slots, dtype=np.int64)
         boxes = np.empty((self.n_frames, len(slots), 2, 3))
         ear_part = slots < n_ear
+        columns = np.flatnonzero(ear_part)
         leaf = self.leaf_slot(culm)
-        if ear_part.any():
-            ear_slots = slots[ear_part]
-            moved = _moved_boxes(ear_boxes[:, ear_slots], transform @ mount)
-            if leaf_turn and leaf in ear_slots:
+        if len(columns):
+            _move_slot_boxes(ear_boxes, slots, columns, transform @ mount, boxes)
+            if leaf_turn and leaf in slots:
                 turn = _vertical_turn(self.run.leaf_pivot(culm), leaf_turn)
-                column = int(np.flatnonzero(ear_slots == leaf)[0])
-                moved[:, column] = _moved_boxes(ear_boxes[:, leaf], transform @ turn @ mount)
-            boxes[:, ear_part] = moved
-        if (~ear_part).any():
-            organs = slots[~ear_part] - n_ear
+                _move_slot_boxes(ear_boxes, slots, np.flatnonzero(slots == leaf), transform @ turn @ mount, boxes)
+        if not ear_part.all():
             if blade_turn is not None:
-                organ_turn[organs] = blade_turn
-            columns = np.flatnonzero(~ear_part)
-            turned = organ_turn[organs] != 0.0
-            boxes[:, columns[~turned]] = _moved_boxes(culm_boxes[:, organs[~turned]], transform)
-            for column, organ in zip(columns[turned].tolist(), organs[turned].tolist()):
+                organ_turn[slots[~ear_part] - n_ear] = blade_turn
+            organs = slots - n_ear  # by column; the ear's columns are not read
+            turned = ~ear_part & (organ_turn[np.maximum(organs, 0)] != 0.0)
+            _move_slot_boxes(culm_boxes, organs, np.flatnonzero(~ear_part & ~turned), transform, boxes)
+            for column in np.flatnonzero(turned).tolist():
+                organ = int(organs[column])
                 matrix = transform @ _vertical_turn(self._mesh(culm).organ_pivot[organ], organ_turn[organ])
-                boxes[:, column] = _moved_boxes(culm_boxes[:, organ], matrix)
-        slots = np.asarray(slots, dtype=np.int64)
+                _move_slot_boxes(culm_boxes, organs, np.array([column]), matrix, boxes)
         return _Piece(culm, slots, boxes, travel[:, slots], transform, leaf_turn, organ_turn)
 
     def slot_meshes(self, culm: int, slots, frame: int, transform: np.ndarray, leaf_turn: float,
