@@ -424,6 +424,8 @@ def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = 
                     "cluster": run.metadata.get("cluster", {}), "config": run.metadata.get("config", {}),
                     "stages": list(STAGES), "files": files + ["run.json"],
                     "timings": {"run": dict(run.metadata.get("timings", {})), "writing": timings}}
+        if "batch" in run.metadata:  # a run of spica batch: the record that tells a later batch it is done
+            manifest["batch"] = run.metadata["batch"]
         text = json.dumps(manifest, indent=1, sort_keys=True, default=str) + "\n"
         write_atomic(temporary / "run.json", text.encode())
         swap_folder(temporary, target)

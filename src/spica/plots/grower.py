@@ -90,7 +90,15 @@ def _grow_ear(settings) -> EarRun:
     return grow(settings)
 
 
-def _grow_ears(tasks: list, client, scheduler: str | None, workers: int | None, report) -> tuple[list, dict]:
+def _grow_ears(tasks: list, client, scheduler: str | None, workers: int | None, report,
+               in_process: bool = False) -> tuple[list, dict | None]:
+    if in_process:  # one after another, here (a plot that is itself one task of a batch)
+        ears = []
+        for index, settings in enumerate(tasks):
+            ears.append(_grow_ear(settings))
+            report("ears", (index + 1) / len(tasks))
+        return ears, None
+
     from spica.batch.cluster import cluster_description, map_completed, open_client
 
     def run(active) -> tuple[list, dict]:
@@ -130,7 +138,7 @@ def _culm_assignment(stand: Stand, distinct: int) -> tuple[np.ndarray, list[tupl
 
 def grow_plot(config: PlotConfig | str | PathLike | None = None, *, seed: int | None = None, frames: int = 100,
               quality: str = "normal", client: Any = None, scheduler: str | None = None, workers: int | None = None,
-              progress=None) -> PlotRun:
+              progress=None, in_process: bool = False) -> PlotRun:
     """Grow a plot and return it in memory (``spica.plot``).
 
     Parameters
@@ -148,6 +156,10 @@ def grow_plot(config: PlotConfig | str | PathLike | None = None, *, seed: int | 
     scheduler, workers : optional
         As :func:`spica.batch.cluster.open_client`, when no client is given.
     progress : callable (stage, fraction) -> None, optional
+    in_process : bool, default False
+        Grow the distinct ears one after another in this process, without Dask (``client``,
+        ``scheduler`` and ``workers`` unused; ``metadata["cluster"]`` is None): what a ``spica batch``
+        worker does, whose plot is its one task (:mod:`spica.batch.plots`).
 
     Returns
     -------
@@ -181,7 +193,7 @@ def grow_plot(config: PlotConfig | str | PathLike | None = None, *, seed: int | 
     culm_ear, sources = _culm_assignment(stand, int(config["culms.distinct_ears"]))
     tasks = [ear_settings(config, g, s, int(frames), quality, dict(zip(stand.ear_parameters, stand.ear_factors[c])))
              for g, s, c in sources]
-    ears, cluster = _grow_ears(tasks, client, scheduler, workers, report)
+    ears, cluster = _grow_ears(tasks, client, scheduler, workers, report, in_process)
     lap("ears")
 
     # culm shapes: main stems and tillers, SHAPE_VARIANTS each
