@@ -16,15 +16,20 @@ TOML::
     SPIKELETS = [16, 24]
     development.base_temperature = [0.0, 4.0]
 
-    [fixed]                   # optional: one value for every run
+    [fixed]                   # optional: one value for every run (a number, true/false or text)
     AWNED = 0
 
 Sobol and LHS points are scrambled with ``seed`` (scipy.stats.qmc); an integer range
 ``[a, b]`` maps each point to one of the b - a + 1 whole numbers with equal probability; grid
 levels are evenly spaced from low to high, both included. Runs are named ``run-1`` ... ``run-n``.
 
+A design with a ``plot_config`` column (a CSV column, or ``plot_config = "plot.toml"`` in ``[fixed]``)
+runs plots, and its other columns are keys of the plot configuration (``plants.density``): see
+:mod:`spica.batch.plots`, which says why the plot file is a column.
+
 Reading checks only the file's form (shape, names, numbers). :func:`spica.batch.runs.plan_runs`
-checks every value against the configuration and the model before any run starts.
+(ears) and :func:`spica.batch.plots.plan_plot_runs` (plots) check every value against the
+configuration and the model before any run starts.
 """
 
 from __future__ import annotations
@@ -323,8 +328,9 @@ def read_toml_design(path: str | PathLike) -> Design:
         if column == "name":
             raise InputError("runs of a sampled design are named run-1 ... run-n", path=path, line=line,
                              parameter=column)
-        if not (_is_number(value) or isinstance(value, str)):
-            raise InputError(f"expected a number or text, got {value!r}", path=path, line=line, parameter=column)
+        if not (_is_number(value) or isinstance(value, (str, bool))):
+            raise InputError(f"expected a number, true/false or text, got {value!r}", path=path, line=line,
+                             parameter=column)
     if "name" in ranges:
         raise InputError("runs of a sampled design are named run-1 ... run-n", path=path,
                          line=lines["name"], parameter="name")
