@@ -15,6 +15,14 @@ Folder layout::
                           profile figures (length, largest section, volume, peak position,
                           the 20-bin profile p00..p19: what ``spica profile`` measures)
     DIR/batch.json        design, options, versions, cluster, each run's status/error/time
+
+A plot design (:mod:`spica.batch.plots`: it names a ``plot_config``) runs plots instead of ears::
+
+    DIR/runs/<name>/      the files of ``spica plot`` (no renders unless the design asks), run.json last
+    DIR/traits.parquet    one row per run, culm and frame: name, design columns, plot_traits.parquet columns
+    DIR/summary.csv       one row per run: name, design columns, status, error, seconds, resumed, then
+                          the plot's figures (:data:`spica.batch.plots.PLOT_COLUMNS`: plants, culms,
+                          ears, tillers crowded out, per m2, placement tests and turns, stage seconds)
 """
 
 from __future__ import annotations
@@ -37,6 +45,8 @@ from typing import Any, Callable, Mapping, Sequence
 from spica.atomic import write_atomic
 from spica.batch.cluster import cluster_description, map_completed, open_client
 from spica.batch.design import Design, read_design
+from spica.batch.plots import (PLOT_COLUMNS, PlotResult, is_plot_complete, is_plot_design, plan_plot_runs,
+                               plot_figures, run_plot_task)
 from spica.batch.runs import (PROFILE_COLUMNS, RunResult, RunTask, is_complete, mature_profile, parse_outputs,
                               plan_runs, run_task)
 from spica.errors import InputError, SpicaError
@@ -185,11 +195,12 @@ def _profile_from_folder(folder: Path) -> dict[str, float] | None:
 class _Batch:
     """The bookkeeping of one batch: statuses, traits texts, the three tables."""
 
-    def __init__(self, design: Design, folder: Path, tasks: list[RunTask], options: dict[str, Any]):
-        self.design, self.folder, self.tasks, self.options = design, folder, tasks, options
+    def __init__(self, design: Design, folder: Path, tasks: list, options: dict[str, Any], plots: bool = False):
+        self.design, self.folder, self.tasks, self.options, self.plots = design, folder, tasks, options, plots
+        figures = "figures" if plots else "profile"  # a plot's PLOT_COLUMNS, an ear's profile
         self.records: dict[str, dict[str, Any]] = {
             task.name: {"name": task.name, "values": dict(run.values), "status": "pending", "error": None,
-                        "seconds": None, "worker": None, "resumed": False, "profile": None}
+                        "seconds": None, "worker": None, "resumed": False, figures: None}
             for task, run in zip(tasks, design.runs)}
         self.traits: dict[str, str] = {}
         self.cluster: dict[str, Any] | None = None
@@ -218,6 +229,8 @@ class _Batch:
     def traits_table(self):
         import pyarrow as pa
 
+        if self.plots:
+            return self._plot_traits_table()
         columns = self._design_columns()
         header: list[str] = []
         rows: list[tuple[str, list[str], list[str]]] = []
@@ -238,9 +251,38 @@ class _Batch:
             data[trait] = _cell_array([dict(zip(names, row)).get(trait) for _, names, row in rows])
         return pa.table(data)
 
+    def _plot_traits_table(self):
+        """Every ok plot's ``plot_traits.parquet`` (read from its folder), after its name and design values."""
+        import pyarrow as pa
+        import pyarrow.parquet as pq
+
+        columns = self._design_columns()
+        tables, names = [], []
+        for task in self.tasks:
+            if self.records[task.name]["status"] == "ok":
+                tables.append(pq.read_table(Path(task.folder) / "plot_traits.parquet"))
+                names += [task.name] * tables[-1].num_rows
+        values = {run.name: run.values for run in self.design.runs}
+        data = {"name": pa.array(names, type=pa.string())}
+        for column in columns:
+            data[column] = _design_array([values[name].get(column) for name in names])
+        if tables:
+            traits = pa.concat_tables(tables)
+            data.update({trait: traits.column(trait) for trait in traits.column_names if trait not in data})
+        return pa.table(data)
+
     def summary_rows(self) -> tuple[list[str], list[dict[str, Any]]]:
         """Header and rows (design values typed; traits as their CSV text) of summary.csv."""
         columns = self._design_columns()
+        if self.plots:
+            rows = []
+            for task in self.tasks:
+                record = self.records[task.name]
+                figures = (record["figures"] if record["status"] == "ok" else None) or {}
+                rows.append({"name": task.name, **{c: record["values"].get(c) for c in columns},
+                             "status": record["status"], "error": record["error"], "seconds": record["seconds"],
+                             "resumed": record["resumed"], **{name: figures.get(name) for name in PLOT_COLUMNS}})
+            return ["name", *columns, *SUMMARY_FIXED_COLUMNS, *PLOT_COLUMNS], rows
         mature_header: list[str] = []
         mature: dict[str, dict[str, str]] = {}
         for task in self.tasks:
@@ -278,7 +320,7 @@ class _Batch:
                 value = row[column]
                 if column == "seconds":
                     cells.append("" if value is None else f"{value:.3f}")
-                elif column in PROFILE_COLUMNS:
+                elif column in PROFILE_COLUMNS and not self.plots:
                     cells.append("" if value is None else f"{value:.4f}")
                 elif column == "resumed":
                     cells.append("true" if value else "false")
@@ -303,8 +345,11 @@ class _Batch:
                 data[column] = pa.array(values, type=pa.float64())
             elif column == "resumed":
                 data[column] = pa.array(values, type=pa.bool_())
-            elif column in PROFILE_COLUMNS:
+            elif column in PROFILE_COLUMNS and not self.plots:
                 data[column] = pa.array(values, type=pa.float64())
+            elif column in PLOT_COLUMNS and self.plots:
+                data[column] = (pa.array(values, type=pa.float64()) if column.startswith("seconds_")
+                                or column.endswith("_m2") else pa.array(values, type=pa.int64()))
             else:
                 data[column] = _cell_array(values)
         return pa.table(data)
@@ -314,7 +359,8 @@ class _Batch:
 
         design = self.design
         return {
-            "generator": GENERATOR, "kind": BATCH_KIND, "versions": _versions(),
+            "generator": GENERATOR, "kind": BATCH_KIND, "runs_of": "plot" if self.plots else "ear",
+            "versions": _versions(),
             "design": {"path": design.path, "kind": design.kind, "columns": list(design.columns),
                        "runs": len(design.runs), "sample": design.sample},
             "options": self.options, "cluster": self.cluster,
@@ -350,7 +396,8 @@ def run_design(design: str | PathLike | Design | Sequence[Mapping[str, Any]], ou
     ----------
     design : path, Design or sequence of mappings
         A ``.csv`` or ``.toml`` design (:mod:`spica.batch.design`), or rows such as
-        ``[{"name": "a", "seed": 1, "SPIKELETS": 18}, ...]``.
+        ``[{"name": "a", "seed": 1, "SPIKELETS": 18}, ...]``. A design with a ``plot_config``
+        column runs plots (:mod:`spica.batch.plots`), one task each.
     out : str or PathLike
         The batch folder (new, empty, or an earlier batch to resume).
     client : distributed.Client, optional
@@ -362,12 +409,13 @@ def run_design(design: str | PathLike | Design | Sequence[Mapping[str, Any]], ou
         Worker processes of the local cluster (default: the machine's cores), or the workers
         to wait for on ``scheduler``.
     frames, quality : optional
-        ``run.frames`` / ``run.quality`` of every run (a design column wins).
+        ``run.frames`` / ``run.quality`` of every run (a design column wins; plots: every plot's).
     render : bool, default: True
-        False: no PNG renders.
+        False: no PNG renders (a plot renders only where its design sets ``outputs.render = true``).
     outputs : str or sequence of str, optional
         Subset of ``npz, traits, glb, stages, growth, renders, usd`` (``traits`` is always
-        written); default: everything ``spica grow`` writes.
+        written); default: everything ``spica grow`` writes. Not for a plot design (it writes
+        what ``spica plot`` writes).
     retries : int, default: 1
         Extra attempts of a run that raised an exception that is not a spica error.
     progress : callable, optional
@@ -385,12 +433,21 @@ def run_design(design: str | PathLike | Design | Sequence[Mapping[str, Any]], ou
         The design cannot run, or ``out`` is not a batch folder; raised before any run.
     """
     design = read_design(design)
+    plots = is_plot_design(design)
+    if plots and outputs is not None:
+        raise InputError("a plot design writes the files of spica plot (renders where the design sets "
+                         "outputs.render = true); expected no --outputs", parameter="--outputs")
     steps = parse_outputs(outputs) if isinstance(outputs, str) or outputs is None else parse_outputs(list(outputs))
     folder = batch_folder(out)
-    tasks = plan_runs(design, folder, frames=frames, quality=quality, render=render, outputs=steps)
+    if plots:
+        tasks = plan_plot_runs(design, folder, frames=frames, quality=quality, render=render)
+        work, complete = run_plot_task, is_plot_complete
+    else:
+        tasks = plan_runs(design, folder, frames=frames, quality=quality, render=render, outputs=steps)
+        work, complete = run_task, is_complete
     options = {"frames": frames, "quality": quality, "render": render,
                "outputs": list(steps) if steps is not None else None, "retries": retries}
-    batch = _Batch(design, folder, tasks, options)
+    batch = _Batch(design, folder, tasks, options, plots)
     runs = folder / "runs"
     try:
         runs.mkdir(parents=True, exist_ok=True)
@@ -401,12 +458,15 @@ def run_design(design: str | PathLike | Design | Sequence[Mapping[str, Any]], ou
     previous = batch.previous_records()
     todo: list[RunTask] = []
     for task in tasks:
-        if is_complete(task):
+        if complete(task):
             record = batch.records[task.name]
             earlier = previous.get(task.name, {})
-            record.update(status="ok", resumed=True, seconds=earlier.get("seconds"), worker=earlier.get("worker"),
-                          profile=earlier.get("profile") or _profile_from_folder(Path(task.folder)))
-            batch.traits[task.name] = (Path(task.folder) / "traits.csv").read_text(encoding="utf-8")
+            record.update(status="ok", resumed=True, seconds=earlier.get("seconds"), worker=earlier.get("worker"))
+            if plots:
+                record["figures"] = earlier.get("figures") or plot_figures(task.folder)
+            else:
+                record["profile"] = earlier.get("profile") or _profile_from_folder(Path(task.folder))
+                batch.traits[task.name] = (Path(task.folder) / "traits.csv").read_text(encoding="utf-8")
         else:
             todo.append(task)
 
@@ -427,11 +487,15 @@ def run_design(design: str | PathLike | Design | Sequence[Mapping[str, Any]], ou
                 threads = batch.cluster["threads"]
                 report(min(len(todo), threads))
                 remaining = len(todo)
-                for done in map_completed(active, run_task, todo, retries=retries, name="spica-batch"):
+                for done in map_completed(active, work, todo, retries=retries, name="spica-batch"):
                     task = todo[done.index]
                     record = batch.records[task.name]
                     remaining -= 1
-                    if done.ok:
+                    if done.ok and plots:
+                        plotted: PlotResult = done.value
+                        record.update(status="ok", error=None, seconds=round(done.seconds, 3), worker=done.worker,
+                                      figures=dict(plotted.figures))
+                    elif done.ok:
                         result: RunResult = done.value
                         batch.traits[task.name] = result.traits_csv
                         record.update(status="ok", error=None, seconds=round(done.seconds, 3), worker=done.worker,
