@@ -97,10 +97,12 @@ def _build_parser() -> argparse.ArgumentParser:
     profile.set_defaults(run=_run_profile)
 
     batch = commands.add_parser(
-        "batch", help="run a design of experiments (many ears) on Dask, locally or on a cluster",
+        "batch", help="run a design of experiments (many ears, or plots) on Dask, locally or on a cluster",
         description="Run every run of a design: a CSV (one row per run: name, seed, L-system parameters, "
                     "dotted config keys) or a TOML [sample] (sobol, lhs, grid). Outputs in DIR/runs/<name>/, "
-                    "DIR/traits.parquet, DIR/summary.csv, DIR/batch.json. Rerunning resumes. "
+                    "DIR/traits.parquet, DIR/summary.csv, DIR/batch.json. A design with a plot_config column "
+                    "sweeps plots instead (its columns are plot keys such as plants.density; each run writes "
+                    "what spica plot writes). Rerunning resumes. "
                     "Exit 0 when every run succeeds, 1 when some fail.")
     batch.add_argument("design", metavar="DESIGN", help="design file (.csv or .toml)")
     batch.add_argument("--out", required=True, metavar="DIR", help="batch folder (new, empty, or a batch to resume)")

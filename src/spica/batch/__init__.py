@@ -1,7 +1,8 @@
-"""Many ears: ``spica batch`` runs a design of experiments on Dask, on this machine or on a cluster.
+"""Many ears or plots: ``spica batch`` runs a design of experiments on Dask, on this machine or on a cluster.
 
 - :mod:`spica.batch.design`  the runs: CSV rows or a TOML ``[sample]`` (sobol, lhs, grid).
 - :mod:`spica.batch.runs`    checking a design before any run; the task a worker runs.
+- :mod:`spica.batch.plots`   the same for a design that names a ``plot_config``: plot sweeps.
 - :mod:`spica.batch.cluster` the Dask layer (shared with ``spica fit``): :func:`open_client`,
   :func:`map_completed`.
 - :mod:`spica.batch.batch`   :func:`run_design`: resume, run, ``traits.parquet``,
