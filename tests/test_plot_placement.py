@@ -16,7 +16,7 @@ from spica.canopy.config import load_plot_config
 from spica.ccd import intersecting_groups
 from spica.plots.culms import rotation_y, rotation_z
 from spica.plots.placement import (TRAVEL_MARGIN, _face_box_gap, _moved_boxes, _organ_boxes, _organ_travel, _PlacedIndex,
-                                   _plane_parts, culm_transform)
+                                   _chunk_parts, _plane_parts, culm_transform)
 from spica.run import transform_points, turned_about_vertical
 
 coordinates = st.floats(-2000.0, 2000.0, allow_nan=False, width=32)
@@ -87,27 +87,45 @@ def test_face_box_gap_is_the_least_gap_between_face_boxes():
 @settings(max_examples=80)
 @given(arrays(np.float32, (3, 7, 3), elements=st.floats(-50, 50, width=32)),
        arrays(np.float32, (2, 5, 3), elements=st.floats(-50, 50, width=32)),
-       arrays(np.float64, (4, 3), elements=st.floats(0, 1)), arrays(np.float64, (4, 2), elements=st.floats(0, 1)),
+       arrays(np.int64, (4, 2), elements=st.integers(0, 2)), arrays(np.float64, (4, 2), elements=st.floats(0, 1)),
+       arrays(np.int64, (4, 2), elements=st.integers(0, 1)), arrays(np.float64, (4, 2), elements=st.floats(0, 1)),
        st.floats(-180, 180), st.floats(-40, 40), arrays(np.float64, 3, elements=st.floats(-60, 60)),
        arrays(np.float64, 3, elements=st.floats(-1, 1)))
-def test_plane_parts_says_where_the_plane_parts_the_blended_moved_vertices(basis_a, basis_b, weights_a, weights_b,
-                                                                           spin, lean, shift, direction):
-    weights_a[1] = 0.0  # a frame that shows one vertex set alone
-    weights_a[1, 2] = 1.0
+def test_plane_parts_says_where_the_plane_parts_the_blended_moved_vertices(basis_a, basis_b, sets_a, weights_a, sets_b,
+                                                                           weights_b, spin, lean, shift, direction):
+    weights_a[1] = (1.0, 0.0)  # a frame that shows one vertex set alone
     matrix_a, matrix_b = _rigid(spin, lean, shift), _rigid(-spin, 0.0, -shift)
-    parted = _plane_parts(basis_a[:, 1:], weights_a, matrix_a, basis_b[:, 1:], weights_b, matrix_b, direction,
-                          TRAVEL_MARGIN)
+    a, b = (basis_a[:, 1:], sets_a, weights_a, matrix_a), (basis_b[:, 1:], sets_b, weights_b, matrix_b)
+    parted = _plane_parts(a, b, direction, TRAVEL_MARGIN, np.array([True, True, False, True]))
     assert parted.shape == (4,)
     length = np.sqrt(direction @ direction)
     for frame in range(4):
-        a = transform_points(np.einsum("q,qnd->nd", weights_a[frame], basis_a[:, 1:].astype(np.float64)), matrix_a)
-        b = transform_points(np.einsum("q,qnd->nd", weights_b[frame], basis_b[:, 1:].astype(np.float64)), matrix_b)
-        if length == 0.0:
+        points = [transform_points(sum(w * basis[q].astype(np.float64) for q, w in zip(sets[frame], weights[frame])),
+                                   matrix) for basis, sets, weights, matrix in (a, b)]
+        if length == 0.0 or frame == 2:  # no plane, or a frame not asked for
             assert not parted[frame]
             continue
-        a, b = a @ direction / length, b @ direction / length
-        gap = max(b.min() - a.max(), a.min() - b.max())  # the plane's gap between the two point sets, either way
+        low_a, low_b = (p @ direction / length for p in points)
+        gap = max(low_b.min() - low_a.max(), low_a.min() - low_b.max())  # the plane's gap between the sets, either way
         assert parted[frame] == (gap > TRAVEL_MARGIN) or abs(gap - TRAVEL_MARGIN) < 1e-9
+
+
+@settings(max_examples=40)
+@given(arrays(np.float64, (30, 3), elements=st.floats(-20, 20)), arrays(np.float64, 3, elements=st.floats(-30, 30)),
+       st.floats(0, 5), st.integers(1, 9))
+def test_chunk_parts_never_parts_faces_that_meet(points, shift, moved, size):
+    """Runs of faces proven apart at a frame: the two slots' triangles never meet there (brute force)."""
+    faces = np.arange(30).reshape(10, 3)
+    motion_a = (points[None].astype(np.float32), np.zeros((3, 2), dtype=np.int64), np.array([[1.0, 0]] * 3), np.eye(4))
+    other = points + shift
+    motion_b = (other[None].astype(np.float32), np.zeros((3, 2), dtype=np.int64), np.array([[1.0, 0]] * 3), np.eye(4))
+    a32, b32 = points.astype(np.float32).astype(np.float64), other.astype(np.float32).astype(np.float64)
+    parted = _chunk_parts(a32, faces, motion_a, b32, faces, motion_b, np.full(3, moved), TRAVEL_MARGIN, size,
+                          np.ones(3, dtype=bool))
+    if parted.any():  # every frame shows the same vertices: the test's own pairwise check decides
+        vertices = np.concatenate([a32, b32])
+        groups = np.repeat([0, 1], 10)
+        assert not len(intersecting_groups(vertices, np.concatenate([faces, faces + 30]), groups, np.full(2, -1)))
 
 
 #: a small plot, with frames enough that organs grow and blades droop between the tests
@@ -149,8 +167,8 @@ def test_a_slots_motion_gives_at_every_frame_the_vertices_its_exact_test_reads(g
         for frame in range(run.n_frames):
             meshes = index.slot_meshes(culm, slots, frame, transform, leaf_turn, organ_turn)
             for slot, (points, _) in zip(slots, meshes):
-                basis, weights, matrix = index._slot_motion(culm, slot, transform, leaf_turn, organ_turn)
-                blended = np.einsum("q,qnd->nd", weights[frame], basis.astype(np.float64))
+                basis, sets, weights, matrix = index._slot_motion(culm, slot, transform, leaf_turn, organ_turn)
+                blended = sum(w * basis[q].astype(np.float64) for q, w in zip(sets[frame], weights[frame]))
                 np.testing.assert_allclose(transform_points(blended, matrix), points, rtol=0, atol=1e-6)
 
 

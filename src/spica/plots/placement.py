@@ -36,8 +36,10 @@ filter with a rational fallback), organ against organ, and asked only where it c
   at every frame and only its organs' growth and senescence move their vertices, so every organ's vertices
   at every frame are a known blend of stored vertex sets in a fixed pose (:meth:`_PlacedIndex._slot_motion`),
   and their projections on the plane's normal are cheap at all frames at once (:func:`_plane_parts`). A pair
-  that no plane parts (a curved blade over a stem) is apart at every frame where the least gap between the
-  boxes of their faces exceeds how far their vertices can have moved since (:func:`_organ_travel`);
+  that no plane parts (a curved blade over a stem) is taken run of faces by run of faces (:func:`_chunk_parts`):
+  each pair of runs apart at a frame by a plane (its boxes' own, else GJK's) or by a box gap larger than how
+  far their vertices can have moved (:func:`_organ_travel`); else the least gap between the boxes of their
+  faces, with that travel;
 - the pairs that met in a culm's latest trials are tested first in its next one (its witnesses).
 
 The vertices tested are those the outputs write, bit for bit: :meth:`spica.run.PlotRun.ear_points`
@@ -56,6 +58,7 @@ import numba
 import numpy as np
 
 from spica.ccd import intersecting_groups
+from spica.ccd.intersections import _gjk_separated
 from spica.errors import SpicaError
 from spica.plots.culms import rotation_y, rotation_z
 from spica.run import PlotRun
@@ -235,6 +238,9 @@ CACHED_MESHES = 200_000
 #: of vertices in float64 and of travels stored in float32 (a gap is measured on the vertices the exact test reads)
 TRAVEL_MARGIN = 1e-3
 
+#: faces in a run, where two organs are proven apart run by run (:func:`_chunk_parts`)
+CHUNK_FACES = 48
+
 #: pairs that met in a culm's latest trials, tested first in its next one
 WITNESSES = 4
 
@@ -410,38 +416,29 @@ def _face_box_gap(points_a, faces_a, points_b, faces_b):
 
 
 @numba.njit(cache=True, nogil=True)
-def _projected_range(basis, weights, matrix, direction):
-    """(F, 2) least and greatest projection on the unit ``direction`` (3,) of a slot's vertices at each frame:
-    at frame f they are ``matrix`` (4, 4) applied to the sum over q of ``weights[f, q]`` (F, Q) times
-    ``basis[q]`` (Q, n, 3)."""
-    n_frames, n_sets, n_points = weights.shape[0], weights.shape[1], basis.shape[1]
+def _projected_range(basis, sets, weights, matrix, direction, rows, wanted):
+    """(F, 2) least and greatest projection on the unit ``direction`` (3,) of a slot's vertices ``rows`` (r,) at
+    each frame: at frame f they are ``matrix`` (4, 4) applied to ``weights[f, 0]`` times ``basis[sets[f, 0]]``
+    plus ``weights[f, 1]`` times ``basis[sets[f, 1]]`` (``sets``, ``weights`` (F, 2); ``basis`` (Q, n, 3)); only
+    at the ``wanted`` (F,) frames (the others hold NaN)."""
     axis = np.empty(3)
     for d in range(3):
         axis[d] = matrix[0, d] * direction[0] + matrix[1, d] * direction[1] + matrix[2, d] * direction[2]
     offset = matrix[0, 3] * direction[0] + matrix[1, 3] * direction[1] + matrix[2, 3] * direction[2]
-    used = np.zeros(n_sets, dtype=np.bool_)
-    for f in range(n_frames):
-        for q in range(n_sets):
-            if weights[f, q] != 0.0:
-                used[q] = True
-    projected = np.zeros((n_sets, n_points))
-    for q in range(n_sets):
-        if used[q]:
-            for v in range(n_points):
-                projected[q, v] = basis[q, v, 0] * axis[0] + basis[q, v, 1] * axis[1] + basis[q, v, 2] * axis[2]
-    out = np.empty((n_frames, 2))
-    sets = np.empty(n_sets, dtype=np.int64)
-    for f in range(n_frames):
-        n_used = 0
-        for q in range(n_sets):
-            if weights[f, q] != 0.0:
-                sets[n_used] = q
-                n_used += 1
+    out = np.full((sets.shape[0], 2), np.nan)
+    for f in range(sets.shape[0]):
+        if not wanted[f]:
+            continue
+        first, second = sets[f, 0], sets[f, 1]
+        w_first, w_second = weights[f, 0], weights[f, 1]
         low, high = np.inf, -np.inf
-        for v in range(n_points):
-            value = offset
-            for k in range(n_used):
-                value += weights[f, sets[k]] * projected[sets[k], v]
+        for i in range(len(rows)):
+            v = rows[i]
+            value = offset + w_first * (basis[first, v, 0] * axis[0] + basis[first, v, 1] * axis[1] +
+                                        basis[first, v, 2] * axis[2])
+            if w_second != 0.0:
+                value += w_second * (basis[second, v, 0] * axis[0] + basis[second, v, 1] * axis[1] +
+                                     basis[second, v, 2] * axis[2])
             low = min(low, value)
             high = max(high, value)
         out[f, 0], out[f, 1] = low, high
@@ -449,20 +446,104 @@ def _projected_range(basis, weights, matrix, direction):
 
 
 @numba.njit(cache=True, nogil=True)
-def _plane_parts(basis_a, weights_a, matrix_a, basis_b, weights_b, matrix_b, direction, margin):
-    """(F,) bool: the frames at which the planes normal to ``direction`` (3,) part two slots' vertices (each as
-    in :func:`_projected_range`) by more than ``margin``, one on either side; then their convex hulls, and so
-    their triangles, are disjoint."""
+def _planes_part(a, rows_a, b, rows_b, direction, margin, wanted):
+    """(F,) bool: the frames at which the planes normal to ``direction`` (3,) part the vertices ``rows_a`` of
+    slot ``a`` from ``rows_b`` of slot ``b`` by more than ``margin``, one on either side (each slot a tuple
+    (basis, sets, weights, matrix) as :func:`_projected_range` reads it); then their convex hulls, and so the
+    triangles on them, are disjoint. Only at the ``wanted`` (F,) frames (False elsewhere)."""
     length = np.sqrt(direction[0] ** 2 + direction[1] ** 2 + direction[2] ** 2)
-    out = np.zeros(weights_a.shape[0], dtype=np.bool_)
+    out = np.zeros(a[1].shape[0], dtype=np.bool_)
     if not length > 0.0:
         return out
     unit = direction / length
-    a = _projected_range(basis_a, weights_a, matrix_a, unit)
-    b = _projected_range(basis_b, weights_b, matrix_b, unit)
+    range_a = _projected_range(a[0], a[1], a[2], a[3], unit, rows_a, wanted)
+    range_b = _projected_range(b[0], b[1], b[2], b[3], unit, rows_b, wanted)
     for f in range(len(out)):
-        out[f] = b[f, 0] - a[f, 1] > margin or a[f, 0] - b[f, 1] > margin
+        out[f] = wanted[f] and (range_b[f, 0] - range_a[f, 1] > margin or range_a[f, 0] - range_b[f, 1] > margin)
     return out
+
+
+@numba.njit(cache=True, nogil=True)
+def _plane_parts(a, b, direction, margin, wanted):
+    """:func:`_planes_part` of two whole slots."""
+    return _planes_part(a, np.arange(a[0].shape[1]), b, np.arange(b[0].shape[1]), direction, margin, wanted)
+
+
+@numba.njit(cache=True, nogil=True)
+def _chunks(points, faces, size):
+    """Split a slot's faces (m, 3) into runs of ``size`` faces: for each run its vertices (rows of ``points``
+    (n, 3)) and their box (2, 3). Returns the vertex rows of all runs end to end, each run's start in them
+    (K + 1,), and the boxes (K, 2, 3)."""
+    n_chunks = (faces.shape[0] + size - 1) // size
+    starts = np.zeros(n_chunks + 1, dtype=np.int64)
+    rows = np.empty(3 * faces.shape[0], dtype=np.int64)
+    boxes = np.empty((n_chunks, 2, 3))
+    stamp = np.full(points.shape[0], -1, dtype=np.int64)
+    count = 0
+    for c in range(n_chunks):
+        boxes[c, 0], boxes[c, 1] = np.inf, -np.inf
+        for f in range(c * size, min((c + 1) * size, faces.shape[0])):
+            for k in range(3):
+                v = faces[f, k]
+                if stamp[v] != c:
+                    stamp[v] = c
+                    rows[count] = v
+                    count += 1
+                    for d in range(3):
+                        boxes[c, 0, d] = min(boxes[c, 0, d], points[v, d])
+                        boxes[c, 1, d] = max(boxes[c, 1, d], points[v, d])
+        starts[c + 1] = count
+    return rows[:count].copy(), starts, boxes
+
+
+@numba.njit(cache=True, nogil=True)
+def _chunk_parts(points_a, faces_a, a, points_b, faces_b, b, moved, margin, size, wanted):
+    """(F,) bool the frames at which two slots are proven apart run of faces by run of faces (:func:`_chunks`,
+    ``size`` faces each), where no one plane parts the whole slots (a curved blade over a stem): a pair of runs
+    is apart at a frame where the gap between their boxes at this frame exceeds ``moved`` (F,), how far the
+    two slots' vertices can have moved since, or where the plane that parts them here (the boxes' own, else
+    GJK's) still parts their vertices there (:func:`_planes_part`). ``points_a`` (n, 3), ``faces_a``: the
+    slot at this frame; ``a``: its motion. Only at the ``wanted`` (F,) frames; all False where a pair of runs
+    has no plane here."""
+    rows_a, starts_a, boxes_a = _chunks(points_a, faces_a, size)
+    rows_b, starts_b, boxes_b = _chunks(points_b, faces_b, size)
+    farthest = 0.0
+    for f in range(len(moved)):
+        farthest = max(farthest, moved[f])
+    parted = wanted.copy()
+    if not parted.any():
+        return parted
+    direction = np.zeros(3)
+    gathered_a = np.empty((points_a.shape[0], 3))
+    gathered_b = np.empty((points_b.shape[0], 3))
+    for i in range(len(starts_a) - 1):
+        chunk_a = rows_a[starts_a[i]:starts_a[i + 1]]
+        for j in range(len(starts_b) - 1):
+            chunk_b = rows_b[starts_b[j]:starts_b[j + 1]]
+            gap, axis, sign = -np.inf, 0, 1.0
+            for d in range(3):
+                if boxes_b[j, 0, d] - boxes_a[i, 1, d] > gap:
+                    gap, axis, sign = boxes_b[j, 0, d] - boxes_a[i, 1, d], d, 1.0
+                if boxes_a[i, 0, d] - boxes_b[j, 1, d] > gap:
+                    gap, axis, sign = boxes_a[i, 0, d] - boxes_b[j, 1, d], d, -1.0
+            if gap > farthest + margin:
+                continue  # apart at every frame
+            if gap > 0.0:
+                direction[:] = 0.0
+                direction[axis] = sign
+            else:
+                for k in range(len(chunk_a)):
+                    gathered_a[k] = points_a[chunk_a[k]]
+                for k in range(len(chunk_b)):
+                    gathered_b[k] = points_b[chunk_b[k]]
+                if not _gjk_separated(gathered_a, len(chunk_a), gathered_b, len(chunk_b), direction):
+                    return np.zeros(len(moved), dtype=np.bool_)
+            planes = _planes_part(a, chunk_a, b, chunk_b, direction, margin, parted)
+            for f in range(len(moved)):
+                parted[f] = parted[f] and (planes[f] or gap - moved[f] > margin)
+            if not parted.any():
+                return parted
+    return parted
 
 
 def warm_placement_kernels() -> None:
@@ -471,9 +552,12 @@ def warm_placement_kernels() -> None:
     _frame_pairs(np.zeros((1, 3)), np.zeros((1, 3)), boxes, np.zeros((1, 2, 3)), np.zeros((1, 2, 2, 3), np.float32),
                  np.zeros(1, dtype=np.int64))
     _moved_boxes(boxes, np.eye(4))
-    basis = np.zeros((2, 3, 3), dtype=np.float32)[:, 1:]  # a slice of a slot's rows, as the placement passes them
-    _plane_parts(basis, np.ones((2, 2)), np.eye(4), basis, np.ones((2, 2)), np.eye(4), np.ones(3), 1e-3)
+    basis = np.zeros((2, 4, 3), dtype=np.float32)[:, 1:]  # a slice of a slot's rows, as the placement passes them
+    motion = (basis, np.zeros((2, 2), dtype=np.int64), np.ones((2, 2)), np.eye(4))
+    _plane_parts(motion, motion, np.ones(3), 1e-3, np.ones(2, dtype=np.bool_))
     triangle = np.eye(3)
+    _chunk_parts(triangle, np.array([[0, 1, 2]]), motion, triangle + 5.0, np.array([[0, 1, 2]]), motion, np.zeros(2),
+                 1e-3, CHUNK_FACES, np.ones(2, dtype=np.bool_))
     _face_box_gap(triangle, np.array([[0, 1, 2]]), triangle, np.array([[0, 1, 2]]))
 
 
@@ -567,7 +651,7 @@ class _PlacedIndex:
         self.ear_travel = [_organ_travel(ear.vertices, layout[0]) for ear, layout in zip(run.ears, self.ear_layout)]
         self.ear_leaf = [int(np.flatnonzero(ear.organ_type == "leaf")[0]) if np.any(ear.organ_type == "leaf") else None
                          for ear in run.ears]  # each distinct ear's flag leaf organ
-        self._weights: dict = {}  # culm: its ear's frame by plot frame (F, T), its organs' key pose weights (F, k, P)
+        self._weights: dict = {}  # culm: the vertex sets and weights of its ear and its organs (:meth:`_slot_motion`)
         self.mesh_layout = [_organ_starts(mesh.vertex_organ, mesh.faces, mesh.n_organs) for mesh in run.culm_meshes]
         self.transform = np.array(run.culm_transform)
         self.leaf_turn = np.zeros(n_culms)
@@ -755,7 +839,8 @@ class _PlacedIndex:
             column = np.flatnonzero(piece.slots == slot)
             if len(column) and bool(_meet(piece.boxes[frame, column[0], 0], piece.boxes[frame, column[0], 1],
                                           self.slot_boxes[row, frame, 0], self.slot_boxes[row, frame, 1])):
-                met, _ = self._exact(piece, frame, column, np.array([row]), np.zeros((self.n_frames, 1)))
+                met, _ = self._exact(piece, frame, column, np.array([row]), np.zeros((self.n_frames, 1)),
+                                     np.zeros((self.n_frames, 1), dtype=bool))
                 if met:
                     self.witness_hits += 1
                     self._remember(frame, met)
@@ -781,7 +866,9 @@ class _PlacedIndex:
             rows = np.flatnonzero(pending[frame])
             moved = (np.abs(own_travel[:, rows] - own_travel[frame, rows]) +
                      np.abs(their_travel[:, rows] - their_travel[frame, rows]))
-            met, parted = self._exact(piece, frame, columns[rows], theirs[rows], moved)
+            wanted = pending[:, rows].copy()
+            wanted[frame] = False
+            met, parted = self._exact(piece, frame, columns[rows], theirs[rows], moved, wanted)
             if met:
                 self._remember(frame, met)
                 return (frame, met) if which else True
@@ -811,40 +898,47 @@ class _PlacedIndex:
         return [found[(c, b)] for c, b in pairs.tolist()]
 
     def _slot_motion(self, culm: int, slot: int, transform: np.ndarray, leaf_turn: float, organ_turn: np.ndarray):
-        """A slot's vertices over the plot frames, in a pose, as :func:`_plane_parts` reads them: (Q, n, 3) float32
-        vertex sets, (F, Q) float64 weights (at plot frame f the vertices are the sum over q of weight times set)
-        and the (4, 4) matrix to the plot frame, the same motions as :meth:`slot_meshes`."""
+        """A slot's vertices over the plot frames, in a pose, as :func:`_projected_range` reads them: (Q, n, 3)
+        float32 vertex sets, and at each plot frame two of them (F, 2) int64 and their weights (F, 2) float64 (the
+        ear's frame, alone; a culm organ's two key poses either side of its green fraction), and the (4, 4)
+        matrix to the plot frame: the same motions as :meth:`slot_meshes`."""
         run = self.run
         n_ear = self._n_ear(culm)
         if culm not in self._weights:
-            ear = run.ears[run.culm_ear[culm]]
-            by_frame = np.zeros((self.n_frames, len(ear.vertices)))
-            by_frame[np.arange(self.n_frames), run.ear_frame[:, culm]] = 1.0  # the ear shows its own frame
+            frames = np.repeat(run.ear_frame[:, culm, None].astype(np.int64), 2, axis=1)
+            alone = np.repeat([[1.0, 0.0]], self.n_frames, axis=0)
             mesh = self._mesh(culm)
-            self._weights[culm] = by_frame, mesh.pose_weights(run.green[:, culm][:, mesh.organ_rank])  # (F, k, P)
+            poses = mesh.pose_weights(run.green[:, culm][:, mesh.organ_rank])  # (F, k, P), two poses at most nonzero
+            poses = np.concatenate([poses, np.zeros(poses.shape[:-1] + (1,))], axis=-1) if poses.shape[-1] == 1 else poses
+            pair = np.argsort(-poses, axis=-1, kind="stable")[..., :2]
+            self._weights[culm] = (frames, alone), (pair, np.take_along_axis(poses, pair, axis=-1))
         if slot < n_ear:
             start = self.ear_layout[run.culm_ear[culm]][0]
             matrix = transform @ run.ear_mount[culm]
             if leaf_turn and slot == self.leaf_slot(culm):
                 matrix = transform @ _vertical_turn(run.leaf_pivot(culm), leaf_turn) @ run.ear_mount[culm]
-            return run.ears[run.culm_ear[culm]].vertices[:, start[slot]:start[slot + 1]], self._weights[culm][0], matrix
+            return (run.ears[run.culm_ear[culm]].vertices[:, start[slot]:start[slot + 1]], *self._weights[culm][0],
+                    matrix)
         organ = slot - n_ear
         mesh = self._mesh(culm)
         start = self.mesh_layout[run.culm_shape[culm]][0]
         if organ_turn[organ]:
             transform = transform @ _vertical_turn(mesh.organ_pivot[organ], organ_turn[organ])
-        return (mesh.pose_vertices[:, start[organ]:start[organ + 1]], np.ascontiguousarray(self._weights[culm][1][:, organ]),
-                transform)
+        pair, weights = self._weights[culm][1]
+        return (mesh.pose_vertices[:, start[organ]:start[organ + 1]], np.ascontiguousarray(pair[:, organ]),
+                np.ascontiguousarray(weights[:, organ]), transform)
 
-    def _exact(self, piece: _Piece, frame: int, columns: np.ndarray, theirs: np.ndarray, moved: np.ndarray):
+    def _exact(self, piece: _Piece, frame: int, columns: np.ndarray, theirs: np.ndarray, moved: np.ndarray,
+               wanted: np.ndarray):
         """The exact test at ``frame`` of the organ pairs (the piece's slot at ``columns``, the placed slot of flat
         row ``theirs``), (P,) each: every own slot named against every other organ named (the predicate of
         :func:`spica.ccd.intersecting_groups`). ``moved`` (F, P): how far the two organs' vertices can have
         travelled from this frame to each, together.
 
-        Returns the pairs (slot, culm, its slot) that intersect, and (F, P) bool the frames at which a gap
-        found here still parts each pair: the plane that proved it apart (or the line between the centres),
-        with each vertex's own travel, or else the least gap between their faces' boxes, with ``moved``.
+        Returns the pairs (slot, culm, its slot) that intersect, and (F, P) bool the frames, of those ``wanted``
+        (F, P), at which what parts each pair here still parts it: the plane that proved it apart (or the one
+        across the line between the centres) on its vertices there, else its runs of faces pair by pair
+        (:func:`_chunk_parts`), else the least gap between their faces' boxes with ``moved``.
         """
         self.tests += 1
         own, own_group = np.unique(columns, return_inverse=True)
@@ -875,15 +969,20 @@ class _PlacedIndex:
             n = direction[p]
             a = points[offsets[g]:offsets[g + 1]] @ n
             b = points[offsets[h]:offsets[h + 1]] @ n
-            if b.min() > a.max() or a.min() > b.max():  # a plane parts them here: test it at every frame
-                own_motion = self._slot_motion(piece.culm, int(piece.slots[own[g]]), piece.transform,
-                                               piece.leaf_turn, piece.organ_turn)
-                culm, slot = map(int, theirs[h - len(own)])
-                their_motion = self._slot_motion(culm, slot, self.transform[culm], self.leaf_turn[culm],
-                                                 self.organ_turn[culm, :self._mesh(culm).n_organs])
-                parted[:, p] = _plane_parts(*own_motion, *their_motion, n, TRAVEL_MARGIN)
-            if not parted[frame, p]:  # no plane: the faces' boxes may still stand apart (a curved blade by a stem)
+            own_motion = self._slot_motion(piece.culm, int(piece.slots[own[g]]), piece.transform, piece.leaf_turn,
+                                           piece.organ_turn)
+            culm, slot = map(int, theirs[h - len(own)])
+            their_motion = self._slot_motion(culm, slot, self.transform[culm], self.leaf_turn[culm],
+                                             self.organ_turn[culm, :self._mesh(culm).n_organs])
+            margin = TRAVEL_MARGIN * float(np.sqrt(n @ n))
+            if b.min() - a.max() > margin or a.min() - b.max() > margin:  # a plane parts them here: try it at every frame
+                parted[:, p] = _plane_parts(own_motion, their_motion, n, TRAVEL_MARGIN, wanted[:, p])
+            else:  # no plane parts the whole slots: runs of their faces, pair by pair
+                parted[:, p] = _chunk_parts(points[offsets[g]:offsets[g + 1]], meshes[g][1], own_motion,
+                                            points[offsets[h]:offsets[h + 1]], meshes[h][1], their_motion,
+                                            moved[:, p], TRAVEL_MARGIN, CHUNK_FACES, wanted[:, p])
+            if not parted[:, p].any():  # the faces' boxes may still stand apart
                 gap = _face_box_gap(points[offsets[g]:offsets[g + 1]], meshes[g][1],
                                     points[offsets[h]:offsets[h + 1]], meshes[h][1])
-                parted[:, p] |= moved[:, p] + TRAVEL_MARGIN < gap
+                parted[:, p] = wanted[:, p] & (moved[:, p] + TRAVEL_MARGIN < gap)
         return [], parted
