@@ -265,5 +265,9 @@ def test_a_plot_folder_without_its_frames_exits_2(plot_dir, tmp_path, capsys):
     assert main(["render", str(bare), "--out", str(tmp_path / "o")]) == 2
     error = capsys.readouterr().err.strip().splitlines()
     assert len(error) == 1 and "plot_frames.npz" in error[0]
-    assert main(["render", str(plot_dir), "--out", str(tmp_path / "o"), "--engine", "photoreal"]) == 2
+    # the photoreal engine draws a plot too (tests/test_images_photoreal.py); its bad settings stop it before
+    # anything is written
+    assert main(["render", str(plot_dir), "--out", str(tmp_path / "o"), "--engine", "photoreal", "--samples", "0"]) == 2
+    error = capsys.readouterr().err.strip().splitlines()
+    assert len(error) == 1 and "--samples" in error[0]
     assert not (tmp_path / "o").exists()

@@ -11,7 +11,8 @@ soil plane lies at the lowest point of the frame (the cut end of the culm: the e
 ground). A ``spica plot`` folder (it holds ``plot.json``) is read through
 :func:`spica.outputs.plot_frames.read_plot_folder`; its scene is every culm at the frame on soil
 (:func:`spica.images.plot_scene.plot_scene`), its id maps add leaves and stems and are numbered
-per image (:func:`write_plot_labels`).
+per image (:func:`write_plot_labels`). Either engine draws either input: the photoreal engine
+path-traces the same scene with the same camera (:func:`photoreal_frame`, :func:`photoreal_plot_frame`).
 """
 
 from __future__ import annotations
@@ -38,7 +39,7 @@ __all__ = ["RenderedImage", "RenderReport", "parse_size", "read_grown_ear", "ear
            "flowering_florets", "ANTHERS_SHOWN", "render_frame", "photoreal_frame", "image_lighting", "write_labels",
            "render_command", "LABEL_FILES", "SPIKE_TYPES", "ENGINES", "DRAFT_SIZE", "PHOTO_BACKDROP",
            "PHOTO_CLOSEUP_FILL", "PLOT_LABEL_FILES", "compact_ids", "write_plot_labels", "render_plot_frame",
-           "plot_camera", "plot_ear_grains", "render_plot_folder"]
+           "plot_camera", "plot_ear_grains", "plot_ear_flowering", "photoreal_plot_frame", "render_plot_folder"]
 
 #: organ types a preset frames (the spike; awns, peduncle and leaf may leave the picture)
 SPIKE_TYPES = ("floret", "glume", "rachis")
@@ -219,12 +220,21 @@ def flowering_florets(folder: Path, run: EarRun) -> np.ndarray | None:
     """(T, k) bool: the fertile florets whose anthers hang out at every frame (from their
     anthesis for :data:`ANTHERS_SHOWN` Cd), or None without a spica ``run.json``
     (see :func:`grain_florets`)."""
-    florets = _floret_anthesis(folder, run)
+    return _flowering_of(_floret_anthesis(folder, run), run)
+
+
+def _flowering_of(florets, run: EarRun) -> np.ndarray | None:
     if florets is None:
         return None
     _, fertile, anthesis = florets
     since = run.thermal_time[:, None] - anthesis[None, :]
     return fertile[None, :] & (since >= 0) & (since < ANTHERS_SHOWN) & run.present
+
+
+def plot_ear_flowering(run) -> list[np.ndarray | None]:
+    """Per distinct ear of a :class:`~spica.run.PlotRun`, :func:`flowering_florets` of it, (T_d, k_d) bool,
+    from the seed and configuration it was grown with; None where they cannot be told."""
+    return [_flowering_of(_anthesis_of(ear.metadata, ear), ear) for ear in run.ears]
 
 
 def image_lighting(closeup: bool, *, sun_elevation: float | None = None, sun_azimuth: float | None = None,
@@ -292,10 +302,68 @@ def photoreal_frame(run: EarRun, frame: int, scene: Scene, camera: Camera, light
     along = (centre_z - low) / max(high - low, 1e-9)
     materials = ear_materials(run.organ_type, run.organ_colour[frame], along, seed=seed, anthers=anthers)
     image = render_photoreal(scene, materials, camera, lighting, quality)
+    return _composited(image, lighting.background if backdrop is None else backdrop)
+
+
+def _composited(image: np.ndarray, background) -> tuple[np.ndarray, np.ndarray]:
+    """sRGB (H, W, 3) uint8 of premultiplied linear RGBA (H, W, 4) over ``background``, and alpha (H, W) uint8."""
     alpha = np.clip(image[..., 3:], 0.0, 1.0)
-    background = np.asarray(lighting.background if backdrop is None else backdrop, dtype=np.float64)
-    rgb = to_srgb8(image[..., :3].astype(np.float64) + (1.0 - alpha) * background)
+    rgb = to_srgb8(image[..., :3].astype(np.float64) + (1.0 - alpha) * np.asarray(background, dtype=np.float64))
     return rgb, np.round(255.0 * alpha[..., 0]).astype(np.uint8)
+
+
+def photoreal_plot_frame(run, frame: int, drawn, camera: Camera, lighting: Lighting, quality, *, seed: int = 0,
+                         backdrop: tuple[float, float, float] | None = None,
+                         soil: tuple[float, float, float] | None = None,
+                         flowering: list[np.ndarray | None] | None = None) -> tuple[np.ndarray, np.ndarray]:
+    """Path-trace one frame of a plot: the scene of :func:`render_plot_frame` (``drawn``, a
+    :class:`~spica.images.plot_scene.PlotScene`), with the labels' camera.
+
+    Every organ takes :func:`~spica.images.photoreal.ear_materials` of its colour at the frame
+    (ears by stage; leaves and stems by their green fraction, so a senescent leaf by its colour),
+    seeded by ``seed``; an ear's organs take their place along their own culm's spike (the height
+    of their centre within the box of its head), and the florets in flower show their anthers
+    (``flowering``: :func:`plot_ear_flowering`). The soil is the photoreal engine's textured soil
+    of the dry colour ``soil`` (default the preview's, :data:`~spica.images.shading.SOIL_REFLECTANCE`).
+
+    Returns
+    -------
+    rgb : (H, W, 3) uint8
+        sRGB, composited over ``backdrop`` (default ``lighting.background``, the sky's colour).
+    alpha : (H, W) uint8
+        The fraction of every pixel the scene (plants and soil) covers, times 255.
+    """
+    from spica.images.photoreal import ear_materials, render_photoreal
+    from spica.images.plot_scene import HEAD_TYPES
+    from spica.images.shading import SOIL_REFLECTANCE
+
+    scene, organs = drawn.scene, drawn.organs
+    k = len(organs.types)
+    on = scene.face_organ >= 0
+    organ_of_face = scene.face_organ[on]
+    corner_z = scene.vertices[scene.faces[on]][:, :, 2]
+    counts = np.bincount(organ_of_face, minlength=k)
+    centre_z = np.bincount(organ_of_face, weights=corner_z.mean(axis=1), minlength=k) / np.maximum(counts, 1)
+    # the box of every culm's head, in z
+    n_culms = int(drawn.culm.max(initial=-1)) + 1
+    low, high = np.full(n_culms, np.inf), np.full(n_culms, -np.inf)
+    head = np.isin(organs.types, HEAD_TYPES)[organ_of_face]
+    np.minimum.at(low, drawn.culm[organ_of_face[head]], corner_z[head].min(axis=1))
+    np.maximum.at(high, drawn.culm[organ_of_face[head]], corner_z[head].max(axis=1))
+    with np.errstate(invalid="ignore"):
+        along = (centre_z - low[drawn.culm]) / np.maximum(high[drawn.culm] - low[drawn.culm], 1e-9)
+    along = np.where(np.isfinite(along), along, 0.5)  # a culm without a head in the scene
+    anthers = None
+    if flowering is not None and all(f is not None for f in flowering):
+        anthers = np.zeros(k, dtype=bool)
+        for c in np.unique(drawn.culm).tolist():
+            d = int(run.culm_ear[c])
+            ear_organs = np.flatnonzero(drawn.culm == c)[:run.ears[d].n_organs]  # a culm's ear comes first
+            anthers[ear_organs] = flowering[d][int(run.ear_frame[frame, c])]
+    materials = replace(ear_materials(organs.types, drawn.colour, along, seed=seed, anthers=anthers),
+                        soil=tuple(soil or SOIL_REFLECTANCE))
+    image = render_photoreal(scene, materials, camera, lighting, quality)
+    return _composited(image, lighting.background if backdrop is None else backdrop)
 
 
 def _labels_json(run: EarRun, hierarchy: EarHierarchy, frame: int) -> dict:
@@ -474,9 +542,15 @@ def plot_camera(run, frame: int, camera: str, *, size, rng, sowing_direction: fl
 
 def render_plot_folder(folder: Path, out: Path, *, camera: str, user_camera: Camera | None, frame: int | None,
                        stages: bool, size, labels: bool, seed: int | None, border_rule: float, lighting_of,
-                       progress=None, soil=None, height=None, tilt=None) -> RenderReport:
+                       progress=None, soil=None, height=None, tilt=None, engine: str = "preview", quality=None,
+                       material_seed: int = 0) -> RenderReport:
     """:func:`render_command` for a ``spica plot`` folder (see there); ``lighting_of(closeup)`` gives the light,
-    ``soil`` the soil colour (linear RGB), ``height`` and ``tilt`` move the preset (:func:`plot_camera`)."""
+    ``soil`` the soil colour (linear RGB), ``height`` and ``tilt`` move the preset (:func:`plot_camera`).
+
+    ``engine="photoreal"`` path-traces every image (:func:`photoreal_plot_frame`) at ``quality``
+    (a :class:`~spica.images.photoreal.Quality`, its variant chosen already), its organs' colours
+    varied by ``material_seed``, and writes ``alpha.png`` beside ``rgb.png``; the close-up is lit and
+    backed as an ear's (:data:`PHOTO_CLOSEUP_FILL`, :data:`PHOTO_BACKDROP`)."""
     from spica.images.annotations import image_record, scene_instances, write_annotations
     from spica.images.camera import PLOT_WORLD
     from spica.outputs.plot_frames import read_plot_folder
@@ -488,6 +562,7 @@ def render_plot_folder(folder: Path, out: Path, *, camera: str, user_camera: Cam
         raise InputError("exists and is not a folder", path=out, parameter="--out")
     sowing = float(document["config"].get("plot", {}).get("sowing_direction", 0.0))
     grains = plot_ear_grains(run) if labels else None
+    flowering = plot_ear_flowering(run) if engine == "photoreal" else None
     rng = np.random.default_rng(seed) if seed is not None else None
     out.mkdir(parents=True, exist_ok=True)
     images, entries, seconds, instances, records = [], [], [], [], []
@@ -496,12 +571,23 @@ def render_plot_folder(folder: Path, out: Path, *, camera: str, user_camera: Cam
         camera_of_image = user_camera or plot_camera(run, shown, camera, size=size, rng=rng, sowing_direction=sowing,
                                                       height=height, tilt=tilt)
         name = f"frame_{shown:03d}"
+        lighting = lighting_of(closeup)
         started = time.perf_counter()
-        image, rgb, drawn = render_plot_frame(run, shown, camera_of_image, name=name, lighting=lighting_of(closeup),
+        image, rgb, drawn = render_plot_frame(run, shown, camera_of_image, name=name, lighting=lighting,
                                               grains=grains, closeup=closeup, sowing_direction=sowing, soil=soil)
-        seconds.append(time.perf_counter() - started)
         image_folder = out / name
         image_folder.mkdir(exist_ok=True)
+        if engine == "photoreal":
+            if closeup and not lighting.overcast:
+                lighting = replace(lighting, sky=PHOTO_CLOSEUP_FILL * lighting.sky)
+            try:
+                rgb, alpha = photoreal_plot_frame(run, shown, drawn, camera_of_image, lighting, quality,
+                                                  seed=material_seed, backdrop=PHOTO_BACKDROP if closeup else None,
+                                                  soil=soil, flowering=flowering)
+            except MissingDependencyError as error:
+                raise InputError(str(error), parameter="--engine") from None
+            write_png(alpha, image_folder / "alpha.png")
+        seconds.append(time.perf_counter() - started)
         write_png(rgb, image_folder / "rgb.png")
         record = image_record(shown, run.thermal_time[shown], run.zadoks[shown])
         if labels:
@@ -516,8 +602,8 @@ def render_plot_folder(folder: Path, out: Path, *, camera: str, user_camera: Cam
     write_cameras_json(entries, out / "cameras.json", world=PLOT_WORLD)
     if labels:
         write_annotations(images, instances, records, out, border_rule=border_rule)
-    return RenderReport(out=out, images=tuple(image.name for image in images), labels=labels, engine="preview",
-                        seconds=tuple(seconds))
+    return RenderReport(out=out, images=tuple(image.name for image in images), labels=labels, engine=engine,
+                        seconds=tuple(seconds), variant=quality.variant if engine == "photoreal" else None)
 
 
 def render_command(input: str | PathLike, out: str | PathLike, *, camera: str = "gwhd", frame: int | None = None,
@@ -526,12 +612,13 @@ def render_command(input: str | PathLike, out: str | PathLike, *, camera: str = 
                    samples: int | None = None, draft: bool = False, sun_elevation: float | None = None,
                    sun_azimuth: float | None = None, overcast: bool = False, variant: str = "auto",
                    progress: Callable[[float], None] | None = None) -> RenderReport:
-    """Render the frames of a grown ear; every input is checked before the first image.
+    """Render the frames of a grown ear or a plot; every input is checked before the first image.
 
     Parameters
     ----------
     input : str or PathLike
-        A ``spica grow`` folder, or its ``ear_frames.npz``.
+        A ``spica grow`` folder, or its ``ear_frames.npz``, or a ``spica plot`` folder
+        (:func:`render_plot_folder`).
     out : str or PathLike
         Output folder (created; files of the same names are replaced).
     camera : str
@@ -552,8 +639,8 @@ def render_command(input: str | PathLike, out: str | PathLike, *, camera: str = 
         of it is inside the image (:mod:`spica.images.annotations`).
     engine : str, default: "preview"
         ``preview`` (the rasterizer's own shading) or ``photoreal`` (Mitsuba 3's path tracer,
-        :mod:`spica.images.photoreal`; writes ``alpha.png`` beside ``rgb.png``). The labels are
-        the rasterizer's either way, of the same camera and triangles.
+        :mod:`spica.images.photoreal`; writes ``alpha.png`` beside ``rgb.png``), for an ear or a
+        plot. The labels are the rasterizer's either way, of the same camera and triangles.
     samples : int, optional
         Samples per pixel of the photoreal engine (default 64, 8 with ``draft``).
     draft : bool
@@ -602,14 +689,12 @@ def render_command(input: str | PathLike, out: str | PathLike, *, camera: str = 
     from spica.outputs.plot_frames import is_plot_folder
 
     if is_plot_folder(input):
-        if engine != "preview":
-            raise InputError("a plot is drawn by the preview engine (the photoreal engine draws a grown ear)",
-                             parameter="--engine")
         return render_plot_folder(Path(input), Path(out), camera=camera, user_camera=user_camera, frame=frame,
-                            stages=stages, size=size, labels=labels, seed=seed, border_rule=border_rule,
-                            lighting_of=lambda closeup: image_lighting(closeup, sun_elevation=sun_elevation,
-                                                                       sun_azimuth=sun_azimuth, overcast=overcast),
-                            progress=progress)
+                                  stages=stages, size=size, labels=labels, seed=seed, border_rule=border_rule,
+                                  lighting_of=lambda closeup: image_lighting(closeup, sun_elevation=sun_elevation,
+                                                                             sun_azimuth=sun_azimuth,
+                                                                             overcast=overcast),
+                                  progress=progress, engine=engine, quality=quality, material_seed=seed or 0)
     folder, run = read_grown_ear(input)
     frames = _frames(run, frame, stages)
     out = Path(out)

@@ -8,8 +8,8 @@ linear, premultiplied RGBA. The camera is the labels' camera (:func:`sensor_dict
 ``K`` and ``world_to_camera`` as Mitsuba's perspective sensor), the triangles are the labels'
 triangles, so a mask of :func:`~spica.images.labels.label_maps` is the pixels its instance
 covers in the picture (up to the anti-aliased edge: the picture averages each pixel, the labels
-read its centre). An ear hands its organs through :func:`ear_materials`; a plot will hand its
-own scene and materials.
+read its centre). An ear and a plot hand their organs through :func:`ear_materials` (a plot's
+are every culm's: ears, leaves and stems).
 
 Mitsuba is optional (``pip install 'spica[render]'``): :func:`load_mitsuba` imports it and sets
 its variant, or raises :class:`~spica.errors.MissingDependencyError` naming what to install.
@@ -86,9 +86,10 @@ MATERIALS = {
     # stems and the rachis: opaque, waxy
     "stem": Material(roughness=0.4, sheen=0.1, diffuse_transmission=0.0),
 }
-#: material kind of every organ type of ``ear_frames.npz``
-KIND_OF_TYPE = {"floret": "chaff", "glume": "chaff", "awn": "awn", "leaf": "leaf", "rachis": "stem",
-                "peduncle": "stem"}
+#: material kind of every organ type of ``ear_frames.npz`` and of a plot's culms (their blades are
+#: leaves; internodes and sheaths the stem)
+KIND_OF_TYPE = {"floret": "chaff", "glume": "chaff", "awn": "awn", "leaf": "leaf", "blade": "leaf", "rachis": "stem",
+                "peduncle": "stem", "internode": "stem", "sheath": "stem"}
 
 
 @dataclass(frozen=True, eq=False)
@@ -104,9 +105,11 @@ class SceneMaterials:
     texture : float
         Amplitude of the fine colour texture along each organ (veins and mottle), a fraction.
     soil_moisture : float
-        0 dry soil (:data:`SOIL_REFLECTANCE`) to 1 wet soil (:data:`WET_SOIL_REFLECTANCE`).
+        0 dry soil to 1 wet soil (:func:`soil_texture`).
     seed : int
         Seeds the soil's texture.
+    soil : (3,) tuple of float
+        Linear RGB of the dry soil (default :data:`SOIL_REFLECTANCE`; the preview's ``soil``).
     """
 
     kind: np.ndarray
@@ -114,6 +117,7 @@ class SceneMaterials:
     texture: float = 0.08
     soil_moisture: float = 0.2
     seed: int = 0
+    soil: tuple[float, float, float] = SOIL_REFLECTANCE
 
 
 @dataclass(frozen=True)
@@ -228,7 +232,7 @@ def sensor_dict(camera: Camera, *, samples: int, seed: int) -> dict[str, Any]:
 def ear_materials(organ_type: np.ndarray, organ_colour: np.ndarray, organ_height: np.ndarray, *,
                   seed: int = 0, variation: float = 0.05, along: float = 0.08,
                   anthers: np.ndarray | None = None) -> SceneMaterials:
-    """The materials of one ear's organs at one frame.
+    """The materials of one ear's organs at one frame, or of a plot's (every culm's organs in a row).
 
     Each organ takes the material kind of its type (:data:`KIND_OF_TYPE`) and its stage colour,
     varied a little: a brightness and a red-green balance drawn per organ (normal, ``variation``
@@ -243,7 +247,8 @@ def ear_materials(organ_type: np.ndarray, organ_colour: np.ndarray, organ_height
     organ_colour : (k, 3) float
         Linear RGB of every organ at the frame (``organ_colour[frame]`` of the run).
     organ_height : (k,) float
-        Where each organ sits along the spike, 0 at its base and 1 at its tip (clipped).
+        Where each organ sits along its spike, 0 at its base and 1 at its tip (clipped; read for
+        florets, glumes and awns only).
     seed : int
     variation, along : float
         Fractions.
@@ -268,12 +273,14 @@ def ear_materials(organ_type: np.ndarray, organ_colour: np.ndarray, organ_height
     return SceneMaterials(kind=kind, colour=np.clip(varied, 0.0, 0.95), seed=seed)
 
 
-def soil_texture(size: int = 512, *, seed: int = 0, moisture: float = 0.2) -> np.ndarray:
+def soil_texture(size: int = 512, *, seed: int = 0, moisture: float = 0.2,
+                 dry: tuple[float, float, float] = SOIL_REFLECTANCE) -> np.ndarray:
     """(size, size, 3) float32 linear RGB of a tile of soil that repeats seamlessly.
 
     Periodic value noise over four octaves (clods of the tile / 4 down to / 32), moisture
     darkening the hollows, and a scatter of small pale stones; the colour runs between the
-    PROSAIL dry and wet soils (:data:`SOIL_REFLECTANCE`, :data:`WET_SOIL_REFLECTANCE`).
+    PROSAIL dry and wet soils (:data:`SOIL_REFLECTANCE`, :data:`WET_SOIL_REFLECTANCE`). Another
+    ``dry`` colour (a brighter or darker soil) scales both ends alike, channel by channel.
     """
     rng = np.random.default_rng(seed)
     grid = np.arange(size) / size
@@ -290,7 +297,8 @@ def soil_texture(size: int = 512, *, seed: int = 0, moisture: float = 0.2) -> np
         height += (rows * (1 - f)[:, None] + rows1 * f[:, None]) * 0.5 ** octave
     height = (height - height.min()) / max(np.ptp(height), 1e-12)
     wetness = np.clip(moisture + 0.35 * (0.5 - height), 0.0, 1.0)[..., None]
-    dry, wet = np.asarray(SOIL_REFLECTANCE), np.asarray(WET_SOIL_REFLECTANCE)
+    dry = np.asarray(dry, dtype=np.float64)
+    wet = np.asarray(WET_SOIL_REFLECTANCE) * (dry / np.asarray(SOIL_REFLECTANCE))
     # a wet soil is darker but not as dark as the PROSAIL extreme at a moisture of one
     colour = dry * (1 - wetness) + (0.4 * dry + 0.6 * wet) * wetness
     colour = colour * (0.85 + 0.3 * height[..., None])
@@ -382,7 +390,7 @@ def _scene_dict(mi: Any, scene: Scene, materials: SceneMaterials, camera: Camera
         document[kind] = _mesh(mi, kind, vertices, faces[chosen], bsdf, colour=np.clip(colour, 0.0, 0.95))
     ground = organ == SOIL
     if ground.any():
-        tile = soil_texture(seed=materials.seed, moisture=materials.soil_moisture)
+        tile = soil_texture(seed=materials.seed, moisture=materials.soil_moisture, dry=materials.soil)
         bsdf = mi.load_dict({"type": "diffuse", "reflectance": {"type": "bitmap", "bitmap": mi.Bitmap(tile),
                                                                 "raw": True, "wrap_mode": "repeat"}})
         document["soil"] = _mesh(mi, "soil", vertices, faces[ground], bsdf, uv=vertices[:, :2] / soil_tile)
