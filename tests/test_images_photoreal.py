@@ -183,9 +183,15 @@ def test_ear_materials_vary_by_organ_and_seed_and_show_anthers():
     assert np.array_equal(with_anthers.colour[3:], materials.colour[3:])
 
 
-def test_mitsuba_missing_exits_2_with_one_line_naming_what_to_install(tmp_path, monkeypatch, capsys):
+@pytest.mark.parametrize("kind", ["ear", "plot"])
+def test_mitsuba_missing_exits_2_with_one_line_naming_what_to_install(tmp_path, monkeypatch, capsys, kind):
+    """For a grown ear's folder and for a plot's (a folder holding plot.json), before anything is read."""
+    folder = tmp_path / kind
+    folder.mkdir()
+    if kind == "plot":
+        (folder / "plot.json").write_text("{}")
     monkeypatch.setitem(sys.modules, "mitsuba", None)  # `import mitsuba` raises ImportError
-    code = main(["render", str(tmp_path), "--out", str(tmp_path / "out"), "--engine", "photoreal"])
+    code = main(["render", str(folder), "--out", str(tmp_path / "out"), "--engine", "photoreal"])
     error = capsys.readouterr().err
     assert code == 2
     assert len(error.strip().splitlines()) == 1
@@ -317,3 +323,132 @@ def test_the_whole_pictures_alpha_is_the_rasters_coverage_awns_too(photoreal_sta
         # part-covered pixels: 8 samples estimate a fraction c with a standard deviation of
         # sqrt(c (1 - c) / 8), 0.14 on average over c: a mean absolute error of about 0.11
         assert difference[edge].mean() < 0.15
+
+
+# ---- a plot -----------------------------------------------------------------------------------------
+
+#: the plot frames shown: anthesis (green leaves and ears) and maturity
+PLOT_FRAMES = (1, 3)
+
+
+def _organ_types(folder):
+    """(H, W) str: the organ type at every pixel of a plot image (organ.png and labels.json), '' for none."""
+    import json
+
+    names = json.loads((folder / "labels.json").read_text())["organ"]
+    types = np.array([""] + [names[str(i)].split(".")[2] for i in range(1, len(names) + 1)])
+    return types[_pixels(folder / "organ.png").astype(np.int64)]
+
+
+@pytest.fixture(scope="module")
+def photoreal_plot(small_plot_folder, tmp_path_factory):
+    """conftest's small plot (0.3 m x 0.1 m, two rows) from above (gwhd), at anthesis and at maturity,
+    path-traced at 128 x 128 and 8 samples with labels; the time per image printed."""
+    out = tmp_path_factory.mktemp("photoreal-plot") / "out"
+    printed = []
+    for frame in PLOT_FRAMES:
+        stdout = io.StringIO()
+        with contextlib.redirect_stdout(stdout):
+            code = main(["render", str(small_plot_folder), "--out", str(out), "--frame", str(frame), "--engine",
+                         "photoreal", "--samples", "8", "--size", "128x128", "--labels", "--variant", "scalar_rgb",
+                         "--seed", "3"])
+        assert code == 0
+        printed.append(stdout.getvalue())
+    return out, printed
+
+
+@pytest.mark.slow
+def test_a_plots_silhouette_is_the_union_of_its_masks(small_plot_folder):
+    """The plot's culms without their soil, path-traced from above with the gwhd preset: alpha > 1/2 is
+    the label raster's plant pixels (semantic ear, awn, leaf, stem).
+
+    Where the issue's IoU >= 0.98 means something it holds with room: on the pixels that are whole (the
+    raster's coverage four times finer is 0 or 1 there) IoU >= 0.99, a one-pixel shift gives 0.94. Over
+    every pixel a plot cannot reach 0.98 at this size, whatever the renderer: a quarter of its plant
+    pixels are edges of leaves, stems and awns narrower than a pixel or two, where the labels read the
+    pixel's centre and the picture its area; the label mask against the raster's own coverage four times
+    finer (the area a perfect picture shows) scores 0.973 on this plot at 128 x 128, and 8 samples' noise
+    on alpha costs about another 0.02. So over every pixel IoU >= 0.95, and the alpha summed over the image
+    is the covered area to 1 % (a misplaced or mis-scaled camera would move both)."""
+    from spica.commands.render import photoreal_plot_frame, plot_camera
+    from spica.images.plot_scene import plot_scene
+    from spica.outputs.plot_frames import read_plot_folder
+
+    run, _ = read_plot_folder(small_plot_folder)
+    for frame in PLOT_FRAMES:
+        drawn = plot_scene(run, frame, ground=False)
+        camera = plot_camera(run, frame, "gwhd", size=(128, 128), rng=None)
+        maps = label_maps(rasterize(drawn.scene.vertices, drawn.scene.faces, camera), drawn.scene,
+                          drawn.organs.hierarchy, camera)
+        _, alpha = photoreal_plot_frame(run, frame, drawn, camera, Lighting(), _quality(samples=8))
+        plants = maps.semantic >= 2  # not sky (0) nor soil (1)
+        covered = alpha > 127
+        coverage = _coverage(drawn.scene, camera)
+        whole = (coverage == 0) | (coverage == 1)
+        assert 0.2 < plants.mean() < 0.8
+        assert _iou(covered & whole, plants & whole) >= 0.99
+        assert _iou(covered, plants) >= 0.95
+        assert alpha.sum() / 255 == pytest.approx(coverage.sum(), rel=0.01)
+
+
+@pytest.mark.slow
+def test_a_plots_image_shows_its_leaves_ears_and_soil_as_a_field(photoreal_plot):
+    """From above (gwhd), on the pixels of each kind (organ.png): at anthesis leaves and ears green (G/R
+    above 1, Adamsen et al. 1999) and soil between the rows; at maturity the ears straw-gold (G/R below 1,
+    R - B over R + G + B up by 0.05) and lighter than at anthesis, the dead blades browner (lower G/R) and
+    darker than the ears, as their colours are (blade (0.42, 0.30, 0.14), ripe ear (0.78, 0.64, 0.36)).
+    The soil covers every pixel not a plant's (alpha 1 everywhere) and keeps its colour; the time per
+    image is printed."""
+    out, printed = photoreal_plot
+
+    def colours(frame):
+        folder = out / f"frame_{frame:03d}"
+        rgb, types = _lin(_pixels(folder / "rgb.png")), _organ_types(folder)
+        kinds = {"ear": np.isin(types, ("floret", "glume", "rachis")), "blade": types == "blade",
+                 "leaf": np.isin(types, ("blade", "leaf")), "soil": _pixels(folder / "semantic.png") == 1}
+        assert (_pixels(folder / "alpha.png") == 255).all()
+        return {kind: (rgb[mask].mean(axis=0), mask.mean()) for kind, mask in kinds.items()}
+
+    def green_red(c):
+        return c[1] / c[0]
+
+    def golden(c):
+        return (c[0] - c[2]) / c.sum()
+
+    def luminance(c):
+        return c @ [0.2126, 0.7152, 0.0722]
+
+    anthesis, maturity = colours(PLOT_FRAMES[0]), colours(PLOT_FRAMES[1])
+    for kind in ("ear", "leaf"):
+        assert green_red(anthesis[kind][0]) > 1.0 > green_red(maturity[kind][0])
+    assert anthesis["soil"][1] > 0.2  # the soil shows between the two rows
+    assert golden(maturity["ear"][0]) > golden(anthesis["ear"][0]) + 0.05
+    assert luminance(maturity["ear"][0]) > 2.0 * luminance(anthesis["ear"][0])
+    assert green_red(maturity["blade"][0]) < green_red(maturity["ear"][0])
+    assert luminance(maturity["blade"][0]) < 0.8 * luminance(maturity["ear"][0])
+    soil = [colours_["soil"][0] for colours_ in (anthesis, maturity)]
+    assert np.allclose(soil[0], soil[1], rtol=0.1) and green_red(soil[0]) < 0.9  # the PROSAIL soil's hue
+    for frame, text in zip(PLOT_FRAMES, printed):
+        assert f"frame_{frame:03d}: " in text and " s\n" in text and "photoreal, Mitsuba scalar_rgb" in text
+
+
+@pytest.mark.slow
+def test_a_plots_labels_are_the_previews_and_its_picture_is_the_same_bytes_again(photoreal_plot, small_plot_folder,
+                                                                               tmp_path):
+    """The photoreal engine changes the picture only: the label files are the preview engine's, byte for
+    byte (same camera, same scene); the same seed draws the same picture and alpha, byte for byte
+    (Mitsuba's scalar variant is deterministic; another sampler seed is tested on the sphere above)."""
+    out, _ = photoreal_plot
+    frame = PLOT_FRAMES[1]
+    arguments = ["render", str(small_plot_folder), "--frame", str(frame), "--size", "128x128", "--labels"]
+    photo = ["--engine", "photoreal", "--samples", "8", "--variant", "scalar_rgb"]
+    with contextlib.redirect_stdout(io.StringIO()):
+        assert main([*arguments, "--out", str(tmp_path / "preview"), "--seed", "3"]) == 0
+        assert main([*arguments, *photo, "--out", str(tmp_path / "again"), "--seed", "3"]) == 0
+    name = f"frame_{frame:03d}"
+    for label in ("organ.png", "ear.png", "leaf.png", "stem.png", "semantic.png", "geometry.npz", "labels.json"):
+        assert (out / name / label).read_bytes() == (tmp_path / "preview" / name / label).read_bytes(), label
+    assert (out / "cameras.json").read_bytes() == (tmp_path / "preview" / "cameras.json").read_bytes()
+    for picture in ("rgb.png", "alpha.png"):
+        assert (out / name / picture).read_bytes() == (tmp_path / "again" / name / picture).read_bytes()
+    assert (out / name / "rgb.png").read_bytes() != (tmp_path / "preview" / name / "rgb.png").read_bytes()
