@@ -124,6 +124,64 @@ def test_a_bad_design_exits_2_with_one_line_before_anything(tmp_path, capsys, li
     assert not (tmp_path / "out").exists()
 
 
+def test_a_photoreal_design_renders_with_mitsuba_and_keeps_the_labels(dataset, one_worker_client, tmp_path):
+    """`image.engine = "photoreal"` path-traces every image on the workers (the plot grown by the preview run
+    reused): the pictures are new, with their alpha, and every label file is the preview dataset's, byte for
+    byte (same names, so the same cameras; same plot); the merged COCO loads as the preview one does."""
+    from spica.commands.synth import synth_command
+
+    out = tmp_path / "out"
+    out.mkdir()
+    shutil.copytree(dataset / "out" / "plots", out / "plots")
+    design = tmp_path / "photoreal.toml"
+    design.write_text(DESIGN + 'image.engine = "photoreal"\nimage.draft = 1\nimage.samples = 4\n')
+    report = synth_command(design, out, client=one_worker_client, **OPTIONS)
+    assert report.rendered == 3 and report.plots_grown == 0 and not report.failed
+    assert len(report.seconds) == 3 and min(report.seconds) > 0
+    preview = dataset / "out"
+    coco = COCO(str(out / "coco.json"))
+    assert len(coco.getImgIds()) == 3 and len(coco.getAnnIds(catIds=[1])) > 10
+    assert [a["segmentation"] for a in coco.dataset["annotations"]] == \
+        [a["segmentation"] for a in json.loads((preview / "coco.json").read_text())["annotations"]]
+    for image in json.loads((out / "dataset.json").read_text())["images"]:
+        assert image["values"]["image.engine"] == "photoreal"
+        folder = out / "images" / image["name"]
+        frame = Path(image["image"]).parent.name
+        for label in folder.joinpath(frame).iterdir():
+            if label.name not in ("rgb.png", "alpha.png"):
+                assert label.read_bytes() == (preview / "images" / image["name"] / frame / label.name).read_bytes()
+        assert (folder / frame / "alpha.png").is_file()
+        assert (folder / frame / "rgb.png").read_bytes() != (preview / "images" / image["name"] / frame /
+                                                             "rgb.png").read_bytes()
+        assert json.loads((folder / "sample.json").read_text())["variant"] in ("scalar_rgb", "llvm_ad_rgb")
+
+
+@pytest.mark.parametrize("line, expected", [
+    ('image.engine = "raytrace"', "expected one of preview, photoreal"),
+    ("image.draft = 2", "expected 0 or 1"),
+    ("image.samples = 0", "expected a positive number"),
+])
+def test_a_bad_engine_setting_exits_2_with_one_line(tmp_path, capsys, line, expected):
+    design = tmp_path / "bad.toml"
+    design.write_text(DESIGN + line + "\n")
+    assert main(["synth", str(design), "--out", str(tmp_path / "out")]) == 2
+    error = capsys.readouterr().err.strip().splitlines()
+    assert len(error) == 1 and expected in error[0] and "bad.toml:" in error[0] and line.split()[0] in error[0]
+    assert not (tmp_path / "out").exists()
+
+
+def test_a_photoreal_design_without_mitsuba_exits_2_naming_what_to_install(tmp_path, capsys, monkeypatch):
+    import sys
+
+    monkeypatch.setitem(sys.modules, "mitsuba", None)
+    design = tmp_path / "photo.toml"
+    design.write_text(DESIGN + 'image.engine = "photoreal"\n')
+    assert main(["synth", str(design), "--out", str(tmp_path / "out")]) == 2
+    error = capsys.readouterr().err.strip().splitlines()
+    assert len(error) == 1 and "pip install 'spica[render]'" in error[0] and "image.engine" in error[0]
+    assert not (tmp_path / "out").exists()
+
+
 def _batch_dask():
     """test_batch_dask, for its scheduler and worker processes (tests import by path)."""
     import importlib.util

@@ -548,7 +548,8 @@ def _run_synth(args: argparse.Namespace) -> int:
         sys.stderr.write(f"spica: {line}\n")
     _print(f"wrote {result.out}: {result.images} images ({result.rendered} rendered, {result.resumed} kept), "
            f"{result.plots_grown} plot{'s' if result.plots_grown != 1 else ''} grown"
-           + (f", {len(result.failed)} failed" if result.failed else ""))
+           + (f", {len(result.failed)} failed" if result.failed else "")
+           + (f"; {sum(result.seconds) / len(result.seconds):.1f} s per image on a worker" if result.seconds else ""))
     return 1 if result.failed else 0
 
 

@@ -10,7 +10,10 @@ fixed values, or a CSV of rows). Its columns are, per image:
 - ``light.sun_elevation``, ``light.sun_azimuth`` (degrees), ``light.sky`` (the sky's irradiance on a
   surface facing up, :class:`spica.images.shading.Lighting`), ``light.overcast`` (0 or 1);
 - ``soil.brightness`` (a factor on the PROSAIL dry soil's colour);
-- ``image.frame`` (the plot frame shown; default the last).
+- ``image.frame`` (the plot frame shown; default the last);
+- ``image.engine`` (``preview``, the default, or ``photoreal``: Mitsuba 3's path tracer,
+  :mod:`spica.images.photoreal`), ``image.samples`` (its samples per pixel, default 64) and
+  ``image.draft`` (1: its draft quality, 8 samples per pixel unless ``image.samples`` says).
 
 Every value is checked before anything is grown or rendered (a bad one: one line naming the file, the
 line and the column). The samples with the same plot settings share one plot, grown once (its ears on
@@ -49,7 +52,7 @@ SYNTH_KIND = "synth"
 #: the design columns of an image that are not plot keys, with their kind
 IMAGE_KEYS = {"camera.preset": str, "camera.height": float, "camera.tilt": float, "light.sun_elevation": float,
               "light.sun_azimuth": float, "light.sky": float, "light.overcast": int, "soil.brightness": float,
-              "image.frame": int, "seed": int}
+              "image.frame": int, "image.engine": str, "image.samples": int, "image.draft": int, "seed": int}
 SPLITS = ("train", "val", "test")
 #: images shown on the contact sheet
 SHEET_IMAGES = 12
@@ -86,14 +89,17 @@ class SynthReport:
     resumed: int
     plots_grown: int
     failed: tuple[str, ...]
+    seconds: tuple[float, ...] = ()
 
 
 def _check_values(design, path) -> list[tuple[dict, dict]]:
     """Per run: (plot settings as KEY=VALUE-able dict, image settings), every value checked."""
     from spica.canopy.config import load_plot_config
+    from spica.commands.render import ENGINES
     from spica.images.camera import PRESETS
 
     checked = []
+    mitsuba_checked = False
     for run in design.runs:
         plot, image = {}, {}
         for column, value in run.values.items():
@@ -104,6 +110,17 @@ def _check_values(design, path) -> list[tuple[dict, dict]]:
                 if kind is str:
                     if column == "camera.preset" and value not in PRESETS:
                         raise InputError(f"expected one of {', '.join(PRESETS)}, got {value!r}", **where)
+                    if column == "image.engine" and value not in ENGINES:
+                        raise InputError(f"expected one of {', '.join(ENGINES)}, got {value!r}", **where)
+                    if column == "image.engine" and value == "photoreal" and not mitsuba_checked:
+                        from spica.errors import MissingDependencyError
+                        from spica.images.photoreal import load_mitsuba
+
+                        try:
+                            load_mitsuba("scalar_rgb")
+                        except MissingDependencyError as error:
+                            raise InputError(str(error), **where) from None
+                        mitsuba_checked = True
                 elif isinstance(value, str) or isinstance(value, bool):
                     raise InputError(f"expected a number, got {value!r}", **where)
                 elif kind is int and float(value) != int(value):
@@ -119,7 +136,10 @@ def _check_values(design, path) -> list[tuple[dict, dict]]:
         if elevation is not None and not 0.0 < elevation <= 90.0:
             raise InputError(f"expected degrees in (0, 90], got {elevation}", path=path,
                              line=design.line_of(run, "light.sun_elevation"), parameter="light.sun_elevation")
-        for column in ("camera.height", "light.sky", "soil.brightness"):
+        if image.get("image.draft", 0) not in (0, 1):
+            raise InputError(f"expected 0 or 1, got {image['image.draft']}", path=path,
+                             line=design.line_of(run, "image.draft"), parameter="image.draft")
+        for column in ("camera.height", "light.sky", "soil.brightness", "image.samples"):
             if column in image and image[column] <= 0:
                 raise InputError(f"expected a positive number, got {image[column]}", path=path,
                                  line=design.line_of(run, column), parameter=column)
@@ -169,10 +189,19 @@ def render_sample(task: SynthTask) -> str:
             return replace(lighting, sky=image["light.sky"]) if "light.sky" in image else lighting
 
         soil = tuple(float(c) * image.get("soil.brightness", 1.0) for c in SOIL_REFLECTANCE)
+        engine, quality = image.get("image.engine", "preview"), None
+        if engine == "photoreal":
+            from spica.images.photoreal import DRAFT, Quality
+
+            # the sampler seeded by the image, the organs' colours by the plot: one plot looks alike in all its images
+            base = DRAFT if image.get("image.draft", 0) else Quality()
+            quality = replace(base, samples=image.get("image.samples", base.samples), seed=record["camera_seed"],
+                              variant=record["variant"])
         render_plot_folder(Path(task.plot), staging, camera=image.get("camera.preset", "gwhd"), user_camera=None,
                            frame=image.get("image.frame"), stages=False, size=tuple(record["size"]), labels=True,
                            seed=record["camera_seed"], border_rule=record["border_rule"], lighting_of=lighting_of,
-                           soil=soil, height=image.get("camera.height"), tilt=image.get("camera.tilt"))
+                           soil=soil, height=image.get("camera.height"), tilt=image.get("camera.tilt"),
+                           engine=engine, quality=quality, material_seed=record["seed"])
         write_atomic(staging / "sample.json", (json.dumps(dict(record), indent=1, sort_keys=True) + "\n").encode())
         swap_folder(staging, target)
     except BaseException:
@@ -238,6 +267,11 @@ def synth_command(design: str | PathLike, out: str | PathLike, *, scheduler: str
     # the distinct plots, and every image's task
     plots: dict[str, tuple[dict, int]] = {}
     tasks = []
+    variant = None
+    if any(image.get("image.engine") == "photoreal" for _, image in checked):
+        from spica.images.photoreal import choose_variant
+
+        variant = choose_variant("auto")  # once, here: every worker renders with the same variant
     for run, (plot, image) in zip(parsed.runs, checked):
         seed = int(image.pop("seed", 0))
         key = _plot_key(plot, seed, frames, quality)
@@ -248,6 +282,8 @@ def synth_command(design: str | PathLike, out: str | PathLike, *, scheduler: str
         record = {"generator": "spica", "kind": SYNTH_KIND, "name": run.name, "values": dict(run.values),
                   "plot_key": key, "seed": seed, "camera_seed": camera_seed, "image": image, "size": list(size),
                   "border_rule": border_rule, "frames": frames, "quality": quality}
+        if image.get("image.engine") == "photoreal":
+            record["variant"] = variant
         tasks.append(SynthTask(run.name, str(folder / "plots" / key), str(folder / "images" / run.name), record))
     (folder / "plots").mkdir(parents=True, exist_ok=True)
     (folder / "images").mkdir(exist_ok=True)
@@ -262,6 +298,7 @@ def synth_command(design: str | PathLike, out: str | PathLike, *, scheduler: str
                or not (folder / "plots" / key / "plot_frames.npz").is_file()]
     to_render = [task for task in tasks if not _record_matches(Path(task.folder) / "sample.json", task.record)]
     failed: list[str] = []
+    seconds: list[float] = []
     if to_grow or to_render:
         import contextlib
 
@@ -286,10 +323,12 @@ def synth_command(design: str | PathLike, out: str | PathLike, *, scheduler: str
                 done += 1
                 if not completed.ok:
                     failed.append(f"{to_render[completed.index].name}: {completed.error}")
+                else:
+                    seconds.append(completed.seconds)
                 report("images", done, len(to_render))
     _gather(folder, tasks, split, split_seed, border_rule, parsed)
     return SynthReport(folder, len(tasks), len(to_render) - len(failed), len(tasks) - len(to_render), len(to_grow),
-                       tuple(failed))
+                       tuple(failed), tuple(seconds))
 
 
 def _splits(n: int, split: tuple[float, float, float], seed: int) -> list[str]:
