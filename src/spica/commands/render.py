@@ -548,9 +548,9 @@ def render_plot_folder(folder: Path, out: Path, *, camera: str, user_camera: Cam
     ``soil`` the soil colour (linear RGB), ``height`` and ``tilt`` move the preset (:func:`plot_camera`).
 
     ``engine="photoreal"`` path-traces every image (:func:`photoreal_plot_frame`) at ``quality``
-    (a :class:`~spica.images.photoreal.Quality`, its variant chosen already), its organs' colours
-    varied by ``material_seed``, and writes ``alpha.png`` beside ``rgb.png``; the close-up is lit and
-    backed as an ear's (:data:`PHOTO_CLOSEUP_FILL`, :data:`PHOTO_BACKDROP`)."""
+    (a :class:`~spica.images.photoreal.Quality`, its variant chosen already; default ``Quality()``),
+    its organs' colours varied by ``material_seed``, and writes ``alpha.png`` beside ``rgb.png``; the
+    close-up is lit and backed as an ear's (:data:`PHOTO_CLOSEUP_FILL`, :data:`PHOTO_BACKDROP`)."""
     from spica.images.annotations import image_record, scene_instances, write_annotations
     from spica.images.camera import PLOT_WORLD
     from spica.outputs.plot_frames import read_plot_folder
@@ -563,6 +563,10 @@ def render_plot_folder(folder: Path, out: Path, *, camera: str, user_camera: Cam
     sowing = float(document["config"].get("plot", {}).get("sowing_direction", 0.0))
     grains = plot_ear_grains(run) if labels else None
     flowering = plot_ear_flowering(run) if engine == "photoreal" else None
+    if engine == "photoreal" and quality is None:
+        from spica.images.photoreal import Quality
+
+        quality = Quality()
     rng = np.random.default_rng(seed) if seed is not None else None
     out.mkdir(parents=True, exist_ok=True)
     images, entries, seconds, instances, records = [], [], [], [], []
