@@ -11,9 +11,10 @@
 from spica.ccd.broad_phase import HashGrid
 from spica.ccd.detection import (CollisionDetector, CollisionResult, GroupCollisions, find_collisions,
                                  mesh_edges)
-from spica.ccd.intersections import intersecting_groups, intersecting_triangle_pairs, triangle_pairs_intersect
+from spica.ccd.intersections import (gjk_separated, intersecting_groups, intersecting_triangle_pairs,
+                                     triangle_pairs_intersect)
 from spica.ccd.narrow_phase import edge_edge_ccd, vertex_face_ccd
 
 __all__ = ["vertex_face_ccd", "edge_edge_ccd", "find_collisions", "CollisionDetector", "CollisionResult",
            "GroupCollisions", "HashGrid", "mesh_edges", "triangle_pairs_intersect", "intersecting_triangle_pairs",
-           "intersecting_groups"]
+           "intersecting_groups", "gjk_separated"]

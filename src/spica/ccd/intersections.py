@@ -797,7 +797,7 @@ def _separated(points_a, na, points_b, nb, directions, g, h):
             direction[d] = directions[g, h, d]
         if _separates(direction, points_a, na, points_b, nb):
             return True
-    found = _gjk_separated(points_a, na, points_b, nb, direction)
+    found = gjk_separated(points_a, na, points_b, nb, direction)
     if found and remember:
         for d in range(3):
             directions[g, h, d] = direction[d]
@@ -805,9 +805,13 @@ def _separated(points_a, na, points_b, nb, directions, g, h):
 
 
 @numba.njit
-def _gjk_separated(points_a, na, points_b, nb, direction):
-    """:func:`_separated` without remembering: from the centroids' direction, then GJK; the
-    direction proven is left in ``direction`` (3,)."""
+def gjk_separated(points_a, na, points_b, nb, direction):
+    """Whether a plane provably separates the point sets ``points_a[:na]`` and ``points_b[:nb]``
+    ((n, 3) float64 each), so that their convex hulls, and any triangles on them, are disjoint: the
+    centroids' direction tried first, then GJK on the Minkowski difference, each proven by
+    :func:`_separates` (forward error bounds). The direction proven (``a . d < b . d``) is left in
+    ``direction`` (3,). False: no proof found (the sets may still be disjoint). A numba function, for
+    other kernels (the placement's runs of faces) as well as :func:`_separated`."""
     for d in range(3):
         ca = 0.0
         for i in range(na):

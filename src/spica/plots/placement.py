@@ -57,8 +57,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
-from spica.ccd import intersecting_groups
-from spica.ccd.intersections import _gjk_separated
+from spica.ccd import gjk_separated, intersecting_groups
 from spica.errors import SpicaError
 from spica.plots.culms import rotation_y, rotation_z
 from spica.run import PlotRun
@@ -536,7 +535,7 @@ def _chunk_parts(points_a, faces_a, a, points_b, faces_b, b, moved, margin, size
                     gathered_a[k] = points_a[chunk_a[k]]
                 for k in range(len(chunk_b)):
                     gathered_b[k] = points_b[chunk_b[k]]
-                if not _gjk_separated(gathered_a, len(chunk_a), gathered_b, len(chunk_b), direction):
+                if not gjk_separated(gathered_a, len(chunk_a), gathered_b, len(chunk_b), direction):
                     return np.zeros(len(moved), dtype=np.bool_)
             planes = _planes_part(a, chunk_a, b, chunk_b, direction, margin, parted)
             for f in range(len(moved)):
