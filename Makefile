@@ -23,10 +23,11 @@ demo: $(STAMP)
 	$(BIN)/spica grow
 
 # every test, spread over the machine's cores (at most 4 processes), a test file to a process: a file's
-# shared grows (module fixtures) are made once
+# shared grows (module fixtures) are made once; then, alone, the tests that stop a process at a chosen moment
 test: $(STAMP)
 	bash tools/setup-test-tools.sh
-	VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow NUMBA_CACHE_DIR=$(CURDIR)/$(VENV)/numba-cache $(BIN)/python -m pytest -q -n auto --maxprocesses 4 --dist loadfile
+	VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow NUMBA_CACHE_DIR=$(CURDIR)/$(VENV)/numba-cache $(BIN)/python -m pytest -q -n auto --maxprocesses 4 --dist loadfile -m "not alone"
+	VTK_DEFAULT_OPENGL_WINDOW=vtkEGLRenderWindow NUMBA_CACHE_DIR=$(CURDIR)/$(VENV)/numba-cache $(BIN)/python -m pytest -q -m alone
 
 # the quick loop: every test but those marked slow (the full grows, clusters, browser, Blender),
 # spread over the machine's cores (pytest-xdist)

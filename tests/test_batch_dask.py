@@ -129,6 +129,7 @@ def test_the_cli_runs_a_design_on_a_dask_scheduler(dask_processes, tmp_path, cap
     assert all(_complete(out / "runs" / name) for name in ("r1", "r2", "r3", "r4"))
 
 
+@pytest.mark.alone  # its watcher races the stopped writer: no other test file beside it
 def test_a_worker_killed_between_two_files_loses_no_run(dask_processes, tmp_path, stopped_in_group):
     """A worker is stopped by the writer's test hook (``SPICA_TEST_STOP_AFTER``) once a run's first
     file is written and the second is not, and killed there: the run is not in ``runs/<name>/``

@@ -121,6 +121,7 @@ def test_resume_recomputes_only_the_missing_run(batch, client):
                               render=False).column("resumed").to_pylist())
 
 
+@pytest.mark.alone  # its watcher races the stopped writer: no other test file beside it
 def test_an_interrupted_batch_resumes(batch, client, tmp_path, stopped_in_group):
     """``spica batch`` killed while a run writes (its writer stopped between two files by the test
     hook) leaves the complete runs and a hidden partial folder; the same command again redoes only
