@@ -168,6 +168,19 @@ def ray_cast():
     return _ray_cast
 
 
+@pytest.fixture(scope="session")
+def dask_processes_type():
+    """``DaskProcesses`` of tests/test_batch_dask.py: a real ``dask scheduler`` and ``dask worker`` processes on
+    127.0.0.1 (tests import each other by path only)."""
+    import importlib.util
+
+    spec = importlib.util.spec_from_file_location("batch_dask", Path(__file__).with_name("test_batch_dask.py"))
+    module = importlib.util.module_from_spec(spec)
+    sys.modules.setdefault(spec.name, module)
+    spec.loader.exec_module(module)
+    return module.DaskProcesses
+
+
 @pytest.fixture(scope="module")
 def one_worker_client():
     """A Dask client on a LocalCluster of one worker process, one per test module (plots and datasets)."""

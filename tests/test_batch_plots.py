@@ -8,9 +8,7 @@ grows one is marked slow.
 from __future__ import annotations
 
 import csv
-import importlib.util
 import json
-import sys
 from pathlib import Path
 
 import pyarrow.parquet as pq
@@ -232,22 +230,13 @@ def test_resume_grows_only_the_missing_plot(plot_batch, one_worker_client):
         _write(root / "small.toml", text)
 
 
-def _batch_dask():
-    """test_batch_dask, for its scheduler and worker processes (tests import by path)."""
-    spec = importlib.util.spec_from_file_location("batch_dask", Path(__file__).with_name("test_batch_dask.py"))
-    module = importlib.util.module_from_spec(spec)
-    sys.modules.setdefault(spec.name, module)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.mark.slow
-def test_a_plot_sweep_runs_on_a_dask_scheduler_with_two_workers(tmp_path, capsys):
+def test_a_plot_sweep_runs_on_a_dask_scheduler_with_two_workers(tmp_path, capsys, dask_processes_type):
     _small_plot(tmp_path)
     design = _write(tmp_path / "design.csv", "name,plot_config,seed,plants.density\nsparse,small.toml,2,150\n"
                                              "dense,small.toml,2,300\n")
     (tmp_path / "dask").mkdir()
-    processes = _batch_dask().DaskProcesses(tmp_path / "dask")
+    processes = dask_processes_type(tmp_path / "dask")
     try:
         processes.add_worker("w1")
         processes.add_worker("w2")

@@ -274,22 +274,10 @@ def test_spica_plot_writes_every_file_and_the_same_seed_gives_the_same_bytes(tmp
     assert np.isclose(mesh.vertices[:, 2].max(), heights.max())
 
 
-def _batch_dask():
-    """test_batch_dask, for its scheduler and worker processes (tests import by path)."""
-    import importlib.util
-    import sys
-
-    spec = importlib.util.spec_from_file_location("batch_dask", Path(__file__).with_name("test_batch_dask.py"))
-    module = importlib.util.module_from_spec(spec)
-    sys.modules.setdefault(spec.name, module)
-    spec.loader.exec_module(module)
-    return module
-
-
 @pytest.mark.slow
-def test_spica_plot_grows_its_ears_on_a_dask_scheduler_with_two_workers(tmp_path, capsys):
+def test_spica_plot_grows_its_ears_on_a_dask_scheduler_with_two_workers(tmp_path, capsys, dask_processes_type):
     (tmp_path / "dask").mkdir()
-    processes = _batch_dask().DaskProcesses(tmp_path / "dask")
+    processes = dask_processes_type(tmp_path / "dask")
     try:
         processes.add_worker("w1")
         processes.add_worker("w2")

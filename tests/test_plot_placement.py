@@ -15,7 +15,7 @@ from hypothesis.extra.numpy import arrays
 from spica.canopy.config import load_plot_config
 from spica.ccd import intersecting_groups
 from spica.plots.culms import rotation_y, rotation_z
-from spica.plots.placement import (TRAVEL_MARGIN, _face_box_gap, _moved_boxes, _organ_boxes, _organ_travel, _PlacedIndex,
+from spica.plots.placement import (TRAVEL_MARGIN, _face_box_gap, _move_slot_boxes, _organ_boxes, _organ_travel, _PlacedIndex,
                                    _chunk_parts, _plane_parts, culm_transform)
 from spica.run import transform_points, turned_about_vertical
 
@@ -54,7 +54,8 @@ def test_moved_boxes_hold_the_moved_points(vertices, spin, lean, shift):
     boxes = _organ_boxes(vertices, starts)
     assert np.all(np.isinf(boxes[:, 1])) and np.all(boxes[:, 1, 0] > boxes[:, 1, 1])  # empty stays empty
     matrix = _rigid(spin, lean, shift)
-    moved = _moved_boxes(boxes, matrix)
+    moved = np.empty_like(boxes)
+    _move_slot_boxes(boxes, np.arange(3), np.arange(3), matrix, moved)
     assert np.all(moved[:, 1, 0] > moved[:, 1, 1])
     for frame in range(3):
         for organ, rows in ((0, slice(0, 5)), (2, slice(5, 12))):

@@ -182,26 +182,14 @@ def test_a_photoreal_design_without_mitsuba_exits_2_naming_what_to_install(tmp_p
     assert not (tmp_path / "out").exists()
 
 
-def _batch_dask():
-    """test_batch_dask, for its scheduler and worker processes (tests import by path)."""
-    import importlib.util
-    import sys
-
-    spec = importlib.util.spec_from_file_location("batch_dask", Path(__file__).with_name("test_batch_dask.py"))
-    module = importlib.util.module_from_spec(spec)
-    sys.modules.setdefault(spec.name, module)
-    spec.loader.exec_module(module)
-    return module
-
-
-def test_images_render_on_a_dask_scheduler_with_its_workers(dataset, tmp_path):
+def test_images_render_on_a_dask_scheduler_with_its_workers(dataset, tmp_path, dask_processes_type):
     """The plot grown by the LocalCluster run is reused; the images are rendered by two `dask worker`
     processes of a `dask scheduler` on 127.0.0.1, and are the LocalCluster's, byte for byte."""
     out = tmp_path / "out"
     out.mkdir()
     shutil.copytree(dataset / "out" / "plots", out / "plots")
     (tmp_path / "dask").mkdir()
-    processes = _batch_dask().DaskProcesses(tmp_path / "dask")
+    processes = dask_processes_type(tmp_path / "dask")
     try:
         processes.add_worker("w1")
         processes.add_worker("w2")

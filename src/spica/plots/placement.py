@@ -550,7 +550,7 @@ def warm_placement_kernels() -> None:
     boxes = np.zeros((2, 1, 2, 3))
     _frame_pairs(np.zeros((1, 3)), np.zeros((1, 3)), boxes, np.zeros((1, 2, 3)), np.zeros((1, 2, 2, 3), np.float32),
                  np.zeros(1, dtype=np.int64))
-    _moved_boxes(boxes, np.eye(4))
+    _move_slot_boxes(boxes, np.zeros(1, dtype=np.int64), np.zeros(1, dtype=np.int64), np.eye(4), np.empty_like(boxes))
     basis = np.zeros((2, 4, 3), dtype=np.float32)[:, 1:]  # a slice of a slot's rows, as the placement passes them
     motion = (basis, np.zeros((2, 2), dtype=np.int64), np.ones((2, 2)), np.eye(4))
     _plane_parts(motion, motion, np.ones(3), 1e-3, np.ones(2, dtype=np.bool_))
@@ -572,20 +572,12 @@ def _organ_travel(vertices: np.ndarray, vertex_start: np.ndarray) -> np.ndarray:
     return np.cumsum(steps, axis=0)
 
 
-def _moved_boxes(boxes: np.ndarray, matrix: np.ndarray) -> np.ndarray:
-    """(..., 2, 3): boxes holding the boxes ``boxes`` (..., 2, 3) moved by the rigid (4, 4) ``matrix``, widened
-    by :data:`BOX_PAD`; empty boxes stay empty."""
-    flat = np.ascontiguousarray(boxes, dtype=np.float64).reshape(1, -1, 2, 3)
-    out = np.empty_like(flat)
-    every = np.arange(flat.shape[1])
-    _move_slot_boxes(flat, every, every, np.ascontiguousarray(matrix, dtype=np.float64), out)
-    return out.reshape(boxes.shape)
-
-
 @numba.njit(cache=True, nogil=True)
 def _move_slot_boxes(local, slots, columns, matrix, out):
     """Write into ``out[:, c]`` (F, S, 2, 3) the boxes ``local[:, slots[c]]`` (F, K, 2, 3) moved by the rigid
-    ``matrix`` (4, 4), for each column c of ``columns``, as :func:`_moved_boxes` moves them."""
+    ``matrix`` (4, 4), for each column c of ``columns``: each box's centre moved, its half sizes by the
+    rotation's absolute values, plus :data:`BOX_PAD` (a box holding the moved box whatever the rounding); an
+    empty box stays empty."""
     centre = np.empty(3)
     half = np.empty(3)
     for f in range(local.shape[0]):
@@ -675,7 +667,6 @@ class _PlacedIndex:
         self.n_frames = n_frames
         self._local_culm = -1
         self._witnesses: list = []  # (slot, their row, frame) of the latest hits of the culm being placed
-        self.witness_hits = 0  # trials ended by a witness
 
     # the slots of a culm
     def _n_ear(self, culm: int) -> int:
@@ -841,7 +832,6 @@ class _PlacedIndex:
                 met, _ = self._exact(piece, frame, column, np.array([row]), np.zeros((self.n_frames, 1)),
                                      np.zeros((self.n_frames, 1), dtype=bool))
                 if met:
-                    self.witness_hits += 1
                     self._remember(frame, met)
                     return (frame, met) if which else True
         own_lower = piece.boxes[..., 0, :].min(axis=0)  # (S, 3) over all frames, by column of piece.slots
