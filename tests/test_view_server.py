@@ -213,6 +213,62 @@ def test_batch_folder_lists_its_runs(tmp_path):
         server.server_close()
 
 
+def make_dataset(folder: Path) -> Path:
+    """A minimal spica synth dataset folder: dataset.json (generator spica, kind synth, one image), coco.json,
+    the image."""
+    (folder / "images" / "run-1" / "f0").mkdir(parents=True)
+    (folder / "images" / "run-1" / "f0" / "rgb.png").write_bytes(b"\x89PNG not really")
+    (folder / "dataset.json").write_text(json.dumps({"generator": "spica", "kind": "synth", "images": [
+        {"name": "run-1", "image": "images/run-1/f0/rgb.png", "split": "train", "values": {}}]}))
+    (folder / "coco.json").write_text(json.dumps({"images": [], "annotations": [], "categories": []}))
+    return folder
+
+
+def test_a_dataset_folder_is_served_as_a_dataset(tmp_path):
+    dataset = make_dataset(tmp_path / "my set")
+    found = find_runs(dataset)
+    assert found.kind == "dataset" and [(e.name, e.kind) for e in found.runs] == [("my_set", "dataset")]
+    server = open_server(dataset, port=0)
+    serve_in_thread(server)
+    try:
+        assert json.loads(request(server, "/runs.json")[1]) == {
+            "kind": "dataset", "runs": [{"name": "my_set", "base": "runs/my_set/", "kind": "dataset"}]}
+        for name in ("dataset.json", "coco.json", "images/run-1/f0/rgb.png"):
+            status, body, _ = request(server, f"/runs/my_set/{name}")
+            assert status == 200 and body == (dataset / name).read_bytes(), name
+        assert request(server, "/runs/my_set/../coco.json")[0] == 404
+    finally:
+        server.shutdown()
+        server.server_close()
+    # the plots a dataset grew are plot folders: the dataset is still what the folder is
+    make_plot(dataset / "plots" / "p")
+    assert find_runs(dataset).kind == "dataset"
+
+
+@pytest.mark.parametrize("damage, named, expected", [
+    (lambda folder: (folder / "coco.json").unlink(), "coco.json", "is missing"),
+    (lambda folder: (folder / "dataset.json").write_text("{not json"), "dataset.json", "is not JSON"),
+    (lambda folder: (folder / "dataset.json").write_text(json.dumps({"generator": "spica", "kind": "synth",
+                                                                     "images": []})), "dataset.json", "no images"),
+])
+def test_a_broken_dataset_exits_2_with_one_line_naming_the_file(tmp_path, damage, named, expected):
+    dataset = make_dataset(tmp_path / "set")
+    damage(dataset)
+    with pytest.raises(InputError, match=expected):
+        find_runs(dataset)
+    result = spica("view", str(dataset), "--no-browser", "--port", "0")
+    assert result.returncode == 2 and "Traceback" not in result.stderr
+    lines = result.stderr.strip().splitlines()
+    assert len(lines) == 1 and str(dataset / named) in lines[0] and expected in lines[0], lines
+
+
+def test_a_foreign_dataset_json_is_not_a_dataset(tmp_path):
+    (tmp_path / "dataset.json").write_text(json.dumps({"generator": "someone else", "kind": "synth", "images": [1]}))
+    (tmp_path / "coco.json").write_text("{}")
+    with pytest.raises(InputError, match="not spica output.*dataset.json from `spica synth`"):
+        find_runs(tmp_path)
+
+
 def test_not_a_run_is_an_input_error(tmp_path):
     (tmp_path / "run.json").write_text(json.dumps({"generator": "someone else"}))
     (tmp_path / "ear.glb").write_bytes(b"glTF")

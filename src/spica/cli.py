@@ -141,11 +141,11 @@ def _build_parser() -> argparse.ArgumentParser:
     synth.set_defaults(run=_run_synth)
 
     view = commands.add_parser(
-        "view", help="open a run or a plot in the browser: time slider, organ picking, traits",
-        description="Serve a run or a plot (or every run of a `spica batch` folder) as a local web page on 127.0.0.1 "
-                    "and open it in the default browser. Read-only; stop with Ctrl-C.")
+        "view", help="open a run, a plot or a dataset in the browser: time slider, organ picking, traits, labels",
+        description="Serve a run, a plot or a `spica synth` dataset (or every run of a `spica batch` folder) as a "
+                    "local web page on 127.0.0.1 and open it in the default browser. Read-only; stop with Ctrl-C.")
     view.add_argument("run_dir", nargs="?", default="spica-out", metavar="RUN_DIR",
-                      help="output of spica grow, spica plot or spica batch (default spica-out)")
+                      help="output of spica grow, spica plot, spica synth or spica batch (default spica-out)")
     view.add_argument("--port", type=int, default=8765, help="port (default 8765; 0 picks a free one)")
     view.add_argument("--host", default="127.0.0.1", help="address to listen on (default 127.0.0.1)")
     view.add_argument("--no-browser", action="store_true", help="only print the URL")

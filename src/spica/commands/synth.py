@@ -45,10 +45,10 @@ import numpy as np
 
 from spica.atomic import swap_folder, write_atomic
 from spica.errors import InputError, SpicaError, did_you_mean
+from spica.outputs.manifest import SYNTH_KIND
 
 __all__ = ["SynthTask", "SynthReport", "synth_command", "IMAGE_KEYS", "SPLITS", "parse_split", "SYNTH_KIND"]
 
-SYNTH_KIND = "synth"
 #: the design columns of an image that are not plot keys, with their kind
 IMAGE_KEYS = {"camera.preset": str, "camera.height": float, "camera.tilt": float, "light.sun_elevation": float,
               "light.sun_azimuth": float, "light.sky": float, "light.overcast": int, "soil.brightness": float,

@@ -21,9 +21,11 @@ import numpy as np
 from spica._version import __version__
 from spica.run import ORGAN_TYPES, EarRun
 
-__all__ = ["build_manifest", "write_manifest", "GENERATOR", "REQUIRED_METADATA", "COLLISION_COUNTS"]
+__all__ = ["build_manifest", "write_manifest", "GENERATOR", "SYNTH_KIND", "REQUIRED_METADATA", "COLLISION_COUNTS"]
 
 GENERATOR = "spica"
+#: ``kind`` of the ``dataset.json`` of a ``spica synth`` dataset
+SYNTH_KIND = "synth"
 #: metadata keys the pipeline must supply
 REQUIRED_METADATA = ("seed", "config", "lsystem_sha256", "collisions", "timings")
 COLLISION_COUNTS = ("candidates", "contacts", "resolved", "held")

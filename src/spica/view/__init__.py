@@ -1,6 +1,8 @@
-"""``spica view``: the grown ear in a local web page (three.js), served read-only on 127.0.0.1.
+"""``spica view``: the grown ear, a plot or a labelled dataset in a local web page (three.js), served read-only
+on 127.0.0.1.
 
-- :mod:`spica.view.runs`   which folders are runs or ``spica batch`` outputs (:func:`find_runs`);
+- :mod:`spica.view.runs`   which folders are runs, plots, ``spica synth`` datasets or ``spica batch`` outputs
+  (:func:`find_runs`);
 - :mod:`spica.view.server` the HTTP server (:class:`ViewServer`, :func:`open_server`): the page's
   bundled assets, ``runs.json`` and the runs' own files, nothing else.
 

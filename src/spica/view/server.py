@@ -3,7 +3,8 @@
 It answers GET and HEAD for exactly three kinds of path, and 404 for everything else:
 
 - ``/`` and the files of the built page (``spica/view/static``), a fixed set read at start;
-- ``/runs.json``: ``{"kind": "run" | "plot" | "batch", "runs": [{"name", "base", "kind": "ear" | "plot"}]}``;
+- ``/runs.json``: ``{"kind": "run" | "plot" | "dataset" | "batch", "runs": [{"name", "base",
+  "kind": "ear" | "plot" | "dataset"}]}``;
 - ``/runs/<name>/<file>``: a regular file inside that run's folder, after following symlinks
   (a link that leads out of the run is not served); hidden files are not served.
 
@@ -185,7 +186,7 @@ class ViewServer(ThreadingHTTPServer):
         return name in _LOOPBACK_NAMES or name.startswith("127.")
 
     def runs_document(self) -> bytes:
-        """``runs.json``: the kind of folder and each run's name, URL base and kind (ear or plot)."""
+        """``runs.json``: the kind of folder and each run's name, URL base and kind (ear, plot or dataset)."""
         return json.dumps({"kind": self.runs.kind, "runs": [
             {"name": entry.name, "base": f"runs/{entry.name}/", "kind": entry.kind}
             for entry in self.runs.runs]}).encode()
@@ -215,7 +216,8 @@ def open_server(run_dir: str | os.PathLike = "spica-out", *, host: str = "127.0.
     Parameters
     ----------
     run_dir : path
-        A ``spica grow`` or ``spica plot`` output folder, or a ``spica batch`` output folder (its ``runs/*/``).
+        A ``spica grow`` or ``spica plot`` output folder, a ``spica synth`` dataset, or a ``spica batch`` output
+        folder (its ``runs/*/``).
     host : str, default: "127.0.0.1"
     port : int, default: 8765
         0 picks a free port (see ``ViewServer.url``).
@@ -225,7 +227,8 @@ def open_server(run_dir: str | os.PathLike = "spica-out", *, host: str = "127.0.
     Raises
     ------
     InputError
-        ``run_dir`` is not spica output, or the port is in use or not allowed.
+        ``run_dir`` is not spica output (or a dataset without its ``coco.json``), or the port is in use or
+        not allowed.
     """
     runs = find_runs(run_dir)
     if not 0 <= port <= 65535:
