@@ -18,8 +18,9 @@ from PIL import Image
 from spica.view import open_server
 from spica.view.server import serve_in_thread
 
-# a headless chromium driving the page: the slow part of `make test`
-pytestmark = pytest.mark.slow
+# a headless chromium driving the page: the slow part of `make test`; pycocotools decodes the dataset's masks
+pytestmark = [pytest.mark.slow,
+              pytest.mark.filterwarnings("ignore:__array__ implementation doesn't accept a copy keyword")]
 
 BACKGROUND = np.array([0xDF, 0xE2, 0xE5])  # the page's scene background (sRGB)
 
@@ -411,3 +412,278 @@ def test_a_click_on_a_plot_names_plant_culm_and_organ_where_the_stage_obj_has_it
         distance = min(ipctk.point_triangle_distance(point, *vertices[face]) for face in faces) ** 0.5  # squared
         assert distance < 5e-4, (picked, distance)
     assert plot_viewer.js(f"window.spicaViewer.pick({left + 2}, {top + 2})") is None
+
+
+# ---------------------------------------------------------------- a dataset folder (spica synth)
+#: two 128 x 128 images of one small plot (test_synth.py's design, smaller): one plot grown, two images rendered
+DATASET_DESIGN = """\
+[sample]
+method = "lhs"
+n = 2
+seed = 2
+
+[sample.parameters]
+light.sun_elevation = [30.0, 70.0]
+camera.height = [2.8, 3.4]
+
+[fixed]
+plot.width = 0.3
+plot.length = 0.1
+plot.rows = 2
+culms.distinct_ears = 2
+seed = 1
+camera.preset = "gwhd"
+"""
+
+
+@pytest.fixture(scope="module")
+def dataset(tmp_path_factory, one_worker_client):
+    """A real `spica synth` dataset and its labels, decoded by pycocotools (the tests' oracle)."""
+    from pycocotools import mask as coco_mask
+
+    from spica.commands.synth import synth_command
+
+    folder = tmp_path_factory.mktemp("dataset")
+    (folder / "design.toml").write_text(DATASET_DESIGN)
+    out = folder / "synth"
+    report = synth_command(folder / "design.toml", out, client=one_worker_client, frames=4, quality="draft",
+                           size=(128, 128), split=(0.5, 0.5, 0.0))
+    assert report.images == 2 and not report.failed
+    coco = json.loads((out / "coco.json").read_text())
+    manifest = json.loads((out / "dataset.json").read_text())
+    masks = {a["id"]: coco_mask.decode(a["segmentation"]).astype(bool) for a in coco["annotations"]}
+    return {"folder": out, "coco": coco, "manifest": manifest, "masks": masks,
+            "image_of": {image["file_name"]: image for image in coco["images"]}}
+
+
+@pytest.fixture(scope="module")
+def dataset_viewer(browser, dataset):
+    server = serve(dataset["folder"])
+    page = Page(browser, server.url)
+    yield page
+    page.page.close()
+    server.shutdown()
+    server.server_close()
+
+
+def annotations_of(dataset, name, category=None):
+    """The COCO annotations of the image of dataset.json's entry ``name`` (of one category)."""
+    entry = next(e for e in dataset["manifest"]["images"] if e["name"] == name)
+    image = dataset["image_of"][entry["image"]]
+    return [a for a in dataset["coco"]["annotations"] if a["image_id"] == image["id"]
+            and (category is None or a["category_id"] == category)]
+
+
+def show_image(viewer, name, *, boxes=(), masks=(), layer="picture"):
+    """Show image ``name`` with the boxes and masks of those categories only, over ``layer``."""
+    viewer.js(f"window.spicaViewer.show({json.dumps(name)})")
+    for category in (1, 2, 3):
+        for kind, chosen in (("box", boxes), ("mask", masks)):
+            toggle = viewer.page.locator(f"#toggle-{kind}-{category}")
+            toggle.check() if category in chosen else toggle.uncheck()
+    viewer.page.locator(f"input[name='layer'][value='{layer}']").check()
+    viewer.drawn()
+
+
+def canvas_pixels(viewer, canvas_id) -> np.ndarray:
+    """(h, w, 4) uint8 RGBA of a page canvas at its own resolution (the image's pixels)."""
+    width, height, values = viewer.js(f"""(() => {{
+        const canvas = document.getElementById({json.dumps(canvas_id)});
+        const data = canvas.getContext('2d').getImageData(0, 0, canvas.width, canvas.height).data;
+        return [canvas.width, canvas.height, Array.from(data)];
+    }})()""")
+    return np.array(values, dtype=np.uint8).reshape(height, width, 4)
+
+
+def frame_rect(viewer):
+    return viewer.page.locator("#picture-frame").bounding_box()
+
+
+def test_a_dataset_lists_its_images_with_split_and_design_values(dataset_viewer, dataset, shots):
+    assert dataset_viewer.problems == []
+    entries = dataset["manifest"]["images"]
+    assert dataset_viewer.js("document.querySelector('#status').textContent").startswith(
+        f"{dataset['folder'].name}: dataset of {len(entries)} images")
+    listed = dataset_viewer.js("""[...document.querySelectorAll('.image-entry')].map(b => [b.dataset.name,
+        b.querySelector('.split').textContent, b.querySelector('.values').textContent, b.querySelector('img').src])""")
+    assert [row[0] for row in listed] == [e["name"] for e in entries]
+    for (name, split, values, src), entry in zip(listed, entries):
+        assert split == entry["split"] and src.endswith("/" + entry["image"])
+        # the sampled values (they differ between the images), not the fixed ones
+        assert f"camera.height {entry['values']['camera.height']:.3f}" in values
+        assert f"light.sun_elevation {entry['values']['light.sun_elevation']:.3f}" in values
+        assert "plot.width" not in values
+    assert "plot.width 0.300" in dataset_viewer.js("document.querySelector('#fixed-values').textContent")
+    # the thumbnails are the images themselves, decoded by the browser
+    assert dataset_viewer.js("[...document.querySelectorAll('.image-entry img')].every(i => i.complete && i.naturalWidth"
+                             " === 128)") is True
+    # a click on the second entry shows that image, at its own size
+    dataset_viewer.page.locator(f".image-entry[data-name='{entries[1]['name']}']").click()
+    dataset_viewer.js("window.spicaViewer.ready")
+    state = dataset_viewer.js("window.spicaViewer.state()")
+    assert state["kind"] == "dataset" and state["image"] == entries[1]["name"] and state["n_images"] == len(entries)
+    assert (state["width"], state["height"]) == (128, 128)
+    dataset_viewer.page.screenshot(path=shots / "dataset-page.png")
+    assert dataset_viewer.problems == []
+
+
+def tight_box(mask):
+    """COCO [x, y, width, height] of a mask's pixels, in pixel-edge coordinates."""
+    ys, xs = np.nonzero(mask)
+    return [xs.min(), ys.min(), xs.max() - xs.min() + 1, ys.max() - ys.min() + 1]
+
+
+@pytest.mark.parametrize("category", [1, 2])
+def test_a_datasets_toggled_boxes_are_drawn_at_the_coco_boxes(dataset_viewer, dataset, category, shots):
+    for entry in dataset["manifest"]["images"]:
+        show_image(dataset_viewer, entry["name"], boxes=(category,))
+        annotations = annotations_of(dataset, entry["name"], category)
+        frame = frame_rect(dataset_viewer)
+        scale = frame["width"] / 128
+        drawn = dataset_viewer.js("""[...document.querySelectorAll('#boxes rect')].map(r => {
+            const b = r.getBoundingClientRect();
+            return [Number(r.dataset.id), b.left, b.top, b.width, b.height]; })""")
+        assert sorted(row[0] for row in drawn) == sorted(a["id"] for a in annotations) and annotations
+        by_id = {a["id"]: a for a in annotations}
+        for number, left, top, width, height in drawn:
+            # on screen, in image pixels: where the mask's own tight box is (decoded here by pycocotools)
+            on_screen = [(left - frame["x"]) / scale, (top - frame["y"]) / scale, width / scale, height / scale]
+            assert on_screen == pytest.approx(tight_box(dataset["masks"][number]), abs=0.05), number
+            assert tight_box(dataset["masks"][number]) == by_id[number]["bbox"]
+    dataset_viewer.page.locator("#picture-frame").screenshot(path=shots / f"dataset-boxes-{category}.png")
+    dataset_viewer.page.locator(f"#toggle-box-{category}").uncheck()
+    assert dataset_viewer.js("document.querySelectorAll('#boxes rect').length") == 0
+
+
+def test_a_datasets_toggled_masks_cover_exactly_each_instances_pixels(dataset_viewer, dataset, shots):
+    name = max(dataset["manifest"]["images"], key=lambda e: len(annotations_of(dataset, e["name"], 1)))["name"]
+    for category in (1, 2, 3):
+        show_image(dataset_viewer, name, masks=(category,))
+        annotations = annotations_of(dataset, name, category)
+        masks = np.array([dataset["masks"][a["id"]] for a in annotations])
+        assert masks.sum(axis=0).max() == 1  # one instance map a level: the instances of a category never overlap
+        overlay = canvas_pixels(dataset_viewer, "overlay")
+        np.testing.assert_array_equal(overlay[..., 3] > 0, masks.any(axis=0))
+        colours = []
+        for mask in masks:  # every instance in one colour of its own
+            inside = {tuple(rgb) for rgb in overlay[mask][:, :3].tolist()}
+            assert len(inside) == 1
+            colours.append(inside.pop())
+        assert len(set(colours)) == len(colours)
+    # all three at once: their union, grains drawn over spikelets over heads
+    show_image(dataset_viewer, name, masks=(1, 2, 3))
+    every = np.array([dataset["masks"][a["id"]] for a in annotations_of(dataset, name)])
+    np.testing.assert_array_equal(canvas_pixels(dataset_viewer, "overlay")[..., 3] > 0, every.any(axis=0))
+    # and the page shows them: on screen, a head's pixels change with its mask, the soil's do not
+    heads = np.array([dataset["masks"][a["id"]] for a in annotations_of(dataset, name, 1)]).any(axis=0)
+    shown, hidden = [], []
+    for masks in ((1,), ()):
+        show_image(dataset_viewer, name, masks=masks)
+        png = dataset_viewer.page.locator("#picture-frame").screenshot(
+            path=shots / f"dataset-masks-{'on' if masks else 'off'}.png")
+        picture = np.asarray(Image.open(io.BytesIO(png)).convert("RGB").resize((128, 128), Image.NEAREST)).astype(int)
+        (shown if masks else hidden).append(picture)
+    changed = np.abs(shown[0] - hidden[0]).sum(axis=2) > 30
+    eroded = heads & np.roll(heads, 1, 0) & np.roll(heads, -1, 0) & np.roll(heads, 1, 1) & np.roll(heads, -1, 1)
+    far = ~(heads | np.roll(heads, 1, 0) | np.roll(heads, -1, 0) | np.roll(heads, 1, 1) | np.roll(heads, -1, 1))
+    assert changed[eroded].mean() > 0.9 and changed[far].mean() < 0.01
+
+
+def interior_pixel(mask):
+    """(x, y) of a mask pixel whose 3 x 3 neighbourhood is all in the mask, nearest the mask's centre."""
+    inner = mask.copy()
+    for dy in (-1, 0, 1):
+        for dx in (-1, 0, 1):
+            inner &= np.roll(np.roll(mask, dy, 0), dx, 1)
+    ys, xs = np.nonzero(inner)
+    best = np.argmin((ys - ys.mean()) ** 2 + (xs - xs.mean()) ** 2)
+    return int(xs[best]), int(ys[best])
+
+
+def test_a_click_on_a_datasets_head_shows_its_coco_record(dataset_viewer, dataset, shots):
+    name = max(dataset["manifest"]["images"], key=lambda e: len(annotations_of(dataset, e["name"], 1)))["name"]
+    show_image(dataset_viewer, name, boxes=(1,), masks=(1,))
+    head = max(annotations_of(dataset, name, 1), key=lambda a: a["area"])
+    x, y = interior_pixel(dataset["masks"][head["id"]])
+    frame = frame_rect(dataset_viewer)
+    scale = frame["width"] / 128
+    at = (frame["x"] + (x + 0.5) * scale, frame["y"] + (y + 0.5) * scale)
+    dataset_viewer.page.mouse.click(*at)
+    panel = dataset_viewer.js("document.querySelector('#instance').textContent")
+    picked = dataset_viewer.js(f"window.spicaViewer.pick({at[0]}, {at[1]})")
+    assert picked["pixel"] == [x, y] and picked["image"] == name
+    # every instance whose decoded mask holds that pixel, and no other: the head first
+    holding = [a for a in annotations_of(dataset, name) if dataset["masks"][a["id"]][y, x]]
+    assert [a["id"] for a in picked["annotations"]] == [a["id"] for a in sorted(holding, key=lambda a: a["category_id"])]
+    record = picked["annotations"][0]
+    assert record["id"] == head["id"] and record["category"] == "wheat head"
+    for key in ("organs", "stage", "spikelets", "grains", "visible_fraction", "bbox"):
+        assert record[key] == head[key], key
+    assert f"annotation id{head['id']}" in panel and f"{len(head['organs'])} organs" in panel
+    assert all(organ in panel for organ in head["organs"])
+    assert f"spikelets{head['spikelets']}" in panel and f"grains{head['grains']}" in panel
+    assert f"visible fraction{head['visible_fraction']:.3f}" in panel and head["stage"] in panel
+    # the picked head's box is marked
+    assert dataset_viewer.js("[...document.querySelectorAll('#boxes rect.picked')].map(r => Number(r.dataset.id))"
+                             )[0] == head["id"]
+    dataset_viewer.page.locator("#picture-frame").screenshot(path=shots / "dataset-picked.png")
+    # a pixel no instance holds names none
+    empty = np.argwhere(~np.array([dataset["masks"][a["id"]] for a in annotations_of(dataset, name)]).any(axis=0))[0]
+    nothing = dataset_viewer.js(f"window.spicaViewer.pick({frame['x'] + (empty[1] + 0.5) * scale}, "
+                                f"{frame['y'] + (empty[0] + 0.5) * scale})")
+    assert nothing["annotations"] == []
+
+
+def test_a_datasets_semantic_map_and_depth_are_drawn_from_their_files(dataset_viewer, dataset, shots):
+    entry = dataset["manifest"]["images"][-1]
+    folder = dataset["folder"] / Path(entry["image"]).parent
+    classes = np.asarray(Image.open(folder / "semantic.png"))
+    names = json.loads((folder / "labels.json").read_text())["semantic"]
+    show_image(dataset_viewer, entry["name"], layer="semantic")
+    drawn = canvas_pixels(dataset_viewer, "base")[..., :3].reshape(-1, 3)
+    # one colour a class, a different one for each class
+    colour_of = {}
+    for value, rgb in zip(classes.ravel().tolist(), map(tuple, drawn.tolist())):
+        assert colour_of.setdefault(value, rgb) == rgb
+    assert len(set(colour_of.values())) == len(colour_of) >= 2
+    legend = dataset_viewer.js("document.querySelector('#layer-legend').textContent")
+    assert all(names[value] in legend for value in colour_of)
+    dataset_viewer.page.locator("#picture-frame").screenshot(path=shots / "dataset-semantic.png")
+    depth = np.load(folder / "geometry.npz")["depth"]
+    show_image(dataset_viewer, entry["name"], layer="depth")
+    grey = canvas_pixels(dataset_viewer, "base")[..., 0].astype(int)
+    hit = np.isfinite(depth)
+    assert hit.any() and (grey[~hit] == 0).all()
+    # nearer is brighter: grey never rises with depth, and spans the near and the far pixel
+    order = np.argsort(depth[hit], kind="stable")
+    assert (np.diff(grey[hit][order]) <= 0).all() and grey[hit].max() == 255 and grey[hit].min() < 60
+    legend = dataset_viewer.js("document.querySelector('#layer-legend').textContent")
+    assert f"{np.nanmin(depth):.3f} m" in legend and f"{np.nanmax(depth):.3f} m" in legend
+    dataset_viewer.page.locator("#picture-frame").screenshot(path=shots / "dataset-depth.png")
+    # the keyboard steps through the images (when no radio button has the arrows)
+    dataset_viewer.page.locator("#toggle-box-1").focus()
+    dataset_viewer.page.keyboard.press("ArrowLeft")
+    dataset_viewer.js("window.spicaViewer.ready")
+    assert dataset_viewer.js("window.spicaViewer.state().image") == dataset["manifest"]["images"][-2]["name"]
+    assert dataset_viewer.problems == []
+
+
+def test_a_datasets_save_png_is_the_image_with_its_labels_at_its_own_size(dataset_viewer, dataset, tmp_path):
+    entry = dataset["manifest"]["images"][-1]
+    show_image(dataset_viewer, entry["name"], boxes=(1,))
+    with dataset_viewer.page.expect_download() as download:
+        dataset_viewer.page.locator("#save").click()
+    path = tmp_path / "saved.png"
+    download.value.save_as(path)
+    saved = np.asarray(Image.open(path).convert("RGB")).astype(int)
+    picture = np.asarray(Image.open(dataset["folder"] / entry["image"]).convert("RGB")).astype(int)
+    assert saved.shape == picture.shape
+    # the picture itself, but for the head boxes' outlines (a pixel either side of each edge)
+    near_edge = np.zeros(saved.shape[:2], dtype=bool)
+    for annotation in annotations_of(dataset, entry["name"], 1):
+        x, y, w, h = annotation["bbox"]
+        for x0, x1, y0, y1 in ((x - 1, x + 1, y - 1, y + h + 1), (x + w - 1, x + w + 1, y - 1, y + h + 1),
+                               (x - 1, x + w + 1, y - 1, y + 1), (x - 1, x + w + 1, y + h - 1, y + h + 1)):
+            near_edge[max(y0, 0):y1, max(x0, 0):x1] = True
+    np.testing.assert_array_equal(saved[~near_edge], picture[~near_edge])
+    assert np.abs(saved[near_edge] - picture[near_edge]).sum(axis=1).mean() > 30  # the boxes are drawn

@@ -1,11 +1,14 @@
 // spica view: the growing ear (ear.glb) with a time slider, organ toggles and picking, and the traits
 // chart (traits.csv); or a plot (plot.glb, plot.json): every culm an instance of shared meshes, picking
-// naming the plant, culm and organ. Served by `spica view`; everything is local (no CDN).
+// naming the plant, culm and organ; or a `spica synth` dataset (dataset.js): its images with their labels.
+// Served by `spica view`; everything is local (no CDN).
 //
-// For automation the page exposes window.spicaViewer = { ready, setFrame(i), state(), pick(x, y), instances() }.
+// For automation the page exposes window.spicaViewer = { ready, setFrame(i), state(), pick(x, y), instances() };
+// for a dataset pick(x, y) gives the COCO records at that pixel and show(name) opens another image.
 import * as THREE from "three";
 import { GLTFLoader } from "three/addons/loaders/GLTFLoader.js";
 import { OrbitControls } from "three/addons/controls/OrbitControls.js";
+import { openDataset } from "./dataset.js";
 import "./style.css";
 
 const $ = (id) => document.getElementById(id);
@@ -497,7 +500,7 @@ function buildStageButtons() {
   $("stages").replaceChildren(...buttons);
 }
 
-$("save").addEventListener("click", () => {
+let saveView = () => {
   renderer.render(scene, camera);
   canvas.toBlob((blob) => {
     const link = document.createElement("a");
@@ -506,7 +509,8 @@ $("save").addEventListener("click", () => {
     link.click();
     setTimeout(() => URL.revokeObjectURL(link.href), 1000);
   }, "image/png");
-});
+};
+$("save").addEventListener("click", () => saveView());
 
 // ---------------------------------------------------------------- loading
 function dispose() {
@@ -718,6 +722,12 @@ async function start() {
   const response = await fetch("runs.json");
   if (!response.ok) throw new Error(`runs.json: HTTP ${response.status}`);
   const listing = await response.json();
+  if (listing.kind === "dataset") {
+    const dataset = await openDataset(listing.runs[0]);
+    Object.assign(window.spicaViewer, { pick: dataset.pick, state: dataset.state, show: dataset.show });
+    saveView = dataset.save;
+    return;
+  }
   const wanted = new URLSearchParams(location.search).get("run");
   const first = listing.runs.find((entry) => entry.name === wanted) ?? listing.runs[0];
   const select = $("run");
