@@ -356,7 +356,7 @@ function listen() {
     if (!pressed || Math.hypot(event.clientX - pressed[0], event.clientY - pressed[1]) > 4) return;
     pressed = null;
     const picked = pick(event.clientX, event.clientY);
-    shown.picked = picked ? data.coco.annotations.filter((a) => picked.annotations.some((p) => p.id === a.id)) : [];
+    shown.picked = picked ? shown.annotations.filter((a) => picked.annotations.some((p) => p.id === a.id)) : [];
     drawBoxes();
     showPicked(picked);
   });
