@@ -130,9 +130,9 @@ def test_check_clean_file(tmp_path):
     offsets[:, 2] = [[0, 3, 0], [0, 1.2, 0]]  # close (0.2 apart), not touching
     path = tmp_path / "ear_frames.npz"
     np.savez(path, **_scene(offsets, [-1, -1, -1], np.ones((2, 3), bool)))
-    report = check_frames(path)
+    report = check_frames(path, self_test=False)
     assert report.ok and report.format().endswith("no intersecting organs in 2 frames")
-    report = check_frames(path, self_test=True)
+    report = check_frames(path)
     assert report.ok and report.format().endswith("no intersecting organs in 2 frames, none crosses itself")
 
 
@@ -267,8 +267,8 @@ def _folding_scene():
 
 
 def test_check_self_names_an_organ_that_folds_through_itself(tmp_path, capsys):
-    """``spica check --self`` names the folded organ and its frame and exits 1; plain ``spica check``
-    tests pairs only, and the pair is apart."""
+    """``spica check`` (``--self`` is the default) names the folded organ and its frame and exits 1;
+    ``spica check --no-self`` tests pairs only, and the pair is apart."""
     from spica.cli import main
 
     data = _folding_scene()
@@ -276,18 +276,19 @@ def test_check_self_names_an_organ_that_folds_through_itself(tmp_path, capsys):
                         len(data["vertices"][1]) // 2)
     path = tmp_path / "ear_frames.npz"
     np.savez(path, **data)
-    assert check_frames(path).ok
-    assert main(["check", str(path)]) == 0
-    report = check_frames(path, self_test=True)
+    assert check_frames(path, self_test=False).ok
+    assert main(["check", "--no-self", str(path)]) == 0
+    report = check_frames(path)
     assert not report.ok
     assert [(f.frame, f.self_crossing.tolist(), f.organ_pairs.tolist()) for f in report.frames] == [(1, [1], [])]
     assert report.frames[0].self_triangle_pairs[0] > 0
     assert "frame 1: floret.1 crosses itself" in report.format() and "floret.0" not in report.format()
-    capsys.readouterr()
-    assert main(["check", "--self", str(path)]) == 1
+    for flags in ([], ["--self"]):
+        capsys.readouterr()
+        assert main(["check", *flags, str(path)]) == 1
     out = capsys.readouterr().out
     assert "frame 1: floret.1 crosses itself" in out and "1 self-crossing organ(s) in 1 of 3 frames" in out
     # unfolded, the same file is clean
     data["vertices"][1] = data["vertices"][0]
     np.savez(path, **data)
-    assert main(["check", "--self", str(path)]) == 0
+    assert main(["check", str(path)]) == 0

@@ -44,7 +44,7 @@ def test_values_are_read_and_relative_paths_resolve_against_the_file(tmp_path):
     ("[run]\nseed = = 3\n", 2, "malformed TOML"),
     ("[development]\nheading_to_anthesiss = 100\n", 2, "heading_to_anthesis"),
     ("[lsystem.parameters]\nN = \"many\"\n", 2, "expected a number"),
-    ("[collisions]\npress = true\npress_shape = \"flat\"\n", 3, "expected one of plane, squash, got 'flat'"),
+    ("[collisions]\npress = true\npress_shape = \"flat\"\n", 3, "expected one of flatten, plane, squash, got 'flat'"),
 ])
 def test_bad_config_names_file_line_and_key(tmp_path, text, line, message):
     path = tmp_path / "bad.toml"
@@ -90,18 +90,20 @@ def test_spica_config_prints_the_full_default_configuration(capsys):
         assert f"# {name} = {float(value)!r}" in text
 
 
-def test_press_shape_defaults_to_the_calibrated_plane_and_is_explained_in_spica_config(tmp_path, capsys):
-    """``collisions.press_shape``: "plane" unless set, "squash" read from a file, and ``spica config``
-    says what each costs (squash never folds but encloses less; the calibration holds for plane)."""
+def test_press_shape_defaults_to_flatten_and_is_explained_in_spica_config(tmp_path, capsys):
+    """``collisions.press_shape``: "flatten" unless set, "squash" and "plane" read from a file, and
+    ``spica config`` says what each costs (flatten and squash never fold, squash encloses less, plane
+    can fold)."""
     from spica.cli import main
 
-    assert config_from_mapping({})["collisions.press_shape"] == "plane"
-    path = tmp_path / "squash.toml"
-    path.write_text('[collisions]\npress_shape = "squash"\n')
-    assert load_config(path)["collisions.press_shape"] == "squash"
+    assert config_from_mapping({})["collisions.press_shape"] == "flatten"
+    for shape in ("squash", "plane"):
+        path = tmp_path / f"{shape}.toml"
+        path.write_text(f'[collisions]\npress_shape = "{shape}"\n')
+        assert load_config(path)["collisions.press_shape"] == shape
     assert main(["config"]) == 0
     lines = capsys.readouterr().out.splitlines()
-    index = lines.index('press_shape = "plane"')
+    index = lines.index('press_shape = "flatten"')
     comment = lines[index - 1]
-    assert comment.startswith("# ") and comment.endswith("[-]; one of plane, squash")
-    assert all(words in comment for words in ("never folds", "less volume", "calibrated figures hold for 'plane'"))
+    assert comment.startswith("# ") and comment.endswith("[-]; one of flatten, plane, squash")
+    assert all(words in comment for words in ("never folds", "less volume", "can fold", "calibrated under"))

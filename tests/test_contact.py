@@ -46,7 +46,7 @@ def one_group(n):
     return np.zeros(n, dtype=np.int64)
 
 
-@pytest.mark.parametrize("shape", ["plane", "squash"])
+@pytest.mark.parametrize("shape", ["flatten", "plane", "squash"])
 def test_two_overlapping_spheres_meet_on_the_midplane(shape):
     # unit spheres 1.5 apart along x: the contact plane is x = 0.75, each kept gap / 2 from it
     vertices, faces, owner = organs(ellipsoid((0, 0, 0), (1, 1, 1)), ellipsoid((1.5, 0, 0), (1, 1, 1)))
@@ -62,6 +62,18 @@ def test_two_overlapping_spheres_meet_on_the_midplane(shape):
         moved = np.any(pressed != vertices, axis=1)
         assert np.all(vertices[moved & (owner == 0), 0] > 0.75 - GAP / 2)
         np.testing.assert_allclose(pressed[moved & (owner == 0), 0], 0.75 - GAP / 2, atol=1e-12)
+        return
+    if shape == "flatten":  # the caps past the knee, 0.05 below each plane, compressed into that band
+        from spica.collisions.contact import FLATTEN_BANDS
+
+        band = FLATTEN_BANDS[0]
+        for organ, side in ((0, 1.0), (1, -1.0)):
+            limit = side * (0.75 - side * GAP / 2)
+            before, after = side * vertices[owner == organ, 0], side * pressed[owner == organ, 0]
+            knee, slope = limit - band, band / (before.max() - (limit - band))
+            expected = np.where(before > knee, knee + slope * (before - knee), before)
+            np.testing.assert_allclose(after, expected, atol=1e-12)
+            assert np.all(after[before > knee] >= knee) and np.array_equal(after[before <= knee], before[before <= knee])
         return
     # each sphere is squashed along x: x' = k x + t with 0 < k < 1, its far side where it was
     for organ, far in ((0, np.min), (1, np.max)):
@@ -135,7 +147,7 @@ def test_press_groups_are_the_florets_and_glumes_of_one_side_or_one_spikelet():
 @settings(max_examples=25, deadline=None)
 @given(st.lists(st.tuples(st.floats(-1.2, 1.2), st.floats(-1.2, 1.2), st.floats(-0.6, 0.6),
                           st.floats(0.6, 1.4), st.floats(0.6, 1.4), st.floats(0, np.pi)),
-                min_size=2, max_size=4), st.sampled_from(["plane", "squash"]))
+                min_size=2, max_size=4), st.sampled_from(["flatten", "plane", "squash"]))
 @pytest.mark.slow
 def test_pressed_organs_never_intersect(shapes, shape):
     meshes = [ellipsoid((x, y, z), (a, b, 0.8), angle, subdivisions=1) for x, y, z, a, b, angle in shapes]
@@ -250,6 +262,63 @@ def test_pressed_ridged_organs_are_affine_images_of_themselves(shapes):
         transform, residual = affine_fit(vertices[owner == organ], pressed[owner == organ])
         assert residual < 1e-10 and np.linalg.det(transform[:3]) > 0
         assert not ipctk_folds(pressed, faces[face_organ == organ])
+
+
+@settings(max_examples=20, deadline=None)
+@given(st.lists(st.tuples(st.floats(-1.4, 1.4), st.floats(-0.8, 0.8), st.floats(-0.8, 0.8), st.floats(-0.8, 0.8),
+                          st.floats(0.5, 0.9), st.integers(3, 7)), min_size=2, max_size=4),
+       st.sampled_from([(1e-9, np.inf), (0.05, 0.2, 0.8, np.inf), (0.05,)]))
+def test_flattened_ridged_organs_stay_one_surface_each(shapes, bands):
+    """Ridged organs pressed with the default ``"flatten"`` (and with a band so narrow that it is nearly
+    ``"plane"``, and with the first band alone): no organ crosses itself (ipctk, and spica's exact
+    self-test over every pair of its faces, not only those a knee cut) unless the bands end before
+    the squash, and pressed pairs are apart. Every vertex moves along the normals of its organ's
+    planes only, towards its own side."""
+    from spica.ccd.intersections import self_intersecting_faces
+
+    meshes = [ridged((x, y, z), inner=inner, ridges=ridges, turn=turn) for x, y, z, turn, inner, ridges in shapes]
+    vertices, faces, owner = organs(*meshes)
+    face_organ = owner[faces[:, 0]]
+    pressed, _, unresolved = press_contacts(vertices, faces, owner, one_group(len(meshes)), GAP, bands=np.array(bands))
+    assert unresolved == len(intersecting_organ_pairs(pressed, faces, owner))
+    folded = {organ for organ in range(len(meshes)) if ipctk_folds(pressed, faces[face_organ == organ])}
+    exact = set(self_intersecting_faces(pressed, faces, face_organ, len(meshes))[:, 0].tolist())
+    assert folded == exact
+    if bands[-1] == np.inf:
+        assert folded == set()
+
+
+@pytest.mark.slow
+def test_a_band_that_folds_organs_of_a_real_frame_is_widened_for_those_alone(monkeypatch):
+    """The fallback on a real ear: a draft ear's frames pressed with a band of 1e-9 mm (a snap onto the
+    plane, all but) fold florets through themselves (ipctk); with the squash after it, none is
+    folded, and the organs that differ between the two are the folded ones and their neighbours: the
+    rest of the frame is the same bytes."""
+    import spica.pipeline.ear as ear
+
+    captured = []
+    press = ear.press_contacts
+
+    def spy(vertices, faces, vertex_organ, groups, gap, **options):
+        captured.append((np.array(vertices), faces, vertex_organ, groups, gap, options["parent"], options["present"]))
+        return press(vertices, faces, vertex_organ, groups, gap, **options)
+
+    monkeypatch.setattr(ear, "press_contacts", spy)
+    ear.grow(seed=0, frames=8, quality="draft")
+    folds = 0
+    for vertices, faces, vertex_organ, groups, gap, parent, present in captured:
+        face_organ = vertex_organ[faces[:, 0]]
+        narrow = press(vertices, faces, vertex_organ, groups, gap, parent=parent, present=present,
+                       bands=np.array([1e-9]))[0]
+        mended = press(vertices, faces, vertex_organ, groups, gap, parent=parent, present=present,
+                       bands=np.array([1e-9, np.inf]))[0]
+        folded = {o for o in np.flatnonzero(present) if ipctk_folds(narrow, faces[face_organ == o])}
+        assert not any(ipctk_folds(mended, faces[face_organ == o]) for o in np.flatnonzero(present))
+        changed = set(np.unique(vertex_organ[np.any(narrow != mended, axis=1)]).tolist())
+        assert folded <= changed
+        assert len(changed) < present.sum()
+        folds += len(folded)
+    assert folds > 0
 
 
 def smallest_angles(vertices, faces):

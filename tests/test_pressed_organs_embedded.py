@@ -9,13 +9,14 @@ Checked with IPC Toolkit, independently of spica's own predicates (:mod:`spica.c
   that ``spica check`` skips (the same organ, an organ and its parent: the filter of
   ``test_between_frames``), so that ``has_intersections`` answers for the other pairs.
 
-Pressing with ``collisions.press_shape = "plane"`` (the default, what the ear is calibrated under)
-snaps the vertices past the contact plane onto it, and 12-30 of the 90 florets of the default run
-cross themselves in every frame; ``"squash"`` presses with an affine map and none does. The tests
-here grow with ``"squash"``: the fast one a draft ear of 12 frames (every frame, and ``spica check
---self`` on its ``ear_frames.npz``), the slow ones every frame of seeds 0-3, the awnless preset and
-the lax and dense examples. One more documents the known defect of the default: ``spica check
---self`` on a draft default ear names florets that cross themselves.
+Pressing with the default ``collisions.press_shape = "flatten"`` compresses a pressed organ's cap
+into a band below its contact plane, by a map that is affine on either side of its knee, and tests
+exactly the triangles the knee cuts: no organ crosses itself. The tests here grow with the default:
+a draft ear of 12 frames (every frame, and ``spica check`` on its ``ear_frames.npz``), and every
+frame of seeds 0-9, the awnless preset and the lax and dense examples (the mechanism itself, a band
+too narrow folding organs that the next band mends, is in ``test_contact.py``). ``"squash"`` (an affine map) is tested the same way on seeds 0-3. ``"plane"`` snaps the
+vertices past the plane onto it and folds 12-30 of the 90 florets of the default run in every
+frame: one more test documents that, ``spica check`` naming them.
 """
 
 from __future__ import annotations
@@ -124,11 +125,22 @@ def squashing(config: Config | None = None) -> Config:
 
 
 def spica_check_self(run, folder: Path, capsys) -> tuple[int, str]:
-    """Exit code and output of ``spica check --self`` on the ``ear_frames.npz`` of ``run``."""
+    """Exit code and output of ``spica check`` (which tests each organ against itself) on the
+    ``ear_frames.npz`` of ``run``."""
     path = write_ear_frames(run, folder / "ear_frames.npz")
     capsys.readouterr()
-    code = main(["check", "--self", str(path)])
+    code = main(["check", str(path)])
     return code, capsys.readouterr().out
+
+
+@pytest.mark.slow
+def test_no_organ_of_a_draft_ear_crosses_itself_nor_meets_another(tmp_path, capsys):
+    run = grow(seed=0, frames=12, quality="draft")
+    assert_no_organ_crosses_itself(run)
+    assert intersecting_frames(run) == []
+    code, out = spica_check_self(run, tmp_path, capsys)
+    assert code == 0, out
+    assert out.splitlines()[-1].endswith("none crosses itself"), out
 
 
 @pytest.mark.slow
@@ -157,12 +169,10 @@ def test_a_squashed_draft_ear_passes_spica_check_self(tmp_path, capsys):
 
 
 @pytest.mark.slow
-def test_the_default_draft_ear_has_florets_that_cross_themselves(tmp_path, capsys):
-    """The known defect of the default ``"plane"`` pressing, documented: ``spica check --self`` on a
-    draft default ear exits 1 and names florets that cross themselves (ipctk agrees on the frames
-    it names). This test fails when the defect goes away (the ear recalibrated under ``"squash"``
-    and that made the default, or ``"plane"`` mended): that is intended; update it with the change."""
-    run = grow(seed=0, frames=12, quality="draft")
+def test_snapping_onto_the_plane_folds_florets_that_spica_check_names(tmp_path, capsys):
+    """Why ``"plane"`` is no longer the default: ``spica check`` on a draft ear pressed so exits 1 and
+    names florets that cross themselves (ipctk agrees on the frames it names)."""
+    run = grow(Config().with_values(collisions__press_shape="plane"), seed=0, frames=12, quality="draft")
     code, out = spica_check_self(run, tmp_path, capsys)
     assert code == 1
     named = [line.split(": ", 1) for line in out.splitlines() if line.endswith(")") and " crosses itself " in line]
@@ -176,18 +186,28 @@ def test_the_default_draft_ear_has_florets_that_cross_themselves(tmp_path, capsy
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("seed", range(4))
-def test_no_squashed_organ_crosses_itself_at_any_frame(seed, tmp_path, capsys):
-    run = grow(squashing(), seed=seed)
+@pytest.mark.parametrize("seed", range(10))
+def test_no_organ_crosses_itself_nor_meets_another_at_any_frame(seed, tmp_path, capsys):
+    run = grow(seed=seed)
     assert_no_organ_crosses_itself(run)
-    assert " crosses itself (" not in spica_check_self(run, tmp_path, capsys)[1]
+    assert intersecting_frames(run) == []
+    assert spica_check_self(run, tmp_path, capsys)[0] == 0
 
 
 @pytest.mark.slow
 @pytest.mark.parametrize("config", ["awnless", "lax.toml", "dense.toml"])
-def test_no_squashed_organ_of_a_preset_crosses_itself_at_any_frame(config, tmp_path, capsys):
+def test_no_organ_of_a_preset_crosses_itself_nor_meets_another_at_any_frame(config, tmp_path, capsys):
     config = (Config().with_lsystem_parameters(AWNLESS_PRESET) if config == "awnless"
               else load_config(EXAMPLES / config))
-    run = grow(squashing(config))
+    run = grow(config)
+    assert_no_organ_crosses_itself(run)
+    assert intersecting_frames(run) == []
+    assert spica_check_self(run, tmp_path, capsys)[0] == 0
+
+
+@pytest.mark.slow
+@pytest.mark.parametrize("seed", range(4))
+def test_no_squashed_organ_crosses_itself_at_any_frame(seed, tmp_path, capsys):
+    run = grow(squashing(), seed=seed)
     assert_no_organ_crosses_itself(run)
     assert " crosses itself (" not in spica_check_self(run, tmp_path, capsys)[1]

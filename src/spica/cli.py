@@ -67,14 +67,14 @@ def _build_parser() -> argparse.ArgumentParser:
                       help="override an L-system parameter, e.g. --set SPIKELETS=22 --set AWNED=0 (repeatable)")
     grow.set_defaults(run=_run_grow)
 
-    check = commands.add_parser("check", help="report intersecting organs in an ear_frames.npz",
-                                description="Exit 0 when no two unattached organs intersect at any frame, "
-                                            "1 when some do (listed by frame and organ).")
+    check = commands.add_parser("check", help="report intersecting organs, and organs that cross themselves, in an "
+                                              "ear_frames.npz",
+                                description="Exit 0 when no two unattached organs intersect and no organ crosses "
+                                            "itself at any frame, 1 when some do (listed by frame and organ).")
     check.add_argument("path", help="an ear_frames.npz written by spica grow")
-    check.add_argument("--self", dest="self_test", action="store_true",
+    check.add_argument("--self", dest="self_test", action=argparse.BooleanOptionalAction, default=True,
                        help="also test each organ against itself (exact) and name those that cross themselves, by "
-                            "frame. Not the default: florets of the default ear, pressed with "
-                            "collisions.press_shape = \"plane\", do cross themselves; with \"squash\" none does")
+                            "frame (the default; --no-self tests pairs of organs only)")
     check.set_defaults(run=_run_check)
 
     profile = commands.add_parser(

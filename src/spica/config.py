@@ -87,11 +87,12 @@ SETTINGS = (
     Setting("collisions", "press_gap", 0.02, "mm", "slab left between pressed organs", 0.001, 0.5),
     Setting("collisions", "press_scope", "side", "-", "florets and glumes press on those of their side of the ear (imbricate spikelets), or of their spikelet only",
             choices=("spikelet", "side")),
-    Setting("collisions", "press_shape", "plane", "-",
-            "how a pressed floret or glume gives: its vertices past the contact plane snap onto it ('plane'; "
-            "can fold a ridged organ through itself) or it is squashed along the contact normal ('squash'; an "
-            "affine map, never folds, but the ear encloses about 40 % less volume): the calibrated figures hold "
-            "for 'plane'", choices=("plane", "squash")),
+    Setting("collisions", "press_shape", "flatten", "-",
+            "how a pressed floret or glume gives: its cap is flattened into a 0.05 mm band below the contact "
+            "plane ('flatten': never folds an organ through itself; what the ear is calibrated under), its "
+            "vertices past the plane snap onto it ('plane': can fold a ridged organ through itself) or it is "
+            "squashed along the contact normal ('squash': an affine map, never folds, but the ear encloses about "
+            "40 % less volume)", choices=("flatten", "plane", "squash")),
     Setting("outputs", "render", True, "-", "write the PNG renders (pyvista, off-screen)"),
     Setting("outputs", "usd", False, "-", "also write ear.usdc (needs the usd-core extra)"),
     Setting("outputs", "keyframes", 11, "-", "morph-target keyframes in ear.glb", 2, 200),

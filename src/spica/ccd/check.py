@@ -10,9 +10,8 @@ too (:func:`spica.ccd.intersections.self_intersecting_faces`, the same predicate
 share no corner cross when they share a point; two that share a vertex or an edge cross only
 where they meet beyond it (an edge opposite the shared vertex meeting the other triangle; two
 triangles on one edge folded flat onto each other). Every pair whose boxes overlap is tested:
-the answer is exact, not a sampling. The self-test is not the
-default: the default ear, pressed with ``collisions.press_shape = "plane"``, has florets that cross
-themselves (``docs/explanation/model.md``, Contact); pressed with ``"squash"`` it has none.
+the answer is exact, not a sampling. ``spica check`` runs the self-test by default
+(``--no-self`` skips it); the library's ``check_arrays`` runs it when asked.
 """
 
 from __future__ import annotations

@@ -210,6 +210,16 @@ def _self_face_pair(vertices, faces, a, b):
             else:
                 b1 = fb[p]
     if shared == 1:
+        # a's own corners strictly on one side of b's plane (or b's of a's): a meets that plane at the
+        # shared vertex only, so it meets b nowhere else (the common case on a smooth surface)
+        s0 = _orient3d(vertices[fb[0]], vertices[fb[1]], vertices[fb[2]], vertices[a0])
+        if s0 != 0 and s0 != _UNCERTAIN and s0 == _orient3d(vertices[fb[0]], vertices[fb[1]], vertices[fb[2]],
+                                                             vertices[a1]):
+            return 0
+        s0 = _orient3d(vertices[fa[0]], vertices[fa[1]], vertices[fa[2]], vertices[b0])
+        if s0 != 0 and s0 != _UNCERTAIN and s0 == _orient3d(vertices[fa[0]], vertices[fa[1]], vertices[fa[2]],
+                                                             vertices[b1]):
+            return 0
         first = _segment_triangle(vertices[a0], vertices[a1], vertices[fb[0]], vertices[fb[1]], vertices[fb[2]])
         if first == 1:
             return 1
@@ -423,6 +433,94 @@ def _self_kernel(vertices, faces, lower, upper, start, order, moved, first_only)
     return hits[:n_hits].copy(), uncertain[:n_uncertain].copy()
 
 
+@_jit
+def _self_kernel_moved(vertices, faces, lower, upper, start, order, moved, first_only):
+    """The rows of :func:`_self_kernel` when few faces moved: per group, its faces sorted by box along
+    the group box's longest side, and each moved face tested against the faces whose boxes (closed)
+    overlap its own, found in that order on either side of it; each pair once."""
+    k = start.shape[0] - 2
+    m = faces.shape[0]
+    items = np.empty(m, dtype=np.int64)
+    keys = np.empty(m)
+    low_sorted, high_sorted = np.empty((m, 3)), np.empty((m, 3))
+    hits = np.empty((64, 3), dtype=np.int64)
+    uncertain = np.empty((64, 3), dtype=np.int64)
+    n_hits = 0
+    n_uncertain = 0
+    for g in range(k):
+        n = start[g + 1] - start[g]
+        if n < 2:
+            continue
+        axis = 0
+        longest = -1.0
+        widest = 0.0  # of one face along the axis, once chosen
+        any_moved = False
+        for d in range(3):
+            low = np.inf
+            high = -np.inf
+            for i in range(n):
+                f = order[start[g] + i]
+                low = min(low, lower[f, d])
+                high = max(high, upper[f, d])
+                any_moved = any_moved or moved[f]
+            if high - low > longest:
+                longest = high - low
+                axis = d
+        if not any_moved:
+            continue
+        for i in range(n):
+            items[i] = order[start[g] + i]
+            keys[i] = lower[items[i], axis]
+            widest = max(widest, upper[items[i], axis] - keys[i])
+        sort_by_key(keys, items, n)
+        for i in range(n):  # the group's boxes in sorted order, side by side in memory
+            for d in range(3):
+                low_sorted[i, d] = lower[items[i], d]
+                high_sorted[i, d] = upper[items[i], d]
+        found = False
+        for i in range(n):
+            a = items[i]
+            if not moved[a]:
+                continue
+            j = i
+            while j > 0 and keys[j - 1] >= keys[i] - widest:
+                j -= 1
+            top = high_sorted[i, axis]
+            for j in range(j, n):
+                if keys[j] > top:
+                    break
+                b = items[j]
+                if (b == a or (moved[b] and b < a)
+                        or low_sorted[j, 0] > high_sorted[i, 0] or low_sorted[i, 0] > high_sorted[j, 0]
+                        or low_sorted[j, 1] > high_sorted[i, 1] or low_sorted[i, 1] > high_sorted[j, 1]
+                        or low_sorted[j, 2] > high_sorted[i, 2] or low_sorted[i, 2] > high_sorted[j, 2]):
+                    continue
+                result = _self_face_pair(vertices, faces, a, b)
+                if result == 0:
+                    continue
+                if result == 1:
+                    if n_hits == hits.shape[0]:
+                        grown = np.empty((2 * n_hits, 3), dtype=np.int64)
+                        grown[:n_hits] = hits[:n_hits]
+                        hits = grown
+                    hits[n_hits, 0], hits[n_hits, 1], hits[n_hits, 2] = g, min(a, b), max(a, b)
+                    n_hits += 1
+                    if first_only:
+                        found = True
+                        break
+                else:
+                    if n_uncertain == uncertain.shape[0]:
+                        grown = np.empty((2 * n_uncertain, 3), dtype=np.int64)
+                        grown[:n_uncertain] = uncertain[:n_uncertain]
+                        uncertain = grown
+                    uncertain[n_uncertain, 0], uncertain[n_uncertain, 1] = g, min(a, b)
+                    uncertain[n_uncertain, 2] = max(a, b)
+                    n_uncertain += 1
+            if found:
+                break
+    return hits[:n_hits].copy(), uncertain[:n_uncertain].copy()
+
+
 def _self_pair_exact(vertices, faces, a: int, b: int) -> bool:
     """The exact answer of :func:`_self_face_pair` for one pair, in rational arithmetic."""
     first, second = [int(v) for v in faces[a]], [int(v) for v in faces[b]]
@@ -488,7 +586,10 @@ def self_intersecting_faces(vertices, faces, face_groups, n_groups: int, *, move
         return np.zeros((0, 3), dtype=np.int64)
     lower, upper = _face_boxes(vertices, faces)
     start, order = group_lists(face_groups, int(n_groups))
-    hits, uncertain = _self_kernel(vertices, faces, lower, upper, start, order, moved, bool(first_only))
+    if moved.all():
+        hits, uncertain = _self_kernel(vertices, faces, lower, upper, start, order, moved, bool(first_only))
+    else:  # only pairs with a moved face: found from the moved faces
+        hits, uncertain = _self_kernel_moved(vertices, faces, lower, upper, start, order, moved, bool(first_only))
     if first_only:
         uncertain = uncertain[~np.isin(uncertain[:, 0], hits[:, 0])]
     decided = []

@@ -22,30 +22,35 @@ exact static test of :mod:`spica.ccd`):
 2. the contact plane ``n . x = c``: halfway between b's lowest and a's highest vertex along
    ``n`` among the vertices that lie in the other organ's bounding box (the local overlap); when
    ``b`` is the anvil, just below all of ``b``;
-3. ``a`` and ``b`` give on either side of the plane, in one of two ways (``shape``, the
-   ``collisions.press_shape`` setting):
+3. ``a`` and ``b`` give on either side of the plane, in one of three ways (``shape``, the
+   ``collisions.press_shape`` setting). With ``s = n . x`` over an organ's vertices, from
+   ``s_min`` to ``s_max``, and its limit ``L`` (``c - gap / 2`` for ``a``; ``b`` the same along ``-n``
+   with ``c + gap / 2``; an anvil does not move):
 
-   - ``"plane"`` (the default, what the ear is calibrated under): every vertex of ``a`` above
-     ``c - gap / 2`` moves along ``-n`` onto ``n . x = c - gap / 2``, and every vertex of ``b``
-     below ``c + gap / 2`` onto ``n . x = c + gap / 2`` (an anvil does not move);
-   - ``"squash"``: ``a`` is squashed along ``n`` until its highest vertex lies on
-     ``n . x = c - gap / 2``, and ``b`` along ``-n`` until its lowest lies on ``n . x = c + gap / 2``
-     (an anvil does not move): with ``s = n . x`` over the organ's vertices, from ``s_min`` to
-     ``s_max`` past the limit ``L`` by ``e``, every vertex moves along ``n`` to
-     ``s' = L - k (s_max - s)``, the slope ``k = 1 - e / (s_max - s_min)``. The side away from the
-     contact stays where it is, the side that presses comes back onto the plane by ``e``, and the
-     displacement fades linearly between them: the organ flattens against its neighbour as a
-     whole, not only its cap. (An organ that would keep less than :data:`MIN_SLOPE` of its depth
-     keeps that much, and its far side moves back too; an organ whose squashes in one frame would
-     keep less than :data:`MIN_VOLUME` of its volume is moved back whole instead, not flattened to
-     nothing.)
+   - ``"flatten"`` (the default): the organ's cap past the knee ``K = L - w`` is compressed into
+     the band of width ``w`` below the plane, ``s' = K + k (s - K)`` for ``s > K`` with
+     ``k = w / (s_max - K)``, and the rest stays where it is. The cap lies flush against its
+     neighbour, within ``w`` of the plane, as a lemma gives where it presses; the organ keeps its
+     volume but for its cap's. ``w`` is the first of :data:`FLATTEN_BANDS`, 0.05 mm (a CT voxel),
+     widened for an organ in which the map made a fold (see below); when the band takes in the
+     whole organ (``K <= s_min``), the map is the squash;
+   - ``"plane"``: every vertex past ``L`` moves along ``-n`` onto ``s = L`` (the limit ``k -> 0`` of
+     the flattening, which folds ridged organs: see below);
+   - ``"squash"``: the whole organ is squashed along ``n`` until its highest vertex lies on the
+     plane: ``s' = L - k (s_max - s)``, the slope ``k = 1 - e / (s_max - s_min)`` for ``s_max`` past
+     ``L`` by ``e``. The side away from the contact stays where it is and the displacement fades
+     linearly between them: the organ flattens as a whole, not only its cap, and meets its
+     neighbour at a point of a curved face rather than flush. (An organ that would keep less than
+     :data:`MIN_SLOPE` of its depth keeps that much, and its far side moves back too; an organ
+     whose squashes in one frame would keep less than :data:`MIN_VOLUME` of its volume is moved
+     back whole instead, not flattened to nothing.)
 
 The test is then repeated, because a flattened organ can reach a third one, and the new pairs
 get their planes too; pairs that do not intersect are never touched.
 
-An organ pressed by several neighbours must satisfy all its half-spaces at once: the projections
+An organ pressed by several neighbours must satisfy all its half-spaces at once: the maps
 (``"plane"``: alternating projections onto convex sets, which converge to a point of their
-intersection when it is not empty) or squashes (``"squash"``, each plane's on the organ as the
+intersection when it is not empty; ``"flatten"`` and ``"squash"``: each plane's on the organ as the
 others left it) are repeated in turn until every vertex lies within ``gap / 4`` of its half-spaces.
 
 Why two pressed organs cannot intersect: a triangle is the convex hull of its vertices, so a mesh
@@ -67,24 +72,39 @@ is one embedded surface before pressing (as grown, every organ is) stays one: no
 of its triangles crossing, whichever planes and however many. (In float64 the corners are the
 images up to rounding, about 1e-14 mm here; ``spica check`` tests every frame exactly.)
 
-Why ``"plane"`` can fold an organ, and why not a gentler, local map: snapping every vertex past the
-plane onto it is a map of ``s`` that is constant past the plane, so separate parts of a ridged organ land
-on the same plane and cross; any strictly increasing map ``s -> g(s)`` is a homeomorphism of
-space and keeps a smooth surface embedded, but a mesh moves at its vertices and its triangles stay
-flat between them: a curved ``g`` can carry a vertex lying 0.05 mm above the middle of a triangle
-below it, when it lowers that middle more than the triangle's corners. Only an affine map of the
-vertices is exact for a mesh. It also keeps the triangles best shaped for a given depth: on the
-default ear an organ's excess is 5-30 % of its depth along ``n``; before the ear's top was
-recalibrated, a map flattening the cap alone, slope falling to 0.4-0.6 at the contact, took the
-florets' worst angle at maturity to 11 degrees, the squash to 16.5 (the floret template: 32.3,
-grown 24.0), and a floret squeezed between two neighbours kept less (seed 1: 0.48 of its depth,
-worst angle 13.6). On the default ear as it is (seed 0, 100 frames): the florets' worst angle at
-maturity is 12.6 degrees squashed, 0.009 snapped onto the plane.
+Why a flattened organ cannot fold through itself (``"flatten"``): a flattening is the map
+``phi: s -> s`` below the knee, ``s -> K + k (s - K)`` above it, of all space along ``n``: continuous
+and strictly increasing in ``s`` (``k > 0``), so a homeomorphism, and affine on each of the two
+half-spaces ``s <= K`` and ``s >= K``. A triangle whose corners lie in one of them (closed) is
+convex and lies in it whole, so the triangle on its moved corners is exactly its image under
+``phi``, as under a squash. Only the triangles the knee cuts (a ring around the contact, marked
+*inexact*) are not images: their chord lies up to ``(1 - k) a b / (a + b)`` below the bent image, for
+corners ``a`` below and ``b`` above the knee. The maps of all planes in turn compose to one
+homeomorphism, so after pressing, two triangles that were never cut share a point exactly when
+they did before; a pair with an inexact triangle is tested, after the frame is pressed, with the
+exact predicates of ``spica check --self``
+(:func:`spica.ccd.intersections.self_intersecting_faces`, rational arithmetic where floats cannot
+tell). An organ found crossing itself is pressed again, the frame from its start, with the next
+wider band of :data:`FLATTEN_BANDS`, the last of which, infinite, is the squash: no triangle is
+cut and nothing needs testing. So every flattened organ is an embedded surface, by proof for
+the triangles no knee cut and by the exact test for the others. On the default ear (seed 0,
+100 frames) the narrowest band made no fold in any frame: no organ was pressed again.
 
-The price of the squash: a whole floret flattens where only its cap did, so the ear encloses less
-(the mature default ear 3309 mm³ against 5428, largest section 46.4 mm² against 84.6), and the
-ear is calibrated under ``"plane"``, which folds 4-31 of its 90 florets through themselves in
-every frame. ``"plane"`` stays the default until the ear is recalibrated under ``"squash"``.
+Why ``"plane"`` folds an organ: snapping every vertex past the plane onto it is a map of ``s`` that
+is constant past the plane (``k = 0``), not a bijection: separate parts of a ridged organ land on
+the same plane and cross (4-31 of the 90 florets of the default ear, per frame, before the
+flattening replaced it). Any strictly increasing map ``s -> g(s)`` keeps a smooth surface embedded,
+but a mesh moves at its vertices and its triangles stay flat between them: a curved ``g`` can carry
+a vertex lying 0.05 mm above the middle of a triangle below it, when it lowers that middle more than
+the triangle's corners; the two-piece flattening is curved only at its knee, which is why only the
+triangles the knee cuts need the test.
+
+What each costs: the flattening keeps the volume and the flush contacts the ear is calibrated
+under (the mature default ear 5,345 mm³ and 83.2 mm² against 5,425 and 84.6 snapped onto the
+plane); inside the band its steep triangles are compressed by ``k``, so their angles fall as the
+plane's do. The squash keeps the triangles best shaped for a given depth (florets' worst angle
+at maturity 12.6 degrees against the template's 32.3) but the ear encloses about 40 % less
+(3,303 mm³, 46.4 mm²): squashed florets touch at points and their sections are separate islands.
 
 Topology is unchanged (vertices move, faces do not), so the mesh keeps its fixed connectivity.
 Pressing moves an organ's vertices into the region its neighbour occupied, and that region can
@@ -108,10 +128,10 @@ __all__ = ["PRESSING_TYPES", "PRESS_SCOPES", "PRESS_SHAPES", "ANVIL", "press_gro
 PRESSING_TYPES = ("floret", "glume")
 #: what a press group is: one spikelet, or one side of the ear (:func:`press_groups`)
 PRESS_SCOPES = ("spikelet", "side")
-#: how a pressed organ gives (step 3 of the module notes): its vertices past the plane snap onto it
-#: (the default, the ear is calibrated under it; can fold a non-convex organ), or it is squashed
-#: affinely along the normal (never folds, encloses less)
-PRESS_SHAPES = ("plane", "squash")
+#: how a pressed organ gives (step 3 of the module notes): its cap is flattened into a band below the
+#: plane (the default; never folds), its vertices past the plane snap onto it (can fold a
+#: non-convex organ), or it is squashed affinely along the normal (never folds, encloses less)
+PRESS_SHAPES = ("flatten", "plane", "squash")
 #: press group of the rachis: florets and glumes of every spikelet press on it, and it never gives
 ANVIL = -2
 
@@ -119,6 +139,10 @@ _ROUNDS = 40
 #: least slope of a squash (step 3): an organ that would need less (more than half its depth
 #: along the normal past its plane) keeps this much of its depth and is moved back as a whole
 MIN_SLOPE = 0.5
+#: widths of the band below the contact plane that a ``"flatten"`` map compresses an organ's cap
+#: into, mm, tried in turn on an organ that the narrower one folded (step 3): the first is a CT
+#: voxel (organs that close are one in a scan), the last takes in the whole organ, the affine squash
+FLATTEN_BANDS = np.array([0.05, 0.2, 0.8, np.inf])
 #: least product of the slopes of all an organ's squashes in one frame (its volume kept): an organ
 #: squeezed between neighbours that leave it no room is moved back whole past this, not flattened to
 #: nothing (its pairs are then left unresolved and counted)
@@ -364,6 +388,56 @@ def _squash(points, start, order, organs, plane_start, normals, limits, toleranc
                 break
 
 
+@numba.njit(cache=True, nogil=True)
+def _flatten(points, start, order, face_start, face_order, faces, organs, plane_start, normals, limits, tolerance,
+             rounds, band, inexact):
+    """Flatten each listed organ in place into all its half-spaces ``normals[j] . x <= limits[j]``
+    (``j`` as in :func:`_squash`): for each violated plane in turn, the two-piece map of the module
+    notes (step 3, ``"flatten"``) with the organ's ``band`` (k,) width, until all hold within
+    ``tolerance`` or the rounds run out. An organ whose band reaches below its lowest vertex is
+    squashed whole instead (one affine map). ``inexact`` (m,) bool, per face of ``faces`` (listed
+    per organ by ``face_start``, ``face_order``): set for every face a map's knee passes through,
+    the faces whose flattened triangle is not the image of the old one."""
+    for u in range(organs.shape[0]):
+        o = organs[u]
+        for _ in range(rounds):
+            for j in range(plane_start[u], plane_start[u + 1]):
+                highest, lowest = -np.inf, np.inf
+                for q in range(start[o], start[o + 1]):
+                    s = _dot(points[order[q]], normals[j])
+                    highest = max(highest, s)
+                    lowest = min(lowest, s)
+                if highest <= limits[j]:
+                    continue
+                knee = limits[j] - band[o]
+                if knee <= lowest:  # the band holds the whole organ: the squash, one affine map
+                    extent = highest - lowest
+                    knee = lowest
+                    slope = max((limits[j] - lowest) / extent, MIN_SLOPE) if extent > 0.0 else 1.0
+                    shift_far = limits[j] - (lowest + slope * extent)
+                else:
+                    slope = (limits[j] - knee) / (highest - knee)
+                    shift_far = 0.0
+                    for q in range(face_start[o], face_start[o + 1]):
+                        f = face_order[q]
+                        below = above = False
+                        for c in range(3):
+                            s = _dot(points[faces[f, c]], normals[j])
+                            below = below or s < knee
+                            above = above or s > knee
+                        if below and above:
+                            inexact[f] = True
+                for q in range(start[o], start[o + 1]):
+                    v = order[q]
+                    s = _dot(points[v], normals[j])
+                    shift = shift_far + (knee + slope * (s - knee) - s if s > knee else 0.0)
+                    for d in range(3):
+                        points[v, d] += shift * normals[j, d]
+            if _worst_excess(points, order, start[o], start[o + 1], normals, limits,
+                             plane_start[u], plane_start[u + 1]) <= tolerance:
+                break
+
+
 def _intersecting_pressing(vertices, faces, face_organ, groups, parent, hints=None, directions=None):
     """(P, 2) pressing organ pairs (a < b, not attached) whose meshes intersect (exact static test),
     and (P, 2) two intersecting faces (rows of ``faces``) of each.
@@ -381,11 +455,11 @@ def _intersecting_pressing(vertices, faces, face_organ, groups, parent, hints=No
 
 
 def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], vertex_organ: NDArray[np.int64],
-                   groups: NDArray[np.int64], gap: float, *, shape: str = "plane",
+                   groups: NDArray[np.int64], gap: float, *, shape: str = "flatten",
                    parent: NDArray[np.int64] | None = None,
                    present: NDArray[np.bool_] | None = None, max_rounds: int = 6,
                    hints: NDArray[np.int64] | None = None, directions: NDArray[np.float64] | None = None,
-                   return_witnesses: bool = False):
+                   return_witnesses: bool = False, bands: NDArray[np.float64] = FLATTEN_BANDS):
     """Press the organs of one frame that intersect others of their group (see the module notes).
 
     Only pairs that intersect (the exact static test of :mod:`spica.ccd`) are pressed; the test is
@@ -402,11 +476,12 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         that others press on but that never give.
     gap : float
         Slab left between pressed organs, mm (> 0).
-    shape : {"plane", "squash"}, default "plane"
-        How a pressed organ gives (:data:`PRESS_SHAPES`, step 3 of the module notes): ``"plane"``
-        snaps its vertices past the contact plane onto it (the ear is calibrated under it, but a
-        non-convex organ can fold through itself); ``"squash"`` squashes it affinely along the
-        normal (it never folds, and encloses less).
+    shape : {"flatten", "plane", "squash"}, default "flatten"
+        How a pressed organ gives (:data:`PRESS_SHAPES`, step 3 of the module notes): ``"flatten"``
+        compresses its cap into a band below the contact plane (never folds: tested exactly where
+        not proved); ``"plane"`` snaps its vertices past the plane onto it (a non-convex organ can
+        fold through itself); ``"squash"`` squashes it affinely along the normal (never folds, and
+        encloses less).
     parent : (k,) int64, optional
         Organ each organ is attached to (-1 none): attached pairs are left as they are.
     present : (k,) bool, optional
@@ -423,6 +498,10 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
     return_witnesses : bool, default False
         Also return the witnesses of the first test: (W, 2) int64 intersecting face pairs (rows of
         ``faces``), one per organ pair found intersecting.
+    bands : (B,) float64, default :data:`FLATTEN_BANDS`
+        ``"flatten"``: the band widths an organ is tried with in turn, positive and increasing, mm.
+        An organ still crossing itself at the last is left so (with the default, the last is
+        infinite: the squash, which never folds).
 
     Returns
     -------
@@ -438,7 +517,6 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
     """
     if shape not in PRESS_SHAPES:
         raise ValueError(f"shape must be one of {PRESS_SHAPES}, got {shape!r}")
-    out = np.array(vertices, dtype=np.float64)
     k = len(groups)
     parent = np.full(k, -1, dtype=np.int64) if parent is None else np.asarray(parent, dtype=np.int64)
     face_organ = vertex_organ[faces[:, 0]]
@@ -450,49 +528,105 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         row[chosen] = np.arange(len(chosen))
         hints = row[np.asarray(hints, dtype=np.int64).reshape(-1, 2)]
         hints = hints[(hints >= 0).all(axis=1)]
-    faces, face_organ = faces[chosen], face_organ[chosen]
-    start, order = group_lists(np.asarray(vertex_organ, dtype=np.int64), k)  # organ o: order[start[o]:start[o + 1]]
-    centroid, axis, low, high = np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3))
-    elongated = np.zeros(k, dtype=np.bool_)
-    # every plane so far, in the order made (round by round, pair by pair, a's before b's)
-    plane_organ, plane_normal, plane_limit = np.zeros(0, dtype=np.int64), np.zeros((0, 3)), np.zeros(0)
-    pressed = np.zeros(0, dtype=np.int64)  # a k + b of the pairs pressed
-    volume = np.ones(k)  # of each organ, what its squashes kept (the product of their slopes)
-    witnesses = None  # the first test's, as rows of the caller's faces
-    for round_ in range(max_rounds):
-        pairs, found = _intersecting_pressing(out, faces, face_organ, groups, parent, hints if round_ == 0 else None,
-                                              directions)
-        if round_ == 0:
-            witnesses = chosen[found]
-        if len(pairs) == 0:
-            return (out, len(pressed), 0) + ((witnesses,) if return_witnesses else ())
-        organs = np.unique(pairs)
-        # as they stand before this round's pressing
-        centroid[organs], axis[organs], elongated[organs], low[organs], high[organs] = _shapes(
-            out, start, order, organs)
-        swap = groups[pairs[:, 0]] == ANVIL  # the anvil is always b
-        a, b = np.where(swap, pairs[:, 1], pairs[:, 0]), np.where(swap, pairs[:, 0], pairs[:, 1])
-        anvil = groups[b] == ANVIL
-        normals, offsets = _pair_planes(out, start, order, a, b, anvil, centroid, axis, elongated, low, high, gap)
-        # pair p gives a its plane, then b the opposite one (an anvil never gives)
-        new_organ = np.stack([a, b], axis=1).ravel()
-        new_normal = np.stack([normals, -normals], axis=1).reshape(-1, 3)
-        new_limit = np.stack([offsets - gap / 2, -(offsets + gap / 2)], axis=1).ravel()
-        gives = np.stack([np.ones(len(a), dtype=np.bool_), ~anvil], axis=1).ravel()
-        plane_organ = np.concatenate([plane_organ, new_organ[gives]])
-        plane_normal = np.concatenate([plane_normal, new_normal[gives]])
-        plane_limit = np.concatenate([plane_limit, new_limit[gives]])
-        pressed = np.union1d(pressed, a * k + b)
-        # each moving organ's planes, all rounds, in the order made
-        moving = organs[groups[organs] != ANVIL]
-        rows = np.flatnonzero(np.isin(plane_organ, moving))
-        rows = rows[np.argsort(plane_organ[rows], kind="stable")]
-        counts = np.bincount(plane_organ[rows], minlength=k)[moving]
-        plane_start = np.r_[0, np.cumsum(counts)].astype(np.int64)
-        normals, limits = np.ascontiguousarray(plane_normal[rows]), np.ascontiguousarray(plane_limit[rows])
-        if shape == "squash":
-            _squash(out, start, order, moving, plane_start, normals, limits, gap / 4, _ROUNDS, volume)
-        else:
-            _project(out, start, order, moving, plane_start, normals, limits, gap / 4, _ROUNDS)
-    unresolved = len(_intersecting_pressing(out, faces, face_organ, groups, parent, directions=directions)[0])
-    return (out, len(pressed), unresolved) + ((witnesses,) if return_witnesses else ())
+    press = _Press(np.asarray(vertices, dtype=np.float64), np.ascontiguousarray(faces[chosen], dtype=np.int64),
+                   face_organ[chosen], groups, parent, gap, shape, max_rounds, directions,
+                   *group_lists(np.asarray(vertex_organ, dtype=np.int64), k))
+    bands = np.asarray(bands, dtype=np.float64)
+    if len(bands) == 0 or np.any(bands <= 0) or np.any(np.diff(bands) <= 0):
+        raise ValueError(f"bands must be positive and increasing, got {bands}")
+    band = np.zeros(k, dtype=np.int64)  # each organ's place in bands
+    while True:
+        out, pressed, remaining, found, inexact = press.rounds(bands[band], hints)
+        crossing = press.crossing(out, inexact) if shape == "flatten" else np.zeros(0, dtype=np.int64)
+        crossing = crossing[band[crossing] < len(bands) - 1]
+        if len(crossing) == 0:
+            break
+        # a fold where a knee cut a triangle: those organs again with the next wider band (the
+        # last, infinite, is the affine squash, which has no such triangle), the frame from its start
+        band[crossing] += 1
+    witnesses = chosen[found]
+    return (out, pressed, remaining) + ((witnesses,) if return_witnesses else ())
+
+
+class _Press:
+    """The pressing of one frame (the rounds of :func:`press_contacts`), runnable again with other bands.
+
+    ``vertices`` (n, 3) float64 as given; ``faces`` (m, 3) and ``face_organ`` (m,): the faces of the
+    pressing organs; ``start``, ``order``: CSR lists of every organ's vertices.
+    """
+
+    def __init__(self, vertices, faces, face_organ, groups, parent, gap, shape, max_rounds, directions, start, order):
+        self.vertices, self.faces, self.face_organ = vertices, faces, face_organ
+        self.groups, self.parent, self.gap, self.shape, self.max_rounds = groups, parent, gap, shape, max_rounds
+        self.directions, self.start, self.order = directions, start, order
+        self.face_start, self.face_order = group_lists(np.asarray(face_organ, dtype=np.int64), len(groups))
+
+    def rounds(self, band, hints):
+        """Test and press until no pair of a group intersects or the rounds run out: the (n, 3)
+        pressed frame, the pairs pressed, those left intersecting, the (W, 2) first test's
+        witnesses (rows of ``faces``) and (m,) whether a flattening knee cut each face."""
+        groups, gap, k = self.groups, self.gap, len(self.groups)
+        start, order = self.start, self.order
+        out = self.vertices.copy()
+        inexact = np.zeros(len(self.faces), dtype=np.bool_)
+        centroid, axis, low, high = np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3))
+        elongated = np.zeros(k, dtype=np.bool_)
+        # every plane so far, in the order made (round by round, pair by pair, a's before b's)
+        plane_organ, plane_normal, plane_limit = np.zeros(0, dtype=np.int64), np.zeros((0, 3)), np.zeros(0)
+        pressed = np.zeros(0, dtype=np.int64)  # a k + b of the pairs pressed
+        volume = np.ones(k)  # of each organ, what its squashes kept (the product of their slopes)
+        witnesses = None
+        for round_ in range(self.max_rounds):
+            pairs, found = _intersecting_pressing(out, self.faces, self.face_organ, groups, self.parent,
+                                                  hints if round_ == 0 else None, self.directions)
+            if round_ == 0:
+                witnesses = found
+            if len(pairs) == 0:
+                return out, len(pressed), 0, witnesses, inexact
+            organs = np.unique(pairs)
+            # as they stand before this round's pressing
+            centroid[organs], axis[organs], elongated[organs], low[organs], high[organs] = _shapes(
+                out, start, order, organs)
+            swap = groups[pairs[:, 0]] == ANVIL  # the anvil is always b
+            a, b = np.where(swap, pairs[:, 1], pairs[:, 0]), np.where(swap, pairs[:, 0], pairs[:, 1])
+            anvil = groups[b] == ANVIL
+            normals, offsets = _pair_planes(out, start, order, a, b, anvil, centroid, axis, elongated, low, high, gap)
+            # pair p gives a its plane, then b the opposite one (an anvil never gives)
+            new_organ = np.stack([a, b], axis=1).ravel()
+            new_normal = np.stack([normals, -normals], axis=1).reshape(-1, 3)
+            new_limit = np.stack([offsets - gap / 2, -(offsets + gap / 2)], axis=1).ravel()
+            gives = np.stack([np.ones(len(a), dtype=np.bool_), ~anvil], axis=1).ravel()
+            plane_organ = np.concatenate([plane_organ, new_organ[gives]])
+            plane_normal = np.concatenate([plane_normal, new_normal[gives]])
+            plane_limit = np.concatenate([plane_limit, new_limit[gives]])
+            pressed = np.union1d(pressed, a * k + b)
+            # each moving organ's planes, all rounds, in the order made
+            moving = organs[groups[organs] != ANVIL]
+            rows = np.flatnonzero(np.isin(plane_organ, moving))
+            rows = rows[np.argsort(plane_organ[rows], kind="stable")]
+            counts = np.bincount(plane_organ[rows], minlength=k)[moving]
+            plane_start = np.r_[0, np.cumsum(counts)].astype(np.int64)
+            normals, limits = np.ascontiguousarray(plane_normal[rows]), np.ascontiguousarray(plane_limit[rows])
+            if self.shape == "flatten":
+                _flatten(out, start, order, self.face_start, self.face_order, self.faces, moving, plane_start,
+                         normals, limits, gap / 4, _ROUNDS, band, inexact)
+            elif self.shape == "squash":
+                _squash(out, start, order, moving, plane_start, normals, limits, gap / 4, _ROUNDS, volume)
+            else:
+                _project(out, start, order, moving, plane_start, normals, limits, gap / 4, _ROUNDS)
+        remaining = len(_intersecting_pressing(out, self.faces, self.face_organ, groups, self.parent,
+                                               directions=self.directions)[0])
+        return out, len(pressed), remaining, witnesses, inexact
+
+    def crossing(self, vertices, inexact):
+        """(C,) organs of the pressed frame ``vertices`` (n, 3) that cross themselves: every pair of
+        an organ's faces with one of them ``inexact`` (m,) tested exactly (the other pairs are images
+        of pairs that did not cross under one homeomorphism: the module notes)."""
+        from spica.ccd.intersections import self_intersecting_faces
+
+        if not inexact.any():
+            return np.zeros(0, dtype=np.int64)
+        suspects = np.isin(self.face_organ, np.unique(self.face_organ[inexact]))
+        rows = self_intersecting_faces(vertices, self.faces[suspects], self.face_organ[suspects], len(self.groups),
+                                       moved=inexact[suspects], first_only=True)
+        return np.unique(rows[:, 0])

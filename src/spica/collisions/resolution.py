@@ -68,7 +68,7 @@ class ResolutionSettings:
     press: bool = True
     press_gap: float = 0.02
     press_scope: str = "side"
-    press_shape: str = "plane"
+    press_shape: str = "flatten"
 
 
 @dataclass

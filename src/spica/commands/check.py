@@ -11,15 +11,15 @@ from spica.outputs.npz import read_ear_frames
 __all__ = ["check_frames"]
 
 
-def check_frames(path: str | PathLike, *, self_test: bool = False) -> CheckReport:
+def check_frames(path: str | PathLike, *, self_test: bool = True) -> CheckReport:
     """Report intersecting organ pairs and self-crossing organs per frame of an ``ear_frames.npz``.
 
     Parameters
     ----------
     path : str or PathLike
         An ``ear_frames.npz`` (read and checked by :func:`spica.outputs.npz.read_ear_frames`).
-    self_test : bool, default False
-        Also test each organ's triangles against each other (``spica check --self``).
+    self_test : bool, default True
+        Also test each organ's triangles against each other (``spica check``; ``--no-self`` skips it).
 
     Returns
     -------
