@@ -1,12 +1,17 @@
 """A contact sheet: the first images of a dataset side by side, their heads' masks and boxes drawn over them.
 
-Each image is shrunk to a tile (every pixel of the tile the mean of the pixels it covers: the masks
-are shrunk the same way), each head's mask tinted in a colour of its own (a fixed sequence of
-well-separated hues, so the same dataset gives the same sheet) and its box outlined in that colour.
+Each image is scaled to fit a square tile, its aspect ratio kept and centred (the rest of the tile
+black), by Pillow's box filter: a tile pixel is the mean of the image pixels whose centres it covers
+when the image is shrunk, and the image pixel under it when a small image is enlarged (so a tiny
+dataset's pixels show as crisp blocks). The masks are scaled the same way, each head's mask tinted in
+a colour of its own (a fixed sequence of well-separated hues, so the same dataset gives the same
+sheet) and its box outlined in that colour round the tile pixels that the box covers.
 """
 
 from __future__ import annotations
 
+import math
+from fractions import Fraction
 from os import PathLike
 from typing import Sequence
 
@@ -29,18 +34,36 @@ def _colour(i: int) -> np.ndarray:
     return 1.0 - np.clip(np.minimum(k, 4.0 - k), 0.0, 1.0) * 0.85
 
 
-def _shrink(array: np.ndarray, tile: int) -> np.ndarray:
-    """(tile, tile[, c]) mean of ``array`` (H, W[, c]) over the block each tile pixel covers."""
-    height, width = array.shape[:2]
-    rows = np.minimum((np.arange(height) * tile) // height, tile - 1)
-    columns = np.minimum((np.arange(width) * tile) // width, tile - 1)
-    flat = array.reshape(height, width, -1).astype(np.float64)
-    sums = np.zeros((tile, tile, flat.shape[2]))
-    np.add.at(sums, (rows[:, None], columns[None, :]), flat)
-    counts = np.zeros((tile, tile))
-    np.add.at(counts, (rows[:, None], columns[None, :]), 1.0)
-    out = sums / np.maximum(counts, 1.0)[..., None]
+def _fitted_size(height: int, width: int, tile: int) -> tuple[int, int]:
+    """(rows, columns) of an image of ``height`` × ``width`` pixels scaled to fit a ``tile`` square, aspect kept."""
+    scale = tile / max(height, width)
+    return max(1, min(tile, round(height * scale))), max(1, min(tile, round(width * scale)))
+
+
+def _resample(array: np.ndarray, size: tuple[int, int]) -> np.ndarray:
+    """(rows, columns[, c]) float64: ``array`` (H, W[, c]) resampled to ``size`` by Pillow's box filter.
+
+    Each channel goes through Pillow as a 32-bit float image, so masks keep their fractional coverage
+    and colours are rounded once, on the finished sheet.
+    """
+    from PIL import Image
+
+    rows, columns = size
+    planes = array.reshape(array.shape[0], array.shape[1], -1)
+    out = np.stack([np.asarray(Image.fromarray(np.ascontiguousarray(planes[..., k], dtype=np.float32))
+                               .resize((columns, rows), Image.Resampling.BOX), dtype=np.float64)
+                    for k in range(planes.shape[2])], axis=-1)
     return out if array.ndim == 3 else out[..., 0]
+
+
+def _box_span(start: float, length: float, pixels: int, scaled: int) -> tuple[int, int]:
+    """First and last (inclusive) of ``scaled`` pixels covered by ``[start, start + length]`` of ``pixels``.
+
+    Exact rational arithmetic: a box edge that falls on a pixel edge after scaling stays on it.
+    """
+    first = min(math.floor(Fraction(start) * scaled / pixels), scaled - 1)
+    last = min(math.ceil(Fraction(start + length) * scaled / pixels) - 1, scaled - 1)
+    return max(first, 0), max(last, first, 0)
 
 
 def contact_sheet(images: Sequence[tuple[str | PathLike, Sequence[dict]]], *, tile: int = TILE,
@@ -50,7 +73,8 @@ def contact_sheet(images: Sequence[tuple[str | PathLike, Sequence[dict]]], *, ti
     Returns
     -------
     (rows * tile, columns * tile, 3) uint8
-        sRGB; tiles left to right, top to bottom, the rest black.
+        sRGB; tiles left to right, top to bottom, each image centred in its tile (scaled to fit,
+        aspect kept), the rest black.
     """
     from PIL import Image
 
@@ -62,17 +86,20 @@ def contact_sheet(images: Sequence[tuple[str | PathLike, Sequence[dict]]], *, ti
         with Image.open(path) as picture:
             rgb = np.asarray(picture.convert("RGB"), dtype=np.float64) / 255.0
         height, width = rgb.shape[:2]
-        small = _shrink(rgb, tile)
+        size = fit_rows, fit_columns = _fitted_size(height, width, tile)
+        small = _resample(rgb, size)
         heads = [a for a in annotations if a["category_id"] == 1]
         for i, annotation in enumerate(heads):
             colour = _colour(i)
-            mask = _shrink(rle_decode(annotation["segmentation"]).astype(np.float64), tile)
+            mask = _resample(rle_decode(annotation["segmentation"]).astype(np.float64), size)
             small = small * (1.0 - TINT * mask[..., None]) + TINT * mask[..., None] * colour
             x, y, w, h = annotation["bbox"]
-            left, right = int(x * tile / width), min(int((x + w) * tile / width), tile - 1)
-            top, bottom = int(y * tile / height), min(int((y + h) * tile / height), tile - 1)
+            left, right = _box_span(x, w, width, fit_columns)
+            top, bottom = _box_span(y, h, height, fit_rows)
             small[top, left:right + 1] = small[bottom, left:right + 1] = colour
             small[top:bottom + 1, left] = small[top:bottom + 1, right] = colour
         row, column = divmod(number, columns)
-        sheet[row * tile:(row + 1) * tile, column * tile:(column + 1) * tile] = np.round(255.0 * np.clip(small, 0, 1))
+        top_edge = row * tile + (tile - fit_rows) // 2
+        left_edge = column * tile + (tile - fit_columns) // 2
+        sheet[top_edge:top_edge + fit_rows, left_edge:left_edge + fit_columns] = np.round(255.0 * np.clip(small, 0, 1))
     return sheet
