@@ -3,6 +3,7 @@
 import csv
 import json
 import os
+import re
 
 import numpy as np
 import pytest
@@ -236,3 +237,56 @@ def test_empty_existing_folder_is_used(run, tmp_path):
     (tmp_path / "out").mkdir()
     written = write_outputs(run, tmp_path / "out", render=False)
     assert "run.json" in written.files
+
+
+# a writer in a thread that is not the main one (a Dask worker's task thread is not), on one CPU, beside a
+# main thread that runs only when nothing else can (SCHED_IDLE): a stop that does not halt the writer
+# thread itself at once lets it write the next files before the main thread gets to stop the process
+_STOPPED_IN_A_THREAD = """
+import os, sys, threading
+from benchmarks.scenes import synthetic_ear_run
+from spica.outputs.writer import write_outputs
+
+run = synthetic_ear_run(n_frames=10, n_spikelets=4)
+os.sched_setaffinity(0, {min(os.sched_getaffinity(0))})  # inherited by the writer thread
+start = threading.Event()
+
+
+def write():
+    start.wait()
+    write_outputs(run, sys.argv[1], render=False)
+
+
+writer = threading.Thread(target=write)
+writer.start()
+os.sched_setscheduler(0, os.SCHED_IDLE, os.sched_param(0))  # the main thread only: the writer has started
+start.set()
+writer.join()
+"""
+
+
+@pytest.mark.skipif(not (hasattr(os, "SCHED_IDLE") and hasattr(os, "sched_setaffinity")),
+                    reason="needs Linux scheduling policies")
+def test_the_stop_hook_halts_a_writer_thread_before_its_next_file(tmp_path, stopped_in_group):
+    """``SPICA_TEST_STOP_AFTER=ear_frames.npz`` stops the writer between that file and traits.csv even
+    when the writer is not the main thread and keeps the CPU: what the kill tests of spica batch rely on."""
+    import subprocess
+    import sys
+    import time
+    from pathlib import Path
+
+    child = subprocess.Popen([sys.executable, "-c", _STOPPED_IN_A_THREAD, str(tmp_path / "out")],
+                             cwd=Path(__file__).resolve().parents[1], start_new_session=True,
+                             env={**os.environ, writer.STOP_AFTER_VARIABLE: "ear_frames.npz"})
+    try:
+        deadline = time.monotonic() + 300
+        while not stopped_in_group(child.pid):
+            assert child.poll() is None and time.monotonic() < deadline, "the writer never stopped"
+            time.sleep(0.05)
+        left = sorted(p.name for p in tmp_path.iterdir())
+        [partial] = left  # nothing under the run's own name
+        assert re.fullmatch(r"\.out\.partial-[0-9a-f]{8}", partial)
+        assert sorted(p.name for p in (tmp_path / partial).iterdir()) == ["ear_frames.npz"]
+    finally:
+        child.kill()
+        child.wait(timeout=60)

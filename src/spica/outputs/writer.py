@@ -16,6 +16,7 @@ from __future__ import annotations
 import os
 import shutil
 import signal
+import threading
 import time
 from dataclasses import dataclass, field
 from os import PathLike
@@ -175,7 +176,7 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
             timings[step] = time.perf_counter() - start
             done += _COST[step]
             if os.environ.get(STOP_AFTER_VARIABLE) == step and hasattr(signal, "SIGSTOP"):
-                os.kill(os.getpid(), signal.SIGSTOP)
+                _stop_this_process()
         if beside is not None:  # the rest is written: what is left is the pictures' time
             for name in beside.names:
                 if progress is not None:
@@ -205,6 +206,19 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
     if progress is not None:
         progress("done", 1.0)
     return WrittenOutputs(folder=target, files=tuple(sorted(files)), timings=timings)
+
+
+def _stop_this_process() -> None:
+    """Stop this whole process (SIGSTOP) before the calling thread runs on: the test hook.
+
+    The signal goes to the calling thread (``pthread_kill``), not to the process
+    (``os.kill(os.getpid(), ...)``): Linux gives a signal sent to a process to a thread of its
+    choosing, the main thread first, so a writer in a Dask worker's task thread went on writing
+    files (traits.csv, even run.json) until the main thread was scheduled and stopped the others.
+    Sent to itself, the calling thread stops on its way back from the call, and a stop signal
+    stops every other thread of the process with it.
+    """
+    signal.pthread_kill(threading.get_ident(), signal.SIGSTOP)
 
 
 def _stop(beside: "_Beside | None") -> None:
