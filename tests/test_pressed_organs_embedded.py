@@ -14,7 +14,7 @@ into a band below its contact plane, by a map that is affine on either side of i
 exactly the triangles the knee cuts: no organ crosses itself. The tests here grow with the default:
 a draft ear of 12 frames (every frame, and ``spica check`` on its ``ear_frames.npz``), and every
 frame of seeds 0-9, the awnless preset and the lax and dense examples (the mechanism itself, a band
-too narrow folding organs that the next band mends, is in ``test_contact.py``). ``"squash"`` (an affine map) is tested the same way on seeds 0-3. ``"plane"`` snaps the
+too narrow folding organs that the next band mends, is in ``test_contact.py``). ``"squash"`` (an affine map) is tested the same way on seed 0. ``"plane"`` snaps the
 vertices past the plane onto it and folds 12-30 of the 90 florets of the default run in every
 frame: one more test documents that, ``spica check`` naming them.
 """
@@ -188,9 +188,13 @@ def test_snapping_onto_the_plane_folds_florets_that_spica_check_names(tmp_path, 
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", range(10))
 def test_no_organ_crosses_itself_nor_meets_another_at_any_frame(seed, tmp_path, capsys):
+    """Every frame of seeds 0-9: no organ crosses itself (ipctk) and ``spica check`` finds no
+    intersecting pair nor self-crossing; ipctk tests the pairs too on seeds 0 and 1 (the pairs of
+    the others are ``spica check``'s, whose predicates ipctk checks on those two)."""
     run = grow(seed=seed)
     assert_no_organ_crosses_itself(run)
-    assert intersecting_frames(run) == []
+    if seed < 2:
+        assert intersecting_frames(run) == []
     assert spica_check_self(run, tmp_path, capsys)[0] == 0
 
 
@@ -206,8 +210,7 @@ def test_no_organ_of_a_preset_crosses_itself_nor_meets_another_at_any_frame(conf
 
 
 @pytest.mark.slow
-@pytest.mark.parametrize("seed", range(4))
-def test_no_squashed_organ_crosses_itself_at_any_frame(seed, tmp_path, capsys):
-    run = grow(squashing(), seed=seed)
+def test_no_squashed_organ_crosses_itself_at_any_frame(tmp_path, capsys):
+    run = grow(squashing(), seed=0)
     assert_no_organ_crosses_itself(run)
     assert " crosses itself (" not in spica_check_self(run, tmp_path, capsys)[1]

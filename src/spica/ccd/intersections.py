@@ -68,6 +68,25 @@ def _orient3d(a, b, c, d):
     return _UNCERTAIN
 
 
+@numba.njit(inline="always")
+def _orient3d_at(points, a, b, c, d):
+    """:func:`_orient3d` of the rows ``a, b, c, d`` of ``points``, read in place (no row views)."""
+    bx, by, bz = points[b, 0] - points[a, 0], points[b, 1] - points[a, 1], points[b, 2] - points[a, 2]
+    cx, cy, cz = points[c, 0] - points[a, 0], points[c, 1] - points[a, 1], points[c, 2] - points[a, 2]
+    dx, dy, dz = points[d, 0] - points[a, 0], points[d, 1] - points[a, 1], points[d, 2] - points[a, 2]
+    m1 = cy * dz - cz * dy
+    m2 = cz * dx - cx * dz
+    m3 = cx * dy - cy * dx
+    det = bx * m1 + by * m2 + bz * m3
+    permanent = (abs(bx) * (abs(cy * dz) + abs(cz * dy)) + abs(by) * (abs(cz * dx) + abs(cx * dz))
+                 + abs(bz) * (abs(cx * dy) + abs(cy * dx)))
+    if abs(det) > _ORIENT3D_BOUND * permanent:
+        return 1 if det > 0 else -1
+    if permanent == 0.0:
+        return 0
+    return _UNCERTAIN
+
+
 @numba.njit
 def _orient2d(a, b, c, i, j):
     """Sign of the 2D orientation of a, b, c in coordinates (i, j), or 2 when uncertain."""
@@ -212,13 +231,11 @@ def _self_face_pair(vertices, faces, a, b):
     if shared == 1:
         # a's own corners strictly on one side of b's plane (or b's of a's): a meets that plane at the
         # shared vertex only, so it meets b nowhere else (the common case on a smooth surface)
-        s0 = _orient3d(vertices[fb[0]], vertices[fb[1]], vertices[fb[2]], vertices[a0])
-        if s0 != 0 and s0 != _UNCERTAIN and s0 == _orient3d(vertices[fb[0]], vertices[fb[1]], vertices[fb[2]],
-                                                             vertices[a1]):
+        s0 = _orient3d_at(vertices, fb[0], fb[1], fb[2], a0)
+        if s0 != 0 and s0 != _UNCERTAIN and s0 == _orient3d_at(vertices, fb[0], fb[1], fb[2], a1):
             return 0
-        s0 = _orient3d(vertices[fa[0]], vertices[fa[1]], vertices[fa[2]], vertices[b0])
-        if s0 != 0 and s0 != _UNCERTAIN and s0 == _orient3d(vertices[fa[0]], vertices[fa[1]], vertices[fa[2]],
-                                                             vertices[b1]):
+        s0 = _orient3d_at(vertices, fa[0], fa[1], fa[2], b0)
+        if s0 != 0 and s0 != _UNCERTAIN and s0 == _orient3d_at(vertices, fa[0], fa[1], fa[2], b1):
             return 0
         first = _segment_triangle(vertices[a0], vertices[a1], vertices[fb[0]], vertices[fb[1]], vertices[fb[2]])
         if first == 1:
@@ -443,6 +460,7 @@ def _self_kernel_moved(vertices, faces, lower, upper, start, order, moved, first
     items = np.empty(m, dtype=np.int64)
     keys = np.empty(m)
     low_sorted, high_sorted = np.empty((m, 3)), np.empty((m, 3))
+    moved_sorted = np.empty(m, dtype=np.bool_)
     hits = np.empty((64, 3), dtype=np.int64)
     uncertain = np.empty((64, 3), dtype=np.int64)
     n_hits = 0
@@ -473,28 +491,27 @@ def _self_kernel_moved(vertices, faces, lower, upper, start, order, moved, first
             keys[i] = lower[items[i], axis]
             widest = max(widest, upper[items[i], axis] - keys[i])
         sort_by_key(keys, items, n)
-        for i in range(n):  # the group's boxes in sorted order, side by side in memory
+        for i in range(n):  # the group's boxes and flags in sorted order, side by side in memory
+            moved_sorted[i] = moved[items[i]]
             for d in range(3):
                 low_sorted[i, d] = lower[items[i], d]
                 high_sorted[i, d] = upper[items[i], d]
         found = False
         for i in range(n):
-            a = items[i]
-            if not moved[a]:
+            if not moved_sorted[i]:
                 continue
-            j = i
-            while j > 0 and keys[j - 1] >= keys[i] - widest:
-                j -= 1
+            a = items[i]
             top = high_sorted[i, axis]
-            for j in range(j, n):
+            for j in range(np.searchsorted(keys[:n], keys[i] - widest), n):
                 if keys[j] > top:
                     break
-                b = items[j]
-                if (b == a or (moved[b] and b < a)
+                # a pair of moved faces once, from the first of the two in this order
+                if (j == i or (moved_sorted[j] and j < i)
                         or low_sorted[j, 0] > high_sorted[i, 0] or low_sorted[i, 0] > high_sorted[j, 0]
                         or low_sorted[j, 1] > high_sorted[i, 1] or low_sorted[i, 1] > high_sorted[j, 1]
                         or low_sorted[j, 2] > high_sorted[i, 2] or low_sorted[i, 2] > high_sorted[j, 2]):
                     continue
+                b = items[j]
                 result = _self_face_pair(vertices, faces, a, b)
                 if result == 0:
                     continue
