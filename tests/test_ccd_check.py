@@ -292,3 +292,28 @@ def test_check_self_names_an_organ_that_folds_through_itself(tmp_path, capsys):
     data["vertices"][1] = data["vertices"][0]
     np.savez(path, **data)
     assert main(["check", str(path)]) == 0
+
+
+@settings(max_examples=40, deadline=None)
+@given(st.integers(0, 2**32 - 1), st.floats(0.0, 0.6), st.floats(0.0, 1.0), st.integers(1, 3))
+def test_self_test_of_moved_faces_is_the_full_test_restricted_to_them(seed, crumple, share, organs):
+    """``moved`` (the pressing's check: only pairs with a face that moved) finds exactly the crossing
+    pairs of the full test that have a moved face, whichever faces moved; on crumpled spheres (many
+    crossings) of one to three organs, some sharing no box at all, some overlapping."""
+    import trimesh
+
+    rng = np.random.default_rng(seed)
+    sphere = trimesh.creation.icosphere(subdivisions=2)
+    vertices, faces, groups = [], [], []
+    for organ in range(organs):
+        points = np.asarray(sphere.vertices) * (1 + crumple * rng.standard_normal((len(sphere.vertices), 1)))
+        vertices.append(points + [1.5 * organ, 0, 0])
+        faces.append(np.asarray(sphere.faces) + organ * len(sphere.vertices))
+        groups.append(np.full(len(sphere.faces), organ))
+    vertices, faces, groups = np.concatenate(vertices), np.concatenate(faces), np.concatenate(groups)
+    moved = rng.random(len(faces)) < share
+    full = self_intersecting_faces(vertices, faces, groups, organs)
+    keep = moved[full[:, 1]] | moved[full[:, 2]]
+    assert self_intersecting_faces(vertices, faces, groups, organs, moved=moved).tolist() == full[keep].tolist()
+    first = self_intersecting_faces(vertices, faces, groups, organs, moved=moved, first_only=True)
+    assert sorted(set(first[:, 0].tolist())) == sorted(set(full[keep][:, 0].tolist()))

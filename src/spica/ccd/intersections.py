@@ -450,89 +450,117 @@ def _self_kernel(vertices, faces, lower, upper, start, order, moved, first_only)
     return hits[:n_hits].copy(), uncertain[:n_uncertain].copy()
 
 
+#: fraction of a cell that the grid of :func:`_self_kernel_moved` widens each query by (cell
+#: coordinates are below 1e4 and rounded to 1e-12 of that: this is far above the rounding)
+_CELL_MARGIN = 1e-6
+
+
 @_jit
 def _self_kernel_moved(vertices, faces, lower, upper, start, order, moved, first_only):
-    """The rows of :func:`_self_kernel` when few faces moved: per group, its faces sorted by box along
-    the group box's longest side, and each moved face tested against the faces whose boxes (closed)
-    overlap its own, found in that order on either side of it; each pair once."""
+    """The rows of :func:`_self_kernel` when few faces moved: per group, its faces bucketed in a
+    uniform grid by the corner of their box (cells the size of a mean face), and each moved face
+    tested against the faces whose boxes (closed) overlap its own, found in the cells its box can
+    reach; each pair once."""
     k = start.shape[0] - 2
     m = faces.shape[0]
-    items = np.empty(m, dtype=np.int64)
-    keys = np.empty(m)
-    low_sorted, high_sorted = np.empty((m, 3)), np.empty((m, 3))
-    moved_sorted = np.empty(m, dtype=np.bool_)
+    cell_of = np.empty(m, dtype=np.int64)
+    cell_start = np.zeros(8 * m + 2, dtype=np.int64)
+    cell_items = np.empty(m, dtype=np.int64)
     hits = np.empty((64, 3), dtype=np.int64)
     uncertain = np.empty((64, 3), dtype=np.int64)
     n_hits = 0
     n_uncertain = 0
+    origin, span, widest = np.empty(3), np.empty(3), np.empty(3)
+    cells = np.empty(3, dtype=np.int64)
     for g in range(k):
         n = start[g + 1] - start[g]
         if n < 2:
             continue
-        axis = 0
-        longest = -1.0
-        widest = 0.0  # of one face along the axis, once chosen
         any_moved = False
+        size = 0.0
         for d in range(3):
-            low = np.inf
-            high = -np.inf
+            origin[d] = np.inf
+            widest[d] = 0.0
+            span_high = -np.inf
             for i in range(n):
                 f = order[start[g] + i]
-                low = min(low, lower[f, d])
-                high = max(high, upper[f, d])
+                origin[d] = min(origin[d], lower[f, d])
+                span_high = max(span_high, upper[f, d])
+                widest[d] = max(widest[d], upper[f, d] - lower[f, d])
                 any_moved = any_moved or moved[f]
-            if high - low > longest:
-                longest = high - low
-                axis = d
+                size += upper[f, d] - lower[f, d]
+            span[d] = span_high - origin[d]
         if not any_moved:
             continue
+        # cells of a mean face's extent, at most 8 n of them
+        step = max(size / (3 * n), 1e-300)
+        while (int(span[0] / step) + 1) * (int(span[1] / step) + 1) * (int(span[2] / step) + 1) > 8 * n:
+            step *= 1.5
+        for d in range(3):
+            cells[d] = int(span[d] / step) + 1
+        n_cells = cells[0] * cells[1] * cells[2]
+        cell_start[:n_cells + 1] = 0
         for i in range(n):
-            items[i] = order[start[g] + i]
-            keys[i] = lower[items[i], axis]
-            widest = max(widest, upper[items[i], axis] - keys[i])
-        sort_by_key(keys, items, n)
-        for i in range(n):  # the group's boxes and flags in sorted order, side by side in memory
-            moved_sorted[i] = moved[items[i]]
+            f = order[start[g] + i]
+            c = 0
             for d in range(3):
-                low_sorted[i, d] = lower[items[i], d]
-                high_sorted[i, d] = upper[items[i], d]
+                c = c * cells[d] + min(int((lower[f, d] - origin[d]) / step), cells[d] - 1)
+            cell_of[i] = c
+            cell_start[c + 1] += 1
+        for c in range(n_cells):
+            cell_start[c + 1] += cell_start[c]
+        for i in range(n):
+            c = cell_of[i]
+            cell_items[cell_start[c]] = order[start[g] + i]
+            cell_start[c] += 1
+        for c in range(n_cells, 0, -1):
+            cell_start[c] = cell_start[c - 1]
+        cell_start[0] = 0
         found = False
         for i in range(n):
-            if not moved_sorted[i]:
+            a = order[start[g] + i]
+            if not moved[a]:
                 continue
-            a = items[i]
-            top = high_sorted[i, axis]
-            for j in range(np.searchsorted(keys[:n], keys[i] - widest), n):
-                if keys[j] > top:
-                    break
-                # a pair of moved faces once, from the first of the two in this order
-                if (j == i or (moved_sorted[j] and j < i)
-                        or low_sorted[j, 0] > high_sorted[i, 0] or low_sorted[i, 0] > high_sorted[j, 0]
-                        or low_sorted[j, 1] > high_sorted[i, 1] or low_sorted[i, 1] > high_sorted[j, 1]
-                        or low_sorted[j, 2] > high_sorted[i, 2] or low_sorted[i, 2] > high_sorted[j, 2]):
-                    continue
-                b = items[j]
-                result = _self_face_pair(vertices, faces, a, b)
-                if result == 0:
-                    continue
-                if result == 1:
-                    if n_hits == hits.shape[0]:
-                        grown = np.empty((2 * n_hits, 3), dtype=np.int64)
-                        grown[:n_hits] = hits[:n_hits]
-                        hits = grown
-                    hits[n_hits, 0], hits[n_hits, 1], hits[n_hits, 2] = g, min(a, b), max(a, b)
-                    n_hits += 1
-                    if first_only:
-                        found = True
+            # a face b overlapping a's box has its lower corner in [lower_a - widest, upper_a] (widened
+            # by a margin of a cell's width, against the rounding of the cell coordinates)
+            x0 = min(max(int((lower[a, 0] - widest[0] - origin[0]) / step - _CELL_MARGIN), 0), cells[0] - 1)
+            y0 = min(max(int((lower[a, 1] - widest[1] - origin[1]) / step - _CELL_MARGIN), 0), cells[1] - 1)
+            z0 = min(max(int((lower[a, 2] - widest[2] - origin[2]) / step - _CELL_MARGIN), 0), cells[2] - 1)
+            x1 = min(int((upper[a, 0] - origin[0]) / step + _CELL_MARGIN), cells[0] - 1)
+            y1 = min(int((upper[a, 1] - origin[1]) / step + _CELL_MARGIN), cells[1] - 1)
+            z1 = min(int((upper[a, 2] - origin[2]) / step + _CELL_MARGIN), cells[2] - 1)
+            for x in range(x0, x1 + 1):
+                for y in range(y0, y1 + 1):
+                    base = (x * cells[1] + y) * cells[2]
+                    for q in range(cell_start[base + z0], cell_start[base + z1 + 1]):
+                        b = cell_items[q]
+                        if b == a or (moved[b] and b < a) or not boxes_overlap(a, b, lower, upper, lower, upper):
+                            continue
+                        result = _self_face_pair(vertices, faces, a, b)
+                        if result == 0:
+                            continue
+                        if result == 1:
+                            if n_hits == hits.shape[0]:
+                                grown = np.empty((2 * n_hits, 3), dtype=np.int64)
+                                grown[:n_hits] = hits[:n_hits]
+                                hits = grown
+                            hits[n_hits, 0], hits[n_hits, 1], hits[n_hits, 2] = g, min(a, b), max(a, b)
+                            n_hits += 1
+                            if first_only:
+                                found = True
+                                break
+                        else:
+                            if n_uncertain == uncertain.shape[0]:
+                                grown = np.empty((2 * n_uncertain, 3), dtype=np.int64)
+                                grown[:n_uncertain] = uncertain[:n_uncertain]
+                                uncertain = grown
+                            uncertain[n_uncertain, 0], uncertain[n_uncertain, 1] = g, min(a, b)
+                            uncertain[n_uncertain, 2] = max(a, b)
+                            n_uncertain += 1
+                    if found:
                         break
-                else:
-                    if n_uncertain == uncertain.shape[0]:
-                        grown = np.empty((2 * n_uncertain, 3), dtype=np.int64)
-                        grown[:n_uncertain] = uncertain[:n_uncertain]
-                        uncertain = grown
-                    uncertain[n_uncertain, 0], uncertain[n_uncertain, 1] = g, min(a, b)
-                    uncertain[n_uncertain, 2] = max(a, b)
-                    n_uncertain += 1
+                if found:
+                    break
             if found:
                 break
     return hits[:n_hits].copy(), uncertain[:n_uncertain].copy()
