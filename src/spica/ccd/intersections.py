@@ -381,6 +381,17 @@ def _corners(vertices, i, j, k, out):
 
 
 @_jit
+def _with_row(rows, count, g, a, b):
+    """``rows`` (grown when full) with ``(g, min(a, b), max(a, b))`` as its row ``count``."""
+    if count == rows.shape[0]:
+        grown = np.empty((2 * count, 3), dtype=np.int64)
+        grown[:count] = rows[:count]
+        rows = grown
+    rows[count, 0], rows[count, 1], rows[count, 2] = g, min(a, b), max(a, b)
+    return rows
+
+
+@_jit
 def _self_kernel(vertices, faces, lower, upper, start, order, moved, first_only):
     """Crossing face pairs of each group (rows (group, f, g), f < g) and the pairs the float filter
     left undecided (same rows): per group, its faces sorted by box along the group box's longest
@@ -428,22 +439,13 @@ def _self_kernel(vertices, faces, lower, upper, start, order, moved, first_only)
                 if result == 0:
                     continue
                 if result == 1:
-                    if n_hits == hits.shape[0]:
-                        grown = np.empty((2 * n_hits, 3), dtype=np.int64)
-                        grown[:n_hits] = hits[:n_hits]
-                        hits = grown
-                    hits[n_hits, 0], hits[n_hits, 1], hits[n_hits, 2] = g, min(a, b), max(a, b)
+                    hits = _with_row(hits, n_hits, g, a, b)
                     n_hits += 1
                     if first_only:
                         found = True
                         break
                 else:
-                    if n_uncertain == uncertain.shape[0]:
-                        grown = np.empty((2 * n_uncertain, 3), dtype=np.int64)
-                        grown[:n_uncertain] = uncertain[:n_uncertain]
-                        uncertain = grown
-                    uncertain[n_uncertain, 0], uncertain[n_uncertain, 1] = g, min(a, b)
-                    uncertain[n_uncertain, 2] = max(a, b)
+                    uncertain = _with_row(uncertain, n_uncertain, g, a, b)
                     n_uncertain += 1
             if found:
                 break
@@ -540,22 +542,13 @@ def _self_kernel_moved(vertices, faces, lower, upper, start, order, moved, first
                         if result == 0:
                             continue
                         if result == 1:
-                            if n_hits == hits.shape[0]:
-                                grown = np.empty((2 * n_hits, 3), dtype=np.int64)
-                                grown[:n_hits] = hits[:n_hits]
-                                hits = grown
-                            hits[n_hits, 0], hits[n_hits, 1], hits[n_hits, 2] = g, min(a, b), max(a, b)
+                            hits = _with_row(hits, n_hits, g, a, b)
                             n_hits += 1
                             if first_only:
                                 found = True
                                 break
                         else:
-                            if n_uncertain == uncertain.shape[0]:
-                                grown = np.empty((2 * n_uncertain, 3), dtype=np.int64)
-                                grown[:n_uncertain] = uncertain[:n_uncertain]
-                                uncertain = grown
-                            uncertain[n_uncertain, 0], uncertain[n_uncertain, 1] = g, min(a, b)
-                            uncertain[n_uncertain, 2] = max(a, b)
+                            uncertain = _with_row(uncertain, n_uncertain, g, a, b)
                             n_uncertain += 1
                     if found:
                         break

@@ -354,6 +354,17 @@ def _project(points, start, order, organs, plane_start, normals, limits, toleran
                 break
 
 
+@numba.njit(cache=True, nogil=True, inline="always")
+def _span(points, order, begin, end, normal):
+    """Highest and lowest ``normal . x`` over the listed vertices."""
+    highest, lowest = -np.inf, np.inf
+    for q in range(begin, end):
+        s = _dot(points[order[q]], normal)
+        highest = max(highest, s)
+        lowest = min(lowest, s)
+    return highest, lowest
+
+
 @numba.njit(cache=True, nogil=True)
 def _squash(points, start, order, organs, plane_start, normals, limits, tolerance, rounds, volume):
     """Squash each listed organ in place into all its half-spaces ``normals[j] . x <= limits[j]``,
@@ -365,11 +376,7 @@ def _squash(points, start, order, organs, plane_start, normals, limits, toleranc
         o = organs[u]
         for _ in range(rounds):
             for j in range(plane_start[u], plane_start[u + 1]):
-                highest, lowest = -np.inf, np.inf
-                for q in range(start[o], start[o + 1]):
-                    s = _dot(points[order[q]], normals[j])
-                    highest = max(highest, s)
-                    lowest = min(lowest, s)
+                highest, lowest = _span(points, order, start[o], start[o + 1], normals[j])
                 excess = highest - limits[j]
                 if excess <= 0.0:
                     continue
@@ -402,11 +409,7 @@ def _flatten(points, start, order, face_start, face_order, faces, organs, plane_
         o = organs[u]
         for _ in range(rounds):
             for j in range(plane_start[u], plane_start[u + 1]):
-                highest, lowest = -np.inf, np.inf
-                for q in range(start[o], start[o + 1]):
-                    s = _dot(points[order[q]], normals[j])
-                    highest = max(highest, s)
-                    lowest = min(lowest, s)
+                highest, lowest = _span(points, order, start[o], start[o + 1], normals[j])
                 if highest <= limits[j]:
                     continue
                 knee = limits[j] - band[o]
