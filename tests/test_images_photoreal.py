@@ -5,6 +5,7 @@ Small images and few samples per pixel; the tests on a grown ear are marked slow
 """
 
 import contextlib
+import dataclasses
 import io
 import sys
 
@@ -199,6 +200,125 @@ def test_mitsuba_missing_exits_2_with_one_line_naming_what_to_install(tmp_path, 
     assert not (tmp_path / "out").exists()
 
 
+# ---- veins and keels -----------------------------------------------------------------------------
+
+
+def _glume_scene(quality="normal"):
+    """The glume template's mesh at its mature pose, 9 mm long, at the origin (organ 0), and the
+    surface coordinates of its vertices."""
+    from spica.organs.geometry import organ_templates
+    from spica.organs.surface_coordinates import organ_surface_coordinates
+
+    template = organ_templates(np.array(["glume"]), quality).surfaces["glume"]
+    local = template.mesh.evaluate(template.key_poses.nets[-1])
+    vertices = local * (9.0 / np.ptp(local[:, 2])) * 1e-3
+    surface = organ_surface_coordinates(np.array(["glume"]), np.zeros(len(vertices), int), quality)
+    return Scene(vertices, template.mesh.faces, np.zeros(len(template.mesh.faces), int)), surface
+
+
+def _glume_camera(scene, size):
+    """Looking at the glume's keel side (-y) from 20 mm, its 9 mm about 80 % of the image."""
+    centre = scene.vertices.mean(axis=0)
+    focal = 0.8 * size * 0.020 / 0.009
+    K = np.array([[focal, 0.0, (size - 1) / 2], [0.0, focal, (size - 1) / 2], [0.0, 0.0, 1.0]])
+    return Camera(K, look_at(centre + [0.0, -0.020, 0.0], centre, up=[0.0, 0.0, 1.0]), size, size)
+
+
+GREEN = np.array([[0.27, 0.31, 0.13]])
+RIPE = np.array([[0.78, 0.64, 0.36]])
+
+
+def _luminance(rgb):
+    return rgb @ np.array([0.2126, 0.7152, 0.0722])
+
+
+def test_a_glumes_veins_are_darker_lines_where_its_surface_coordinates_put_them():
+    """A glume close up under an overcast sky, with its veins and without (``veins=0``, the same
+    light and shape): on the pixels the label raster says show the glume, the across-coordinate is
+    its triangle's (u, v) interpolated at the pixel's point (the same camera). Every one of the seven
+    lines (keel and six veins) is darker at its predicted place by a clear margin, and the glume
+    between them is as bright as without veins: a periodic profile across the glume, where the
+    template's u puts it, and nowhere else."""
+    scene, surface = _glume_scene()
+    camera = _glume_camera(scene, 160)
+    veined = photoreal.ear_materials(np.array(["glume"]), GREEN, np.zeros(1), surface=surface)
+    plain = dataclasses.replace(veined, veins=0.0)
+    lighting = Lighting(sun=0.0, sky=1.2, overcast=True)
+    images = [photoreal.render_photoreal(scene, m, camera, lighting, _quality(samples=16)) for m in (veined, plain)]
+    raster = rasterize(scene.vertices, scene.faces, camera)
+    covered = raster.hit & (images[0][..., 3] > 0.999) & (images[1][..., 3] > 0.999)
+    corners = scene.faces[raster.face[covered]]
+    across = (raster.barycentric[covered] * surface[corners, 1]).sum(axis=1)
+    ratio = _luminance(images[0][covered][:, :3]) / _luminance(images[1][covered][:, :3])
+    between = photoreal.vein_profile(across, "glume") == 0.0
+    assert between.sum() > 1000
+    assert ratio[between].mean() == pytest.approx(1.0, abs=0.02)
+    veins = photoreal.VEINS["glume"]
+    assert len(veins) == 7
+    for vein in veins:
+        on = np.abs(across - vein.across) < vein.half_width / 3
+        assert on.sum() > 25, vein
+        # the keel's colour is 0.75 of the glume's luminance, a vein's 1 - 0.7 x 0.25 = 0.83 at its centre
+        # (measured about 0.80 and 0.87-0.90 over the middle third of each line: light scatters)
+        assert ratio[on].mean() < ratio[between].mean() - (0.15 if vein.strength == 1.0 else 0.07), vein
+    # half-way between two veins (where no line runs) the glume is not darker
+    for low, high in zip(sorted(v.across for v in veins)[:-1], sorted(v.across for v in veins)[1:]):
+        middle = np.abs(across - (low + high) / 2) < 0.01
+        assert ratio[middle].mean() > ratio[between].mean() - 0.02
+
+
+def test_the_colours_follow_the_organ_not_the_world():
+    """Turning and moving the scene leaves every glume vertex's colour, vein colour and
+    across-coordinate as they were (functions of its place on the organ); a stem beside it, which
+    has no surface coordinates, takes a mottle of the world position, which moves."""
+    glume, surface = _glume_scene("draft")
+    plate = np.array([[0.004, 0.0, 0.0], [0.008, 0.0, 0.0], [0.008, 0.0, 0.009], [0.004, 0.0, 0.009]])
+    vertices = np.vstack([glume.vertices, plate])
+    n = len(glume.vertices)
+    faces = np.vstack([glume.faces, [[n, n + 1, n + 2], [n, n + 2, n + 3]]])
+    scene = Scene(vertices, faces, np.r_[glume.face_organ, [1, 1]])
+    materials = photoreal.ear_materials(np.array(["glume", "peduncle"]), np.vstack([GREEN, GREEN]), np.zeros(2),
+                                        surface=np.vstack([surface, np.full((4, 2), np.nan)]))
+    angle = np.radians(37.0)
+    turn = np.array([[np.cos(angle), -np.sin(angle), 0.0], [np.sin(angle), np.cos(angle), 0.0], [0.0, 0.0, 1.0]])
+    moved = Scene(vertices @ turn.T + [0.013, -0.027, 0.35], faces, scene.face_organ)
+    before, after = photoreal.vertex_colours(scene, materials), photoreal.vertex_colours(moved, materials)
+    for first, second in zip(before, after):
+        assert np.array_equal(first[:n], second[:n], equal_nan=True)
+    assert np.isfinite(before[2][:n]).all() and np.isnan(before[2][n:]).all()
+    assert not np.allclose(before[0][n:], after[0][n:])
+    assert np.ptp(before[0][:n, 1]) > 0  # the glume has its own texture
+
+
+def test_veins_are_darker_and_greener_when_green_and_paler_when_ripe():
+    """A green glume's veins: lower luminance, higher G/R than the glume; a ripe one's: higher
+    luminance, and nearer the pale straw's lower saturation (higher B over R)."""
+    glume, surface = _glume_scene("draft")
+    for colour, ripe in ((GREEN, False), (RIPE, True)):
+        materials = photoreal.ear_materials(np.array(["glume"]), colour, np.zeros(1), surface=surface)
+        assert materials.ripeness[0] == pytest.approx(1.0 if ripe else 0.0)
+        base, vein, _ = photoreal.vertex_colours(glume, materials)
+        if ripe:
+            assert (_luminance(vein) > 1.05 * _luminance(base)).all()
+            assert (vein[:, 2] / vein[:, 0] > base[:, 2] / base[:, 0] + 0.05).all()
+        else:
+            assert (_luminance(vein) < 0.8 * _luminance(base)).all()
+            assert (vein[:, 1] / vein[:, 0] > base[:, 1] / base[:, 0] + 0.05).all()
+
+
+def test_a_veined_glume_draws_the_same_image_again():
+    """The veined materials (a blend of two BSDFs by a texture) keep the scalar variant deterministic."""
+    scene, surface = _glume_scene("draft")
+    camera = _glume_camera(scene, 48)
+    materials = photoreal.ear_materials(np.array(["glume"]), GREEN, np.zeros(1), surface=surface)
+    first, again = (photoreal.render_photoreal(scene, materials, camera, Lighting(), _quality(samples=4, seed=5))
+                    for _ in range(2))
+    assert np.array_equal(first, again)
+    plain = photoreal.render_photoreal(scene, dataclasses.replace(materials, veins=0.0), camera, Lighting(),
+                                       _quality(samples=4, seed=5))
+    assert not np.array_equal(first, plain)
+
+
 # ---- a grown ear ----------------------------------------------------------------------------------
 
 
@@ -273,6 +393,33 @@ def test_stages_colour_the_ear_green_at_heading_golden_at_maturity(photoreal_sta
     for name in {f"frame_{f:03d}" for f in frames.values()}:
         assert f"{name}: " in printed and " s\n" in printed  # the time per image
         assert _pixels(out / name / "alpha.png").shape == (160, 160)
+
+
+@pytest.mark.slow
+def test_a_grown_ears_florets_and_glumes_carry_their_surface_coordinates_and_its_labels_are_the_previews(
+        photoreal_stages, small_grown_run, tmp_path):
+    """Every floret and glume vertex of the run takes its template's coordinates at the run's quality
+    (run.json), the other organs none; without run.json none (no veins, the picture still drawn). The
+    label files of the veined pictures are the preview engine's, byte for byte."""
+    import shutil
+
+    from spica.commands.render import read_grown_ear, surface_coordinates
+
+    folder, run = read_grown_ear(small_grown_run)
+    surface = surface_coordinates(folder, run)
+    veined = np.isin(run.organ_type, ("floret", "glume"))[run.vertex_organ]
+    assert veined.any() and np.isfinite(surface[veined]).all() and np.isnan(surface[~veined]).all()
+    alone = tmp_path / "alone"
+    alone.mkdir()
+    shutil.copy(folder / "ear_frames.npz", alone / "ear_frames.npz")
+    assert surface_coordinates(alone, run) is None
+    out, _ = photoreal_stages
+    with contextlib.redirect_stdout(io.StringIO()):
+        assert main(["render", str(small_grown_run), "--out", str(tmp_path / "preview"), "--camera", "closeup",
+                     "--stages", "--size", "160x160", "--labels"]) == 0
+    for name in sorted(path.name for path in out.glob("frame_*")):
+        for label in ("organ.png", "ear.png", "semantic.png", "labels.json"):
+            assert (out / name / label).read_bytes() == (tmp_path / "preview" / name / label).read_bytes(), label
 
 
 @pytest.mark.slow

@@ -36,7 +36,7 @@ from spica.images.shading import CLOSEUP_LIGHTING, DEFAULT_LIGHTING, OVERCAST_LI
 from spica.run import EarRun
 
 __all__ = ["RenderedImage", "RenderReport", "parse_size", "read_grown_ear", "ear_bounds", "grain_florets",
-           "flowering_florets", "ANTHERS_SHOWN", "render_frame", "photoreal_frame", "image_lighting", "write_labels",
+           "flowering_florets", "surface_coordinates", "ANTHERS_SHOWN", "render_frame", "photoreal_frame", "image_lighting", "write_labels",
            "render_command", "LABEL_FILES", "SPIKE_TYPES", "ENGINES", "DRAFT_SIZE", "PHOTO_BACKDROP",
            "PHOTO_CLOSEUP_FILL", "PLOT_LABEL_FILES", "compact_ids", "write_plot_labels", "render_plot_frame",
            "plot_camera", "plot_ear_grains", "plot_ear_flowering", "photoreal_plot_frame", "render_plot_folder"]
@@ -231,6 +231,25 @@ def _flowering_of(florets, run: EarRun) -> np.ndarray | None:
     return fertile[None, :] & (since >= 0) & (since < ANTHERS_SHOWN) & run.present
 
 
+def surface_coordinates(folder: Path, run: EarRun) -> np.ndarray | None:
+    """(n, 2) every vertex's ``(along, across)`` on its own floret or glume
+    (:func:`spica.organs.surface_coordinates.organ_surface_coordinates`, NaN elsewhere) at the mesh
+    quality of the run's ``run.json``, its own ``.s`` key poses left out; None without a spica
+    ``run.json`` (the pictures then draw no veins)."""
+    from spica.organs.surface_coordinates import organ_surface_coordinates
+
+    try:
+        config = json.loads((folder / "run.json").read_text(encoding="utf-8"))["config"]
+        quality = str(config["run"]["quality"])
+        own = tuple(str(name) for name in config.get("key_poses", {}))
+    except (OSError, ValueError, KeyError, TypeError, AttributeError):
+        return None
+    try:
+        return organ_surface_coordinates(run.organ_type, run.vertex_organ, quality, own_templates=own)
+    except InputError:  # an unknown quality: no veins rather than no picture
+        return None
+
+
 def plot_ear_flowering(run) -> list[np.ndarray | None]:
     """Per distinct ear of a :class:`~spica.run.PlotRun`, :func:`flowering_florets` of it, (T_d, k_d) bool,
     from the seed and configuration it was grown with; None where they cannot be told."""
@@ -276,13 +295,15 @@ def render_frame(run: EarRun, frame: int, camera: Camera, hierarchy: EarHierarch
 
 def photoreal_frame(run: EarRun, frame: int, scene: Scene, camera: Camera, lighting: Lighting, quality, *,
                     seed: int = 0, backdrop: tuple[float, float, float] | None = None,
-                    anthers: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
+                    anthers: np.ndarray | None = None,
+                    surface: np.ndarray | None = None) -> tuple[np.ndarray, np.ndarray]:
     """Path-trace one frame of an ear with :func:`spica.images.photoreal.render_photoreal`.
 
     The organs' materials are :func:`~spica.images.photoreal.ear_materials` of their stage
     colours, seeded by ``seed``, with each organ's place along the spike from the height of its
     centre within the spike's box (:func:`ear_bounds`) and the florets whose anthers hang out
-    (``anthers``, (k,) bool, from :func:`flowering_florets`).
+    (``anthers``, (k,) bool, from :func:`flowering_florets`); the florets and glumes draw their veins
+    where ``surface`` gives their vertices' place on the organ ((n, 2), :func:`surface_coordinates`).
 
     Returns
     -------
@@ -300,7 +321,8 @@ def photoreal_frame(run: EarRun, frame: int, scene: Scene, camera: Camera, light
     centre_z = heights / np.maximum(counts, 1)
     low, high = bounds.target_low[2], bounds.target_high[2]
     along = (centre_z - low) / max(high - low, 1e-9)
-    materials = ear_materials(run.organ_type, run.organ_colour[frame], along, seed=seed, anthers=anthers)
+    materials = ear_materials(run.organ_type, run.organ_colour[frame], along, seed=seed, anthers=anthers,
+                              surface=surface)
     image = render_photoreal(scene, materials, camera, lighting, quality)
     return _composited(image, lighting.background if backdrop is None else backdrop)
 
@@ -706,6 +728,7 @@ def render_command(input: str | PathLike, out: str | PathLike, *, camera: str = 
         raise InputError("exists and is not a folder", path=out, parameter="--out")
     grains = grain_florets(folder, run) if labels else None
     flowering = flowering_florets(folder, run) if engine == "photoreal" else None
+    surface = surface_coordinates(folder, run) if engine == "photoreal" else None
     hierarchy = ear_hierarchy(run.organ_type, run.organ_parent)
     rng = np.random.default_rng(seed) if seed is not None else None
     out.mkdir(parents=True, exist_ok=True)
@@ -727,7 +750,8 @@ def render_command(input: str | PathLike, out: str | PathLike, *, camera: str = 
             try:
                 rgb, alpha = photoreal_frame(run, shown, image.scene, camera_of_image, lighting, quality,
                                              seed=seed or 0, backdrop=PHOTO_BACKDROP if closeup else None,
-                                             anthers=None if flowering is None else flowering[shown])
+                                             anthers=None if flowering is None else flowering[shown],
+                                             surface=surface)
             except MissingDependencyError as error:
                 raise InputError(str(error), parameter="--engine") from None
             write_png(alpha, image_folder / "alpha.png")

@@ -9,7 +9,9 @@ linear, premultiplied RGBA. The camera is the labels' camera (:func:`sensor_dict
 triangles, so a mask of :func:`~spica.images.labels.label_maps` is the pixels its instance
 covers in the picture (up to the anti-aliased edge: the picture averages each pixel, the labels
 read its centre). An ear and a plot hand their organs through :func:`ear_materials` (a plot's
-are every culm's: ears, leaves and stems).
+are every culm's: ears, leaves and stems). Florets and glumes draw their veins and keels
+(:data:`VEINS`) from each vertex's place on its own organ (:attr:`SceneMaterials.surface`), so the
+lines follow the organ, not the world.
 
 Mitsuba is optional (``pip install 'spica[render]'``): :func:`load_mitsuba` imports it and sets
 its variant, or raises :class:`~spica.errors.MissingDependencyError` naming what to install.
@@ -30,9 +32,11 @@ from spica.errors import InputError, MissingDependencyError
 from spica.images.camera import Camera
 from spica.images.labels import NEAR, SOIL, Scene
 from spica.images.shading import SOIL_REFLECTANCE, Lighting, mottle
+from spica.phenology.parameters import DevelopmentParameters
 
 __all__ = ["INSTALL", "VARIANTS", "ANTHER_COLOUR", "ANTHER_COVER", "Material", "MATERIALS", "KIND_OF_TYPE",
-           "WET_SOIL_REFLECTANCE", "SceneMaterials",
+           "WET_SOIL_REFLECTANCE", "Vein", "VEINS", "VEIN_GREEN", "VEIN_PALE", "VEIN_STRAW", "VEIN_TEXELS", "SceneMaterials",
+           "vein_profile", "ripeness", "vertex_colours",
            "Quality", "DRAFT", "load_mitsuba", "choose_variant", "sensor_dict", "ear_materials", "soil_texture",
            "sky_radiance", "render_photoreal"]
 
@@ -50,6 +54,68 @@ ANTHER_COLOUR = (0.80, 0.66, 0.20)
 #: the part of a flowering floret's face its three hanging anthers cover: 2.5-4 mm anthers beside
 #: a 9.5-12 mm lemma (Flora of New Zealand; docs/reference-data.md, Glumes, lemma and palea), about a third
 ANTHER_COVER = 0.3
+
+
+@dataclass(frozen=True)
+class Vein:
+    """One longitudinal line of a glume or a floret: a vein (nerve) or a keel, base to tip.
+
+    Attributes
+    ----------
+    across : float
+        Where it runs, in the organ's across-coordinate
+        (:mod:`spica.organs.surface_coordinates`: a glume's u, a floret's azimuth from its midrib).
+    half_width : float
+        Half its width, in the same coordinate.
+    strength : float
+        How much of the vein's colour it shows at its centre (0 none, 1 all).
+    """
+
+    across: float
+    half_width: float
+    strength: float
+
+
+def _symmetric(centre: float, step: float, count: int, half_width: float, strength: float) -> tuple[Vein, ...]:
+    """``count`` veins either side of ``centre``, ``step`` apart."""
+    return tuple(Vein(centre + side * k * step, half_width, strength) for k in range(1, count + 1) for side in (-1, 1))
+
+
+#: the veins and keels of each veined organ type (sources in docs/guide/photoreal.md): a glume's
+#: keel on its midline and three veins either side (7: glumes are 5-9-veined, GrassBase); a
+#: floret's lemma midrib (its keel above) and three nerves either side (7-nerved, Flora of New
+#: Zealand; 5-9, GrassBase), on the folded azimuth, and the palea's two keels (GrassBase)
+VEINS = {
+    "glume": (Vein(0.5, 0.025, 1.0), *_symmetric(0.5, 0.11, 3, 0.016, 0.7)),
+    "floret": (Vein(0.0, 0.02, 1.0), *(Vein(a, 0.014, 0.65) for a in (0.12, 0.24, 0.36)), Vein(0.72, 0.015, 0.7)),
+}
+#: a vein's colour over its organ's when green: darker, and greener (red and blue fall more)
+VEIN_GREEN = (0.66, 0.78, 0.62)
+#: a ripe organ's veins and keels: this part of the way to pale straw (``VEIN_STRAW``), lighter
+VEIN_PALE = 0.6
+VEIN_STRAW = (0.92, 0.86, 0.66)
+#: texels of the vein profile texture over the across-coordinate's [0, 1]
+VEIN_TEXELS = 2048
+
+
+def vein_profile(across: np.ndarray, organ_type: str) -> np.ndarray:
+    """How much of the vein colour shows at ``across`` (any shape), in [0, 1]: the strongest of
+    the organ type's :data:`VEINS` there, each a smooth bump ``strength (1 - (d / half_width)^2)^2``."""
+    across = np.asarray(across, dtype=np.float64)
+    weight = np.zeros_like(across)
+    for vein in VEINS[organ_type]:
+        d = (across - vein.across) / vein.half_width
+        weight = np.maximum(weight, vein.strength * np.clip(1.0 - d * d, 0.0, None) ** 2)
+    return weight
+
+
+def ripeness(colour: np.ndarray) -> np.ndarray:
+    """(k,) in [0, 1]: how far each (k, 3) linear RGB colour has gone from the green ear's to the ripe
+    ear's (:class:`~spica.phenology.parameters.DevelopmentParameters` defaults), by projection."""
+    defaults = DevelopmentParameters()
+    green, ripe = np.asarray(defaults.green_colour), np.asarray(defaults.ripe_colour)
+    way = ripe - green
+    return np.clip((np.asarray(colour, dtype=np.float64).reshape(-1, 3) - green) @ way / (way @ way), 0.0, 1.0)
 
 
 @dataclass(frozen=True)
@@ -103,13 +169,24 @@ class SceneMaterials:
     colour : (k, 3) float64
         Linear RGB base colour per organ.
     texture : float
-        Amplitude of the fine colour texture along each organ (veins and mottle), a fraction.
+        Amplitude of the fine colour texture of each organ (a mottle), a fraction.
     soil_moisture : float
         0 dry soil to 1 wet soil (:func:`soil_texture`).
     seed : int
         Seeds the soil's texture.
     soil : (3,) tuple of float
         Linear RGB of the dry soil (default :data:`SOIL_REFLECTANCE`; the preview's ``soil``).
+    organ_type : (k,) str, optional
+        Every organ's type: florets and glumes with ``surface`` coordinates take :data:`VEINS`.
+    ripeness : (k,) float, optional
+        0 green to 1 ripe per organ (:func:`ripeness`), the colour of the veins; default 0.
+    surface : (n, 2) float, optional
+        ``(along, across)`` of the scene's vertices on their own organ
+        (:func:`spica.organs.surface_coordinates.organ_surface_coordinates`), NaN off florets and
+        glumes; vertices past its end (the ground) have none. Without it no veins are drawn and
+        every organ's texture is a mottle of the world position.
+    veins : float
+        Contrast of the veins, a factor of :data:`VEINS`' strengths (0: none).
     """
 
     kind: np.ndarray
@@ -118,6 +195,10 @@ class SceneMaterials:
     soil_moisture: float = 0.2
     seed: int = 0
     soil: tuple[float, float, float] = SOIL_REFLECTANCE
+    organ_type: np.ndarray | None = None
+    ripeness: np.ndarray | None = None
+    surface: np.ndarray | None = None
+    veins: float = 1.0
 
 
 @dataclass(frozen=True)
@@ -231,7 +312,7 @@ def sensor_dict(camera: Camera, *, samples: int, seed: int) -> dict[str, Any]:
 
 def ear_materials(organ_type: np.ndarray, organ_colour: np.ndarray, organ_height: np.ndarray, *,
                   seed: int = 0, variation: float = 0.05, along: float = 0.08,
-                  anthers: np.ndarray | None = None) -> SceneMaterials:
+                  anthers: np.ndarray | None = None, surface: np.ndarray | None = None) -> SceneMaterials:
     """The materials of one ear's organs at one frame, or of a plot's (every culm's organs in a row).
 
     Each organ takes the material kind of its type (:data:`KIND_OF_TYPE`) and its stage colour,
@@ -239,7 +320,9 @@ def ear_materials(organ_type: np.ndarray, organ_colour: np.ndarray, organ_height
     standard deviation; a Generator of ``seed``), and the spike's tip ``along`` paler and riper
     than its base (glume tips and awns lead the bases in senescence: an assumption, see docs/guide/photoreal.md). A
     flowering floret (``anthers``) shows its anthers: :data:`ANTHER_COVER` of its colour is
-    :data:`ANTHER_COLOUR` (the organs carry no anther geometry).
+    :data:`ANTHER_COLOUR` (the organs carry no anther geometry). Florets and glumes take their
+    :data:`VEINS` where ``surface`` gives their vertices' place on the organ, coloured by the
+    ripeness of their stage colour (:func:`ripeness`).
 
     Parameters
     ----------
@@ -254,6 +337,8 @@ def ear_materials(organ_type: np.ndarray, organ_colour: np.ndarray, organ_height
         Fractions.
     anthers : (k,) bool, optional
         Florets whose anthers hang out at this frame.
+    surface : (n, 2) float, optional
+        :attr:`SceneMaterials.surface` of the scene drawn.
     """
     types = np.asarray(organ_type, dtype=str)
     colour = np.asarray(organ_colour, dtype=np.float64).reshape(-1, 3)
@@ -270,7 +355,8 @@ def ear_materials(organ_type: np.ndarray, organ_colour: np.ndarray, organ_height
         flowering = np.asarray(anthers, dtype=bool)
         varied[flowering] = (1.0 - ANTHER_COVER) * varied[flowering] + ANTHER_COVER * np.asarray(ANTHER_COLOUR)
     kind = np.array([KIND_OF_TYPE.get(t, "stem") for t in types])
-    return SceneMaterials(kind=kind, colour=np.clip(varied, 0.0, 0.95), seed=seed)
+    return SceneMaterials(kind=kind, colour=np.clip(varied, 0.0, 0.95), seed=seed, organ_type=types,
+                          ripeness=ripeness(colour), surface=surface)
 
 
 def soil_texture(size: int = 512, *, seed: int = 0, moisture: float = 0.2,
@@ -331,15 +417,72 @@ def sky_radiance(lighting: Lighting, *, rows: int = 64) -> np.ndarray:
     return np.repeat(np.broadcast_to(radiance[:, None, None], (rows, 2 * rows, 1)), 3, axis=2).astype(np.float32)
 
 
+def vertex_colours(scene: Scene, materials: SceneMaterials) -> tuple[np.ndarray, np.ndarray, np.ndarray]:
+    """The base colour of every vertex of a scene, the colour of its veins, and its across-coordinate.
+
+    A vertex takes the organ of the last face that uses it, and that organ's colour times a fine
+    texture of amplitude ``materials.texture``: on a floret or a glume with surface coordinates a
+    value noise of its place on the organ (``along``, ``across`` over some 10 and 6 mm, each organ
+    its own), so its colours move with the organ whatever its pose; elsewhere a value noise of the
+    world position (streaks along upright organs and a mottle). Its veins' colour is that colour
+    darker and greener (:data:`VEIN_GREEN`) for a green organ, paler, towards straw
+    (:data:`VEIN_STRAW`, :data:`VEIN_PALE`), for a ripe one, mixed by the organ's ripeness; the
+    picture shows it where :func:`vein_profile` of the across-coordinate says, times ``materials.veins``.
+
+    Returns
+    -------
+    colour, vein_colour : (n, 3) float64
+        Linear RGB, clipped to [0, 0.95].
+    across : (n,) float64
+        The across-coordinate of the vertices of veined organs, NaN elsewhere.
+    """
+    vertices = np.asarray(scene.vertices, dtype=np.float64)
+    faces = np.asarray(scene.faces, dtype=np.int64)
+    organ = np.asarray(scene.face_organ, dtype=np.int64)
+    n = len(vertices)
+    on_organ = organ >= 0
+    vertex_organ = np.full(n, -1, dtype=np.int64)
+    vertex_organ[faces[on_organ].ravel()] = np.repeat(organ[on_organ], 3)
+    has_organ = vertex_organ >= 0
+    surface = np.full((n, 2), np.nan)
+    if materials.surface is not None:
+        given = np.asarray(materials.surface, dtype=np.float64).reshape(-1, 2)[:n]
+        surface[:len(given)] = given
+    types = (np.asarray(materials.organ_type, dtype=str) if materials.organ_type is not None
+             else np.full(len(materials.kind), ""))
+    veined_type = np.append(np.isin(types, list(VEINS)), False)  # index -1 (no organ): not veined
+    veined = np.isfinite(surface).all(axis=1) & veined_type[vertex_organ]
+    cells = (0.0021, 0.0007)
+    noise = mottle(vertices, cells=cells)
+    # on the organ: across over some 6 mm, along over 10, every organ 50 mm from the next
+    place = np.stack([surface[veined, 1] * 0.006 + vertex_organ[veined] * 0.05, surface[veined, 0] * 0.010], axis=1)
+    noise[veined] = mottle(place, cells=cells)
+    texture = 1.0 + materials.texture * 2.5 * (noise - 1.0)
+    organ_colour = np.asarray(materials.colour, dtype=np.float64).reshape(-1, 3)
+    colour = np.zeros((n, 3))
+    colour[has_organ] = organ_colour[vertex_organ[has_organ]] * texture[has_organ, None]
+    ripe = np.zeros(len(organ_colour)) if materials.ripeness is None else np.asarray(materials.ripeness, np.float64)
+    r = np.append(ripe, 0.0)[vertex_organ][:, None]
+    green_vein = colour * np.asarray(VEIN_GREEN)
+    pale_vein = colour + VEIN_PALE * (np.asarray(VEIN_STRAW) - colour)
+    vein = colour + materials.veins * ((1.0 - r) * green_vein + r * pale_vein - colour)
+    across = np.where(veined, surface[:, 1], np.nan)
+    return np.clip(colour, 0.0, 0.95), np.clip(vein, 0.0, 0.95), across
+
+
 def _mesh(mi: Any, name: str, vertices: np.ndarray, faces: np.ndarray, bsdf: Any, *,
-          colour: np.ndarray | None = None, uv: np.ndarray | None = None) -> Any:
-    """A Mitsuba mesh of the used vertices of ``faces``, smooth normals, optional vertex colour or uv."""
+          colour: np.ndarray | None = None, uv: np.ndarray | None = None,
+          vein_colour: np.ndarray | None = None) -> Any:
+    """A Mitsuba mesh of the used vertices of ``faces``, smooth normals, optional vertex colours
+    (``vertex_color``, ``vertex_vein``) or uv."""
     used, inverse = np.unique(faces, return_inverse=True)
     props = mi.Properties()
     props["bsdf"] = bsdf
     mesh = mi.Mesh(name, len(used), len(faces), props, has_vertex_normals=True, has_vertex_texcoords=uv is not None)
     if colour is not None:
         mesh.add_attribute("vertex_color", 3, np.ascontiguousarray(colour[used], dtype=np.float32).ravel())
+    if vein_colour is not None:
+        mesh.add_attribute("vertex_vein", 3, np.ascontiguousarray(vein_colour[used], dtype=np.float32).ravel())
     params = mi.traverse(mesh)
     params["vertex_positions"] = np.ascontiguousarray(vertices[used], dtype=np.float32).ravel()
     params["faces"] = np.ascontiguousarray(inverse.reshape(-1, 3), dtype=np.uint32).ravel()
@@ -357,6 +500,7 @@ def _scene_dict(mi: Any, scene: Scene, materials: SceneMaterials, camera: Camera
     organ = np.asarray(scene.face_organ, dtype=np.int64)
     sensor = sensor_dict(camera, samples=quality.samples, seed=quality.seed)
     sensor["to_world"] = mi.ScalarTransform4f(sensor["to_world"])
+    on_organ = organ >= 0
     sky = mi.Bitmap(sky_radiance(lighting))
     document: dict[str, Any] = {
         "type": "scene",
@@ -369,25 +513,37 @@ def _scene_dict(mi: Any, scene: Scene, materials: SceneMaterials, camera: Camera
         # pi sun: a white Lambertian surface facing the sun shows sun (the preview's units)
         document["sun"] = {"type": "directional", "direction": (-lighting.sun_direction).tolist(),
                            "irradiance": {"type": "rgb", "value": [float(np.pi * lighting.sun)] * 3}}
-    # vertex colour: the organ's colour times a fine texture of the position (veins along
-    # upright organs, a mottle); a vertex takes the organ of the last face that uses it
-    on_organ = organ >= 0
-    vertex_organ = np.zeros(len(vertices), dtype=np.int64)
-    vertex_organ[faces[on_organ].ravel()] = np.repeat(organ[on_organ], 3)
-    texture = 1.0 + materials.texture * 2.5 * (mottle(vertices, cells=(0.0021, 0.0007)) - 1.0)
-    organ_colour = np.asarray(materials.colour, dtype=np.float64).reshape(-1, 3)
-    colour = (organ_colour[vertex_organ] * texture[:, None] if on_organ.any()
-              else np.zeros((len(vertices), 3)))
+    colour, vein_colour, across = vertex_colours(scene, materials)
+    organ_type = (np.asarray(materials.organ_type, dtype=str) if materials.organ_type is not None
+                  else np.full(len(materials.kind), ""))
     face_kind = np.full(len(faces), "", dtype=object)
     face_kind[on_organ] = np.asarray(materials.kind, dtype=str)[organ[on_organ]]
+    face_veins = np.full(len(faces), "", dtype=object)
+    veined = on_organ & np.isfinite(across[faces]).all(axis=1)
+    face_veins[veined] = organ_type[organ[veined]]
     for kind, material in MATERIALS.items():
-        chosen = face_kind == kind
-        if not chosen.any():
-            continue
-        bsdf = mi.load_dict({"type": "principledthin", "base_color": {"type": "mesh_attribute", "name": "vertex_color"},
-                             "roughness": material.roughness, "sheen": material.sheen,
-                             "diff_trans": material.diffuse_transmission, "eta": material.eta})
-        document[kind] = _mesh(mi, kind, vertices, faces[chosen], bsdf, colour=np.clip(colour, 0.0, 0.95))
+        for veins in ("", *VEINS):
+            chosen = (face_kind == kind) & (face_veins == veins)
+            if not chosen.any():
+                continue
+            optics = {"roughness": material.roughness, "sheen": material.sheen,
+                      "diff_trans": material.diffuse_transmission, "eta": material.eta}
+            plain = {"type": "principledthin", "base_color": {"type": "mesh_attribute", "name": "vertex_color"}, **optics}
+            if not veins:
+                name = kind
+                mesh = _mesh(mi, name, vertices, faces[chosen], mi.load_dict(plain), colour=colour)
+            else:
+                # the organ's colour and its veins' blended by the vein profile of the across-coordinate
+                name = f"{kind}_{veins}"
+                profile = vein_profile((np.arange(VEIN_TEXELS) + 0.5) / VEIN_TEXELS, veins)
+                weight = {"type": "bitmap", "bitmap": mi.Bitmap(profile.reshape(1, -1, 1).astype(np.float32)),
+                          "raw": True, "wrap_mode": "clamp", "filter_type": "bilinear"}
+                vein = {"type": "principledthin", "base_color": {"type": "mesh_attribute", "name": "vertex_vein"},
+                        **optics}
+                bsdf = mi.load_dict({"type": "blendbsdf", "weight": weight, "a": plain, "b": vein})
+                uv = np.stack([np.nan_to_num(across), np.full(len(across), 0.5)], axis=1)
+                mesh = _mesh(mi, name, vertices, faces[chosen], bsdf, colour=colour, uv=uv, vein_colour=vein_colour)
+            document[name] = mesh
     ground = organ == SOIL
     if ground.any():
         tile = soil_texture(seed=materials.seed, moisture=materials.soil_moisture, dry=materials.soil)
