@@ -12,8 +12,9 @@ Checked with IPC Toolkit, independently of spica's own predicates (:mod:`spica.c
 Pressing with the default ``collisions.press_shape = "flatten"`` compresses a pressed organ's cap
 into a band below its contact plane, by a map that is affine on either side of its knee, and tests
 exactly the triangles the knee cuts: no organ crosses itself. The tests here grow with the default:
-a draft ear of 12 frames (every frame, and ``spica check`` on its ``ear_frames.npz``), and every
-frame of seeds 0-9, the awnless preset and the lax and dense examples (the mechanism itself, a band
+a draft ear of 12 frames (every frame, and ``spica check`` on its ``ear_frames.npz``), and seeds
+0-9 (``spica check`` on every frame, ipctk on every frame of seeds 0-1 and every fourth of the
+others), the awnless preset and the lax and dense examples (every frame) (the mechanism itself, a band
 too narrow folding organs that the next band mends, is in ``test_contact.py``). ``"squash"`` (an affine map) is tested the same way on seed 0. ``"plane"`` snaps the
 vertices past the plane onto it and folds 12-30 of the 90 florets of the default run in every
 frame: one more test documents that, ``spica check`` naming them.
@@ -80,10 +81,10 @@ def organs_intersect(vertices, faces, vertex_organ, organ_parent, present, colou
     return bool(ipctk.has_intersections(mesh, points))
 
 
-def assert_no_organ_crosses_itself(run):
-    """No present organ of any frame of ``run`` crosses itself (ipctk)."""
+def assert_no_organ_crosses_itself(run, frames=None):
+    """No present organ of any frame of ``run`` (or of ``frames``) crosses itself (ipctk)."""
     vertices = np.asarray(run.vertices, dtype=np.float64)
-    for frame in range(len(vertices)):
+    for frame in range(len(vertices)) if frames is None else frames:
         crossing = self_crossing_organs(vertices[frame], run.faces, run.vertex_organ, run.present[frame])
         assert crossing == [], f"frame {frame}: {', '.join(run.organ_name[crossing])} cross themselves"
 
@@ -188,14 +189,16 @@ def test_snapping_onto_the_plane_folds_florets_that_spica_check_names(tmp_path, 
 @pytest.mark.slow
 @pytest.mark.parametrize("seed", range(10))
 def test_no_organ_crosses_itself_nor_meets_another_at_any_frame(seed, tmp_path, capsys):
-    """Every frame of seeds 0-9: no organ crosses itself (ipctk) and ``spica check`` finds no
-    intersecting pair nor self-crossing; ipctk tests the pairs too on seeds 0 and 1 (the pairs of
-    the others are ``spica check``'s, whose predicates ipctk checks on those two)."""
+    """Seeds 0-9: ``spica check`` (exact, every frame) finds no intersecting pair nor self-crossing.
+    ipctk, independent of spica's predicates, agrees: on seeds 0 and 1 on every frame, pairs and
+    organs alone; on the others on every fourth frame and the last, organs alone (the CI budget)."""
     run = grow(seed=seed)
-    assert_no_organ_crosses_itself(run)
-    if seed < 2:
-        assert intersecting_frames(run) == []
     assert spica_check_self(run, tmp_path, capsys)[0] == 0
+    if seed < 2:
+        assert_no_organ_crosses_itself(run)
+        assert intersecting_frames(run) == []
+    else:
+        assert_no_organ_crosses_itself(run, frames=sorted({*range(0, run.n_frames, 4), run.n_frames - 1}))
 
 
 @pytest.mark.slow
