@@ -271,9 +271,8 @@ def test_pressed_ridged_organs_are_affine_images_of_themselves(shapes):
 def test_flattened_ridged_organs_stay_one_surface_each(shapes, bands):
     """Ridged organs pressed with the default ``"flatten"`` (and with a band so narrow that it is nearly
     ``"plane"``, and with the first band alone): no organ crosses itself (ipctk, and spica's exact
-    self-test over every pair of its faces, not only those a knee cut) unless the bands end before
-    the squash, and pressed pairs are apart. Every vertex moves along the normals of its organ's
-    planes only, towards its own side."""
+    self-test over every pair of its faces, not only those a knee cut or a slide moved) unless the
+    bands end before the squash, and pressed pairs are apart."""
     from spica.ccd.intersections import self_intersecting_faces
 
     meshes = [ridged((x, y, z), inner=inner, ridges=ridges, turn=turn) for x, y, z, turn, inner, ridges in shapes]
@@ -319,6 +318,69 @@ def test_a_band_that_folds_organs_of_a_real_frame_is_widened_for_those_alone(mon
         assert len(changed) < present.sum()
         folds += len(folded)
     assert folds > 0
+
+
+def press_without_slides(*args, **options):
+    """press_contacts with the slides of flattened vertices (``_relax``) left out."""
+    import spica.collisions.contact as contact
+
+    with pytest.MonkeyPatch.context() as patch:
+        patch.setattr(contact, "_relax", lambda *arguments: None)
+        return press_contacts(*args, **options)
+
+
+def ridged_on_the_rachis(depth, ridges=6, inner=0.6, turn=np.pi / 2):
+    """A ridged organ lying along x, reaching ``depth`` into an anvil below it (vertices, faces, owner)."""
+    return organs(ridged((0, 0, 0), ridges=ridges, inner=inner, turn=turn), ellipsoid((0, 0, depth - 2.0), (4, 4, 1.0)))
+
+
+def test_flattened_slivers_slide_along_the_plane_to_better_angles():
+    """A ridged organ pressed 0.8 mm into the rachis: the flattening alone compresses the steep
+    triangles of its cap into slivers (worst angle under RELAX_BELOW); the slides restore the organ's
+    worst angle to the unpressed one's, moving vertices along the contact plane only (their heights
+    are the flattened ones'), and the organ stays one surface (ipctk) clear of the rachis."""
+    from spica.collisions.contact import RELAX_BELOW
+
+    vertices, faces, owner = ridged_on_the_rachis(0.8)
+    groups = np.array([0, ANVIL])
+    flat = press_without_slides(vertices, faces, owner, groups, GAP)[0]
+    slid, contacts, unresolved = press_contacts(vertices, faces, owner, groups, GAP)
+    assert (contacts, unresolved) == (1, 0)
+    own = faces[owner[faces[:, 0]] == 0]
+    worst = {name: np.degrees(smallest_angles(points, own).min()) for name, points in
+             (("unpressed", vertices), ("flat", flat), ("slid", slid))}
+    assert worst["flat"] < RELAX_BELOW < worst["slid"]
+    assert worst["slid"] == pytest.approx(worst["unpressed"], abs=1e-9)
+    moved = np.abs(slid - flat).max(axis=1) > 0
+    assert moved.sum() > 0 and not moved[owner == 1].any()
+    normal = (flat - vertices)[np.argmax(np.linalg.norm(flat - vertices, axis=1))]
+    normal /= np.linalg.norm(normal)
+    np.testing.assert_allclose((slid - flat) @ normal, 0.0, atol=1e-12)
+    assert not ipctk_folds(slid, own)
+    assert intersecting_organ_pairs(slid, faces, owner) == set()
+
+
+@settings(max_examples=20, deadline=None)
+@given(st.floats(0.2, 1.2), st.integers(3, 7), st.floats(0.5, 0.9), st.floats(-0.6, 0.6))
+def test_slides_never_worsen_an_organ_pressed_on_the_rachis(depth, ridges, inner, tilt):
+    """Any ridged organ pressed into the rachis (one plane): the slides leave every vertex at its
+    flattened height over the plane, never lower the organ's worst angle, and leave it one surface
+    (ipctk and spica's exact self-test) apart from the rachis."""
+    from spica.ccd.intersections import self_intersecting_faces
+
+    vertices, faces, owner = ridged_on_the_rachis(depth, ridges=ridges, inner=inner, turn=np.pi / 2 + tilt)
+    groups = np.array([0, ANVIL])
+    flat = press_without_slides(vertices, faces, owner, groups, GAP)[0]
+    slid, _, unresolved = press_contacts(vertices, faces, owner, groups, GAP)
+    own = faces[owner[faces[:, 0]] == 0]
+    assert unresolved == 0 and intersecting_organ_pairs(slid, faces, owner) == set()
+    assert smallest_angles(slid, own).min() >= smallest_angles(flat, own).min()
+    shift = np.linalg.norm(flat - vertices, axis=1)
+    if shift.max() > 0:
+        normal = (flat - vertices)[np.argmax(shift)] / shift.max()
+        np.testing.assert_allclose((slid - flat) @ normal, 0.0, atol=1e-12)
+    assert not ipctk_folds(slid, own)
+    assert len(self_intersecting_faces(slid, own, np.zeros(len(own), np.int64), 1)) == 0
 
 
 def smallest_angles(vertices, faces):

@@ -10,8 +10,10 @@ Checked with IPC Toolkit, independently of spica's own predicates (:mod:`spica.c
   ``test_between_frames``), so that ``has_intersections`` answers for the other pairs.
 
 Pressing with the default ``collisions.press_shape = "flatten"`` compresses a pressed organ's cap
-into a band below its contact plane, by a map that is affine on either side of its knee, and tests
-exactly the triangles the knee cuts: no organ crosses itself. The tests here grow with the default:
+into a band below its contact plane, by a map that is affine on either side of its knee, slides the
+vertices of ill-shaped triangles along the plane, and tests exactly the triangles the knee cut or a
+slide moved: no organ crosses itself. The seeds and presets also keep every floret and glume
+triangle's angles at maturity above half the smallest of the organ's template. The tests here grow with the default:
 a draft ear of 12 frames (every frame, and ``spica check`` on its ``ear_frames.npz``), and seeds
 0-9 (``spica check`` on every frame, ipctk on every frame of seeds 0-1 and every fourth of the
 others), the awnless preset and the lax and dense examples (every frame) (the mechanism itself, a band
@@ -29,8 +31,11 @@ from pathlib import Path
 import ipctk
 import numpy as np
 import pytest
+import trimesh
 
 from spica.cli import main
+from spica.commands.mesh import template_mesh
+from spica.meshing.quality import mesh_quality
 from spica.config import Config, load_config
 from spica.lsystem import AWNLESS_PRESET
 from spica.outputs import write_ear_frames
@@ -87,6 +92,22 @@ def assert_no_organ_crosses_itself(run, frames=None):
     for frame in range(len(vertices)) if frames is None else frames:
         crossing = self_crossing_organs(vertices[frame], run.faces, run.vertex_organ, run.present[frame])
         assert crossing == [], f"frame {frame}: {', '.join(run.organ_name[crossing])} cross themselves"
+
+
+def smallest_angles(vertices, faces):
+    """(m,) smallest corner angle of each triangle, degrees (trimesh's face angles)."""
+    return np.degrees(trimesh.Trimesh(vertices, faces, process=False).face_angles.min(axis=1))
+
+
+def assert_pressed_triangles_keep_half_the_templates_angles(run):
+    """At maturity, no floret or glume triangle has an angle under half the smallest of its template
+    (the template's figure is ``spica mesh TEMPLATE --report``'s; issue 24, item 1)."""
+    mature = np.asarray(run.vertices[-1], dtype=np.float64)
+    face_type = run.organ_type[run.vertex_organ[run.faces[:, 0]]]
+    for kind in ("floret", "glume"):
+        template = mesh_quality(*template_mesh(kind)).min_angle
+        worst = smallest_angles(mature, run.faces[face_type == kind]).min()
+        assert worst >= template / 2, f"{kind}: worst angle {worst:.2f} deg, template {template:.2f}"
 
 
 def intersecting_frames(run) -> list[int]:
@@ -194,6 +215,7 @@ def test_no_organ_crosses_itself_nor_meets_another_at_any_frame(seed, tmp_path, 
     organs alone; on the others on every fourth frame and the last, organs alone (the CI budget)."""
     run = grow(seed=seed)
     assert spica_check_self(run, tmp_path, capsys)[0] == 0
+    assert_pressed_triangles_keep_half_the_templates_angles(run)
     if seed < 2:
         assert_no_organ_crosses_itself(run)
         assert intersecting_frames(run) == []
@@ -210,6 +232,7 @@ def test_no_organ_of_a_preset_crosses_itself_nor_meets_another_at_any_frame(conf
     assert_no_organ_crosses_itself(run)
     assert intersecting_frames(run) == []
     assert spica_check_self(run, tmp_path, capsys)[0] == 0
+    assert_pressed_triangles_keep_half_the_templates_angles(run)
 
 
 @pytest.mark.slow

@@ -29,7 +29,8 @@ exact static test of :mod:`spica.ccd`):
 
    - ``"flatten"`` (the default): the organ's cap past the knee ``K = L - w`` is compressed into
      the band of width ``w`` below the plane, ``s' = K + k (s - K)`` for ``s > K`` with
-     ``k = w / (s_max - K)``, and the rest stays where it is. The cap lies flush against its
+     ``k = w / (s_max - K)``, and the rest stays where it is (then the cap's vertices on ill-shaped
+     triangles slide along the plane: below). The cap lies flush against its
      neighbour, within ``w`` of the plane, as a lemma gives where it presses; the organ keeps its
      volume but for its cap's. ``w`` is the first of :data:`FLATTEN_BANDS`, 0.05 mm (a CT voxel),
      widened for an organ in which the map made a fold (see below); when the band takes in the
@@ -90,6 +91,33 @@ cut and nothing needs testing. So every flattened organ is an embedded surface, 
 the triangles no knee cut and by the exact test for the others. On the default ear (seed 0,
 100 frames) the narrowest band made no fold in any frame: no organ was pressed again.
 
+Sliding the flattened vertices (``"flatten"``): inside the band the steep triangles of the cap are
+compressed by ``k`` along the normal, and a triangle standing across the band becomes a sliver
+(the worst floret angle at maturity fell to 1.7 degrees, against the template's 32.3). So after
+each round's flattening, the vertices the two-piece maps moved that lie on a face with an angle
+under :data:`RELAX_BELOW` (or on a face next to one) slide along the plane that moved them, each
+to where the worst of its own triangles' smallest angles is larger, sweep after sweep
+(:func:`_relax`), while a face of its own is under :data:`RELAX_UNTIL`; a vertex that the sweeps
+leave on a face still under :data:`RELAX_BELOW` then searches the plane around it more widely
+(16 directions, three step lengths), and the sweeps resume. The flat contact stays flat: a slide
+keeps the vertex's height ``s`` over its plane. What keeps the proofs:
+
+- pairs: a slide is taken only if the vertex stays in every half-space of its organ that it
+  satisfied, and no further out of one it did not, so the organ lies in its half-spaces as
+  before and the slab between two pressed organs still parts them;
+- the organ itself: every face of a vertex that slid is marked inexact, so it is tested exactly
+  after the frame with the triangles the knee cut, and an organ found crossing itself is pressed
+  again with the next band; a squash's vertices never slide, so the last band needs no test;
+- other organs: the slid frame is tested again by the next round, as any flattened one is;
+- shape: a slide is taken only when every triangle of the vertex keeps its orientation and has a
+  smallest angle larger than the worst of them before, by a margin (:data:`_GAIN`), so a slide
+  never makes an organ's worst triangle worse.
+
+On the default ear the florets' worst angle at maturity is 19.5 degrees (18.7-19.8 over seeds
+0-9, 17.3 on ``lax.toml``, 20.0 on ``dense.toml``), within a factor of 2 of the floret template's
+32.3; the glumes' 20.0-20.5 against their template's 24.4. Over all 100 frames of a run the florets'
+worst is 12.4-17.6 degrees (seeds 0-9), under 16 in at most 6 frames of a run.
+
 Why ``"plane"`` folds an organ: snapping every vertex past the plane onto it is a map of ``s`` that
 is constant past the plane (``k = 0``), not a bijection: separate parts of a ridged organ land on
 the same plane and cross (4-31 of the 90 florets of the default ear, per frame, before the
@@ -100,9 +128,8 @@ the triangle's corners; the two-piece flattening is curved only at its knee, whi
 triangles the knee cuts need the test.
 
 What each costs: the flattening keeps the volume and the flush contacts the ear is calibrated
-under (the mature default ear 5,345 mm³ and 83.2 mm² against 5,425 and 84.6 snapped onto the
-plane); inside the band its steep triangles are compressed by ``k``, so their angles fall as the
-plane's do. The squash keeps the triangles best shaped for a given depth (florets' worst angle
+under (the mature default ear 5,332 mm³ and 83.1 mm² against 5,425 and 84.6 snapped onto the
+plane), and with its slides its triangles keep half the template's angles. The squash keeps the triangles best shaped for a given depth (florets' worst angle
 at maturity 12.6 degrees against the template's 32.3) but the ear encloses about 40 % less
 (3,303 mm³, 46.4 mm²): squashed florets touch at points and their sections are separate islands.
 
@@ -147,6 +174,18 @@ FLATTEN_BANDS = np.array([0.05, 0.2, 0.8, np.inf])
 #: squeezed between neighbours that leave it no room is moved back whole past this, not flattened to
 #: nothing (its pairs are then left unresolved and counted)
 MIN_VOLUME = 0.3
+#: a flattened face with a smaller angle than this (degrees) has its flattened vertices slid along their
+#: contact planes (:func:`_relax`): within a factor of 2 of the floret template's smallest angle, 32 degrees
+RELAX_BELOW = 20.0
+#: ... each of them while a face of its own has an angle smaller than this (degrees)
+RELAX_UNTIL = 30.0
+_SWEEPS = 50
+#: rounds of the wider search (:func:`_slide_vertex`, ``thorough``) for vertices the sweeps left on ill-shaped faces
+_THOROUGH = 3
+#: a slide is taken when it raises ``1 - cos`` of the worst of a vertex's smallest angles by this factor
+_GAIN = 1.05
+#: faces at a vertex that :func:`_relax` can slide (a template's vertices have at most 8)
+_MOST_FACES = 32
 #: an organ is elongated (its long axis is defined) when its largest second moment is this many times the next
 _ELONGATED = 2.0
 
@@ -397,14 +436,15 @@ def _squash(points, start, order, organs, plane_start, normals, limits, toleranc
 
 @numba.njit(cache=True, nogil=True)
 def _flatten(points, start, order, face_start, face_order, faces, organs, plane_start, normals, limits, tolerance,
-             rounds, band, inexact):
+             rounds, band, inexact, slide):
     """Flatten each listed organ in place into all its half-spaces ``normals[j] . x <= limits[j]``
     (``j`` as in :func:`_squash`): for each violated plane in turn, the two-piece map of the module
     notes (step 3, ``"flatten"``) with the organ's ``band`` (k,) width, until all hold within
     ``tolerance`` or the rounds run out. An organ whose band reaches below its lowest vertex is
     squashed whole instead (one affine map). ``inexact`` (m,) bool, per face of ``faces`` (listed
     per organ by ``face_start``, ``face_order``): set for every face a map's knee passes through,
-    the faces whose flattened triangle is not the image of the old one."""
+    the faces whose flattened triangle is not the image of the old one. ``slide`` (n, 3): set to the
+    normal of the plane for every vertex a two-piece map moves (not a squash's)."""
     for u in range(organs.shape[0]):
         o = organs[u]
         for _ in range(rounds):
@@ -413,7 +453,8 @@ def _flatten(points, start, order, face_start, face_order, faces, organs, plane_
                 if highest <= limits[j]:
                     continue
                 knee = limits[j] - band[o]
-                if knee <= lowest:  # the band holds the whole organ: the squash, one affine map
+                two_piece = knee > lowest
+                if not two_piece:  # the band holds the whole organ: the squash, one affine map
                     extent = highest - lowest
                     knee = lowest
                     slope = max((limits[j] - lowest) / extent, MIN_SLOPE) if extent > 0.0 else 1.0
@@ -436,9 +477,219 @@ def _flatten(points, start, order, face_start, face_order, faces, organs, plane_
                     shift = shift_far + (knee + slope * (s - knee) - s if s > knee else 0.0)
                     for d in range(3):
                         points[v, d] += shift * normals[j, d]
+                    if two_piece and shift != 0.0:
+                        slide[v] = normals[j]
             if _worst_excess(points, order, start[o], start[o + 1], normals, limits,
                              plane_start[u], plane_start[u + 1]) <= tolerance:
                 break
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _edges(points, faces, f, v, x):
+    """The edge vectors ab, bc, ca of triangle ``f`` (9 floats), with vertex ``v`` at ``x`` (3,)."""
+    i, j, k = faces[f, 0], faces[f, 1], faces[f, 2]
+    a = x if i == v else points[i]
+    b = x if j == v else points[j]
+    c = x if k == v else points[k]
+    return (b[0] - a[0], b[1] - a[1], b[2] - a[2], c[0] - b[0], c[1] - b[1], c[2] - b[2],
+            a[0] - c[0], a[1] - c[1], a[2] - c[2])
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _corner_cosines(points, faces, f, v, x):
+    """Largest cosine of triangle ``f``'s three corner angles (its smallest angle's) and its (unnormalised)
+    normal, with vertex ``v`` at ``x`` (3,) instead of where it is."""
+    ab0, ab1, ab2, bc0, bc1, bc2, ca0, ca1, ca2 = _edges(points, faces, f, v, x)
+    lab = ab0 * ab0 + ab1 * ab1 + ab2 * ab2
+    lbc = bc0 * bc0 + bc1 * bc1 + bc2 * bc2
+    lca = ca0 * ca0 + ca1 * ca1 + ca2 * ca2
+    largest = 1.0
+    if lab > 0.0 and lbc > 0.0 and lca > 0.0:
+        at_a = -(ab0 * ca0 + ab1 * ca1 + ab2 * ca2) / np.sqrt(lab * lca)
+        at_b = -(ab0 * bc0 + ab1 * bc1 + ab2 * bc2) / np.sqrt(lab * lbc)
+        at_c = -(bc0 * ca0 + bc1 * ca1 + bc2 * ca2) / np.sqrt(lbc * lca)
+        largest = max(at_a, max(at_b, at_c))
+    return largest, ab1 * bc2 - ab2 * bc1, ab2 * bc0 - ab0 * bc2, ab0 * bc1 - ab1 * bc0
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _shaped_within(points, faces, f, v, x, bound, before):
+    """Whether triangle ``f``, with vertex ``v`` at ``x`` (3,), has no corner angle whose cosine exceeds
+    ``bound`` (> 0) and its normal on the side of ``before`` (3,) (the same test as
+    :func:`_corner_cosines`' without its square roots)."""
+    ab0, ab1, ab2, bc0, bc1, bc2, ca0, ca1, ca2 = _edges(points, faces, f, v, x)
+    if ((ab1 * bc2 - ab2 * bc1) * before[0] + (ab2 * bc0 - ab0 * bc2) * before[1]
+            + (ab0 * bc1 - ab1 * bc0) * before[2]) <= 0.0:
+        return False
+    lab = ab0 * ab0 + ab1 * ab1 + ab2 * ab2
+    lbc = bc0 * bc0 + bc1 * bc1 + bc2 * bc2
+    lca = ca0 * ca0 + ca1 * ca1 + ca2 * ca2
+    squared = bound * bound
+    at_a = -(ab0 * ca0 + ab1 * ca1 + ab2 * ca2)
+    at_b = -(ab0 * bc0 + ab1 * bc1 + ab2 * bc2)
+    at_c = -(bc0 * ca0 + bc1 * ca1 + bc2 * ca2)
+    return not ((at_a > 0.0 and at_a * at_a > squared * lab * lca) or (at_b > 0.0 and at_b * at_b > squared * lab * lbc)
+                or (at_c > 0.0 and at_c * at_c > squared * lbc * lca))
+
+
+@numba.njit(cache=True, nogil=True)
+def _slide_vertex(points, faces, corner_start, corners, v, normal, normals, limits, plane_begin, plane_end, before,
+                  enough, thorough):
+    """Move vertex ``v`` along the plane of ``normal`` (3,) to where the worst of its triangles' smallest
+    angles is larger, keeping every triangle's orientation and every half-space ``normals[j] . x <=
+    limits[j]`` (``j`` in ``plane_begin:plane_end``) it met, or lies no further out of: True if it moved.
+    A vertex whose faces' smallest angles all have cosines up to ``enough`` stays. ``before``: (d, 3)
+    scratch, d at least the vertex's number of faces.
+
+    Tried in turn: steps of 1, 1/2 and 1/4 towards the mean of its neighbours along the plane, then
+    steps of a tenth and a fortieth of its mean edge along two directions of the plane and back; and
+    when ``thorough``, steps of 0.3, 0.1 and 0.03 of it in 16 directions of the plane."""
+    begin, end = corner_start[v], corner_start[v + 1]
+    degree = end - begin
+    if degree == 0 or degree > before.shape[0]:
+        return False
+    p0, p1, p2 = points[v, 0], points[v, 1], points[v, 2]
+    n0, n1, n2 = normal[0], normal[1], normal[2]
+    worst = -1.0
+    m0 = m1 = m2 = 0.0
+    edge = 0.0
+    for r in range(degree):
+        f = corners[begin + r] // 3
+        largest, before[r, 0], before[r, 1], before[r, 2] = _corner_cosines(points, faces, f, -1, points[v])
+        worst = max(worst, largest)
+        for c in range(3):
+            w = faces[f, c]
+            if w != v:
+                d0, d1, d2 = points[w, 0] - p0, points[w, 1] - p1, points[w, 2] - p2
+                m0, m1, m2 = m0 + d0, m1 + d1, m2 + d2
+                edge += np.sqrt(d0 * d0 + d1 * d1 + d2 * d2)
+    if worst <= enough:
+        return False
+    # towards the neighbours' mean, along the plane
+    t0, t1, t2 = m0 / (2 * degree), m1 / (2 * degree), m2 / (2 * degree)
+    along = t0 * n0 + t1 * n1 + t2 * n2
+    t0, t1, t2 = t0 - along * n0, t1 - along * n1, t2 - along * n2
+    pull = np.sqrt(t0 * t0 + t1 * t1 + t2 * t2)
+    if pull > 0.0:
+        e0, e1, e2 = t0 / pull, t1 / pull, t2 / pull
+    else:  # no pull: any direction of the plane
+        e0, e1, e2 = (1.0, 0.0, 0.0) if abs(n0) < 0.9 else (0.0, 1.0, 0.0)
+        along = e0 * n0 + e1 * n1 + e2 * n2
+        e0, e1, e2 = e0 - along * n0, e1 - along * n1, e2 - along * n2
+        size = np.sqrt(e0 * e0 + e1 * e1 + e2 * e2)
+        e0, e1, e2 = e0 / size, e1 / size, e2 / size
+    f0, f1, f2 = n1 * e2 - n2 * e1, n2 * e0 - n0 * e2, n0 * e1 - n1 * e0
+    edge /= 2 * degree
+    bound = 1.0 - _GAIN * (1.0 - worst)  # > 0: a triangle's smallest angle is at most 60 degrees
+    x = np.empty(3)
+    for t in range(59 if thorough else 11):
+        if t < 3:
+            scale = 0.5 ** t
+            x[0], x[1], x[2] = p0 + scale * t0, p1 + scale * t1, p2 + scale * t2
+        elif t >= 11:
+            h = edge * (0.3, 0.1, 0.03)[(t - 11) // 16]
+            turn = 2.0 * np.pi * ((t - 11) % 16) / 16.0
+            c, s = h * np.cos(turn), h * np.sin(turn)
+            x[0], x[1], x[2] = p0 + c * e0 + s * f0, p1 + c * e1 + s * f1, p2 + c * e2 + s * f2
+        else:
+            h = edge * (0.1 if t < 7 else 0.025) * (1.0 if t % 2 == 1 else -1.0)
+            if (t - 3) % 4 < 2:
+                x[0], x[1], x[2] = p0 + h * e0, p1 + h * e1, p2 + h * e2
+            else:
+                x[0], x[1], x[2] = p0 + h * f0, p1 + h * f1, p2 + h * f2
+        inside = True
+        for j in range(plane_begin, plane_end):
+            if _dot(x, normals[j]) > max(limits[j], _dot(points[v], normals[j])):
+                inside = False
+                break
+        if not inside:
+            continue
+        better = True
+        for r in range(degree):
+            if not _shaped_within(points, faces, corners[begin + r] // 3, v, x, bound, before[r]):
+                better = False
+                break
+        if better:
+            points[v, 0], points[v, 1], points[v, 2] = x[0], x[1], x[2]
+            return True
+    return False
+
+
+@numba.njit(cache=True, nogil=True, inline="always")
+def _touched(faces, corner_start, corners, v, inexact, stale):
+    """Vertex ``v`` slid: its faces are ``inexact`` and their vertices ``stale`` (to be tried again)."""
+    for r in range(corner_start[v], corner_start[v + 1]):
+        g = corners[r] // 3
+        inexact[g] = True
+        for e in range(3):
+            stale[faces[g, e]] = True
+
+
+@numba.njit(cache=True, nogil=True)
+def _relax(points, faces, corner_start, corners, face_start, face_order, organs, plane_start, normals, limits,
+           slide, largest_cosine, enough, sweeps, inexact):
+    """Slide the flattened vertices of each listed organ's ill-shaped faces along their contact planes
+    (:func:`_slide_vertex`), sweep after sweep until none moves or ``sweeps`` are done.
+
+    A face is ill-shaped when its smallest angle's cosine exceeds ``largest_cosine``; the vertices
+    that slide are those a flattening moved (``slide`` (n, 3): the normal of the plane that last
+    moved each vertex, zero for none) on such a face or on a face next to one, while any of their
+    faces' smallest angle has a cosine above ``enough``. Every face of a vertex
+    that slides is marked ``inexact`` (m,) (its triangle is no longer the image of the old one)."""
+    n = points.shape[0]
+    chosen = np.full(n, -1, dtype=np.int64)
+    active = np.empty(n, dtype=np.int64)
+    before = np.empty((_MOST_FACES, 3))
+    stale = np.zeros(n, dtype=np.bool_)  # its neighbourhood moved since it last tried
+    origin = np.zeros(3)
+    for u in range(organs.shape[0]):
+        o = organs[u]
+        count = 0
+        for q in range(face_start[o], face_start[o + 1]):
+            f = face_order[q]
+            moved = False
+            for c in range(3):
+                moved = moved or _dot(slide[faces[f, c]], slide[faces[f, c]]) > 0.0
+            if not moved or _corner_cosines(points, faces, f, -1, origin)[0] <= largest_cosine:
+                continue
+            for c in range(3):
+                v = faces[f, c]
+                for r in range(corner_start[v], corner_start[v + 1]):
+                    g = corners[r] // 3
+                    for e in range(3):
+                        w = faces[g, e]
+                        if chosen[w] != u and _dot(slide[w], slide[w]) > 0.0:
+                            chosen[w] = u
+                            active[count] = w
+                            count += 1
+        for a in range(count):
+            stale[active[a]] = True
+        for search in range(_THOROUGH + 1):
+            for _ in range(sweeps):
+                changed = False
+                for a in range(count):
+                    v = active[a]
+                    if not stale[v]:  # it failed with its neighbours where they are now: it would again
+                        continue
+                    stale[v] = False
+                    if _slide_vertex(points, faces, corner_start, corners, v, slide[v], normals, limits,
+                                     plane_start[u], plane_start[u + 1], before, enough, False):
+                        changed = True
+                        _touched(faces, corner_start, corners, v, inexact, stale)
+                if not changed:
+                    break
+            # the vertices of faces still ill-shaped search the plane around them more widely
+            changed = False
+            for a in range(count if search < _THOROUGH else 0):
+                v = active[a]
+                if _slide_vertex(points, faces, corner_start, corners, v, slide[v], normals, limits,
+                                 plane_start[u], plane_start[u + 1], before, largest_cosine, True):
+                    changed = True
+                    _touched(faces, corner_start, corners, v, inexact, stale)
+            if not changed:
+                break
+        for a in range(count):
+            stale[active[a]] = False
 
 
 def _intersecting_pressing(vertices, faces, face_organ, groups, parent, hints=None, directions=None):
@@ -481,8 +732,8 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         Slab left between pressed organs, mm (> 0).
     shape : {"flatten", "plane", "squash"}, default "flatten"
         How a pressed organ gives (:data:`PRESS_SHAPES`, step 3 of the module notes): ``"flatten"``
-        compresses its cap into a band below the contact plane (never folds: tested exactly where
-        not proved); ``"plane"`` snaps its vertices past the plane onto it (a non-convex organ can
+        compresses its cap into a band below the contact plane and slides the vertices of its
+        ill-shaped triangles along the plane (never folds: tested exactly where not proved); ``"plane"`` snaps its vertices past the plane onto it (a non-convex organ can
         fold through itself); ``"squash"`` squashes it affinely along the normal (never folds, and
         encloses less).
     parent : (k,) int64, optional
@@ -563,6 +814,8 @@ class _Press:
         self.groups, self.parent, self.gap, self.shape, self.max_rounds = groups, parent, gap, shape, max_rounds
         self.directions, self.start, self.order = directions, start, order
         self.face_start, self.face_order = group_lists(np.asarray(face_organ, dtype=np.int64), len(groups))
+        # every vertex's faces: corners[corner_start[v]:corner_start[v + 1]] // 3
+        self.corner_start, self.corners = group_lists(faces.ravel(), len(vertices))
 
     def rounds(self, band, hints):
         """Test and press until no pair of a group intersects or the rounds run out: the (n, 3)
@@ -572,6 +825,7 @@ class _Press:
         start, order = self.start, self.order
         out = self.vertices.copy()
         inexact = np.zeros(len(self.faces), dtype=np.bool_)
+        slide = np.zeros((len(out), 3))
         centroid, axis, low, high = np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3)), np.zeros((k, 3))
         elongated = np.zeros(k, dtype=np.bool_)
         # every plane so far, in the order made (round by round, pair by pair, a's before b's)
@@ -612,7 +866,10 @@ class _Press:
             normals, limits = np.ascontiguousarray(plane_normal[rows]), np.ascontiguousarray(plane_limit[rows])
             if self.shape == "flatten":
                 _flatten(out, start, order, self.face_start, self.face_order, self.faces, moving, plane_start,
-                         normals, limits, gap / 4, _ROUNDS, band, inexact)
+                         normals, limits, gap / 4, _ROUNDS, band, inexact, slide)
+                _relax(out, self.faces, self.corner_start, self.corners, self.face_start, self.face_order, moving,
+                       plane_start, normals, limits, slide, np.cos(np.radians(RELAX_BELOW)),
+                       np.cos(np.radians(RELAX_UNTIL)), _SWEEPS, inexact)
             elif self.shape == "squash":
                 _squash(out, start, order, moving, plane_start, normals, limits, gap / 4, _ROUNDS, volume)
             else:
