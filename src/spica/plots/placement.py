@@ -820,17 +820,19 @@ class _PlacedIndex:
         organs' vertices can have moved since (their travel, :meth:`_local_boxes`), as a culm's pose is
         the same at every frame and only its organs' growth moves them.
 
-        The pairs that met in this culm's latest trials (its witnesses, :data:`WITNESSES`) are tested first, one
-        by one, at the frame they met: a culm turned a little further often still meets where it met.
+        The pairs that met in this culm's latest trials (its witnesses, :data:`WITNESSES`) are tested first, at
+        the frames they met, those of a frame in one exact test: a culm turned a little further often still meets
+        where it met.
         """
         if self._local_culm != piece.culm:
             self._witnesses, self._local_culm = [], piece.culm
-        for slot, row, frame in self._witnesses:
-            column = np.flatnonzero(piece.slots == slot)
-            if len(column) and bool(_meet(piece.boxes[frame, column[0], 0], piece.boxes[frame, column[0], 1],
-                                          self.slot_boxes[row, frame, 0], self.slot_boxes[row, frame, 1])):
-                met, _ = self._exact(piece, frame, column, np.array([row]), np.zeros((self.n_frames, 1)),
-                                     np.zeros((self.n_frames, 1), dtype=bool))
+        for frame in dict.fromkeys(frame for _, _, frame in self._witnesses):  # the latest first
+            found = [(np.flatnonzero(piece.slots == slot), row) for slot, row, at in self._witnesses if at == frame]
+            found = [(int(column[0]), row) for column, row in found if len(column) and bool(_meet(
+                piece.boxes[frame, column[0], 0], piece.boxes[frame, column[0], 1], self.slot_boxes[row, frame, 0],
+                self.slot_boxes[row, frame, 1]))]
+            if found:
+                met, _ = self._exact_hits(piece, frame, np.array([c for c, _ in found]), np.array([r for _, r in found]))
                 if met:
                     self._remember(frame, met)
                     return (frame, met) if which else True
@@ -853,14 +855,15 @@ class _PlacedIndex:
         while pending.any():
             frame = int(np.argmax(pending.sum(axis=1)))  # the frame with the most pairs to settle first
             rows = np.flatnonzero(pending[frame])
+            met, tested = self._exact_hits(piece, frame, columns[rows], theirs[rows])
+            if met:
+                self._remember(frame, met)
+                return (frame, met) if which else True
             moved = (np.abs(own_travel[:, rows] - own_travel[frame, rows]) +
                      np.abs(their_travel[:, rows] - their_travel[frame, rows]))
             wanted = pending[:, rows].copy()
             wanted[frame] = False
-            met, parted = self._exact(piece, frame, columns[rows], theirs[rows], moved, wanted)
-            if met:
-                self._remember(frame, met)
-                return (frame, met) if which else True
+            parted = self._parted(piece, tested, moved, wanted)
             pending[frame, rows] = False
             self.proven += int(np.count_nonzero(pending[:, rows] & parted))
             pending[:, rows] &= ~parted
@@ -917,17 +920,13 @@ class _PlacedIndex:
         return (mesh.pose_vertices[:, start[organ]:start[organ + 1]], np.ascontiguousarray(pair[:, organ]),
                 np.ascontiguousarray(weights[:, organ]), transform)
 
-    def _exact(self, piece: _Piece, frame: int, columns: np.ndarray, theirs: np.ndarray, moved: np.ndarray,
-               wanted: np.ndarray):
+    def _exact_hits(self, piece: _Piece, frame: int, columns: np.ndarray, theirs: np.ndarray):
         """The exact test at ``frame`` of the organ pairs (the piece's slot at ``columns``, the placed slot of flat
         row ``theirs``), (P,) each: every own slot named against every other organ named (the predicate of
-        :func:`spica.ccd.intersecting_groups`). ``moved`` (F, P): how far the two organs' vertices can have
-        travelled from this frame to each, together.
+        :func:`spica.ccd.intersecting_groups`).
 
-        Returns the pairs (slot, culm, its slot) that intersect, and (F, P) bool the frames, of those ``wanted``
-        (F, P), at which what parts each pair here still parts it: the plane that proved it apart (or the one
-        across the line between the centres) on its vertices there, else its runs of faces pair by pair
-        (:func:`_chunk_parts`), else the least gap between their faces' boxes with ``moved``.
+        Returns the pairs (slot, culm, its slot) that intersect, and what :meth:`_parted` reads of the test
+        when none does (None when some do).
         """
         self.tests += 1
         own, own_group = np.unique(columns, return_inverse=True)
@@ -949,20 +948,35 @@ class _PlacedIndex:
                                    anvil=_ANVIL, directions=directions)
         if len(hits):
             return [(int(piece.slots[own[g]]), *map(int, theirs[h - len(own)])) for g, h in hits.tolist()], None
+        return [], (own, theirs, own_group, their_group, meshes, points, counts, offsets, directions)
+
+    def _parted(self, piece: _Piece, tested: tuple, moved: np.ndarray, wanted: np.ndarray) -> np.ndarray:
+        """(F, P) bool the frames, of those ``wanted`` (F, P), at which what parts each pair of an exact test
+        without hits (``tested``, from :meth:`_exact_hits`) still parts it: the plane that proved it apart (or
+        the one across the line between the centres) on its vertices there, else its runs of faces pair by pair
+        (:func:`_chunk_parts`), else the least gap between their faces' boxes with ``moved`` (F, P), how far the
+        two organs' vertices can have travelled from the test's frame to each, together."""
+        own, theirs, own_group, their_group, meshes, points, counts, offsets, directions = tested
         centres = np.add.reduceat(points, offsets[:-1]) / counts[:, None]
         direction = directions[own_group, their_group]
         fallback = ~np.all(np.isfinite(direction), axis=1)
         direction[fallback] = centres[their_group[fallback]] - centres[own_group[fallback]]
         parted = np.zeros(moved.shape, dtype=bool)
+        motions: dict = {}  # each group's motion, read once
         for p, (g, h) in enumerate(zip(own_group.tolist(), their_group.tolist())):
+            if not wanted[:, p].any():
+                continue  # nothing asked of this pair
             n = direction[p]
             a = points[offsets[g]:offsets[g + 1]] @ n
             b = points[offsets[h]:offsets[h + 1]] @ n
-            own_motion = self._slot_motion(piece.culm, int(piece.slots[own[g]]), piece.transform, piece.leaf_turn,
-                                           piece.organ_turn)
-            culm, slot = map(int, theirs[h - len(own)])
-            their_motion = self._slot_motion(culm, slot, self.transform[culm], self.leaf_turn[culm],
-                                             self.organ_turn[culm, :self._mesh(culm).n_organs])
+            if g not in motions:
+                motions[g] = self._slot_motion(piece.culm, int(piece.slots[own[g]]), piece.transform,
+                                               piece.leaf_turn, piece.organ_turn)
+            if h not in motions:
+                culm, slot = map(int, theirs[h - len(own)])
+                motions[h] = self._slot_motion(culm, slot, self.transform[culm], self.leaf_turn[culm],
+                                               self.organ_turn[culm, :self._mesh(culm).n_organs])
+            own_motion, their_motion = motions[g], motions[h]
             margin = TRAVEL_MARGIN * float(np.sqrt(n @ n))
             if b.min() - a.max() > margin or a.min() - b.max() > margin:  # a plane parts them here: try it at every frame
                 parted[:, p] = _plane_parts(own_motion, their_motion, n, TRAVEL_MARGIN, wanted[:, p])
@@ -974,4 +988,4 @@ class _PlacedIndex:
                 gap = _face_box_gap(points[offsets[g]:offsets[g + 1]], meshes[g][1],
                                     points[offsets[h]:offsets[h + 1]], meshes[h][1])
                 parted[:, p] = wanted[:, p] & (moved[:, p] + TRAVEL_MARGIN < gap)
-        return [], parted
+        return parted
