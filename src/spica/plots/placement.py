@@ -243,6 +243,9 @@ CHUNK_FACES = 48
 #: pairs that met in a culm's latest trials, tested first in its next one
 WITNESSES = 4
 
+#: pairs whose boxes meet deepest at a frame, tested alone before that frame's other pairs
+PROBES = 16
+
 #: boxes are widened by this (mm), so that the box of a box's moved corners holds the moved points whatever
 #: the rounding of either (the exact test decides; the boxes only choose what it is asked)
 BOX_PAD = 1e-3
@@ -855,6 +858,14 @@ class _PlacedIndex:
         while pending.any():
             frame = int(np.argmax(pending.sum(axis=1)))  # the frame with the most pairs to settle first
             rows = np.flatnonzero(pending[frame])
+            if len(rows) > 2 * PROBES:  # the pairs whose boxes meet deepest, alone first: a hit among them settles it
+                depth = (np.minimum(piece.boxes[frame, columns[rows], 1], self.slot_boxes[theirs[rows], frame, 1]) -
+                         np.maximum(piece.boxes[frame, columns[rows], 0], self.slot_boxes[theirs[rows], frame, 0]))
+                deepest = rows[np.argsort(-depth.min(axis=1), kind="stable")[:PROBES]]
+                met, _ = self._exact_hits(piece, frame, columns[deepest], theirs[deepest])
+                if met:
+                    self._remember(frame, met)
+                    return (frame, met) if which else True
             met, tested = self._exact_hits(piece, frame, columns[rows], theirs[rows])
             if met:
                 self._remember(frame, met)
