@@ -849,6 +849,18 @@ class _PlacedIndex:
         near = np.flatnonzero(placed)
         counts = self.slot_start[near + 1] - self.slot_start[near]
         rows = np.repeat(self.slot_start[near] - np.cumsum(np.r_[0, counts[:-1]]), counts) + np.arange(counts.sum())
+        if self._witnesses:  # at the frame of the latest hit, the pairs whose boxes meet deepest there, first
+            frame = self._witnesses[0][2]
+            at = piece.boxes[frame]  # (S, 2, 3)
+            their_boxes = self.slot_boxes[rows, frame]  # (M, 2, 3) float32
+            columns, theirs, _ = _frame_pairs(at[:, 0], at[:, 1], at[None], their_boxes.astype(np.float64),
+                                              their_boxes[:, None], np.arange(len(rows)))
+            if len(columns):
+                deepest = self._deepest(piece, frame, columns, rows[theirs], PROBES)
+                met, _ = self._exact_hits(piece, frame, columns[deepest], rows[theirs][deepest])
+                if met:
+                    self._remember(frame, met)
+                    return (frame, met) if which else True
         columns, theirs, pending = _frame_pairs(own_lower, own_upper, piece.boxes, self.slot_union, self.slot_boxes,
                                                 rows)
         if not len(columns):
@@ -859,9 +871,7 @@ class _PlacedIndex:
             frame = int(np.argmax(pending.sum(axis=1)))  # the frame with the most pairs to settle first
             rows = np.flatnonzero(pending[frame])
             if len(rows) > 2 * PROBES:  # the pairs whose boxes meet deepest, alone first: a hit among them settles it
-                depth = (np.minimum(piece.boxes[frame, columns[rows], 1], self.slot_boxes[theirs[rows], frame, 1]) -
-                         np.maximum(piece.boxes[frame, columns[rows], 0], self.slot_boxes[theirs[rows], frame, 0]))
-                deepest = rows[np.argsort(-depth.min(axis=1), kind="stable")[:PROBES]]
+                deepest = rows[self._deepest(piece, frame, columns[rows], theirs[rows], PROBES)]
                 met, _ = self._exact_hits(piece, frame, columns[deepest], theirs[deepest])
                 if met:
                     self._remember(frame, met)
@@ -879,6 +889,14 @@ class _PlacedIndex:
             self.proven += int(np.count_nonzero(pending[:, rows] & parted))
             pending[:, rows] &= ~parted
         return (-1, []) if which else False
+
+    def _deepest(self, piece: _Piece, frame: int, columns: np.ndarray, theirs: np.ndarray, n: int) -> np.ndarray:
+        """(min(n, P),) of the pairs (the piece's slot at ``columns``, the placed slot of flat row ``theirs``), (P,)
+        each, the ``n`` whose boxes at ``frame`` meet deepest (the least of their overlaps along the three axes),
+        the deepest first: the likeliest to intersect."""
+        depth = (np.minimum(piece.boxes[frame, columns, 1], self.slot_boxes[theirs, frame, 1]) -
+                 np.maximum(piece.boxes[frame, columns, 0], self.slot_boxes[theirs, frame, 0]))
+        return np.argsort(-depth.min(axis=1), kind="stable")[:n]
 
     def _remember(self, frame: int, met: list) -> None:
         """Keep the pairs ``met`` at ``frame`` (slot, culm, its slot) as the first witnesses of the next trials."""
