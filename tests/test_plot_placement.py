@@ -233,3 +233,33 @@ def test_the_organ_test_with_travel_proofs_answers_as_a_brute_force_test_of_whol
             answers.append(found)
     assert any(answers) and not all(answers)  # both answers were asked for
     assert index.proven > 0  # and pairs were settled at frames without their exact test, by a gap and the travel
+
+
+def test_the_turns_found_do_not_depend_on_witnesses_or_probes(grown, monkeypatch):
+    """Witnesses and probes only choose which pairs are tested first: without them (every pair at every frame, the
+    frame with the most pairs first) and with them at their most eager, the placement is the same."""
+    import spica.plots.placement as placement_module
+
+    run, azimuth, lean, first_spin, main_stem = grown["inputs"]
+    found = {}
+    probed = []
+    real_deepest = placement_module._PlacedIndex._deepest
+
+    def deepest(self, *args):
+        probed.append(args[1])
+        return real_deepest(self, *args)
+
+    monkeypatch.setattr(placement_module._PlacedIndex, "_deepest", deepest)
+    for name, witnesses, probes in (("plain", 0, 10**9), ("eager", 64, 1)):
+        monkeypatch.setattr(placement_module, "WITNESSES", witnesses)
+        monkeypatch.setattr(placement_module, "PROBES", probes)
+        probed.clear()
+        found[name] = placement_module.place_culms(run, azimuth, lean, first_spin, main_stem)
+        found[name + " probed"] = len(probed)
+    assert found["plain probed"] == 0 and found["eager probed"] > 0
+    for placement in (found["eager"], grown["placement"]):
+        for field in ("turn", "transform", "organ_turn", "organ_kept", "leaf_turn", "leaf_kept", "culm_kept"):
+            assert np.array_equal(getattr(placement, field), getattr(found["plain"], field)), field
+        for field in ("turned", "blades_turned", "blades_dropped", "flag_leaves_dropped", "tillers_crowded_out"):
+            assert getattr(placement, field) == getattr(found["plain"], field), field
+    assert found["plain"].turned > 0  # culms were turned: trials failed before one was free
