@@ -40,7 +40,10 @@ filter with a rational fallback), organ against organ, and asked only where it c
   each pair of runs apart at a frame by a plane (its boxes' own, else GJK's) or by a box gap larger than how
   far their vertices can have moved (:func:`_organ_travel`); else the least gap between the boxes of their
   faces, with that travel;
-- the pairs that met in a culm's latest trials are tested first in its next one (its witnesses).
+- the pairs that met in a culm's latest trials are tested first in its next one (its witnesses), then, at the
+  frame of its latest hit, the pairs whose boxes meet deepest there (:data:`PROBES`), and at each frame its
+  deepest pairs before the others: a turn that fails (nearly every trial in a dense stand) most often fails
+  a small test. These choose only what is tested first, never the answer.
 
 The vertices tested are those the outputs write, bit for bit: :meth:`spica.run.PlotRun.ear_points`
 and :meth:`~spica.run.PlotRun.culm_organ_points` compute each vertex from its own coordinates alone
