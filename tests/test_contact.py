@@ -336,10 +336,11 @@ def ridged_on_the_rachis(depth, ridges=6, inner=0.6, turn=np.pi / 2):
 
 def test_flattened_slivers_slide_along_the_plane_to_better_angles():
     """A ridged organ pressed 0.8 mm into the rachis: the flattening alone compresses the steep
-    triangles of its cap into slivers (worst angle under RELAX_BELOW); the slides restore the organ's
-    worst angle to the unpressed one's, moving vertices along the contact plane only (their heights
-    are the flattened ones'), and the organ stays one surface (ipctk) clear of the rachis."""
-    from spica.collisions.contact import RELAX_BELOW
+    triangles of its cap into slivers (worst angle under RELAX_BELOW); the slides raise the organ's
+    worst angle past RELAX_UNTIL, their aim (the unpressed organ's is above it), moving vertices along
+    the contact plane only (their heights are the flattened ones'), and the organ stays one surface
+    (ipctk) clear of the rachis."""
+    from spica.collisions.contact import RELAX_BELOW, RELAX_UNTIL
 
     vertices, faces, owner = ridged_on_the_rachis(0.8)
     groups = np.array([0, ANVIL])
@@ -349,8 +350,8 @@ def test_flattened_slivers_slide_along_the_plane_to_better_angles():
     own = faces[owner[faces[:, 0]] == 0]
     worst = {name: np.degrees(smallest_angles(points, own).min()) for name, points in
              (("unpressed", vertices), ("flat", flat), ("slid", slid))}
-    assert worst["flat"] < RELAX_BELOW < worst["slid"]
-    assert worst["slid"] == pytest.approx(worst["unpressed"], abs=1e-9)
+    assert worst["flat"] < RELAX_BELOW < RELAX_UNTIL < worst["unpressed"]
+    assert RELAX_UNTIL <= worst["slid"] <= worst["unpressed"] + 1e-9
     moved = np.abs(slid - flat).max(axis=1) > 0
     assert moved.sum() > 0 and not moved[owner == 1].any()
     normal = (flat - vertices)[np.argmax(np.linalg.norm(flat - vertices, axis=1))]

@@ -47,7 +47,7 @@ def mature_profile(run):
 #: it is printed with: within half its last digit, and a figure with a thousands separator has 3
 #: significant digits (5,150: within 5 mm³).
 FIGURE_TABLE = {
-    "default (`spica grow`)": ("107", "83.1", "5,330", "0.43", "0.93 (Watkins mean)"),
+    "default (`spica grow`)": ("107", "83.1", "5,340", "0.43", "0.93 (Watkins mean)"),
     "modern cultivar target": ("90-115", "80-120", "4,500-6,500", "0.25-0.45", ">= 0.9"),
     "`examples/lax.toml`": ("96", "42.0", "2,270", "0.43", "0.97 (its accession's mean)"),
     "WATDE0354 (7 CT ears)": ("94", "41.1", "2,070", "0.35", ""),

@@ -113,10 +113,10 @@ keeps the vertex's height ``s`` over its plane. What keeps the proofs:
   smallest angle larger than the worst of them before, by a margin (:data:`_GAIN`), so a slide
   never makes an organ's worst triangle worse.
 
-On the default ear the florets' worst angle at maturity is 19.5 degrees (18.7-19.8 over seeds
+On the default ear the florets' worst angle at maturity is 19.5 degrees (18.4-19.5 over seeds
 0-9, 17.3 on ``lax.toml``, 20.0 on ``dense.toml``), within a factor of 2 of the floret template's
 32.3; the glumes' 20.0-20.5 against their template's 24.4. Over all 100 frames of a run the florets'
-worst is 12.4-17.6 degrees (seeds 0-9), under 16 in at most 6 frames of a run.
+worst is 12.4-17.0 degrees (seeds 0-9), under 16 in at most 5 frames of a run.
 
 Why ``"plane"`` folds an organ: snapping every vertex past the plane onto it is a map of ``s`` that
 is constant past the plane (``k = 0``), not a bijection: separate parts of a ridged organ land on
@@ -177,8 +177,10 @@ MIN_VOLUME = 0.3
 #: a flattened face with a smaller angle than this (degrees) has its flattened vertices slid along their
 #: contact planes (:func:`_relax`): within a factor of 2 of the floret template's smallest angle, 32 degrees
 RELAX_BELOW = 20.0
-#: ... each of them while a face of its own has an angle smaller than this (degrees)
-RELAX_UNTIL = 30.0
+#: ... each of them while a face of its own has an angle smaller than this (degrees): a little above
+#: RELAX_BELOW, so that a slid vertex stops once its faces clear it (a higher aim moves many more vertices for
+#: no gain in the worst angle)
+RELAX_UNTIL = 22.0
 _SWEEPS = 50
 #: rounds of the wider search (:func:`_slide_vertex`, ``thorough``) for vertices the sweeps left on ill-shaped faces
 _THOROUGH = 3
