@@ -128,10 +128,11 @@ the triangle's corners; the two-piece flattening is curved only at its knee, whi
 triangles the knee cuts need the test.
 
 What each costs: the flattening keeps the volume and the flush contacts the ear is calibrated
-under (the mature default ear 5,332 mm³ and 83.1 mm² against 5,425 and 84.6 snapped onto the
-plane), and with its slides its triangles keep half the template's angles. The squash keeps the triangles best shaped for a given depth (florets' worst angle
-at maturity 12.6 degrees against the template's 32.3) but the ear encloses about 40 % less
-(3,303 mm³, 46.4 mm²): squashed florets touch at points and their sections are separate islands.
+under (the mature default ear 5,341 mm³ and 83.1 mm² against 5,425 and 84.6 snapped onto the
+plane), and with its slides its triangles keep half the template's angles. The squash keeps the
+triangles best shaped for a given depth (florets' worst angle at maturity 12.6 degrees against the
+template's 32.3) but the ear encloses about 40 % less (3,303 mm³, 46.4 mm²): squashed florets
+touch at points and their sections are separate islands.
 
 Topology is unchanged (vertices move, faces do not), so the mesh keeps its fixed connectivity.
 Pressing moves an organ's vertices into the region its neighbour occupied, and that region can
@@ -628,6 +629,26 @@ def _touched(faces, corner_start, corners, v, inexact, stale):
 
 
 @numba.njit(cache=True, nogil=True)
+def _slide_pass(points, faces, corner_start, corners, vertices, slide, normals, limits, plane_begin, plane_end,
+                before, enough, thorough, inexact, stale):
+    """One pass of :func:`_slide_vertex` over ``vertices`` (c,), each along its own plane ``slide[v]``:
+    True if one moved. A sweep (not ``thorough``) tries only the ``stale`` ones and clears their flag (a
+    vertex that failed with its neighbours where they are would fail again); the wider search tries
+    every one. A vertex that moves marks its faces ``inexact`` and their vertices ``stale``."""
+    changed = False
+    for v in vertices:
+        if not thorough:
+            if not stale[v]:
+                continue
+            stale[v] = False
+        if _slide_vertex(points, faces, corner_start, corners, v, slide[v], normals, limits, plane_begin, plane_end,
+                         before, enough, thorough):
+            changed = True
+            _touched(faces, corner_start, corners, v, inexact, stale)
+    return changed
+
+
+@numba.njit(cache=True, nogil=True)
 def _relax(points, faces, corner_start, corners, face_start, face_order, organs, plane_start, normals, limits,
            slide, largest_cosine, enough, sweeps, inexact):
     """Slide the flattened vertices of each listed organ's ill-shaped faces along their contact planes
@@ -668,27 +689,13 @@ def _relax(points, faces, corner_start, corners, face_start, face_order, organs,
             stale[active[a]] = True
         for search in range(_THOROUGH + 1):
             for _ in range(sweeps):
-                changed = False
-                for a in range(count):
-                    v = active[a]
-                    if not stale[v]:  # it failed with its neighbours where they are now: it would again
-                        continue
-                    stale[v] = False
-                    if _slide_vertex(points, faces, corner_start, corners, v, slide[v], normals, limits,
-                                     plane_start[u], plane_start[u + 1], before, enough, False):
-                        changed = True
-                        _touched(faces, corner_start, corners, v, inexact, stale)
-                if not changed:
+                if not _slide_pass(points, faces, corner_start, corners, active[:count], slide, normals, limits,
+                                   plane_start[u], plane_start[u + 1], before, enough, False, inexact, stale):
                     break
             # the vertices of faces still ill-shaped search the plane around them more widely
-            changed = False
-            for a in range(count if search < _THOROUGH else 0):
-                v = active[a]
-                if _slide_vertex(points, faces, corner_start, corners, v, slide[v], normals, limits,
-                                 plane_start[u], plane_start[u + 1], before, largest_cosine, True):
-                    changed = True
-                    _touched(faces, corner_start, corners, v, inexact, stale)
-            if not changed:
+            if search == _THOROUGH or not _slide_pass(points, faces, corner_start, corners, active[:count], slide,
+                                                      normals, limits, plane_start[u], plane_start[u + 1], before,
+                                                      largest_cosine, True, inexact, stale):
                 break
         for a in range(count):
             stale[active[a]] = False
@@ -735,9 +742,10 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
     shape : {"flatten", "plane", "squash"}, default "flatten"
         How a pressed organ gives (:data:`PRESS_SHAPES`, step 3 of the module notes): ``"flatten"``
         compresses its cap into a band below the contact plane and slides the vertices of its
-        ill-shaped triangles along the plane (never folds: tested exactly where not proved); ``"plane"`` snaps its vertices past the plane onto it (a non-convex organ can
-        fold through itself); ``"squash"`` squashes it affinely along the normal (never folds, and
-        encloses less).
+        ill-shaped triangles along the plane (never folds: tested exactly where not proved);
+        ``"plane"`` snaps its vertices past the plane onto it (a non-convex organ can fold through
+        itself); ``"squash"`` squashes it affinely along the normal (never folds, and encloses
+        less).
     parent : (k,) int64, optional
         Organ each organ is attached to (-1 none): attached pairs are left as they are.
     present : (k,) bool, optional
