@@ -20,7 +20,7 @@ from benchmarks import report
 
 
 #: benchmarks that take minutes: not in the default set, run them by name
-BY_NAME_ONLY = ("batch", "fit", "photoreal", "photoreal_plot", "plot", "plot_labels", "view_plot")
+BY_NAME_ONLY = ("batch", "fit", "photoreal", "photoreal_plot", "plot", "plot_labels", "synth", "view_plot")
 
 
 def _options(argv: list[str]) -> tuple[list[str], dict[str, str]] | str:

@@ -2,7 +2,8 @@
 
 The plot is ``$SPICA_BENCH_PLOT`` (a ``spica plot`` folder) or, without it, a small one grown here
 (0.3 m x 0.3 m, draft, 4 frames, seed 1: about 30 culms). For the frame at anthesis, the median of 3
-rounds of each part: scene set-up (every culm's organs at the frame, the soil), rasterizing, the label
+rounds of each part: scene set-up (every culm's organs at the frame, the triangles of those the camera
+may see, the soil), rasterizing, the label
 maps, shading the picture, the instances (heads, spikelets, grains with their visible fractions: one
 coverage raster per instance on its own box), and encoding (the id PNGs, the npz, the COCO masks).
 Then the whole of it with a quarter, half and all of the culms drawn, against the heads in view.
@@ -60,7 +61,7 @@ def main() -> None:
                 times.setdefault(part, []).append(now - mark)
             mark = now
 
-        drawn = plot_scene(run, frame, grains=grains, culms=culms)
+        drawn = plot_scene(run, frame, grains=grains, culms=culms, camera=camera)  # as spica render draws it
         lap("scene set-up")
         raster = rasterize(drawn.scene.vertices, drawn.scene.faces, camera)
         lap("rasterizing")
@@ -85,7 +86,7 @@ def main() -> None:
     for _ in range(3):
         drawn, instances = one(kept, times)
     heads = sum(i.category == 1 for i in instances)
-    print(f"plot {folder.name}: {len(kept)} culms, {len(drawn.scene.faces)} triangles at frame {frame}; "
+    print(f"plot {folder.name}: {len(kept)} culms, {len(drawn.scene.faces)} triangles drawn at frame {frame}; "
           f"{len(instances)} instances ({heads} heads) in view")
     total = sum(statistics.median(values) for values in times.values())
     parts = ", ".join(f"{part} {statistics.median(values):.3f} s" for part, values in times.items())

@@ -41,6 +41,40 @@ def test_look_at_is_rigid_and_the_target_lies_ahead(position, target):
     np.testing.assert_allclose(ahead, [0.0, 0.0, distance], atol=1e-9)
 
 
+_coordinate = st.floats(-2, 2, allow_nan=False)
+
+
+@given(st.lists(_coordinate, min_size=3, max_size=3), st.lists(st.floats(0.0, 2.0), min_size=3, max_size=3),
+       st.integers(0, 2 ** 32 - 1))
+def test_a_box_the_camera_cannot_see_projects_no_point_onto_the_image(low, size, seed):
+    """Camera.may_see is False only for boxes none of whose points (its corners and 400 random ones) lands in
+    front of the camera inside the image, each point projected here by K."""
+    camera = Camera(np.array([[300.0, 0.0, 79.5], [0.0, 280.0, 59.5], [0.0, 0.0, 1.0]]),
+                    look_at([0.0, 0.0, 1.5], [0.3, -0.2, 0.0]), 160, 120)
+    lower = np.array(low)
+    upper = lower + np.array(size) + 1e-6
+    rng = np.random.default_rng(seed)
+    points = np.concatenate([lower + rng.random((400, 3)) * (upper - lower),
+                             [[(lower, upper)[i >> k & 1][k] for k in range(3)] for i in range(8)]])
+    seen = points @ camera.world_to_camera[:3, :3].T + camera.world_to_camera[:3, 3]
+    in_front = seen[:, 2] > 1e-9
+    u = seen[in_front] @ camera.K[0] / seen[in_front, 2]
+    v = seen[in_front] @ camera.K[1] / seen[in_front, 2]
+    lands = np.any((u >= 0) & (u <= camera.width - 1) & (v >= 0) & (v <= camera.height - 1))
+    if lands:
+        assert camera.may_see(lower, upper)
+
+
+def test_may_see_tells_a_box_in_view_from_boxes_beside_and_behind_the_camera():
+    camera = Camera(np.array([[100.0, 0, 49.5], [0, 100.0, 29.5], [0, 0, 1]]), look_at([0.0, -1.0, 0.0], [0.0, 0.0, 0.0]),
+                    100, 60)
+    assert camera.may_see([-0.01, -0.01, -0.01], [0.01, 0.01, 0.01])  # at the target
+    assert not camera.may_see([-0.1, -2.0, -0.1], [0.1, -1.5, 0.1])  # behind the lens
+    assert not camera.may_see([1.8, -0.5, -0.1], [2.0, 0.5, 0.1])  # right of the image (u >= 169.5)
+    assert not camera.may_see([-0.1, -0.5, 0.9], [0.1, 0.5, 1.0])  # above it (v <= -30.5)
+    assert camera.may_see([0.45, 0.0, -0.01], [0.55, 0.01, 0.01])  # across the right edge, u = 94.5 .. 104.5
+
+
 def test_gwhd_is_nadir_two_metres_up_at_045_mm_per_pixel():
     camera = preset_camera("gwhd", BOUNDS)
     assert camera.size == (1024, 1024)

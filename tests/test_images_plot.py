@@ -271,3 +271,29 @@ def test_a_plot_folder_without_its_frames_exits_2(plot_dir, tmp_path, capsys):
     error = capsys.readouterr().err.strip().splitlines()
     assert len(error) == 1 and "--samples" in error[0]
     assert not (tmp_path / "o").exists()
+
+
+def test_the_culms_out_of_view_are_left_out_and_nothing_drawn_changes(plot_dir):
+    """A camera close over one end of the plot: the scene keeps the triangles of the culms it may see only, and
+    every map and the picture are those of the scene with every culm's triangles."""
+    from spica.commands.render import plot_camera, render_plot_frame
+    from spica.images.shading import DEFAULT_LIGHTING
+    from spica.outputs.plot_frames import read_plot_folder
+
+    run, _ = read_plot_folder(plot_dir)
+    wide = plot_camera(run, 1, "gwhd", size=(256, 256), rng=None)
+    pose = wide.world_to_camera.copy()
+    pose[:3, 3] -= pose[:3, :3] @ np.array([0.1, 0.0, -0.6])  # 0.6 m lower, 10 cm along +x: part of the plot
+    camera = Camera(wide.K, pose, 256, 256)
+    culled, culled_rgb, culled_drawn = render_plot_frame(run, 1, camera, name="a", lighting=DEFAULT_LIGHTING)
+    whole, whole_rgb, whole_drawn = render_plot_frame(run, 1, camera, name="a", lighting=DEFAULT_LIGHTING, whole=True)
+    drawn_culms = set(culled_drawn.culm[np.unique(culled_drawn.scene.face_organ[culled_drawn.scene.face_organ >= 0])])
+    assert 0 < len(drawn_culms) < np.count_nonzero(run.culm_kept)  # some culms left out, some drawn
+    assert len(culled.scene.faces) < len(whole.scene.faces)
+    for level in ("organ", "ear", "spikelet", "floret", "awn", "leaf", "stem", "semantic"):
+        np.testing.assert_array_equal(getattr(culled.maps, level), getattr(whole.maps, level), err_msg=level)
+    np.testing.assert_array_equal(culled.maps.depth, whole.maps.depth)
+    np.testing.assert_array_equal(culled.maps.normals, whole.maps.normals)
+    np.testing.assert_array_equal(culled_rgb, whole_rgb)
+    assert culled_drawn.organs.names.tolist() == whole_drawn.organs.names.tolist()
+    assert (culled.maps.ear > 0).any()

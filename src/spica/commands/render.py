@@ -507,11 +507,14 @@ def write_plot_labels(image: RenderedImage, folder: Path, organs, record: dict) 
 
 def render_plot_frame(run, frame: int, camera: Camera, *, name: str, lighting: Lighting, grains=None,
                       closeup: bool = False, sowing_direction: float = 0.0,
-                      soil: tuple[float, float, float] | None = None) -> tuple[RenderedImage, np.ndarray, object]:
+                      soil: tuple[float, float, float] | None = None,
+                      whole: bool = False) -> tuple[RenderedImage, np.ndarray, object]:
     """Rasterize one frame of a plot (:func:`spica.images.plot_scene.plot_scene`): the image's maps, its
     sRGB picture ((H, W, 3) uint8) and the :class:`~spica.images.plot_scene.PlotScene`.
 
-    ``closeup`` draws the head of the culm nearest the plot's centre alone, without soil.
+    ``closeup`` draws the head of the culm nearest the plot's centre alone, without soil. The scene
+    holds the triangles of the culms the camera may see only, unless ``whole`` (a path tracer's
+    scene: the culms out of view cast shadows into it); the maps are the same either way.
     """
     from spica.images.plot_scene import HEAD_TYPES, central_culm, plot_scene
     from spica.images.shading import SOIL_REFLECTANCE
@@ -523,7 +526,7 @@ def render_plot_frame(run, frame: int, camera: Camera, *, name: str, lighting: L
         drawn = replace(drawn, scene=Scene(drawn.scene.vertices, drawn.scene.faces[keep],
                                            drawn.scene.face_organ[keep]))
     else:
-        drawn = plot_scene(run, frame, grains=grains)
+        drawn = plot_scene(run, frame, grains=grains, camera=None if whole else camera)
     scene = drawn.scene
     raster = rasterize(scene.vertices, scene.faces, camera)
     maps = label_maps(raster, scene, drawn.organs.hierarchy, camera)
@@ -600,7 +603,8 @@ def render_plot_folder(folder: Path, out: Path, *, camera: str, user_camera: Cam
         lighting = lighting_of(closeup)
         started = time.perf_counter()
         image, rgb, drawn = render_plot_frame(run, shown, camera_of_image, name=name, lighting=lighting,
-                                              grains=grains, closeup=closeup, sowing_direction=sowing, soil=soil)
+                                              grains=grains, closeup=closeup, sowing_direction=sowing, soil=soil,
+                                              whole=engine == "photoreal")
         image_folder = out / name
         image_folder.mkdir(exist_ok=True)
         if engine == "photoreal":

@@ -135,6 +135,20 @@ class Camera:
             pixels = homogeneous[:, :2] / depth[:, None]
         return pixels, depth
 
+    def may_see(self, lower: Sequence[float], upper: Sequence[float]) -> bool:
+        """Whether a point of the world box ``lower``, ``upper`` (3,) (m) can show at a pixel centre.
+
+        False only when the box lies wholly behind the camera or wholly beyond one side of the
+        image, with a pixel to spare: the box then holds nothing any rasterizer of this camera draws.
+        Each of those regions is a half-space of the camera frame (for z > 0, ``u >= -1`` is
+        ``K[0] . p + z >= 0``), so the box is beyond one when its eight corners are.
+        """
+        corners = np.array([[(lower, upper)[i >> k & 1][k] for k in range(3)] for i in range(8)], dtype=np.float64)
+        points = self.to_camera(corners)  # (8, 3)
+        u, v, z = points @ self.K[0], points @ self.K[1], points[:, 2]
+        beyond = (z < 0.0, u + z < 0.0, self.width * z - u < 0.0, v + z < 0.0, self.height * z - v < 0.0)
+        return not any(side.all() for side in beyond)
+
     def as_dict(self) -> dict[str, Any]:
         """JSON-able description (the ``cameras.json`` entry)."""
         return {"name": self.name, "width": self.width, "height": self.height,

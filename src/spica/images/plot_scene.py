@@ -18,7 +18,7 @@ from typing import Sequence
 import numpy as np
 
 from spica.images.annotations import SceneOrgans
-from spica.images.camera import SceneBounds
+from spica.images.camera import Camera, SceneBounds
 from spica.images.labels import SEMANTIC_OF_TYPE, SOIL, EarHierarchy, Scene, ear_hierarchy
 from spica.run import PlotRun
 
@@ -54,7 +54,7 @@ class PlotScene:
 
 def plot_scene(run: PlotRun, frame: int, *, grains: Sequence[np.ndarray | None] | None = None,
                culms: Sequence[int] | None = None, ground: bool = True,
-               ground_half_size: float = SOIL_HALF_SIZE) -> PlotScene:
+               ground_half_size: float = SOIL_HALF_SIZE, camera: Camera | None = None) -> PlotScene:
     """The scene of plot frame ``frame``.
 
     Parameters
@@ -70,6 +70,11 @@ def plot_scene(run: PlotRun, frame: int, *, grains: Sequence[np.ndarray | None] 
         A horizontal square of soil at z = 0 under the plot.
     ground_half_size : float
         Half its side (m).
+    camera : Camera, optional
+        Leave out the triangles of the culms this camera cannot see (:meth:`Camera.may_see` of their
+        box): what a rasterizer of it draws is the same, and faster. Their organs stay, with the
+        same ids, so every map and annotation is the same as with every culm's triangles. A path
+        tracer wants them all (their shadows and the light they scatter reach the image).
     """
     chosen = np.flatnonzero(run.culm_kept) if culms is None else np.asarray(culms, dtype=np.int64)
     hierarchies = [ear_hierarchy(ear.organ_type, ear.organ_parent) for ear in run.ears]
@@ -82,10 +87,12 @@ def plot_scene(run: PlotRun, frame: int, *, grains: Sequence[np.ndarray | None] 
         d, shape = int(run.culm_ear[c]), int(run.culm_shape[c])
         ear, mesh, hierarchy = run.ears[d], run.culm_meshes[shape], hierarchies[d]
         points, culm_faces, organ = run.culm_geometry(c, frame, with_organs=True)
-        vertices.append(points * 1e-3)
-        faces.append(culm_faces + n_vertices)
-        face_organ.append(organ + n_organs)
-        n_vertices += len(points)
+        points = points * 1e-3
+        if camera is None or (len(points) and camera.may_see(points.min(axis=0), points.max(axis=0))):
+            vertices.append(points)
+            faces.append(culm_faces + n_vertices)
+            face_organ.append(organ + n_organs)
+            n_vertices += len(points)
         k_ear, k_culm = ear.n_organs, mesh.n_organs
         prefix = f"{run.culm_ids[c]}."
         names.append(np.char.add(prefix, np.concatenate([ear.organ_name, mesh.organ_name])))
