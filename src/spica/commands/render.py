@@ -20,6 +20,7 @@ from __future__ import annotations
 import json
 import time
 from dataclasses import dataclass, replace
+from functools import lru_cache
 from os import PathLike
 from pathlib import Path
 from typing import Callable
@@ -168,22 +169,33 @@ def _floret_anthesis(folder: Path, run: EarRun):
 
 def _anthesis_of(manifest, run: EarRun):
     """:func:`_floret_anthesis` of a run's seed and configuration (``{"seed", "config"}``)."""
+    try:
+        derived = _derived_florets(json.dumps(manifest["config"], sort_keys=True), int(manifest["seed"]))
+    except (ValueError, KeyError, TypeError):
+        return None
+    if derived is None or not np.array_equal(derived[0], run.organ_name):
+        return None
+    return derived[1:]
+
+
+@lru_cache(maxsize=32)
+def _derived_florets(config_text: str, seed: int):
+    """(organ names, grain-setting, fertile, anthesis Cd) of the ear the L-system derives from a configuration
+    (JSON text) and seed, read-only, kept: every image of a plot asks it of the same few distinct ears."""
     from spica.config import config_from_mapping
     from spica.organs import derive_ear
     from spica.phenology.florets import floret_anthesis
 
-    try:
-        config = config_from_mapping(manifest["config"])
-        ear = derive_ear(config, int(manifest["seed"]))
-    except (ValueError, KeyError, TypeError):
-        return None
-    if not np.array_equal(ear.names, run.organ_name):
-        return None
+    config = config_from_mapping(json.loads(config_text))
+    ear = derive_ear(config, seed)
     fertile = (ear.types == "floret") & ear.fertile
     setting = fertile & ear.grain
     anthesis = floret_anthesis(np.where(fertile, ear.position, 0.5), np.where(fertile, ear.rank, 1),
                                config.development)
-    return setting, fertile, anthesis
+    out = (np.asarray(ear.names), setting, fertile, np.asarray(anthesis))
+    for array in out:
+        array.flags.writeable = False
+    return out
 
 
 def grain_florets(folder: Path, run: EarRun) -> np.ndarray | None:

@@ -113,6 +113,8 @@ def clip_near(triangles: np.ndarray, near: float = NEAR) -> tuple[np.ndarray, np
         Index into ``triangles`` of every clipped triangle.
     """
     inside = triangles[:, :, 2] >= near
+    if inside.all():  # nothing to cut (nearly always)
+        return triangles, np.arange(len(triangles), dtype=np.int64)
     count = inside.sum(axis=1)
     pieces, sources = [triangles[count == 3]], [np.flatnonzero(count == 3)]
     for kept in (1, 2):
