@@ -295,6 +295,27 @@ def test_deterministic(ear):
 # hints and witnesses
 # ---------------------------------------------------------------------------------------------
 
+@pytest.mark.parametrize("seed", range(6))
+def test_enough_gives_the_first_intersecting_pairs_and_stops_there(seed):
+    """``enough=n``: the first n (or more) of the full answer, in its order, with their witnesses; fewer pairs
+    examined; nothing when nothing meets (the scene's groups drawn apart)."""
+    vertices, faces, groups, parent = random_scene(seed)
+    want, stats_all = intersecting_groups(vertices, faces, groups, parent, return_stats=True)
+    for enough in (1, 3):
+        got, witnesses, stats = intersecting_groups(vertices, faces, groups, parent, enough=enough,
+                                                    return_witnesses=True, return_stats=True)
+        assert enough <= len(got) < len(want) and np.array_equal(got, want[:len(got)])
+        _assert_witnesses(vertices, faces, groups, got, witnesses)
+        assert stats["swept"] + stats["separated"] + stats["no_faces"] < stats_all["swept"] + stats_all["separated"] \
+            + stats_all["no_faces"]
+    vertices, faces, groups, parent = random_scene(seed, shared=False)  # every face its own three vertices
+    shifted = vertices.copy()
+    for f, g in zip(faces.tolist(), groups.tolist()):
+        shifted[f] = vertices[f] + 100.0 * (g + 1)  # every group (and the faces of none) far from every other
+    assert len(intersecting_groups(vertices, faces, groups, parent, enough=1)) >= 1
+    assert len(intersecting_groups(shifted, faces, groups, parent, enough=1)) == 0
+
+
 def _assert_witnesses(vertices, faces, groups, pairs, witnesses):
     """Each witness is a face of g and a face of h that intersect (exact oracle)."""
     assert witnesses.dtype == np.int64 and witnesses.shape == pairs.shape

@@ -15,8 +15,8 @@ from hypothesis.extra.numpy import arrays
 from spica.canopy.config import load_plot_config
 from spica.ccd import intersecting_groups
 from spica.plots.culms import rotation_y, rotation_z
-from spica.plots.placement import (TRAVEL_MARGIN, _face_box_gap, _move_slot_boxes, _organ_boxes, _organ_travel, _PlacedIndex,
-                                   _chunk_parts, _plane_parts, culm_transform)
+from spica.plots.placement import (TRAVEL_MARGIN, _chunk_parts, _face_box_gap, _frame_pairs, _move_slot_boxes,
+                                   _organ_boxes, _organ_travel, _PlacedIndex, _plane_parts, culm_transform)
 from spica.run import transform_points, turned_about_vertical
 
 coordinates = st.floats(-2000.0, 2000.0, allow_nan=False, width=32)
@@ -44,6 +44,43 @@ def test_transform_points_gives_a_slice_the_numbers_of_the_whole_array(points, s
     assert np.array_equal(turned_about_vertical(points[rows], shift, spin), turned[rows])
     np.testing.assert_allclose(turned[:, 2], points[:, 2])
     np.testing.assert_allclose(np.hypot(*(turned - shift)[:, :2].T), np.hypot(*(points - shift)[:, :2].T), atol=1e-9)
+
+
+@settings(max_examples=60)
+@given(st.integers(0, 2 ** 32 - 1), st.integers(1, 40), st.integers(0, 120), st.integers(1, 4),
+       st.floats(0.5, 400.0))
+def test_frame_pairs_finds_every_pair_of_boxes_that_meet_and_the_frames_they_meet_at(seed, n_own, n_theirs, frames,
+                                                                                    size):
+    """Against a brute-force check of every own slot against every other slot at every frame: boxes of all sizes
+    (a floret's to a blade's), some empty (not placed, absent), touching faces included."""
+    rng = np.random.default_rng(seed)
+
+    def boxes(n):
+        low = np.round(rng.uniform(0.0, 300.0, (frames, n, 3)))  # integers: boxes that touch exactly
+        high = low + np.round(rng.uniform(0.0, 1.0, (frames, n, 3)) * rng.uniform(0.0, size, (1, n, 1)))
+        out = np.stack([low, high], axis=2)  # (F, n, 2, 3)
+        empty = rng.random(n) < 0.1
+        out[:, empty, 0], out[:, empty, 1] = np.inf, -np.inf
+        return out
+
+    own = boxes(n_own)
+    theirs = boxes(n_theirs + 3)
+    slot_boxes = theirs.swapaxes(0, 1).astype(np.float32)  # (N, F, 2, 3): integers, exact in float32
+    slot_union = np.stack([slot_boxes[:, :, 0].min(axis=1), slot_boxes[:, :, 1].max(axis=1)], axis=1).astype(float)
+    slot_union[n_theirs:] = np.nan  # not placed
+    rows = np.arange(n_theirs + 3)
+    columns, found, at = _frame_pairs(own[:, :, 0].min(axis=0), own[:, :, 1].max(axis=0), own, slot_union,
+                                      slot_boxes, rows)
+    want_pairs, want_frames = [], []
+    for a in range(n_own):
+        for r in range(n_theirs):
+            meets = [bool(np.all(own[f, a, 0] <= slot_boxes[r, f, 1]) and np.all(slot_boxes[r, f, 0] <= own[f, a, 1]))
+                     for f in range(frames)]
+            if any(meets):
+                want_pairs.append((a, r))
+                want_frames.append(meets)
+    assert list(zip(columns.tolist(), found.tolist())) == want_pairs  # each once, by own column then their row
+    np.testing.assert_array_equal(at, np.array(want_frames, dtype=bool).reshape(-1, frames).T)
 
 
 @settings(max_examples=60)
@@ -171,6 +208,38 @@ def test_a_slots_motion_gives_at_every_frame_the_vertices_its_exact_test_reads(g
                 basis, sets, weights, matrix = index._slot_motion(culm, slot, transform, leaf_turn, organ_turn)
                 blended = sum(w * basis[q].astype(np.float64) for q, w in zip(sets[frame], weights[frame]))
                 np.testing.assert_allclose(transform_points(blended, matrix), points, rtol=0, atol=1e-6)
+
+
+def test_slot_meshes_are_the_runs_own_vertices_bit_for_bit_in_any_pose_and_from_kept_points(grown):
+    """What the exact test reads is what the outputs write (PlotRun.ear_points, culm_organ_points), to the bit: in
+    poses other than the culm's, and when a trial's slots come from the points kept from an earlier pose."""
+    run = grown["inputs"][0]
+    index = _PlacedIndex(run)
+    rng = np.random.default_rng(5)
+    kept: dict = {}
+    for culm in rng.permutation(run.n_culms)[:3].tolist():
+        n_ear, mesh = index._n_ear(culm), index._mesh(culm)
+        ear_start = index.ear_layout[run.culm_ear[culm]][0]
+        mesh_start = index.mesh_layout[run.culm_shape[culm]][0]
+        organ_turn = rng.uniform(-90, 90, mesh.n_organs)
+        slots = [*rng.choice(n_ear, 8, replace=False).tolist(), index.leaf_slot(culm),
+                 *(n_ear + np.arange(mesh.n_organs)).tolist()]
+        for frame in (0, run.n_frames // 2, run.n_frames - 1):
+            for spin, lean, leaf_turn in ((0.0, 3.0, 35.0), (40.0, 11.0, 35.0), (40.0, 11.0, -20.0)):
+                # the second pose reads the points the first kept; the third turns the flag leaf otherwise
+                transform = culm_transform(run.culm_transform[culm, :2, 3], spin, lean)
+                for cache in (None, kept):
+                    meshes = index.slot_meshes(culm, slots, frame, transform, leaf_turn, organ_turn, kept=cache)
+                    for slot, (points, _) in zip(slots, meshes):
+                        if slot < n_ear:
+                            want = run.ear_points(culm, frame, slice(ear_start[slot], ear_start[slot + 1]),
+                                                  transform=transform, leaf_turn=leaf_turn)
+                        else:
+                            organ = slot - n_ear
+                            want = run.culm_organ_points(culm, frame, slice(mesh_start[organ], mesh_start[organ + 1]),
+                                                         transform=transform, organ_turn=organ_turn)
+                        np.testing.assert_array_equal(points, want)
+    assert kept  # the cache was used
 
 
 def _brute_meets(run, culm: int, slots: np.ndarray) -> bool:

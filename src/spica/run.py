@@ -431,22 +431,34 @@ class PlotRun:
         """(n, 3) float64 vertices of the culm's ear at plot frame ``frame``, plot frame mm, its flag leaf
         turned; ``rows``: only those vertices (the same numbers as in the whole array). ``transform`` and
         ``leaf_turn`` stand for the culm's own (placement tries turns with them)."""
+        return transform_points(self.ear_points_in_culm(culm, frame, rows, leaf_turn=leaf_turn),
+                                self.culm_transform[culm] if transform is None else transform)
+
+    def ear_points_in_culm(self, culm: int, frame: int, rows: slice = slice(None), *,
+                           leaf_turn: float | None = None) -> np.ndarray:
+        """(n, 3) float64 :meth:`ear_points` in the culm's own frame, before its ``culm_transform``: the same
+        at every pose of the culm."""
         ear = self.ears[self.culm_ear[culm]]
         leaf_turn = self.leaf_turn[culm] if leaf_turn is None else leaf_turn
         points = transform_points(ear.vertices[int(self.ear_frame[frame, culm]), rows], self.ear_mount[culm])
         if leaf_turn:
             leaf = np.isin(ear.vertex_organ[rows], np.flatnonzero(ear.organ_type == "leaf"))
             points[leaf] = turned_about_vertical(points[leaf], self.leaf_pivot(culm), leaf_turn)
-        return transform_points(points, self.culm_transform[culm] if transform is None else transform)
+        return points
 
     def culm_organ_points(self, culm: int, frame: int, rows: slice = slice(None), *,
                           transform: np.ndarray | None = None, organ_turn: np.ndarray | None = None) -> np.ndarray:
         """(n, 3) float64 vertices of the culm's organs below its ear (its culm shape's) at plot frame
         ``frame``, plot frame mm; ``rows``, ``transform`` and ``organ_turn`` (k,) as in :meth:`ear_points`."""
+        return transform_points(self.culm_organ_points_in_culm(culm, frame, rows, organ_turn=organ_turn),
+                                self.culm_transform[culm] if transform is None else transform)
+
+    def culm_organ_points_in_culm(self, culm: int, frame: int, rows: slice = slice(None), *,
+                                  organ_turn: np.ndarray | None = None) -> np.ndarray:
+        """(n, 3) float64 :meth:`culm_organ_points` in the culm's own frame, before its ``culm_transform``."""
         mesh = self.culm_meshes[int(self.culm_shape[culm])]
         turn = self.organ_turn[culm, :mesh.n_organs] if organ_turn is None else organ_turn
-        points = mesh.vertices_at(self.green[frame, culm][mesh.organ_rank], turn, rows)
-        return transform_points(points, self.culm_transform[culm] if transform is None else transform)
+        return mesh.vertices_at(self.green[frame, culm][mesh.organ_rank], turn, rows)
 
     def leaf_pivot(self, culm: int) -> np.ndarray:
         """(3,) the flag leaf's ligule on the culm's axis, culm frame mm: the point its turn is about."""

@@ -1087,11 +1087,12 @@ def _sweep_first_hit(vertices, faces, lower, upper, list_a, key_a, na, list_b, k
 
 @_jit
 def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_upper, sides, pairs, certify,
-                   hints, hint_groups, directions):
+                   hints, hint_groups, directions, enough):
     """Status of each group pair: 0 apart, 1 intersecting, 2 undecided by the float filter (its
     uncertain face pairs are rows (pair, f, g) of the returned array); how it was settled; the
     two faces of each sure hit (-1 otherwise). ``hints`` (H, 2) are face pairs tried first, sorted by
-    their groups ``hint_groups`` (H, 2), one per group pair. ``directions``: as for :func:`_separated`."""
+    their groups ``hint_groups`` (H, 2), one per group pair. ``directions``: as for :func:`_separated`.
+    ``enough`` > 0: stop once that many pairs surely intersect (the pairs after them keep status 0)."""
     k = start.shape[0] - 2
     runs = run_boxes(lower, upper, start, order, k)
     m = faces.shape[0]
@@ -1105,12 +1106,17 @@ def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_u
     meet_lower = np.empty(3)
     meet_upper = np.empty(3)
     status = np.zeros(pairs.shape[0], dtype=np.int8)
-    how = np.zeros(pairs.shape[0], dtype=np.int8)  # 0 no face in the box intersection, 1 plane, 2 swept, 3 hint
+    how = np.zeros(pairs.shape[0], dtype=np.int8)  # 0 no face in the box intersection, 1 plane, 2 swept, 3 hint,
+    # -1 not examined (after ``enough`` hits)
     witness = np.full((pairs.shape[0], 2), -1, dtype=np.int64)
     uncertain = np.empty((64, 3), dtype=np.int64)
     count = 0
     hint = 0
+    sure = 0
     for p in range(pairs.shape[0]):
+        if enough > 0 and sure >= enough:
+            how[p:] = -1  # not examined
+            break
         g, h = pairs[p, 0], pairs[p, 1]
         # pairs and hints both in (g, h) order: the hint of this pair, if any, is next
         while hint < hints.shape[0] and (hint_groups[hint, 0] < g or (hint_groups[hint, 0] == g
@@ -1123,6 +1129,7 @@ def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_u
                 if _triangle_pair(vertices[f[0]], vertices[f[1]], vertices[f[2]],
                                   vertices[e[0]], vertices[e[1]], vertices[e[2]]) == 1:
                     status[p], how[p], witness[p, 0], witness[p, 1] = 1, 3, a, b
+                    sure += 1
                     continue
         for d in range(3):
             meet_lower[d] = max(box_lower[g, d], box_lower[h, d])
@@ -1152,6 +1159,7 @@ def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_u
         result, uncertain, count, a, b = _sweep_first_hit(vertices, faces, lower, upper, list_a, key_a, na, list_b,
                                                           key_b, nb, axis, p, uncertain, count)
         status[p], witness[p, 0], witness[p, 1] = result, a, b
+        sure += result == 1
     return status, how, witness, uncertain[:count].copy()
 
 
@@ -1177,7 +1185,7 @@ def _allowed_pairs(pairs: np.ndarray, allowed, anvil: int, k: int) -> np.ndarray
 
 def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=None, anvil: int = -2,
                         certify: bool = True, hints=None, directions=None, return_witnesses: bool = False,
-                        return_stats: bool = False):
+                        return_stats: bool = False, enough: int = 0):
     """Pairs of groups (organs) whose meshes intersect: closed triangles of the two share a point.
 
     The answer is that of :func:`intersecting_triangle_pairs` mapped to the groups of its faces
@@ -1230,6 +1238,10 @@ def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=N
         (``hinted``), because no face meets the intersection of their boxes (``no_faces``) or by a
         plane (``separated``), swept (``swept``), found intersecting (``hits``), and face pairs
         decided in rational arithmetic (``exact``).
+    enough : int, default 0
+        Stop examining group pairs once this many are found surely intersecting (0: never). The
+        answer is then some of the intersecting pairs (at least ``enough``, the first found), and
+        none when there is none: for a caller who wants to know whether anything meets, not what.
 
     Returns
     -------
@@ -1269,7 +1281,7 @@ def intersecting_groups(vertices, faces, face_groups, group_parent, *, allowed=N
         return answer(empty, empty)
     status, how, witness, uncertain = _groups_kernel(vertices, faces, lower, upper, start, order, box_lower,
                                                      box_upper, sides, pairs, bool(certify), hint_faces, hint_groups,
-                                                     directions)
+                                                     directions, int(enough))
     stats["hinted"] = int(np.sum(how == 3))
     stats["no_faces"] = int(np.sum(how == 0))
     stats["separated"] = int(np.sum(how == 1))

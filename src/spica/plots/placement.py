@@ -30,7 +30,7 @@ filter with a rational fallback), organ against organ, and asked only where it c
 
 - every organ of a placed culm keeps its box at every plot frame (float32, rounded outward) and over
   all frames; a trial's organs are paired with the placed organs whose boxes over all frames meet
-  theirs (sorted and swept along x), and a pair is tested only at the frames where its two boxes meet;
+  theirs (binned in a grid, :func:`_grid_pairs`), and a pair is tested only at the frames where its two boxes meet;
 - a pair found apart at a frame is apart at every frame where the plane that proved it apart there (or the
   plane across the line between their centres) still parts their vertices there: a culm's pose is the same
   at every frame and only its organs' growth and senescence move their vertices, so every organ's vertices
@@ -63,7 +63,7 @@ import numpy as np
 from spica.ccd import gjk_separated, intersecting_groups
 from spica.errors import SpicaError
 from spica.plots.culms import rotation_y, rotation_z
-from spica.run import PlotRun
+from spica.run import PlotRun, transform_points
 
 __all__ = ["turn_candidates", "culm_transform", "place_culms", "Placement", "SPIN_STEP", "LEAN_STEPS",
            "warm_placement_kernels"]
@@ -249,6 +249,10 @@ WITNESSES = 4
 #: pairs whose boxes meet deepest at a frame, tested alone before that frame's other pairs
 PROBES = 16
 
+#: side of the cells (mm) placed organs' boxes are binned in when a trial's organs are paired with them
+GRID_CELL = 30.0
+GRID_CELLS = 16
+
 #: boxes are widened by this (mm), so that the box of a box's moved corners holds the moved points whatever
 #: the rounding of either (the exact test decides; the boxes only choose what it is asked)
 BOX_PAD = 1e-3
@@ -279,18 +283,91 @@ def _organ_boxes(vertices: np.ndarray, vertex_start: np.ndarray) -> np.ndarray:
     return out
 
 
-@numba.njit(cache=True, nogil=True, inline="always")
-def _pair_if_meeting(a, m, own_lower, own_upper, their_union, pairs, count):
-    """Append (a, m) to ``pairs`` (growing it) when own box a and their box m, already overlapping along x, meet
-    along y and z; returns the pairs and their count."""
-    if (own_lower[a, 1] <= their_union[m, 1, 1] and their_union[m, 0, 1] <= own_upper[a, 1]
-            and own_lower[a, 2] <= their_union[m, 1, 2] and their_union[m, 0, 2] <= own_upper[a, 2]):
-        if count == pairs.shape[0]:
-            grown = np.empty((2 * count, 2), dtype=np.int64)
-            grown[:count] = pairs
-            pairs = grown
-        pairs[count, 0], pairs[count, 1] = a, m
-        count += 1
+@numba.njit(cache=True, nogil=True)
+def _grid_pairs(own_lower, own_upper, their_union, lower, upper):
+    """(P, 2) int64 (own box, their box) of every pair of boxes that meet, and P: the own boxes ``own_lower``,
+    ``own_upper`` (S, 3) and theirs ``their_union`` (M, 2, 3), all within the box ``lower``, ``upper`` (3,) but
+    for what lies outside it (empty boxes, NaN or +inf, -inf, meet nothing).
+
+    Their boxes are binned in a grid of cells of :data:`GRID_CELL` mm or more (at most :data:`GRID_CELLS` along
+    each axis) over that box; each own box is
+    tested against the boxes of the cells it covers, and a pair is kept only in the cell that holds the least
+    corner of the two boxes' intersection, so each once."""
+    cells = np.empty(3, dtype=np.int64)
+    size = np.empty(3)
+    for d in range(3):
+        extent = upper[d] - lower[d]
+        cells[d] = min(int(extent / GRID_CELL) + 1, GRID_CELLS) if extent >= 0.0 else 1
+        size[d] = max(extent / cells[d], 1e-9) if extent >= 0.0 else 1.0
+    n_cells = cells[0] * cells[1] * cells[2]
+    n_theirs = their_union.shape[0]
+    ranges = np.empty((n_theirs, 2, 3), dtype=np.int64)
+    filled = np.zeros(n_theirs, dtype=np.bool_)
+    start = np.zeros(n_cells + 1, dtype=np.int64)
+    for m in range(n_theirs):
+        filled[m] = True
+        for d in range(3):
+            if not their_union[m, 0, d] <= their_union[m, 1, d]:
+                filled[m] = False
+        if not filled[m]:
+            continue
+        for d in range(3):
+            ranges[m, 0, d] = min(max(int((their_union[m, 0, d] - lower[d]) / size[d]), 0), cells[d] - 1)
+            ranges[m, 1, d] = min(max(int((their_union[m, 1, d] - lower[d]) / size[d]), 0), cells[d] - 1)
+        for i in range(ranges[m, 0, 0], ranges[m, 1, 0] + 1):
+            for j in range(ranges[m, 0, 1], ranges[m, 1, 1] + 1):
+                for k in range(ranges[m, 0, 2], ranges[m, 1, 2] + 1):
+                    start[(i * cells[1] + j) * cells[2] + k + 1] += 1
+    for c in range(n_cells):
+        start[c + 1] += start[c]
+    members = np.empty(start[n_cells], dtype=np.int64)
+    put = start[:-1].copy()
+    for m in range(n_theirs):
+        if not filled[m]:
+            continue
+        for i in range(ranges[m, 0, 0], ranges[m, 1, 0] + 1):
+            for j in range(ranges[m, 0, 1], ranges[m, 1, 1] + 1):
+                for k in range(ranges[m, 0, 2], ranges[m, 1, 2] + 1):
+                    c = (i * cells[1] + j) * cells[2] + k
+                    members[put[c]] = m
+                    put[c] += 1
+    pairs = np.empty((64, 2), dtype=np.int64)
+    count = 0
+    low = np.empty(3, dtype=np.int64)
+    high = np.empty(3, dtype=np.int64)
+    for a in range(own_lower.shape[0]):
+        empty = False
+        for d in range(3):
+            if not own_lower[a, d] <= own_upper[a, d]:
+                empty = True
+        if empty:
+            continue
+        for d in range(3):
+            low[d] = min(max(int((own_lower[a, d] - lower[d]) / size[d]), 0), cells[d] - 1)
+            high[d] = min(max(int((own_upper[a, d] - lower[d]) / size[d]), 0), cells[d] - 1)
+        for i in range(low[0], high[0] + 1):
+            for j in range(low[1], high[1] + 1):
+                for k in range(low[2], high[2] + 1):
+                    c = (i * cells[1] + j) * cells[2] + k
+                    for q in range(start[c], start[c + 1]):
+                        m = members[q]
+                        meets = True
+                        for d in range(3):
+                            if own_lower[a, d] > their_union[m, 1, d] or their_union[m, 0, d] > own_upper[a, d]:
+                                meets = False
+                                break
+                        if not meets:
+                            continue
+                        # the cell of the intersection's least corner: the later of the two boxes' first cells
+                        if (max(low[0], ranges[m, 0, 0]) != i or max(low[1], ranges[m, 0, 1]) != j
+                                or max(low[2], ranges[m, 0, 2]) != k):
+                            continue
+                        if count == pairs.shape[0]:
+                            grown = np.empty((2 * count, 2), dtype=np.int64)
+                            grown[:count] = pairs
+                            pairs = grown
+                        pairs[count, 0], pairs[count, 1] = a, m
+                        count += 1
     return pairs, count
 
 
@@ -302,7 +379,7 @@ def _frame_pairs(own_lower, own_upper, own_boxes, slot_union, slot_boxes, rows):
     ``own_lower``, ``own_upper`` (S, 3): the own slots' boxes over all frames; ``own_boxes`` (F, S, 2, 3)
     at each. ``slot_union`` (N, 2, 3) float64 and ``slot_boxes`` (N, F, 2, 3) float32: every slot's boxes,
     of which the rows ``rows`` (M,) are the others'. Their boxes over all frames that meet the own slots' box
-    over all frames are paired with the own ones by sorting both sets along x and sweeping.
+    over all frames are paired with the own ones in a grid (:func:`_grid_pairs`).
     """
     n_frames, n_own = own_boxes.shape[0], own_lower.shape[0]
     lower = np.full(3, np.inf)
@@ -326,48 +403,7 @@ def _frame_pairs(own_lower, own_upper, own_boxes, slot_union, slot_boxes, rows):
     their_union = np.empty((n_theirs, 2, 3))
     for m in range(n_theirs):
         their_union[m] = slot_union[near[m]]
-    order_own = np.argsort(own_lower[:, 0])
-    order_theirs = np.argsort(their_union[:, 0, 0])
-    active_own = np.empty(n_own, dtype=np.int64)
-    active_theirs = np.empty(n_theirs, dtype=np.int64)
-    n_active_own = n_active_theirs = 0
-    pairs = np.empty((64, 2), dtype=np.int64)
-    count = 0
-    i = j = 0
-    while i < n_own or j < n_theirs:
-        take_own = j >= n_theirs or (i < n_own and own_lower[order_own[i], 0] <= their_union[order_theirs[j], 0, 0])
-        if take_own:
-            a = order_own[i]
-            i += 1
-            if not own_lower[a, 0] <= own_upper[a, 0]:
-                continue  # empty
-            x = own_lower[a, 0]
-            kept = 0
-            for k in range(n_active_theirs):
-                m = active_theirs[k]
-                if their_union[m, 1, 0] < x:
-                    continue  # ended before: drop it
-                active_theirs[kept] = m
-                kept += 1
-                pairs, count = _pair_if_meeting(a, m, own_lower, own_upper, their_union, pairs, count)
-            n_active_theirs = kept
-            active_own[n_active_own] = a
-            n_active_own += 1
-        else:
-            m = order_theirs[j]
-            j += 1
-            x = their_union[m, 0, 0]
-            kept = 0
-            for k in range(n_active_own):
-                a = active_own[k]
-                if own_upper[a, 0] < x:
-                    continue
-                active_own[kept] = a
-                kept += 1
-                pairs, count = _pair_if_meeting(a, m, own_lower, own_upper, their_union, pairs, count)
-            n_active_own = kept
-            active_theirs[n_active_theirs] = m
-            n_active_theirs += 1
+    pairs, count = _grid_pairs(own_lower, own_upper, their_union, lower, upper)
     # the pairs that meet at some frame, and where
     frames = np.zeros((n_frames, count), dtype=np.bool_)
     kept = 0
@@ -673,6 +709,7 @@ class _PlacedIndex:
         self.n_frames = n_frames
         self._local_culm = -1
         self._witnesses: list = []  # (slot, their row, frame) of the latest hits of the culm being placed
+        self._trial_points: dict = {}  # its slots' vertices in its own frame (:meth:`slot_meshes`' ``kept``)
 
     # the slots of a culm
     def _n_ear(self, culm: int) -> int:
@@ -760,33 +797,43 @@ class _PlacedIndex:
         return _Piece(culm, slots, boxes, travel[:, slots], transform, leaf_turn, organ_turn)
 
     def slot_meshes(self, culm: int, slots, frame: int, transform: np.ndarray, leaf_turn: float,
-                    organ_turn: np.ndarray) -> list[tuple[np.ndarray, np.ndarray]]:
+                    organ_turn: np.ndarray, kept: dict | None = None) -> list[tuple[np.ndarray, np.ndarray]]:
         """Slots of a culm at ``frame`` in a pose: for each, its vertices (n, 3) float64, plot frame mm, bit for
-        bit as :meth:`PlotRun.culm_geometry` gives them in that pose, and its faces (m, 3) into them."""
+        bit as :meth:`PlotRun.culm_geometry` gives them in that pose, and its faces (m, 3) into them.
+
+        ``kept``: a dict that keeps each slot's vertices in the culm's own frame (the same in every pose), by
+        (culm, slot, frame, its turn), for the culm's next trials."""
         run = self.run
         n_ear = self._n_ear(culm)
-        slots = np.asarray(slots, dtype=np.int64)
-        out: list = [None] * len(slots)
-        for part in (slots < n_ear, slots >= n_ear):
-            chosen = slots[part]
-            if not len(chosen):
-                continue
-            if chosen[0] < n_ear:
-                vertex_start, face_start, faces = self.ear_layout[run.culm_ear[culm]]
-            else:
-                chosen = chosen - n_ear
-                vertex_start, face_start, faces = self.mesh_layout[run.culm_shape[culm]]
-            counts = vertex_start[chosen + 1] - vertex_start[chosen]
-            rows = np.repeat(vertex_start[chosen] - np.cumsum(np.r_[0, counts[:-1]]), counts) + np.arange(counts.sum())
-            if slots[part][0] < n_ear:
-                points = run.ear_points(culm, frame, rows, transform=transform, leaf_turn=leaf_turn)
-            else:
-                points = run.culm_organ_points(culm, frame, rows, transform=transform, organ_turn=organ_turn)
-            ends = np.cumsum(counts)
-            for column, organ, end, count in zip(np.flatnonzero(part).tolist(), chosen.tolist(), ends.tolist(),
-                                                 counts.tolist()):
-                out[column] = points[end - count:end], faces[face_start[organ]:face_start[organ + 1]]
-        return out
+        leaf = self.leaf_slot(culm)
+        slots = np.asarray(slots, dtype=np.int64).tolist()
+        local, faces = [], []
+        for part in (slot for slot in slots if slot < n_ear), (slot for slot in slots if slot >= n_ear):
+            for slot in part:
+                if slot < n_ear:
+                    vertex_start, face_start, organ_faces = self.ear_layout[run.culm_ear[culm]]
+                    organ, turn = slot, float(leaf_turn) if slot == leaf else 0.0
+                else:
+                    vertex_start, face_start, organ_faces = self.mesh_layout[run.culm_shape[culm]]
+                    organ = slot - n_ear
+                    turn = float(organ_turn[organ])
+                key = (culm, slot, frame, turn)
+                points = None if kept is None else kept.get(key)
+                if points is None:
+                    rows = slice(vertex_start[organ], vertex_start[organ + 1])
+                    points = (run.ear_points_in_culm(culm, frame, rows, leaf_turn=leaf_turn) if slot < n_ear else
+                              run.culm_organ_points_in_culm(culm, frame, rows, organ_turn=organ_turn))
+                    if kept is not None:
+                        kept[key] = points
+                local.append(points)
+                faces.append(organ_faces[face_start[organ]:face_start[organ + 1]])
+        order = [slot for slot in slots if slot < n_ear] + [slot for slot in slots if slot >= n_ear]
+        counts = np.array([len(points) for points in local], dtype=np.int64)
+        moved = transform_points(np.concatenate(local), transform) if local else np.zeros((0, 3))
+        ends = np.cumsum(counts).tolist()
+        by_slot = {slot: (moved[end - count:end], organ_faces) for slot, end, count, organ_faces in
+                   zip(order, ends, counts.tolist(), faces)}
+        return [by_slot[slot] for slot in slots]
 
     def place(self, culm: int, slots: np.ndarray, transform: np.ndarray, *, leaf_turn: float | None = None,
               blade_turn: float | None = None) -> None:
@@ -831,7 +878,7 @@ class _PlacedIndex:
         where it met.
         """
         if self._local_culm != piece.culm:
-            self._witnesses, self._local_culm = [], piece.culm
+            self._witnesses, self._local_culm, self._trial_points = [], piece.culm, {}
         for frame in dict.fromkeys(frame for _, _, frame in self._witnesses):  # the latest first
             found = [(np.flatnonzero(piece.slots == slot), row) for slot, row, at in self._witnesses if at == frame]
             found = [(int(column[0]), row) for column, row in found if len(column) and bool(_meet(
@@ -957,8 +1004,9 @@ class _PlacedIndex:
         row ``theirs``), (P,) each: every own slot named against every other organ named (the predicate of
         :func:`spica.ccd.intersecting_groups`).
 
-        Returns the pairs (slot, culm, its slot) that intersect, and what :meth:`_parted` reads of the test
-        when none does (None when some do).
+        Returns the pairs (slot, culm, its slot) that intersect, the first :data:`WITNESSES` of them in the
+        test's order (it stops there: all a trial keeps), and what :meth:`_parted` reads of the test when none
+        does (None when some do).
         """
         self.tests += 1
         own, own_group = np.unique(columns, return_inverse=True)
@@ -966,7 +1014,7 @@ class _PlacedIndex:
         theirs = np.stack([self.slot_culm[theirs], theirs - self.slot_start[self.slot_culm[theirs]]], axis=1)
         own_group, their_group = own_group.reshape(-1), their_group.reshape(-1) + len(own)
         meshes = self.slot_meshes(piece.culm, piece.slots[own], frame, piece.transform, piece.leaf_turn,
-                                  piece.organ_turn)
+                                  piece.organ_turn, kept=self._trial_points)
         meshes += self._placed_meshes(theirs, frame)
         counts = np.array([len(points) for points, _ in meshes])
         offsets = np.concatenate([[0], np.cumsum(counts)])
@@ -977,7 +1025,7 @@ class _PlacedIndex:
         labels[:len(own)] = _ANVIL  # own organs pair with every other organ, the others' not with each other
         directions = np.full((len(meshes), len(meshes), 3), np.nan)
         hits = intersecting_groups(points, faces, groups, np.full(len(meshes), -1, dtype=np.int64), allowed=labels,
-                                   anvil=_ANVIL, directions=directions)
+                                   anvil=_ANVIL, directions=directions, enough=WITNESSES)
         if len(hits):
             return [(int(piece.slots[own[g]]), *map(int, theirs[h - len(own)])) for g, h in hits.tolist()], None
         return [], (own, theirs, own_group, their_group, meshes, points, counts, offsets, directions)
