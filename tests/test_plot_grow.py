@@ -236,13 +236,20 @@ def test_plot_glb_validates_and_stands_along_y_with_the_plot_height_in_metres(sm
 
 
 @pytest.mark.slow
-def test_spica_plot_writes_every_file_and_the_same_seed_gives_the_same_bytes(tmp_path, capsys):
+def test_spica_plot_writes_every_file_and_the_same_seed_gives_the_same_bytes(tmp_path, capsys, monkeypatch):
+    """Also with nothing written beside (SPICA_BESIDE=0: the stage meshes a forked child writes, in line)."""
     import pyarrow.parquet as pq
+
+    from spica.beside import can_fork
 
     arguments = ["plot", *sum((["--set", s] for s in SINGLE), []), "--frames", str(FRAMES), "--quality", "draft",
                  "--seed", "3", "--workers", "1", "--no-render"]
     assert main(arguments + ["--out", str(tmp_path / "a")]) == 0
+    writing = json.loads((tmp_path / "a" / "run.json").read_text())["timings"]["writing"]
+    assert ("stages beside" in writing) == can_fork()
+    monkeypatch.setenv("SPICA_BESIDE", "0")
     assert main(arguments + ["--out", str(tmp_path / "b")]) == 0
+    assert "stages beside" not in json.loads((tmp_path / "b" / "run.json").read_text())["timings"]["writing"]
     assert "1 plants, 1 culms" in capsys.readouterr().out
     files = sorted(p.relative_to(tmp_path / "a") for p in (tmp_path / "a").rglob("*") if p.is_file())
     from spica.outputs.usd import usd_available

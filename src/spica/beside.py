@@ -9,6 +9,8 @@ the pressing, nodding and measuring of resolved frames while the next are resolv
 - :class:`ChildProcess`: a function in a forked child. Its value comes back pickled through a
   pipe, its large arrays out of band through an anonymous shared file (``memfd``) that the
   parent maps read-only (no copy); its exception is raised again in the parent.
+- :class:`StepsInChild`: output files written by a forked child into the caller's staging folder
+  while the caller writes the others (an ear's pictures, half a plot's stage meshes).
 - :class:`ThreadCall`: a function in one thread, its value or exception handed to the caller.
 - :class:`HelperThreads`: tasks handed to helper threads as they come; the caller takes the ones
   still waiting at the end.
@@ -28,10 +30,13 @@ import queue
 import signal
 import sys
 import threading
+import time
 import traceback
+from pathlib import Path
 from typing import Any, Callable
 
-__all__ = ["SWITCH", "enabled", "can_fork", "helper_threads", "ChildProcess", "ThreadCall", "HelperThreads"]
+__all__ = ["SWITCH", "enabled", "can_fork", "helper_threads", "ChildProcess", "StepsInChild", "ThreadCall",
+           "HelperThreads"]
 
 #: the environment variable that turns all work beside off ("0")
 SWITCH = "SPICA_BESIDE"
@@ -265,3 +270,48 @@ class HelperThreads:
         if self._failures:
             raise self._failures[min(self._failures)]
         return [self._results[key] for key in sorted(self._results)]
+
+
+class StepsInChild:
+    """Steps, ``(name, write(folder))``, written by a forked child (:class:`ChildProcess`) into
+    ``folder`` while the caller writes the others.
+
+    The child inherits the caller's data (no copy, no pickling) and sends back its timings, or the
+    exception it met, which :meth:`wait` raises again (with the child's traceback as a note), so
+    a failure there is handled exactly as one in the caller; an exception that cannot be pickled
+    comes back as :class:`~spica.errors.SpicaError` with its message.
+    """
+
+    def __init__(self, steps: list[tuple[str, Callable[[Path], object]]], folder: Path):
+        self.names = tuple(name for name, _ in steps)
+        self._child = None
+        if not steps:
+            return
+
+        def write_steps() -> dict[str, float]:
+            timings = {}
+            for name, write in steps:
+                start = time.perf_counter()
+                write(folder)
+                timings[name] = time.perf_counter() - start
+            return timings
+
+        self._child = ChildProcess(write_steps, name=f"writing {' and '.join(self.names)}")
+
+    def wait(self) -> dict[str, float]:
+        """The child's timings once it is done; its failure raised here."""
+        from spica.errors import SpicaError
+
+        if self._child is None:
+            return {}
+        child, self._child = self._child, None
+        try:
+            return child.result()
+        except ChildFailed as failure:
+            raise SpicaError(f"writing {' and '.join(self.names)} failed: {failure}") from None
+
+    def stop(self) -> None:
+        """End the child if it is still running (the caller failed first)."""
+        if self._child is not None:
+            self._child.cancel()
+            self._child = None

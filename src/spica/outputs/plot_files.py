@@ -13,6 +13,10 @@ swapped into place whole (:func:`write_plot_outputs`).
   ``<plant>.<culm>.<organ>`` (``p012.c1.floret.16000``), a material per colour (``.mtl``).
 - ``plot.glb``: :func:`build_plot_glb`.
 - ``plot.usdc``: :mod:`spica.outputs.plot_usd` (USD, instanceable prims, metres, +z up).
+
+Half the stage meshes are written by a forked child (:class:`spica.beside.StepsInChild`) while this
+process writes the others, ``plot.glb`` and ``plot.usdc``; the same bytes as in line (``SPICA_BESIDE=0``,
+or where forking is unsafe, as in a Dask worker).
 """
 
 from __future__ import annotations
@@ -29,6 +33,7 @@ import pygltflib as gltf
 
 from spica._version import __version__
 from spica.atomic import swap_folder, write_atomic
+from spica.beside import StepsInChild, can_fork
 from spica.errors import SpicaError
 from spica.outputs.folders import output_folder, staging_folder
 from spica.outputs.gltf import UP_TURN, _Blob, glb_container, keyframe_indices, vertex_normals
@@ -388,6 +393,7 @@ def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = 
     timings: dict[str, float] = {}
     files: list[str] = []
     step = "plot.json"
+    beside = None
     try:
         def timed(name, write):
             nonlocal step
@@ -402,12 +408,15 @@ def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = 
         timed("plot_traits.parquet", lambda: write_atomic(temporary / "plot_traits.parquet",
                                                          _parquet_bytes(plot_traits_table(run))))
 
-        def stages():
-            (temporary / "stages").mkdir()
-            for stage, frame in stage_frames_of(run.zadoks).items():
-                write_plot_stage(run, frame, temporary / "stages" / f"{stage}.obj", stage)
-
-        timed("stages", stages)
+        # the stage meshes, half of them written by a forked child while this process writes the rest
+        (temporary / "stages").mkdir()
+        meshes = [(f"stages/{stage}.obj", lambda folder, stage=stage, frame=frame:
+                   write_plot_stage(run, frame, folder / "stages" / f"{stage}.obj", stage))
+                  for stage, frame in stage_frames_of(run.zadoks).items()]
+        if can_fork() and len(meshes) > 1:
+            beside = StepsInChild(meshes[:(len(meshes) + 1) // 2], temporary)
+            meshes = meshes[(len(meshes) + 1) // 2:]
+        timed("stages", lambda: [write(temporary) for _, write in meshes])
         timed("plot.glb", lambda: write_atomic(temporary / "plot.glb", build_plot_glb(run)))
         if usd:
             from spica.outputs.plot_usd import write_plot_usd
@@ -417,6 +426,10 @@ def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = 
             from spica.outputs.plot_renders import render_plot
 
             timed("renders", lambda: render_plot(run, temporary / "renders"))
+        if beside is not None:
+            step = " and ".join(beside.names)
+            timings["stages beside"] = sum(beside.wait().values())
+            beside = None
         step = "run.json"
         manifest = {"generator": GENERATOR, "kind": "plot", "version": __version__,
                     "seed": run.metadata.get("seed"), "frames": run.n_frames,
@@ -430,10 +443,14 @@ def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = 
         write_atomic(temporary / "run.json", text.encode())
         swap_folder(temporary, target)
     except OSError as error:
+        if beside is not None:
+            beside.stop()  # before the folder goes: the child writes into it
         shutil.rmtree(temporary, ignore_errors=True)
         raise SpicaError(f"writing {step} for {target} failed: {error}; "
                          f"the output folder is unchanged") from error
     except BaseException:
+        if beside is not None:
+            beside.stop()
         shutil.rmtree(temporary, ignore_errors=True)
         raise
     return target, tuple(files + ["run.json"])

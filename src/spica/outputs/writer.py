@@ -24,7 +24,7 @@ from pathlib import Path
 from typing import Callable, Collection
 
 from spica.atomic import swap_folder
-from spica.beside import ChildFailed, ChildProcess, can_fork
+from spica.beside import StepsInChild, can_fork
 from spica.errors import SpicaError
 from spica.outputs.folders import output_folder, staging_folder
 from spica.outputs.gltf import DEFAULT_COLOUR_ENCODING, DEFAULT_KEYFRAMES, write_gltf
@@ -166,7 +166,7 @@ def write_outputs(run: EarRun, out_dir: str | PathLike, *, render: bool = True, 
     beside = None
     try:
         if can_fork():
-            beside = _Beside([(name, write) for name, write in steps if name in BESIDE], temporary)
+            beside = StepsInChild([(name, write) for name, write in steps if name in BESIDE], temporary)
             steps = [(name, write) for name, write in steps if name not in BESIDE]
         for step, write in steps:
             if progress is not None:
@@ -221,49 +221,8 @@ def _stop_this_process() -> None:
     signal.pthread_kill(threading.get_ident(), signal.SIGSTOP)
 
 
-def _stop(beside: "_Beside | None") -> None:
+def _stop(beside: "StepsInChild | None") -> None:
     if beside is not None:
         beside.stop()
 
 
-class _Beside:
-    """Steps written by a forked child (:class:`spica.beside.ChildProcess`) into ``folder`` while the
-    caller writes the others.
-
-    The child inherits the run (no copy, no pickling) and sends back its timings, or the
-    exception it met, which the parent raises again (with the child's traceback as a note), so
-    a failure there is handled exactly as one here; an exception that cannot be pickled comes
-    back as :class:`~spica.errors.SpicaError` with its message.
-    """
-
-    def __init__(self, steps: list[tuple[str, Callable[[Path], object]]], folder: Path):
-        self.names = tuple(name for name, _ in steps)
-        self._child = None
-        if not steps:
-            return
-
-        def write_steps() -> dict[str, float]:
-            timings = {}
-            for name, write in steps:
-                start = time.perf_counter()
-                write(folder)
-                timings[name] = time.perf_counter() - start
-            return timings
-
-        self._child = ChildProcess(write_steps, name=f"writing {' and '.join(self.names)}")
-
-    def wait(self) -> dict[str, float]:
-        """The child's timings once it is done; its failure raised here."""
-        if self._child is None:
-            return {}
-        child, self._child = self._child, None
-        try:
-            return child.result()
-        except ChildFailed as failure:
-            raise SpicaError(f"writing {' and '.join(self.names)} failed: {failure}") from None
-
-    def stop(self) -> None:
-        """End the child if it is still running (the parent failed first)."""
-        if self._child is not None:
-            self._child.cancel()
-            self._child = None

@@ -588,7 +588,8 @@ def _chunk_parts(points_a, faces_a, a, points_b, faces_b, b, moved, margin, size
 
 
 def warm_placement_kernels() -> None:
-    """Compile (or load from numba's cache) the placement's kernels, with the types a plot passes them."""
+    """Compile (or load from numba's cache) the placement's kernels, and the exact test's, with the types a plot
+    passes them (:func:`spica.plots.grower.grow_plot` does it while the workers grow the ears)."""
     boxes = np.zeros((2, 1, 2, 3))
     _frame_pairs(np.zeros((1, 3)), np.zeros((1, 3)), boxes, np.zeros((1, 2, 3)), np.zeros((1, 2, 2, 3), np.float32),
                  np.zeros(1, dtype=np.int64))
@@ -600,6 +601,12 @@ def warm_placement_kernels() -> None:
     _chunk_parts(triangle, np.array([[0, 1, 2]]), motion, triangle + 5.0, np.array([[0, 1, 2]]), motion, np.zeros(2),
                  1e-3, CHUNK_FACES, np.ones(2, dtype=np.bool_))
     _face_box_gap(triangle, np.array([[0, 1, 2]]), triangle, np.array([[0, 1, 2]]))
+    # the exact test, with the types _exact_hits passes it
+    faces = np.array([[0, 1, 2], [3, 4, 5]], dtype=np.int64)
+    two = np.concatenate([triangle, triangle + [0.25, 0.25, -0.5]])
+    intersecting_groups(two, faces, np.array([0, 1], dtype=np.int64), np.full(2, -1, dtype=np.int64),
+                        allowed=np.array([_ANVIL, 0], dtype=np.int64), anvil=_ANVIL,
+                        directions=np.full((2, 2, 3), np.nan), enough=WITNESSES)
 
 
 def _organ_travel(vertices: np.ndarray, vertex_start: np.ndarray) -> np.ndarray:
