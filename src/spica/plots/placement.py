@@ -249,7 +249,8 @@ WITNESSES = 4
 #: pairs whose boxes meet deepest at a frame, tested alone before that frame's other pairs
 PROBES = 16
 
-#: side of the cells (mm) placed organs' boxes are binned in when a trial's organs are paired with them
+#: side of the cells (mm) placed organs' boxes are binned in when a trial's organs are paired with them, and the
+#: most cells along an axis (a culm's box is about 300 x 300 x 1,000 mm)
 GRID_CELL = 30.0
 GRID_CELLS = 16
 
@@ -290,9 +291,8 @@ def _grid_pairs(own_lower, own_upper, their_union, lower, upper):
     for what lies outside it (empty boxes, NaN or +inf, -inf, meet nothing).
 
     Their boxes are binned in a grid of cells of :data:`GRID_CELL` mm or more (at most :data:`GRID_CELLS` along
-    each axis) over that box; each own box is
-    tested against the boxes of the cells it covers, and a pair is kept only in the cell that holds the least
-    corner of the two boxes' intersection, so each once."""
+    each axis) over that box; each own box is tested against the boxes of the cells it covers, and a pair is kept
+    only in the cell that holds the least corner of the two boxes' intersection, so each once."""
     cells = np.empty(3, dtype=np.int64)
     size = np.empty(3)
     for d in range(3):
