@@ -29,13 +29,12 @@ from typing import Any, Mapping
 import numpy as np
 
 from spica._version import __version__
-from spica.beside import ThreadCall, enabled
 from spica.canopy.blades import green_fraction
 from spica.canopy.config import PlotConfig, load_plot_config
 from spica.canopy.stand import Stand, build_stand
 from spica.errors import InputError, SpicaError, did_you_mean
 from spica.plots.culms import CROWN_RADIUS, CulmKind, build_culm_mesh, ear_mount
-from spica.plots.placement import place_culms, warm_placement_kernels
+from spica.plots.placement import place_culms
 from spica.run import EarRun, PlotRun
 
 __all__ = ["grow_plot", "ear_settings", "SHAPE_VARIANTS"]
@@ -194,11 +193,7 @@ def grow_plot(config: PlotConfig | str | PathLike | None = None, *, seed: int | 
     culm_ear, sources = _culm_assignment(stand, int(config["culms.distinct_ears"]))
     tasks = [ear_settings(config, g, s, int(frames), quality, dict(zip(stand.ear_parameters, stand.ear_factors[c])))
              for g, s, c in sources]
-    # the placement's kernels compiled (or loaded from numba's cache) here while the workers grow the ears
-    warming = None if in_process or not enabled() else ThreadCall(warm_placement_kernels, name="placement kernels")
     ears, cluster = _grow_ears(tasks, client, scheduler, workers, report, in_process)
-    if warming is not None:
-        warming.result()
     lap("ears")
 
     # culm shapes: main stems and tillers, SHAPE_VARIANTS each

@@ -589,7 +589,7 @@ def _chunk_parts(points_a, faces_a, a, points_b, faces_b, b, moved, margin, size
 
 def warm_placement_kernels() -> None:
     """Compile (or load from numba's cache) the placement's kernels, and the exact test's, with the types a plot
-    passes them (:func:`spica.plots.grower.grow_plot` does it while the workers grow the ears)."""
+    passes them."""
     boxes = np.zeros((2, 1, 2, 3))
     _frame_pairs(np.zeros((1, 3)), np.zeros((1, 3)), boxes, np.zeros((1, 2, 3)), np.zeros((1, 2, 2, 3), np.float32),
                  np.zeros(1, dtype=np.int64))
