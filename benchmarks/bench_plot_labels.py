@@ -3,9 +3,9 @@
 The plot is ``$SPICA_BENCH_PLOT`` (a ``spica plot`` folder) or, without it, a small one grown here
 (0.3 m x 0.3 m, draft, 4 frames, seed 1: about 30 culms). For the frame at anthesis, the median of 3
 rounds of each part: scene set-up (every culm's organs at the frame, the triangles of those the camera
-may see, the soil), rasterizing, the label
-maps, shading the picture, the instances (heads, spikelets, grains with their visible fractions: one
-coverage raster per instance on its own box), and encoding (the id PNGs, the npz, the COCO masks).
+may see, the soil), rasterizing, the label maps, shading the picture, the instances (heads, spikelets,
+grains with their visible fractions: one coverage raster per instance on its own box), and encoding (the
+id PNGs, the npz, the COCO masks).
 Then the whole of it with a quarter, half and all of the culms drawn, against the heads in view.
 """
 

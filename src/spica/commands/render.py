@@ -173,7 +173,7 @@ def _anthesis_of(manifest, run: EarRun):
         derived = _derived_florets(json.dumps(manifest["config"], sort_keys=True), int(manifest["seed"]))
     except (ValueError, KeyError, TypeError):
         return None
-    if derived is None or not np.array_equal(derived[0], run.organ_name):
+    if not np.array_equal(derived[0], run.organ_name):
         return None
     return derived[1:]
 

@@ -393,7 +393,7 @@ def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = 
     timings: dict[str, float] = {}
     files: list[str] = []
     step = "plot.json"
-    beside = None
+    beside = StepsInChild([], temporary)  # no child until the stage meshes
     try:
         def timed(name, write):
             nonlocal step
@@ -426,10 +426,9 @@ def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = 
             from spica.outputs.plot_renders import render_plot
 
             timed("renders", lambda: render_plot(run, temporary / "renders"))
-        if beside is not None:
+        if beside.names:
             step = " and ".join(beside.names)
             timings["stages beside"] = sum(beside.wait().values())
-            beside = None
         step = "run.json"
         manifest = {"generator": GENERATOR, "kind": "plot", "version": __version__,
                     "seed": run.metadata.get("seed"), "frames": run.n_frames,
@@ -443,14 +442,12 @@ def write_plot_outputs(run: PlotRun, out_dir: str | PathLike, *, render: bool = 
         write_atomic(temporary / "run.json", text.encode())
         swap_folder(temporary, target)
     except OSError as error:
-        if beside is not None:
-            beside.stop()  # before the folder goes: the child writes into it
+        beside.stop()  # before the folder goes: the child writes into it
         shutil.rmtree(temporary, ignore_errors=True)
         raise SpicaError(f"writing {step} for {target} failed: {error}; "
                          f"the output folder is unchanged") from error
     except BaseException:
-        if beside is not None:
-            beside.stop()
+        beside.stop()
         shutil.rmtree(temporary, ignore_errors=True)
         raise
     return target, tuple(files + ["run.json"])

@@ -813,34 +813,29 @@ class _PlacedIndex:
         run = self.run
         n_ear = self._n_ear(culm)
         leaf = self.leaf_slot(culm)
-        slots = np.asarray(slots, dtype=np.int64).tolist()
         local, faces = [], []
-        for part in (slot for slot in slots if slot < n_ear), (slot for slot in slots if slot >= n_ear):
-            for slot in part:
-                if slot < n_ear:
-                    vertex_start, face_start, organ_faces = self.ear_layout[run.culm_ear[culm]]
-                    organ, turn = slot, float(leaf_turn) if slot == leaf else 0.0
-                else:
-                    vertex_start, face_start, organ_faces = self.mesh_layout[run.culm_shape[culm]]
-                    organ = slot - n_ear
-                    turn = float(organ_turn[organ])
-                key = (culm, slot, frame, turn)
-                points = None if kept is None else kept.get(key)
-                if points is None:
-                    rows = slice(vertex_start[organ], vertex_start[organ + 1])
-                    points = (run.ear_points_in_culm(culm, frame, rows, leaf_turn=leaf_turn) if slot < n_ear else
-                              run.culm_organ_points_in_culm(culm, frame, rows, organ_turn=organ_turn))
-                    if kept is not None:
-                        kept[key] = points
-                local.append(points)
-                faces.append(organ_faces[face_start[organ]:face_start[organ + 1]])
-        order = [slot for slot in slots if slot < n_ear] + [slot for slot in slots if slot >= n_ear]
-        counts = np.array([len(points) for points in local], dtype=np.int64)
+        for slot in np.asarray(slots, dtype=np.int64).tolist():
+            if slot < n_ear:
+                vertex_start, face_start, organ_faces = self.ear_layout[run.culm_ear[culm]]
+                organ, turn = slot, float(leaf_turn) if slot == leaf else 0.0
+            else:
+                vertex_start, face_start, organ_faces = self.mesh_layout[run.culm_shape[culm]]
+                organ = slot - n_ear
+                turn = float(organ_turn[organ])
+            key = (culm, slot, frame, turn)
+            points = None if kept is None else kept.get(key)
+            if points is None:
+                rows = slice(vertex_start[organ], vertex_start[organ + 1])
+                points = (run.ear_points_in_culm(culm, frame, rows, leaf_turn=leaf_turn) if slot < n_ear else
+                          run.culm_organ_points_in_culm(culm, frame, rows, organ_turn=organ_turn))
+                if kept is not None:
+                    kept[key] = points
+            local.append(points)
+            faces.append(organ_faces[face_start[organ]:face_start[organ + 1]])
+        # one move of them all (each point moved alone, so bit for bit as one slot at a time)
         moved = transform_points(np.concatenate(local), transform) if local else np.zeros((0, 3))
-        ends = np.cumsum(counts).tolist()
-        by_slot = {slot: (moved[end - count:end], organ_faces) for slot, end, count, organ_faces in
-                   zip(order, ends, counts.tolist(), faces)}
-        return [by_slot[slot] for slot in slots]
+        ends = np.cumsum([len(points) for points in local]).tolist()
+        return [(moved[end - len(points):end], organ_faces) for end, points, organ_faces in zip(ends, local, faces)]
 
     def place(self, culm: int, slots: np.ndarray, transform: np.ndarray, *, leaf_turn: float | None = None,
               blade_turn: float | None = None) -> None:
