@@ -405,3 +405,77 @@ def test_dead_blades_are_rolled_narrow_hang_below_their_ligule_and_brown(tiller)
         assert yellow.any()  # on the way: a saturated yellow
     ratio = np.array(ratio)  # (blade, time), blades from F-1 down
     assert np.all(ratio[2] <= ratio[1] + 1e-6) and np.all(ratio[1] <= ratio[0] + 1e-6)  # the lowest turns first
+
+
+#: frames enough for the lower leaves to droop into their neighbours as they die
+SHED_FRAMES = 25
+
+
+@pytest.fixture(scope="module")
+def shed_plot(one_worker_client):
+    import spica
+
+    return spica.plot(load_plot_config(None, SMALL), seed=1, frames=SHED_FRAMES, quality="draft",
+                      client=one_worker_client)
+
+
+@pytest.mark.slow
+def test_a_blade_no_turn_frees_is_kept_until_it_would_meet_another_culm_and_gone_from_then_on(shed_plot, tmp_path):
+    """Checked by ipctk: the plot is clear at every frame, and each shed blade, kept one frame longer, would meet
+    another culm at its shed frame; every file shows it before that frame and not from it on."""
+    from pxr import Usd, UsdGeom
+
+    from spica.outputs.plot_files import write_plot_outputs
+    from spica.outputs.plot_frames import read_plot_frames
+
+    run = shed_plot
+    shed = np.argwhere(run.organ_kept & (run.organ_shed < run.n_frames))
+    assert len(shed) == run.metadata["placement"]["blades_shed"] >= 1
+    for frame in range(run.n_frames):
+        assert not _ipctk_meets(*_frame_mesh(run, frame)), f"frame {frame}: two culms intersect"
+    out, _ = write_plot_outputs(run, tmp_path / "plot", render=False)
+    document = json.loads((out / "plot.json").read_text())
+    glb = (out / "plot.glb").read_bytes()
+    gltf_json = json.loads(glb[20:20 + int.from_bytes(glb[12:16], "little")])
+    assert _validate(out / "plot.glb")["issues"]["numErrors"] == 0
+    stage = Usd.Stage.Open(str(out / "plot.usdc"))
+    again = read_plot_frames(out / "plot_frames.npz")
+    assert np.array_equal(again.organ_shed, run.organ_shed)
+    stage_frames = run.metadata["stage_frames"]
+    for c, j in shed.tolist():
+        mesh = run.culm_meshes[run.culm_shape[c]]
+        name, until = str(mesh.organ_name[j]), int(run.organ_shed[c, j])
+        assert mesh.organ_type[j] == "blade" and run.organ_turn[c, j] == 0.0
+        kept_longer = run.organ_shed.copy()
+        kept_longer[c, j] = until + 1
+        assert _ipctk_meets(*_frame_mesh(replace(run, organ_shed=kept_longer), until)), "shed without a need"
+        culm_id = run.culm_ids[c]
+        entry = next(e for e in document["culms"] if e["id"] == culm_id)
+        assert entry["blades"][name] == {"turn": 0.0, "shed_at_frame": until}
+        # glTF: the blade's node is scaled to nothing from the first keyframe at or after its shed frame
+        node = next(i for i, n in enumerate(gltf_json["nodes"]) if n.get("name") == f"{culm_id}.{name}")
+        channel = next(ch for a in gltf_json["animations"] for ch in a["channels"]
+                       if ch["target"] == {"node": node, "path": "scale"})
+        sampler = gltf_json["animations"][0]["samplers"][channel["sampler"]]
+        assert sampler["interpolation"] == "STEP"
+        keys = np.array(gltf_json["nodes"][0]["extras"]["frames"])
+        scale = _accessor(glb, gltf_json, sampler["output"]).reshape(-1, 3)
+        assert np.array_equal(scale[:, 0] > 0, keys < until) and np.all(scale[keys < until] == 1)
+        # USD: visible (inherited) before, invisible from it on
+        prim = next(p for p in stage.Traverse() if p.GetAttribute("spica:name").Get() == f"{culm_id}.{name}")
+        visibility = UsdGeom.Imageable(prim).GetVisibilityAttr()
+        assert visibility.Get(Usd.TimeCode(until - 1)) == UsdGeom.Tokens.inherited
+        assert visibility.Get(Usd.TimeCode(until)) == UsdGeom.Tokens.invisible
+        # the stage OBJs: in those before, not in those from it on
+        for stage_name, frame in stage_frames.items():
+            groups = (out / "stages" / f"{stage_name}.obj").read_text()
+            assert (f"\no {culm_id}.{name}\n" in groups) == (frame < until), (stage_name, frame, until)
+
+
+def _accessor(glb: bytes, document: dict, index: int) -> np.ndarray:
+    """The float32 values of a glTF accessor of the GLB's binary chunk."""
+    accessor = document["accessors"][index]
+    view = document["bufferViews"][accessor["bufferView"]]
+    start = 20 + int.from_bytes(glb[12:16], "little") + 8 + view.get("byteOffset", 0) + accessor.get("byteOffset", 0)
+    width = {"SCALAR": 1, "VEC3": 3}[accessor["type"]]
+    return np.frombuffer(glb, dtype="<f4", count=accessor["count"] * width, offset=start).copy()

@@ -347,6 +347,9 @@ class PlotRun:
     organ_kept : (C, K) bool
         Which organs of its culm shape each culm keeps (K the most organs of any shape; a blade can
         be dropped where nothing else frees the culm).
+    organ_shed : (C, K) int64
+        The plot frame from which each kept organ is gone (F: never): a blade kept until it would
+        meet another culm is shed there. Default: never.
     thermal_time : (F,) float64
         Degree-days after the plot's reference heading.
     zadoks : (F,) float64
@@ -384,6 +387,7 @@ class PlotRun:
     leaf_turn: np.ndarray = None
     leaf_kept: np.ndarray = None
     culm_kept: np.ndarray = None
+    organ_shed: np.ndarray = None
 
     def __post_init__(self) -> None:
         set_ = object.__setattr__
@@ -394,10 +398,12 @@ class PlotRun:
             set_(self, "leaf_kept", np.ones(C, dtype=bool))
         if self.culm_kept is None:
             set_(self, "culm_kept", np.ones(C, dtype=bool))
+        if self.organ_shed is None:
+            set_(self, "organ_shed", np.full(np.shape(self.organ_kept), len(self.thermal_time), dtype=np.int64))
         for name, dtype in (("leaf_turn", np.float64), ("leaf_kept", bool), ("culm_kept", bool), ("ear_mount", np.float64), ("culm_ear", np.int64), ("culm_shape", np.int64),
                             ("culm_transform", np.float64), ("ear_frame", np.int64), ("green", np.float32),
                             ("organ_turn", np.float64), ("organ_kept", bool), ("thermal_time", np.float64), ("zadoks", np.float64),
-                            ("culm_plant", np.int64), ("turn", np.float64)):
+                            ("culm_plant", np.int64), ("turn", np.float64), ("organ_shed", np.int64)):
             set_(self, name, np.ascontiguousarray(getattr(self, name), dtype=dtype))
             getattr(self, name).flags.writeable = False
         C, F = len(self.culm_ear), len(self.thermal_time)
@@ -406,6 +412,7 @@ class PlotRun:
                   "ear_mount": self.ear_mount.shape == (C, 4, 4),
                   "organ_kept": self.organ_kept.ndim == 2 and self.organ_kept.shape[0] == C,
                   "organ_turn": self.organ_turn.shape == self.organ_kept.shape,
+                  "organ_shed": self.organ_shed.shape == self.organ_kept.shape,
                   "zadoks": self.zadoks.shape == (F,), "culm_ids": len(self.culm_ids) == C,
                   "culm_plant": self.culm_plant.shape == (C,), "turn": self.turn.shape == (C, 2),
                   "leaf_turn": self.leaf_turn.shape == (C,), "leaf_kept": self.leaf_kept.shape == (C,),
@@ -488,6 +495,12 @@ class PlotRun:
             kept &= ear.organ_type != "leaf"
         return kept
 
+    def culm_organs_kept(self, culm: int, frame: int) -> np.ndarray:
+        """(k,) bool the organs of the culm's shape that it shows at plot frame ``frame``: kept, not shed by
+        then, the culm not crowded out."""
+        k = self.culm_meshes[int(self.culm_shape[culm])].n_organs
+        return self.organ_kept[culm, :k] & (frame < self.organ_shed[culm, :k]) & self.culm_kept[culm]
+
     def culm_geometry(self, culm: int, frame: int, with_organs: bool = False) -> tuple:
         """Culm ``culm`` at plot frame ``frame`` as one mesh: vertices (n, 3) float64 in the plot frame (mm),
         the ear's then its culm organs', and the faces (m, 3) int64 of the present, kept organs; with
@@ -497,8 +510,7 @@ class PlotRun:
         mesh = self.culm_meshes[shape]
         points = np.concatenate([self.ear_points(culm, frame), self.culm_organ_points(culm, frame)])
         ear_faces = ear.faces[self.ear_kept(culm, frame)[ear.vertex_organ[ear.faces[:, 0]]]]
-        culm_faces = mesh.faces[(self.organ_kept[culm, :mesh.n_organs] & self.culm_kept[culm])[
-            mesh.vertex_organ[mesh.faces[:, 0]]]]
+        culm_faces = mesh.faces[self.culm_organs_kept(culm, frame)[mesh.vertex_organ[mesh.faces[:, 0]]]]
         faces = np.concatenate([ear_faces, culm_faces + len(ear.vertex_organ)]).astype(np.int64)
         if not with_organs:
             return points, faces

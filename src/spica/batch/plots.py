@@ -63,7 +63,7 @@ _TIMED = ("stand", "ears", "culms", "timing", "placement")
 #: per-run figures of a plot in summary.csv (after the design columns, status, error, seconds, resumed)
 PLOT_COLUMNS = ("plants", "culms", "ears", "culms_sown", "tillers_crowded_out", "distinct_ears", "culm_shapes",
                 "area_m2", "plants_per_m2", "ears_per_m2", "placement_tests", "culms_turned", "blades_turned",
-                "blades_dropped", "flag_leaves_dropped", *(f"seconds_{stage}" for stage in _TIMED),
+                "blades_shed", "blades_dropped", "flag_leaves_dropped", *(f"seconds_{stage}" for stage in _TIMED),
                 "seconds_writing")
 
 
@@ -280,7 +280,7 @@ def plot_figures(folder: str | Path) -> dict[str, Any]:
     figures.update(area_m2=round(area, 9), plants_per_m2=round(counts["plants"] / area, 6),
                    ears_per_m2=round(counts["ears"] / area, 6))
     figures["placement_tests"] = int(placement.get("tests", 0))
-    for name in ("culms_turned", "blades_turned", "blades_dropped", "flag_leaves_dropped"):
+    for name in ("culms_turned", "blades_turned", "blades_shed", "blades_dropped", "flag_leaves_dropped"):
         figures[name] = int(placement.get(name, 0))
     for stage in _TIMED:
         seconds = timings.get("run", {}).get(stage)

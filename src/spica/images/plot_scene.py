@@ -97,8 +97,7 @@ def plot_scene(run: PlotRun, frame: int, *, grains: Sequence[np.ndarray | None] 
         prefix = f"{run.culm_ids[c]}."
         names.append(np.char.add(prefix, np.concatenate([ear.organ_name, mesh.organ_name])))
         types.append(np.concatenate([ear.organ_type, mesh.organ_type]))
-        present.append(np.concatenate([run.ear_kept(c, frame),
-                                       run.organ_kept[c, :k_culm] & run.culm_kept[c]]))
+        present.append(np.concatenate([run.ear_kept(c, frame), run.culm_organs_kept(c, frame)]))
         ear_frame = int(run.ear_frame[frame, c])
         organ_green = run.green[frame, c][mesh.organ_rank]
         colour.append(np.concatenate([ear.organ_colour[ear_frame], mesh.colours_at(organ_green)]))

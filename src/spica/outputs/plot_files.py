@@ -70,8 +70,10 @@ def plot_json(run: PlotRun) -> bytes:
         axis = transform[:3, :3] @ np.array([0.0, 0.0, 1.0])
         blades = {"leaf.1 (flag)": {"turn": float(run.leaf_turn[c])} if run.leaf_kept[c] else {"dropped": True}}
         for j in np.flatnonzero(mesh.organ_type == "blade"):
-            blades[str(mesh.organ_name[j])] = ({"turn": float(run.organ_turn[c, j])} if run.organ_kept[c, j]
-                                               else {"dropped": True})
+            blade = {"turn": float(run.organ_turn[c, j])} if run.organ_kept[c, j] else {"dropped": True}
+            if run.organ_kept[c, j] and run.organ_shed[c, j] < run.n_frames:
+                blade["shed_at_frame"] = int(run.organ_shed[c, j])
+            blades[str(mesh.organ_name[j])] = blade
         entry.update({
             "base": (transform[:2, 3] / 1000.0).tolist(),
             "placed_azimuth": float(np.degrees(np.arctan2(transform[1, 0], transform[0, 0])) % 360.0),
@@ -362,8 +364,19 @@ def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: fl
             turn[:2, :2] = [[np.cos(angle), -np.sin(angle)], [np.sin(angle), np.cos(angle)]]
             turn[:3, 3] = pivot - turn[:3, :3] @ pivot
             nodes[culm_node].children.append(len(nodes))
-            nodes.append(gltf.Node(name=f"{run.culm_ids[c]}.{mesh.organ_name[j]}", mesh=mesh_index,
-                                   matrix=_matrix(turn)))
+            name = f"{run.culm_ids[c]}.{mesh.organ_name[j]}"
+            shed = int(run.organ_shed[c, j])
+            if shed < run.n_frames:  # an animated node takes its turn as TRS, and is scaled to nothing once shed
+                nodes.append(gltf.Node(name=name, mesh=mesh_index, translation=[float(x) for x in turn[:3, 3]],
+                                       rotation=[0.0, 0.0, float(np.sin(angle / 2)), float(np.cos(angle / 2))],
+                                       extras={"shed_at_frame": shed}))
+                scale = np.repeat((np.asarray(plot_keys) < shed).astype(np.float32)[:, None], 3, axis=1)
+                samplers.append(gltf.AnimationSampler(input=times, output=buffer.add(scale, "VEC3", gltf.FLOAT),
+                                                      interpolation="STEP"))
+                channels.append(gltf.AnimationChannel(sampler=len(samplers) - 1, target=gltf.AnimationChannelTarget(
+                    node=len(nodes) - 1, path="scale")))
+            else:
+                nodes.append(gltf.Node(name=name, mesh=mesh_index, matrix=_matrix(turn)))
             animate(len(nodes) - 1, poses[:, int(mesh.organ_rank[j])])
     document = gltf.GLTF2(asset=gltf.Asset(version="2.0", generator=f"spica {__version__}"), scene=0,
                           scenes=[gltf.Scene(name="plot", nodes=[0])], nodes=nodes, meshes=meshes, materials=materials,

@@ -29,14 +29,16 @@ __all__ = ["plot_frames_arrays", "write_plot_frames", "read_plot_frames", "is_pl
            "INSTANCE_FIELDS"]
 
 #: the ``format`` member of the file
-PLOT_FRAMES_FORMAT = "spica-plot-frames-2"
+PLOT_FRAMES_FORMAT = "spica-plot-frames-3"
+#: earlier formats still read: a ``-2`` file has no ``organ_shed`` (no organ is shed)
+_READ_FORMATS = (PLOT_FRAMES_FORMAT, "spica-plot-frames-2")
 #: the fields of a distinct culm shape, in file order
 CULM_FIELDS = ("pose_vertices", "faces", "vertex_organ", "organ_type", "organ_name", "organ_rank", "pose_colour",
                "organ_pivot", "pose_green")
 #: the per-culm (and per-frame) fields of the plot, in file order
 INSTANCE_FIELDS = ("ear_mount", "culm_ear", "culm_shape", "culm_transform", "ear_frame", "green", "organ_turn",
                    "organ_kept", "leaf_turn", "leaf_kept", "culm_kept", "thermal_time", "zadoks", "plant_ids",
-                   "culm_ids", "culm_plant", "turn")
+                   "culm_ids", "culm_plant", "turn", "organ_shed")
 
 
 def _ear_record(ear: EarRun) -> str:
@@ -102,8 +104,9 @@ def read_plot_frames(path: str | PathLike) -> PlotRun:
             raise fail(name, f"expected one value, got shape {array.shape}")
         return array.reshape(-1)[0]
 
-    if str(scalar("format")) != PLOT_FRAMES_FORMAT:
-        raise fail("format", f"expected {PLOT_FRAMES_FORMAT!r}, got {str(scalar('format'))!r}")
+    version = str(scalar("format"))
+    if version not in _READ_FORMATS:
+        raise fail("format", f"expected {PLOT_FRAMES_FORMAT!r}, got {version!r}")
     ears = []
     for d in range(int(scalar("n_ears"))):
         if f"ear.{d}.vertices" not in arrays:
@@ -120,7 +123,7 @@ def read_plot_frames(path: str | PathLike) -> PlotRun:
             meshes.append(CulmMesh(**{name: take(f"culm.{s}.{name}") for name in CULM_FIELDS}))
         except ValueError as error:
             raise fail(f"culm.{s}", str(error)) from None
-    fields = {name: take(name) for name in INSTANCE_FIELDS}
+    fields = {name: take(name) for name in INSTANCE_FIELDS if name != "organ_shed" or version == PLOT_FRAMES_FORMAT}
     fields["plant_ids"] = tuple(str(i) for i in fields["plant_ids"])
     fields["culm_ids"] = tuple(str(i) for i in fields["culm_ids"])
     try:

@@ -203,6 +203,11 @@ def _culms(stage, run: PlotRun) -> None:
                 turn[:3, 3] = pivot - turn[:3, :3] @ pivot
             instance = _instance(stage, f"{culm_path}/{prim_name(name)}", f"/Prototypes/culm_{s}_{prim_name(name)}",
                                  _metres(turn), shift if is_blade else 0, f"{culm_id}.{name}")
+            shed = int(run.organ_shed[c, organ])
+            if shed < run.n_frames:  # gone from that frame on
+                visibility = instance.CreateVisibilityAttr()
+                visibility.Set(UsdGeom.Tokens.inherited, Usd.TimeCode(0))
+                visibility.Set(UsdGeom.Tokens.invisible, Usd.TimeCode(shed))
             primvar = UsdGeom.PrimvarsAPI(instance.GetPrim()).CreatePrimvar(
                 "displayColor", Sdf.ValueTypeNames.Color3fArray, UsdGeom.Tokens.constant)
             for f in range(run.n_frames):

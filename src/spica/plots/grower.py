@@ -273,7 +273,8 @@ def grow_plot(config: PlotConfig | str | PathLike | None = None, *, seed: int | 
                            "ear_parameters": dict(sorted(tasks[d].lsystem_parameters.items()))}
                           for d, (g, s, _) in enumerate(sources)],
         "placement": {"tests": placement.tests, "culms_turned": placement.turned,
-                      "blades_turned": placement.blades_turned, "blades_dropped": placement.blades_dropped,
+                      "blades_turned": placement.blades_turned, "blades_shed": placement.blades_shed,
+                      "blades_dropped": placement.blades_dropped,
                       "flag_leaves_dropped": placement.flag_leaves_dropped,
                       "tillers_crowded_out": placement.tillers_crowded_out},
         "cluster": cluster, "timings": timings, "stage_frames": stage_frames_of(reference.zadoks),
@@ -281,6 +282,7 @@ def grow_plot(config: PlotConfig | str | PathLike | None = None, *, seed: int | 
     return PlotRun(ears=run.ears, culm_meshes=run.culm_meshes, ear_mount=run.ear_mount, culm_ear=run.culm_ear,
                    culm_shape=run.culm_shape, culm_transform=placement.transform, ear_frame=ear_frame, green=green,
                    organ_turn=placement.organ_turn, organ_kept=placement.organ_kept, leaf_turn=placement.leaf_turn,
-                   leaf_kept=placement.leaf_kept, culm_kept=placement.culm_kept, thermal_time=thermal_time, zadoks=reference.zadoks,
+                   leaf_kept=placement.leaf_kept, culm_kept=placement.culm_kept, organ_shed=placement.organ_shed,
+                   thermal_time=thermal_time, zadoks=reference.zadoks,
                    plant_ids=run.plant_ids, culm_ids=run.culm_ids, culm_plant=run.culm_plant, turn=placement.turn,
                    stand=stand, metadata=metadata)

@@ -21,9 +21,12 @@ How, in two passes.
 2. The leaves of every culm, in the stand's order: its flag leaf (the ear run's ``leaf`` organ)
    unless it was placed with its culm, then its canopy blades F-1, F-2, F-3, each turned about
    the vertical through its ligule (:func:`blade_candidates`) until it meets no organ of any
-   other culm at any frame; a leaf that no turn frees is dropped, and counted (the lower leaves
-   are the first to die and fall; a dropped flag leaf is a shortcoming of a too dense plot,
-   reported as such).
+   other culm at any frame. A canopy blade that no turn frees keeps its own azimuth until the
+   frame at which it first meets another culm (as the leaves droop, dying from the bottom up,
+   they reach their neighbours) and is shed there: it is gone from that frame on (the lower
+   leaves are the first to die and fall). One that meets another culm at the first frame is
+   dropped, as is a flag leaf that no turn frees; both are counted (a dropped flag leaf is a
+   shortcoming of a too dense plot, reported as such).
 
 The test is exact (:func:`spica.ccd.intersecting_groups`: closed triangles sharing a point, float
 filter with a rational fallback), organ against organ, and asked only where it can find something:
@@ -113,6 +116,8 @@ class Placement:
     blades_dropped: int
     flag_leaves_dropped: int
     tillers_crowded_out: int
+    organ_shed: np.ndarray    # (C, K) the plot frame each organ is gone from (F: never)
+    blades_shed: int          # blades kept until the frame they would meet another culm
 
 
 def _wider_candidates() -> np.ndarray:
@@ -165,7 +170,7 @@ def place_culms(run: PlotRun, azimuth: np.ndarray, lean: np.ndarray, first_spin:
     index = _PlacedIndex(run)
     turns = np.zeros((n_culms, 2))
     tests_before = 0
-    turned = blades_turned = dropped = leaves_dropped = crowded_out = 0
+    turned = blades_turned = dropped = shed = leaves_dropped = crowded_out = 0
 
     def search(culm: int, slots: np.ndarray):
         for turn_set in (candidates, _wider_candidates()):
@@ -225,13 +230,20 @@ def place_culms(run: PlotRun, azimuth: np.ndarray, lean: np.ndarray, first_spin:
                         index.place(culm, np.array([slot]), index.transform[culm], blade_turn=beta)
                         blades_turned += bool(beta)
                         break
-                else:
-                    dropped += 1
+                else:  # unturned, until the frame it first meets another culm: shed there, or dropped
+                    frame, _ = index.meets(index.piece(culm, np.array([slot]), index.transform[culm], blade_turn=0.0),
+                                           which=True, earliest=True)
+                    if frame > 0:
+                        index.place(culm, np.array([slot]), index.transform[culm], blade_turn=0.0, until=frame)
+                        shed += 1
+                    else:
+                        dropped += 1
         if progress is not None:
             progress(0.5 + 0.5 * (culm + 1) / n_culms)
     return Placement(turns, index.transform.copy(), index.organ_turn.copy(), index.organ_kept.copy(),
                      index.leaf_turn.copy(), index.leaf_kept.copy(), index.culm_kept.copy(),
-                     index.tests - tests_before, turned, blades_turned, dropped, leaves_dropped, crowded_out)
+                     index.tests - tests_before, turned, blades_turned, dropped, leaves_dropped, crowded_out,
+                     index.organ_shed.copy(), shed)
 
 
 #: placed organs' meshes kept at once (culm, organ, frame), the oldest forgotten first
@@ -699,6 +711,7 @@ class _PlacedIndex:
         self.culm_kept = np.ones(n_culms, dtype=bool)
         self.organ_turn = np.zeros(run.organ_kept.shape)
         self.organ_kept = np.zeros(run.organ_kept.shape, dtype=bool)  # culm organs placed so far
+        self.organ_shed = np.full(run.organ_kept.shape, n_frames, dtype=np.int64)  # the frame each is gone from
         # every culm's slots, culm after culm, in flat arrays: a slot's box over all frames (NaN until placed), its
         # boxes at each frame (float32 rounded outward, empty until placed) and how far it travels by each frame
         sizes = [self._n_ear(c) + self._mesh(c).n_organs for c in range(n_culms)]
@@ -838,13 +851,16 @@ class _PlacedIndex:
         return [(moved[end - len(points):end], organ_faces) for end, points, organ_faces in zip(ends, local, faces)]
 
     def place(self, culm: int, slots: np.ndarray, transform: np.ndarray, *, leaf_turn: float | None = None,
-              blade_turn: float | None = None) -> None:
-        """Keep ``slots`` of the culm in that pose (pass 1: its stem; pass 2: one leaf)."""
+              blade_turn: float | None = None, until: int | None = None) -> None:
+        """Keep ``slots`` of the culm in that pose (pass 1: its stem; pass 2: one leaf), at the frames before
+        ``until`` (all frames without it: a blade shed at ``until`` meets nothing from then on)."""
         piece = self.piece(culm, slots, transform, leaf_turn=leaf_turn, blade_turn=blade_turn)
         n_ear = self._n_ear(culm)
         rows = self.slot_start[culm] + piece.slots
         lower = np.nextafter(piece.boxes[..., 0, :].astype(np.float32), np.float32(-np.inf))  # rounded outward
         upper = np.nextafter(piece.boxes[..., 1, :].astype(np.float32), np.float32(np.inf))
+        if until is not None:  # gone from then on: empty boxes, which meet nothing
+            lower[until:], upper[until:] = np.inf, -np.inf
         self.slot_boxes[rows, :, 0], self.slot_boxes[rows, :, 1] = lower.swapaxes(0, 1), upper.swapaxes(0, 1)
         self.slot_union[rows, 0] = lower.min(axis=0)
         self.slot_union[rows, 1] = upper.max(axis=0)
@@ -857,6 +873,8 @@ class _PlacedIndex:
             self.leaf_kept[culm] = True
         organs = piece.slots[piece.slots >= n_ear] - n_ear
         self.organ_kept[culm, organs] = True
+        if until is not None:
+            self.organ_shed[culm, organs] = until
         if blade_turn is not None:
             self.organ_turn[culm, organs] = blade_turn
         own = self.slot_union[self.slot_start[culm]:self.slot_start[culm + 1]]
@@ -866,9 +884,11 @@ class _PlacedIndex:
     def crowd_out(self, culm: int) -> None:
         self.culm_kept[culm] = False
 
-    def meets(self, piece: _Piece, *, which: bool = False):
+    def meets(self, piece: _Piece, *, which: bool = False, earliest: bool = False):
         """Whether an organ of ``piece`` meets an organ of another placed culm at some frame. With ``which``:
-        (frame, [(slot, culm, its slot), ...]) of the first frame found with a hit, (-1, []) if none.
+        (frame, [(slot, culm, its slot), ...]) of the first frame found with a hit, (-1, []) if none; with
+        ``earliest`` too, that frame is the earliest with a hit (the frames are settled in order, without
+        witnesses or probes).
 
         Organ pairs whose boxes meet at a frame are tested exactly there, unless a plane proven to part
         them at another frame parts them still: it does while the gap it leaves exceeds how far the two
@@ -881,7 +901,7 @@ class _PlacedIndex:
         """
         if self._local_culm != piece.culm:
             self._witnesses, self._local_culm, self._trial_points = [], piece.culm, {}
-        for frame in dict.fromkeys(frame for _, _, frame in self._witnesses):  # the latest first
+        for frame in dict.fromkeys(frame for _, _, frame in self._witnesses if not earliest):  # the latest first
             found = [(np.flatnonzero(piece.slots == slot), row) for slot, row, at in self._witnesses if at == frame]
             found = [(int(column[0]), row) for column, row in found if len(column) and bool(_meet(
                 piece.boxes[frame, column[0], 0], piece.boxes[frame, column[0], 1], self.slot_boxes[row, frame, 0],
@@ -901,7 +921,7 @@ class _PlacedIndex:
         near = np.flatnonzero(placed)
         counts = self.slot_start[near + 1] - self.slot_start[near]
         rows = np.repeat(self.slot_start[near] - np.cumsum(np.r_[0, counts[:-1]]), counts) + np.arange(counts.sum())
-        if self._witnesses:  # at the frame of the latest hit, the pairs whose boxes meet deepest there, first
+        if self._witnesses and not earliest:  # at the frame of the latest hit, the pairs whose boxes meet deepest there, first
             frame = self._witnesses[0][2]
             at = piece.boxes[frame]  # (S, 2, 3)
             their_boxes = self.slot_boxes[rows, frame]  # (M, 2, 3) float32
@@ -920,7 +940,8 @@ class _PlacedIndex:
         own_travel = piece.travel[:, columns]  # (F, P)
         their_travel = self.slot_travel[theirs].T
         while pending.any():
-            frame = int(np.argmax(pending.sum(axis=1)))  # the frame with the most pairs to settle first
+            # the frame with the most pairs to settle first (the earliest first, for the earliest hit)
+            frame = int(np.argmax(pending.any(axis=1) if earliest else pending.sum(axis=1)))
             rows = np.flatnonzero(pending[frame])
             if len(rows) > 2 * PROBES:  # the pairs whose boxes meet deepest, alone first: a hit among them settles it
                 deepest = rows[self._deepest(piece, frame, columns[rows], theirs[rows], PROBES)]
