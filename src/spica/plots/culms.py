@@ -1,8 +1,10 @@
 """The distinct culm shapes of a plot: the organs below the ear, built once per shape, fixed topology.
 
 A culm shape (:class:`spica.run.CulmMesh`) holds the elongated internodes and the sheaths of every
-rank (:func:`spica.canopy.culm.culm_cylinders`) and the blades F-1 to F-3
-(:data:`spica.canopy.blades.DEFAULT_BLADES`); the flag leaf and the peduncle above its collar are
+rank (:func:`spica.canopy.culm.culm_cylinders`) and the canopy blades below the flag leaf (F-1 to F-3
+by default), of the culm its genotype's ear model describes (:class:`spica.canopy.culm_model.ModelCulm`,
+read from the model's culm modules; the default culm for a model without them); the flag leaf and the
+peduncle above its collar are
 the ear's own (the ear run is placed with its peduncle's foot, the flag leaf's ligule, on the flag
 collar: :func:`ear_mount`). Every blade has the key poses of
 :func:`spica.canopy.blades.senescence_shapes` (green, yellowing, dead: rolled, drooping, twisted)
@@ -33,8 +35,9 @@ from functools import lru_cache
 import numpy as np
 from numpy.typing import NDArray
 
-from spica.canopy.blades import BLADE_COLOURS, DEFAULT_BLADES, BladeShape, blade_mesh, blade_net, senescence_shapes
-from spica.canopy.culm import DEFAULT_CULM, CulmDimensions, collar_heights, culm_cylinders
+from spica.canopy.blades import BLADE_COLOURS, SENESCENCE_POSES, BladeShape, blade_mesh, blade_net, senescence_shapes
+from spica.canopy.culm import CulmDimensions, collar_heights, culm_cylinders
+from spica.canopy.culm_model import DEFAULT_MODEL_CULM, ModelCulm
 from spica.phenology.parameters import DevelopmentParameters
 from spica.run import CulmMesh
 
@@ -54,18 +57,18 @@ RING_SPACING = {"draft": 12.0, "normal": 8.0, "fine": 4.0}
 #: a tiller's base stands this far (mm) from its plant's position toward its lean, beside the main stem in
 #: the crown (chosen: a sheath's diameter and a little; tillers grow from the axils of the crown's leaves)
 CROWN_RADIUS = 6.0
-#: canopy blades drawn below the ear's own flag leaf: F-1, F-2, F-3
-BLADE_RANKS = (1, 2, 3)
 
 
 @dataclass(frozen=True)
 class CulmKind:
-    """What a distinct culm shape is: a main stem or a tiller, its base lean, and its variant's seed."""
+    """What a distinct culm shape is: a main stem or a tiller, its base lean, its variant's seed, and the culm
+    of its genotype's ear model (a tiller's organs scaled from it)."""
 
     tiller: bool
     lean: float
     variant: int
     seed: int
+    culm: ModelCulm = DEFAULT_MODEL_CULM
 
 
 def rotation_z(degrees: float) -> NDArray[np.float64]:
@@ -121,14 +124,15 @@ def _net(shape: BladeShape) -> NDArray[np.float64]:
 
 
 def _dimensions(kind: CulmKind) -> tuple[CulmDimensions, tuple[BladeShape, ...]]:
+    """The culm's dimensions and canopy blades: its model's for a main stem, scaled for a tiller."""
     if not kind.tiller:
-        return DEFAULT_CULM, DEFAULT_BLADES
-    c = DEFAULT_CULM
+        return kind.culm.dimensions, kind.culm.blades
+    c = kind.culm.dimensions
     culm = CulmDimensions(tuple(x * TILLER_LENGTH for x in c.internode_lengths), c.internode_diameter * TILLER_WIDTH,
                           c.peduncle_length * TILLER_LENGTH, c.peduncle_diameter * TILLER_WIDTH,
                           tuple(x * TILLER_LENGTH for x in c.sheath_lengths), c.sheath_diameter * TILLER_WIDTH)
     blades = tuple(replace(b, length=b.length * TILLER_LENGTH, max_width=b.max_width * TILLER_WIDTH)
-                   for b in DEFAULT_BLADES)
+                   for b in kind.culm.blades)
     return culm, blades
 
 
@@ -151,7 +155,7 @@ def build_culm_mesh(kind: CulmKind, quality: str) -> CulmMesh:
     development = DevelopmentParameters()
     straw = np.array(development.ripe_colour)
     blade_colours = np.array(BLADE_COLOURS)
-    pose_green = np.array([g for g, _ in senescence_shapes(blades[0])])
+    pose_green = np.array([pose[0] for pose in SENESCENCE_POSES])  # every blade's key poses, green to dead
     # stems keep a paler green and dry through a paler yellow to straw as their rank's leaf dies
     stem_colours = np.stack([0.8 * blade_colours[0] + 0.2 * straw, 0.5 * blade_colours[1] + 0.5 * straw, straw])
     rng = np.random.default_rng(kind.seed)
@@ -182,8 +186,6 @@ def build_culm_mesh(kind: CulmKind, quality: str) -> CulmMesh:
         points = _bend(cylinder.vertices, cylinder.vertices[:, 2], kind.lean, grid)
         add([points] * len(pose_green), cylinder.faces, organ_type, name, int(rank), stem_colours)
     for blade in blades:
-        if blade.rank not in BLADE_RANKS or blade.rank >= culm.n_ranks:
-            continue
         shapes = senescence_shapes(blade)
         nets = [_net(shape) for _, shape in shapes]
         mesh = blade_mesh(blade, quality, nets[0], roll=max(shape.roll for _, shape in shapes))

@@ -7,9 +7,11 @@ Steps (each timed in ``metadata["timings"]``):
                   ``culms.distinct_ears`` of them (fewer if it has fewer culms), the d-th with the ear seed
                   and the ear parameter factors (``[culms.ear_spread]``) of the genotype's d-th culm; the
                   n-th culm of a genotype shows ear ``n mod D``;
-3. ``culms``      the distinct culm shapes (:mod:`spica.plots.culms`): main stems and tillers, in
-                  :data:`SHAPE_VARIANTS` variants each (their blades' azimuth jitter), culm c of a kind taking
-                  variant ``c mod SHAPE_VARIANTS``;
+3. ``culms``      the distinct culm shapes (:mod:`spica.plots.culms`): for every distinct culm the ears' models
+                  describe (:func:`ear_culm`, read before any ear grows; one for a genotype whose culm
+                  parameters do not vary), main stems and tillers, in :data:`SHAPE_VARIANTS` variants each
+                  (their blades' azimuth jitter), culm c of a kind taking variant ``c mod SHAPE_VARIANTS``
+                  (counted among the culms of its distinct culm and kind);
 4. ``timing``     which frame of its ear each culm shows at each plot frame, and its blades' green fraction;
 5. ``placement``  every culm turned clear of the others (:mod:`spica.plots.placement`).
 
@@ -31,13 +33,14 @@ import numpy as np
 from spica._version import __version__
 from spica.canopy.blades import green_fraction
 from spica.canopy.config import PlotConfig, load_plot_config
+from spica.canopy.culm_model import ModelCulm, read_culm
 from spica.canopy.stand import Stand, build_stand
 from spica.errors import InputError, SpicaError, did_you_mean
 from spica.plots.culms import CROWN_RADIUS, CulmKind, build_culm_mesh, ear_mount
 from spica.plots.placement import place_culms
 from spica.run import EarRun, PlotRun
 
-__all__ = ["grow_plot", "ear_settings", "SHAPE_VARIANTS"]
+__all__ = ["grow_plot", "ear_settings", "ear_culm", "culm_shapes", "SHAPE_VARIANTS"]
 
 #: distinct culm shapes per kind (main stem, tiller)
 SHAPE_VARIANTS = 2
@@ -74,13 +77,56 @@ def ear_settings(config: PlotConfig, genotype: int, seed: int, frames: int, qual
     return settings.with_lsystem_parameters(changed)
 
 
-def _model_parameters(settings) -> dict[str, float]:
-    """The overridable parameters of an ear configuration's L-system, at the configuration's values."""
+def _ear_model(settings):
+    """The L-system (:class:`spica.lsystem.LSystem`) of an ear configuration, at the configuration's values."""
     from spica.lsystem import LSystem
     from spica.organs.architecture import default_lsystem_path
 
     path = settings.resolve_path(settings["lsystem.file"]) if settings["lsystem.file"] else default_lsystem_path()
-    return LSystem.from_file(path, parameters=dict(settings.lsystem_parameters)).parameters
+    return LSystem.from_file(path, parameters=dict(settings.lsystem_parameters))
+
+
+def _model_parameters(settings) -> dict[str, float]:
+    """The overridable parameters of an ear configuration's L-system, at the configuration's values."""
+    return _ear_model(settings).parameters
+
+
+def ear_culm(config: PlotConfig, genotype: int, settings) -> ModelCulm:
+    """The culm below one distinct ear: its model derived with its seed (as the ear grows) and interpreted,
+    its culm modules read (:func:`spica.canopy.culm_model.read_culm`); the default culm for a model without
+    them (``source = "default"``, written to ``plot.json``).
+
+    Raises
+    ------
+    InputError
+        A bad culm value, naming the model's parameter (``lsystem.parameters.CULM_INTERNODE_F``), the
+        genotype's configuration file and the genotype.
+    """
+    model = _ear_model(settings)
+    seed = int(settings["run.seed"])
+    try:
+        return read_culm(model.interpret(model.derive(seed=seed), seed=seed), model.parameters)
+    except InputError as error:
+        entry = config.genotypes[genotype]
+        path = config.resolve_path(entry.config) if entry.config else error.path
+        raise InputError(f"{error.message} (the culm of genotype {entry.name})", path=path,
+                         parameter=error.parameter) from None
+
+
+def culm_shapes(is_tiller: np.ndarray, culm_group: np.ndarray) -> np.ndarray:
+    """(C,) the distinct culm shape of every culm: ``(group * 2 + tiller) * SHAPE_VARIANTS + variant``.
+
+    ``is_tiller`` (C,) bool and ``culm_group`` (C,) int, the distinct culm (:class:`ModelCulm`) of each culm's
+    ear; the variant is the culm's order among the culms of its group and kind, modulo
+    :data:`SHAPE_VARIANTS`, so neighbours in the stand's order alternate. With one group (every ear of
+    the plot with the same culm) these are the shapes of a plot before the culm was read from the model.
+    """
+    order_in_kind = np.zeros(len(is_tiller), dtype=np.int64)
+    for group in np.unique(culm_group):
+        for tiller in (False, True):
+            members = np.flatnonzero((is_tiller == tiller) & (culm_group == group))
+            order_in_kind[members] = np.arange(len(members))
+    return (culm_group * 2 + is_tiller) * SHAPE_VARIANTS + order_in_kind % SHAPE_VARIANTS
 
 
 def _grow_ear(settings) -> EarRun:
@@ -193,20 +239,19 @@ def grow_plot(config: PlotConfig | str | PathLike | None = None, *, seed: int | 
     culm_ear, sources = _culm_assignment(stand, int(config["culms.distinct_ears"]))
     tasks = [ear_settings(config, g, s, int(frames), quality, dict(zip(stand.ear_parameters, stand.ear_factors[c])))
              for g, s, c in sources]
+    ear_culms = [ear_culm(config, g, settings) for (g, _, _), settings in zip(sources, tasks)]
     ears, cluster = _grow_ears(tasks, client, scheduler, workers, report, in_process)
     lap("ears")
 
-    # culm shapes: main stems and tillers, SHAPE_VARIANTS each
-    rank = stand.culm_rank
-    is_tiller = rank > 0
+    # culm shapes: per distinct culm of the ears' models (equal dimensions, one), main stems and tillers,
+    # SHAPE_VARIANTS each; shape (culm * 2 + tiller) * SHAPE_VARIANTS + variant
+    culms = list(dict.fromkeys(ear_culms))
+    is_tiller = stand.culm_rank > 0
     shape_lean = np.where(is_tiller, config["culms.lean_tiller"], 0.0)
-    order_in_kind = np.zeros(stand.n_culms, dtype=np.int64)
-    for tiller in (False, True):
-        members = np.flatnonzero(is_tiller == tiller)
-        order_in_kind[members] = np.arange(len(members))
-    culm_shape = is_tiller.astype(np.int64) * SHAPE_VARIANTS + order_in_kind % SHAPE_VARIANTS
-    kinds = [CulmKind(bool(k // SHAPE_VARIANTS), config["culms.lean_tiller"] if k // SHAPE_VARIANTS else 0.0,
-                      k % SHAPE_VARIANTS, k) for k in range(2 * SHAPE_VARIANTS)]
+    culm_shape = culm_shapes(is_tiller, np.array([culms.index(ear_culms[d]) for d in culm_ear], dtype=np.int64))
+    kinds = [CulmKind(bool(k // SHAPE_VARIANTS % 2), config["culms.lean_tiller"] if k // SHAPE_VARIANTS % 2 else 0.0,
+                      k % SHAPE_VARIANTS, k, culms[k // (2 * SHAPE_VARIANTS)])
+             for k in range(2 * SHAPE_VARIANTS * len(culms))]
     meshes = tuple(build_culm_mesh(kind, quality) for kind in kinds)
     lap("culms")
 
@@ -270,7 +315,8 @@ def grow_plot(config: PlotConfig | str | PathLike | None = None, *, seed: int | 
                    "ears": int(placement.culm_kept.sum()), "culms_sown": stand.n_culms,
                    "distinct_ears": len(ears), "culm_shapes": len(meshes)},
         "distinct_ears": [{"genotype": config.genotypes[g].name, "seed": s,
-                           "ear_parameters": dict(sorted(tasks[d].lsystem_parameters.items()))}
+                           "ear_parameters": dict(sorted(tasks[d].lsystem_parameters.items())),
+                           "culm": ear_culms[d].as_dict()}
                           for d, (g, s, _) in enumerate(sources)],
         "placement": {"tests": placement.tests, "culms_turned": placement.turned,
                       "blades_turned": placement.blades_turned, "blades_dropped": placement.blades_dropped,
