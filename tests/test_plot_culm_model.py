@@ -197,6 +197,71 @@ def test_read_culm_refuses_a_culm_it_cannot_build():
         read_culm(modules(Module("CulmInternode", (1.0, 50.0, 3.0)), Module("CulmSheath", (1.0, 80.0, 4.5))))
 
 
+def test_spica_config_lists_the_culm_externs_with_their_defaults(capsys):
+    assert main(["config"]) == 0
+    out = capsys.readouterr().out
+    for line in ("# CULM_INTERNODE_F = 197.0", "# CULM_INTERNODE_F4 = 19.0", "# SHEATH_LENGTH_F1 = 138.5",
+                 "# SHEATH_DIAMETER = 4.5", "# BLADE_LENGTH_F3 = 180.0", "# BLADE_WIDTH_F1 = 17.0",
+                 "# BLADE_TIP_HEIGHT = 0.9"):
+        assert line in out.splitlines(), line
+
+
+def test_a_model_without_culm_modules_grows_on_the_default_culm(tmp_path):
+    text = default_lsystem_path().read_text()
+    start = text.index("\nCu --> ")
+    end = re.compile(r"\n\S").search(text, start + 1).start()
+    (tmp_path / "noculm.lsys").write_text(text[:start] + "\nCu --> *" + text[end:])
+    (tmp_path / "ear.toml").write_text('[lsystem]\nfile = "noculm.lsys"\n')
+    (tmp_path / "plot.toml").write_text('[genotypes.own]\nconfig = "ear.toml"\nshare = 1.0\n')
+    config = load_plot_config(tmp_path / "plot.toml")
+    culm = ear_culm(config, 0, ear_settings(config, 0, 5, 4, "draft"))
+    assert culm.source == "default" and culm == DEFAULT_MODEL_CULM and culm.dimensions is DEFAULT_CULM
+    assert culm.as_dict()["source"] == "default" and culm.as_dict()["internode_lengths"][0] == 197.0
+
+
+def test_culm_externs_spread_among_the_distinct_ears_give_each_its_own_culm(tmp_path):
+    from spica.canopy.stand import build_stand
+    from spica.plots.grower import _culm_assignment
+
+    config = load_plot_config(None, ["plot.width=0.3", "plot.length=0.1", "plot.rows=2", "culms.distinct_ears=3",
+                                     "culms.ear_spread.CULM_INTERNODE_F=0.09"])
+    stand = build_stand(config, 1)
+    _, sources = _culm_assignment(stand, 3)
+    internodes = []
+    for g, seed, c in sources:
+        factor = dict(zip(stand.ear_parameters, stand.ear_factors[c]))["CULM_INTERNODE_F"]
+        culm = ear_culm(config, g, ear_settings(config, g, seed, 4, "draft", {"CULM_INTERNODE_F": factor}))
+        assert culm.dimensions.internode_lengths[0] == round(197 * factor)  # a whole number in the model: rounded
+        assert culm.dimensions.internode_lengths[1:] == DEFAULT_CULM.internode_lengths[1:]
+        internodes.append(culm.dimensions.internode_lengths[0])
+    assert len(set(internodes)) == 3
+
+
+@pytest.mark.slow
+def test_a_plot_of_a_genotype_with_a_longer_internode_stands_its_ear_that_much_higher(tmp_path):
+    import spica
+
+    single = ["plot.width=0.05", "plot.length=0.05", "plot.rows=1", "plants.density=400", "tillers.ears_density=0",
+              "tillers.mean=0", "plants.noise_along=0", "plants.noise_across=0", "culms.lean_main=0",
+              "culms.lean_main_sd=0", "culms.distinct_ears=1"]
+    _plot_with_genotype(tmp_path, {"CULM_INTERNODE_F3": 90})
+    run = spica.plot(load_plot_config(tmp_path / "plot.toml", single), seed=3, frames=3, quality="draft",
+                     in_process=True)
+    assert run.n_culms == 1 and run.metadata["distinct_ears"][0]["culm"]["source"] == "model"
+    assert run.metadata["distinct_ears"][0]["culm"]["internode_lengths"][3] == 90.0
+    ear = run.ears[0]
+    peduncle = np.isin(ear.vertex_organ, np.flatnonzero(ear.organ_type == "peduncle"))
+    points, _ = run.culm_geometry(0, 0)
+    foot = points[:ear.vertices.shape[1]][peduncle, 2].min()
+    base = run.culm_transform[0][2, 3]
+    # upright (no lean): the peduncle's foot on the flag collar, 50 mm above the default's
+    assert foot - base == pytest.approx(collar_heights(DEFAULT_CULM)[0] + 50.0, abs=1e-6)
+    # the culm's own organs: the top of its flag sheath at the same collar
+    shape = run.culm_meshes[run.culm_shape[0]]
+    sheath = shape.vertex_organ == int(np.flatnonzero(shape.organ_name == "sheath.0")[0])
+    assert shape.green_vertices[sheath, 2].max() == pytest.approx(collar_heights(DEFAULT_CULM)[0] + 50.0, abs=1e-3)
+
+
 def test_culm_shapes_of_one_culm_are_the_plots_shapes_and_each_distinct_culm_has_its_own():
     is_tiller = np.array([False, True, False, False, True, True, False])
     one = culm_shapes(is_tiller, np.zeros(7, dtype=np.int64))
