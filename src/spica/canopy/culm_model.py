@@ -2,17 +2,13 @@
 
 The default model (``default_ear.lsys``) interprets the peduncle's foot into one module per organ of the
 culm below the ear, ranks counted down from the flag leaf (0 = F: the internode below the flag node and
-the flag sheath; k = F-k), from ``extern`` parameters a user can set or fit (``CULM_INTERNODE_F``,
+the flag sheath; k = F-k), from ``extern`` parameters a user can set (``CULM_INTERNODE_F``,
 ``SHEATH_LENGTH_F1``, ``BLADE_WIDTH_F2``, ...):
 
-=============================================================  =================================================
-module                                                         organ
-=============================================================  =================================================
-``CulmInternode(rank, length, diameter)``                      the internode below node ``rank``
-``CulmSheath(rank, length, diameter)``                         the sheath from node ``rank`` to its collar
-``CulmBlade(rank, length, max_width, base_angle, tip_height,   blade F-``rank`` (rank >= 1: the flag leaf is the
-twist)``                                                       ear's own ``~leaf``), as :class:`BladeShape`
-=============================================================  =================================================
+- ``CulmInternode(rank, length, diameter)``: the internode below node ``rank``;
+- ``CulmSheath(rank, length, diameter)``: the sheath from node ``rank`` up to its collar;
+- ``CulmBlade(rank, length, max_width, base_angle, tip_height, twist)``: blade F-``rank`` as a
+  :class:`~spica.canopy.blades.BladeShape` (rank >= 1: the flag leaf is the ear's own ``~leaf``).
 
 Lengths and diameters in mm, angles in degrees, tip height in blade lengths. No turtle command draws
 them (the turtle ignores modules it does not know), so the ear's own geometry does not see them;
