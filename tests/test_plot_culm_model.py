@@ -237,6 +237,40 @@ def test_culm_externs_spread_among_the_distinct_ears_give_each_its_own_culm(tmp_
     assert len(set(internodes)) == 3
 
 
+def test_culm_lengths_in_ear_spread_make_whole_culms_taller_or_shorter_with_the_asked_height_cv(tmp_path):
+    from spica.canopy.stand import build_stand
+    from spica.plots.grower import CULM_LENGTHS, _culm_assignment
+
+    config = load_plot_config(None, ["culms.distinct_ears=4", f"culms.ear_spread.{CULM_LENGTHS}=0.09"])
+    stand = build_stand(config, 2)
+    assert stand.ear_parameters == (CULM_LENGTHS,)
+    _, sources = _culm_assignment(stand, 4)
+    default_collars = collar_heights(DEFAULT_CULM)
+    for g, seed, c in sources:
+        factor = float(stand.ear_factors[c, 0])
+        culm = ear_culm(config, g, ear_settings(config, g, seed, 4, "draft", {CULM_LENGTHS: factor}))
+        # every internode and sheath by the one factor: every collar (and the ear on the flag collar) with it
+        np.testing.assert_allclose(collar_heights(culm.dimensions), default_collars * factor, rtol=1e-12)
+        assert culm.dimensions.internode_diameter == DEFAULT_CULM.internode_diameter
+        assert culm.blades == DEFAULT_BLADES[1:]
+    # over the square metre's culms the flag collar's height varies with the asked CV (ECHAP: 9 %)
+    heights = default_collars[0] * stand.ear_factors[:, 0]
+    assert len(heights) > 400 and np.std(heights) / np.mean(heights) == pytest.approx(0.09, abs=0.01)
+    # combined with a culm extern's own spread: both factors, the extern's first
+    both = ear_settings(config, 0, 1, 4, "draft", {CULM_LENGTHS: 1.1, "CULM_INTERNODE_F": 1.2})
+    assert both.lsystem_parameters["CULM_INTERNODE_F"] == pytest.approx(round(197 * 1.2) * 1.1, rel=1e-12)
+    assert both.lsystem_parameters["SHEATH_LENGTH_F4"] == pytest.approx(109 * 1.1, rel=1e-12)
+    # a model without culm lengths refuses it, naming the key
+    start = default_lsystem_path().read_text()
+    lines = [line for line in start.splitlines() if not line.startswith(("extern CULM_INTERNODE_F", "extern SHEATH_LENGTH_F"))]
+    (tmp_path / "plain.lsys").write_text("\n".join(lines).replace("CULM_INTERNODE_F", "19").replace("SHEATH_LENGTH_F", "15") + "\n")
+    (tmp_path / "ear.toml").write_text('[lsystem]\nfile = "plain.lsys"\n')
+    (tmp_path / "plot.toml").write_text('[genotypes.plain]\nconfig = "ear.toml"\nshare = 1.0\n')
+    plain = load_plot_config(tmp_path / "plot.toml")
+    with pytest.raises(InputError, match=rf"culms.ear_spread.{CULM_LENGTHS}: expected an ear model with culm lengths"):
+        ear_settings(plain, 0, 1, 4, "draft", {CULM_LENGTHS: 1.1})
+
+
 @pytest.mark.slow
 def test_a_plot_of_a_genotype_with_a_longer_internode_stands_its_ear_that_much_higher(tmp_path):
     import spica

@@ -40,10 +40,15 @@ from spica.plots.culms import CROWN_RADIUS, CulmKind, build_culm_mesh, ear_mount
 from spica.plots.placement import place_culms
 from spica.run import EarRun, PlotRun
 
-__all__ = ["grow_plot", "ear_settings", "ear_culm", "culm_shapes", "SHAPE_VARIANTS"]
+__all__ = ["grow_plot", "ear_settings", "ear_culm", "culm_shapes", "SHAPE_VARIANTS", "CULM_LENGTHS"]
 
 #: distinct culm shapes per kind (main stem, tiller)
 SHAPE_VARIANTS = 2
+#: the ``[culms.ear_spread]`` name of one factor for all a culm's lengths, every extern of its model whose name
+#: starts with one of :data:`CULM_LENGTH_EXTERNS`: culms taller or shorter as a whole (ECHAP: flag-collar
+#: height CV 8-10 % within a plot)
+CULM_LENGTHS = "CULM_LENGTHS"
+CULM_LENGTH_EXTERNS = ("CULM_INTERNODE_F", "SHEATH_LENGTH_F")
 
 
 def ear_settings(config: PlotConfig, genotype: int, seed: int, frames: int, quality: str,
@@ -51,12 +56,15 @@ def ear_settings(config: PlotConfig, genotype: int, seed: int, frames: int, qual
     """The ear configuration (:class:`spica.config.Config`) of one distinct ear: the genotype's file (or the
     built-in ear), its seed, the plot's frames and quality, no outputs of its own, and each L-system
     parameter named in ``factors`` (``[culms.ear_spread]``) at its value in the genotype's model times its
-    factor (a whole number stays whole: rounded).
+    factor (a whole number stays whole: rounded). :data:`CULM_LENGTHS` multiplies every internode and sheath
+    length of the culm (its model's ``CULM_INTERNODE_F*`` and ``SHEATH_LENGTH_F*``) by its one factor, after
+    their own factors if they have any, unrounded: the culm's collars and ear stand that factor higher.
 
     Raises
     ------
     InputError
-        A name that is no parameter of the genotype's model, naming ``culms.ear_spread.<name>``.
+        A name that is no parameter of the genotype's model (or :data:`CULM_LENGTHS` for a model without
+        culm lengths), naming ``culms.ear_spread.<name>``.
     """
     from spica.config import Config, load_config
 
@@ -69,11 +77,21 @@ def ear_settings(config: PlotConfig, genotype: int, seed: int, frames: int, qual
     values = _model_parameters(settings)
     changed = {}
     for name, factor in sorted(factors.items()):
+        if name == CULM_LENGTHS:
+            continue
         if name not in values:
-            raise InputError(f"expected a parameter of the ear model{did_you_mean(name, sorted(values))}",
+            raise InputError(f"expected a parameter of the ear model"
+                             f"{did_you_mean(name, sorted(values) + [CULM_LENGTHS])}",
                              parameter=f"culms.ear_spread.{name}")
         value = values[name] * float(factor)
         changed[name] = float(round(value)) if float(values[name]).is_integer() else value
+    if CULM_LENGTHS in factors:
+        lengths = sorted(name for name in values if name.startswith(CULM_LENGTH_EXTERNS))
+        if not lengths:
+            raise InputError("expected an ear model with culm lengths (CULM_INTERNODE_F..., SHEATH_LENGTH_F...)",
+                             parameter=f"culms.ear_spread.{CULM_LENGTHS}")
+        for name in lengths:  # lengths, not counts: unrounded
+            changed[name] = changed.get(name, values[name]) * float(factors[CULM_LENGTHS])
     return settings.with_lsystem_parameters(changed)
 
 
