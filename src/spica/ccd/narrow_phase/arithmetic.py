@@ -192,6 +192,26 @@ CUBIC = 21
 CONDITIONS = 22
 SLOTS = 40
 
+# The cross products of each kind, rows (out, a, b, extra, extra_sign) of :func:`_set_cross`: int64
+# tables read at run time, all of one type, rather than literal arguments (numba would compile
+# _set_cross once for each literal row, and _set_crosses once for each table type).
+_VF_NORMAL = np.array([(NORMAL, 12, 9, -1, 1)])                        # n = e1 x e2
+# P = (w x e2)_j, (w x e1)_j, (wb x e3)_j; Q = P - n_j, P + n_j, P + n_j
+_VF_CONDITIONS = np.array([(CONDITIONS + 0, 0, 9, -1, 1), (CONDITIONS + 3, 0, 9, NORMAL, -1),
+                           (CONDITIONS + 6, 0, 12, -1, 1), (CONDITIONS + 9, 0, 12, NORMAL, 1),
+                           (CONDITIONS + 12, 3, 15, -1, 1), (CONDITIONS + 15, 3, 15, NORMAL, 1)])
+_EE_NORMAL = np.array([(NORMAL, 12, 15, -1, 1)])                       # m = A x B
+# P = (A x w0)_j, Q = P + m_j; then the same for B x w0
+_EE_CONDITIONS = np.array([(CONDITIONS + 0, 12, 0, -1, 1), (CONDITIONS + 3, 12, 0, NORMAL, 1),
+                           (CONDITIONS + 6, 15, 0, -1, 1), (CONDITIONS + 9, 15, 0, NORMAL, 1)])
+
+
+@ieee_jit
+def _set_crosses(coef, rows):
+    """:func:`_set_cross` for each row of a table above."""
+    for r in range(rows.shape[0]):
+        _set_cross(coef, rows[r, 0], rows[r, 1], rows[r, 2], rows[r, 3], rows[r, 4])
+
 
 @ieee_jit
 def setup_vertex_face(coef, p0, a0, b0, c0, p1, a1, b1, c1):
@@ -202,19 +222,13 @@ def setup_vertex_face(coef, p0, a0, b0, c0, p1, a1, b1, c1):
         _set_linear(coef, 9 + j, c0, a0, c1, a1, j)    # e2 = c - a
         _set_linear(coef, 12 + j, b0, a0, b1, a1, j)   # e1 = b - a
         _set_linear(coef, 15 + j, c0, b0, c1, b1, j)   # e3 = c - b
-    _set_cross(coef, NORMAL, 12, 9, -1, 1.0)                    # n = e1 x e2
+    _set_crosses(coef, _VF_NORMAL)                             # n = e1 x e2
     _set_dot(coef, CUBIC, NORMAL, 0)                           # F = n . w
 
 
 @ieee_jit
 def _conditions_vertex_face(coef):
-    # P = (w x e2)_j, (w x e1)_j, (wb x e3)_j; Q = P - n_j, P + n_j, P + n_j
-    _set_cross(coef, CONDITIONS + 0, 0, 9, -1, 1.0)
-    _set_cross(coef, CONDITIONS + 3, 0, 9, NORMAL, -1.0)
-    _set_cross(coef, CONDITIONS + 6, 0, 12, -1, 1.0)
-    _set_cross(coef, CONDITIONS + 9, 0, 12, NORMAL, 1.0)
-    _set_cross(coef, CONDITIONS + 12, 3, 15, -1, 1.0)
-    _set_cross(coef, CONDITIONS + 15, 3, 15, NORMAL, 1.0)
+    _set_crosses(coef, _VF_CONDITIONS)
 
 
 @ieee_jit
@@ -226,17 +240,13 @@ def setup_edge_edge(coef, a0_t0, a1_t0, b0_t0, b1_t0, a0_t1, a1_t1, b0_t1, b1_t1
         _set_linear(coef, 9 + j, b1_t0, a1_t0, b1_t1, a1_t1, j)   # w3 = b1 - a1
         _set_linear(coef, 12 + j, a1_t0, a0_t0, a1_t1, a0_t1, j)  # A = a1 - a0
         _set_linear(coef, 15 + j, b1_t0, b0_t0, b1_t1, b0_t1, j)  # B = b1 - b0
-    _set_cross(coef, NORMAL, 12, 15, -1, 1.0)                    # m = A x B
+    _set_crosses(coef, _EE_NORMAL)                              # m = A x B
     _set_dot(coef, CUBIC, NORMAL, 0)                            # F = m . w0
 
 
 @ieee_jit
 def _conditions_edge_edge(coef):
-    # P = (A x w0)_j, Q = P + m_j; then the same for B x w0
-    _set_cross(coef, CONDITIONS + 0, 12, 0, -1, 1.0)
-    _set_cross(coef, CONDITIONS + 3, 12, 0, NORMAL, 1.0)
-    _set_cross(coef, CONDITIONS + 6, 15, 0, -1, 1.0)
-    _set_cross(coef, CONDITIONS + 9, 15, 0, NORMAL, 1.0)
+    _set_crosses(coef, _EE_CONDITIONS)
 
 
 @ieee_jit
@@ -328,7 +338,7 @@ def interval_search(coef, kind, d, until):
     """
     n_box = 3 if kind == 0 else 4
     n_conditions = 3 if kind == 0 else 2
-    ready = False
+    ready = np.bool_(False)  # not a literal: numba would compile _interval_node for it too
     level = 0
     index = 0
     evaluations = 0

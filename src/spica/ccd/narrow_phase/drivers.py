@@ -17,8 +17,8 @@ import functools
 import numba
 import numpy as np
 
-from spica.ccd.narrow_phase.arithmetic import (MAX_DEPTH, SLOTS, ieee_inline, ieee_jit, interval_search,
-                                               setup_edge_edge, setup_vertex_face)
+from spica.ccd.narrow_phase.arithmetic import (MAX_DEPTH, SLOTS, ieee_jit, interval_search, setup_edge_edge,
+                                               setup_vertex_face)
 from spica.ccd.narrow_phase.filter import filter_search, filter_setup_edge_edge, filter_setup_vertex_face, quick_free
 from spica.errors import InputError
 
@@ -52,18 +52,10 @@ class _OnFirstCall:
         return self.kernel(*arguments)
 
 
-@ieee_inline
-def _quick(kind, vertices_t0, vertices_t1, pairs, i, d, mode):
-    """The quick rejection of mesh row i (not in mode 2); inlined into the loops over rows,
-    which call :func:`_query` only for the rows it does not settle."""
-    return mode != 2 and quick_free(kind, vertices_t0, vertices_t1, pairs[i, 0], pairs[i, 1], pairs[i, 2],
-                                    pairs[i, 3], d)
-
-
 @ieee_jit
 def _query(kind, vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, masks, until, mode):
-    """One query on mesh row i (4 vertex indices) that :func:`_quick` did not settle: (toi or inf,
-    filter and interval evaluations).
+    """One query on mesh row i (4 vertex indices) that the quick rejection (:func:`quick_free`, inlined
+    into the loops over rows) did not settle: (toi or inf, filter and interval evaluations).
 
     ``mode`` 0: the filter-driven search, or the interval search alone where the filter's
     range condition fails (coordinate differences beyond 2**101, or not finite); 1: the
@@ -112,7 +104,8 @@ def _pairs_range(kind, vertices_t0, vertices_t1, pairs, d, toi, evaluations, sta
     rest = np.empty(stop - start, dtype=np.int64)
     n_rest = 0
     for i in range(start, stop):
-        if _quick(kind, vertices_t0, vertices_t1, pairs, i, d, mode):
+        if mode != 2 and quick_free(kind, vertices_t0, vertices_t1, pairs[i, 0], pairs[i, 1], pairs[i, 2], pairs[i, 3],
+                                    d):
             toi[i] = np.inf
             evaluations[i, 0] = 1
             evaluations[i, 1] = 0
@@ -147,7 +140,7 @@ def _earliest_segment(vertices_t0, vertices_t1, pairs, kinds, starts, d, earlies
     for i in range(starts[segment], starts[segment + 1]):
         if best <= 0.0:
             break
-        if _quick(kinds[i], vertices_t0, vertices_t1, pairs, i, d, 0):
+        if quick_free(kinds[i], vertices_t0, vertices_t1, pairs[i, 0], pairs[i, 1], pairs[i, 2], pairs[i, 3], d):
             continue
         toi, _, _ = _query(kinds[i], vertices_t0, vertices_t1, pairs, i, d, coef, a, s, err, masks, best, 0)
         best = min(best, toi)

@@ -78,6 +78,25 @@ def _f_cross(a, s, err, out, x, y, extra, extra_sign):
         err[o] = _f_error(s, o)
 
 
+# The cross products of each kind, rows (out, x, y, extra, extra_sign) of :func:`_f_cross`: int64
+# tables read at run time, all of one type, rather than literal arguments (numba would compile
+# _f_cross once for each literal row, and _f_crosses once for each table type).
+_VF_NORMAL = np.array([(NORMAL, 12, 9, -1, 1)])
+_VF_CONDITIONS = np.array([(CONDITIONS + 0, 0, 9, -1, 1), (CONDITIONS + 3, 3, 9, -1, 1),
+                           (CONDITIONS + 6, 0, 12, -1, 1), (CONDITIONS + 9, 6, 12, -1, 1),
+                           (CONDITIONS + 12, 3, 15, -1, 1), (CONDITIONS + 15, 0, 15, -1, 1)])
+_EE_NORMAL = np.array([(NORMAL, 12, 15, -1, 1)])
+_EE_CONDITIONS = np.array([(CONDITIONS + 0, 12, 0, -1, 1), (CONDITIONS + 3, 12, 3, -1, 1),
+                           (CONDITIONS + 6, 15, 0, -1, 1), (CONDITIONS + 9, 15, 6, -1, 1)])
+
+
+@ieee_jit
+def _f_crosses(a, s, err, rows):
+    """:func:`_f_cross` for each row of a table above."""
+    for r in range(rows.shape[0]):
+        _f_cross(a, s, err, rows[r, 0], rows[r, 1], rows[r, 2], rows[r, 3], rows[r, 4])
+
+
 @ieee_jit
 def _f_dot(a, s, err, out, n, w):
     """Poly out := (degree-2 vector n) . (degree-1 vector w)."""
@@ -102,7 +121,7 @@ def filter_setup_vertex_face(a, s, err, p0, a0, b0, c0, p1, a1, b1, c1):
         usable &= _f_linear(a, s, err, 9 + j, c0, a0, c1, a1, j)
         usable &= _f_linear(a, s, err, 12 + j, b0, a0, b1, a1, j)
         usable &= _f_linear(a, s, err, 15 + j, c0, b0, c1, b1, j)
-    _f_cross(a, s, err, NORMAL, 12, 9, -1, 1.0)
+    _f_crosses(a, s, err, _VF_NORMAL)
     _f_dot(a, s, err, CUBIC, NORMAL, 0)
     return usable
 
@@ -117,7 +136,7 @@ def filter_setup_edge_edge(a, s, err, a0_t0, a1_t0, b0_t0, b1_t0, a0_t1, a1_t1, 
         usable &= _f_linear(a, s, err, 9 + j, b1_t0, a1_t0, b1_t1, a1_t1, j)
         usable &= _f_linear(a, s, err, 12 + j, a1_t0, a0_t0, a1_t1, a0_t1, j)
         usable &= _f_linear(a, s, err, 15 + j, b1_t0, b0_t0, b1_t1, b0_t1, j)
-    _f_cross(a, s, err, NORMAL, 12, 15, -1, 1.0)
+    _f_crosses(a, s, err, _EE_NORMAL)
     _f_dot(a, s, err, CUBIC, NORMAL, 0)
     return usable
 
@@ -131,20 +150,12 @@ def _f_conditions(a, s, err, kind):
     (n = e1 x e2 = e1 x e3); edge-edge ``A x w0 + m = A x w1``, ``B x w0 + m = B x w2``.
     """
     if kind == 0:
-        _f_cross(a, s, err, CONDITIONS + 0, 0, 9, -1, 1.0)
-        _f_cross(a, s, err, CONDITIONS + 3, 3, 9, -1, 1.0)
-        _f_cross(a, s, err, CONDITIONS + 6, 0, 12, -1, 1.0)
-        _f_cross(a, s, err, CONDITIONS + 9, 6, 12, -1, 1.0)
-        _f_cross(a, s, err, CONDITIONS + 12, 3, 15, -1, 1.0)
-        _f_cross(a, s, err, CONDITIONS + 15, 0, 15, -1, 1.0)
+        _f_crosses(a, s, err, _VF_CONDITIONS)
     else:
-        _f_cross(a, s, err, CONDITIONS + 0, 12, 0, -1, 1.0)
-        _f_cross(a, s, err, CONDITIONS + 3, 12, 3, -1, 1.0)
-        _f_cross(a, s, err, CONDITIONS + 6, 15, 0, -1, 1.0)
-        _f_cross(a, s, err, CONDITIONS + 9, 15, 6, -1, 1.0)
+        _f_crosses(a, s, err, _EE_CONDITIONS)
 
 
-@ieee_inline
+@ieee_jit
 def _f_range(a, k, degree, c, h, h2, h3):
     """Taylor form of poly k over [c - h, c + h] in plain float64 (error: see _f_error)."""
     q0 = a[k, 0]
@@ -289,13 +300,14 @@ def _refine(coef, kind, n_box, n_conditions, d, level, index, interval_setup, in
     return maybe, interval_setup, interval_ready
 
 
-@ieee_inline
-def _f_node(a, s, err, kind, n_box, n_conditions, d, level, index, ready, dead):
-    """Interval ``[index, index + 1] * 2**-level`` through the filter: (state, ready, dead, doubtful)."""
+@ieee_jit
+def _f_enclosing(a, s, err, kind, n_box, n_conditions, d, level, ready):
+    """The enclosing interval ``[0, 2**-level]`` through the filter, every test (see :func:`filter_search`):
+    (state, ready, dead, doubtful). A call of its own: rare, and :func:`_f_evaluate` is inlined once
+    more here rather than a second time into the search (numba's inlining is costly to compile)."""
     h = _HALF_WIDTH[level]
-    c = (2 * index + 1) * h
     h2 = h * h
-    return _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h2 * h, dead)
+    return _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, h, h, h2, h2 * h, 0)
 
 
 @ieee_jit
@@ -320,14 +332,16 @@ def filter_search(a, s, err, coef, masks, kind, d, until, refine, skip_dead, p0,
     """
     n_box = 3 if kind == 0 else 4
     n_conditions = 3 if kind == 0 else 2
-    ready = False
-    interval_setup = False
-    interval_ready = False
+    # np.bool_ and np.int64 values passed to calls, not literals: numba would compile the callee for the
+    # literal types too (its first round of typing sees only the initial value of a loop variable)
+    ready = np.bool_(False)
+    interval_setup = np.bool_(False)
+    interval_ready = np.bool_(False)
     top = 0
     while top < MAX_DEPTH and _HALF_WIDTH[top] >= until:
         top += 1
     level = top
-    index = 0
+    index = np.int64(0)
     evaluations = top
     interval_evaluations = 0
     masks[top] = 0
@@ -336,8 +350,11 @@ def filter_search(a, s, err, coef, masks, kind, d, until, refine, skip_dead, p0,
         if start >= until:
             return np.inf, evaluations, interval_evaluations
         evaluations += 1
-        state, ready, dead, doubtful = _f_node(a, s, err, kind, n_box, n_conditions, d, level, index, ready,
-                                               masks[level])
+        h = _HALF_WIDTH[level]
+        c = (2 * index + 1) * h
+        h2 = h * h
+        state, ready, dead, doubtful = _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h2 * h,
+                                                   masks[level])
         survives = state != 0
         if state == 2 and refine:
             survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, level, index,
@@ -358,10 +375,10 @@ def filter_search(a, s, err, coef, masks, kind, d, until, refine, skip_dead, p0,
             return np.inf, evaluations, interval_evaluations
         index += 1
     for j in range(top):  # the enclosing intervals, skipped above
-        state, ready, dead, doubtful = _f_node(a, s, err, kind, n_box, n_conditions, d, j, 0, ready, 0)
+        state, ready, dead, doubtful = _f_enclosing(a, s, err, kind, n_box, n_conditions, d, j, ready)
         survives = state != 0
         if state == 2 and refine:
-            survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, j, 0,
+            survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, j, np.int64(0),
                                                                interval_setup, interval_ready, doubtful, p0, q0,
                                                                r0, s0, p1, q1, r1, s1)
             interval_evaluations += 1
@@ -375,12 +392,12 @@ _QUICK_K = 2.0**-44
 _QUICK_D = 1.0 + 2.0**-50
 
 
-@ieee_inline
+@ieee_jit
 def _det(x0, x1, x2, y0, y1, y2, z0, z1, z2):
     return x0 * (y1 * z2 - y2 * z1) + x1 * (y2 * z0 - y0 * z2) + x2 * (y0 * z1 - y1 * z0)
 
 
-@ieee_inline
+@ieee_jit
 def _separated(v0, v1, i, r, j, limit, above, below):
     """Update the all-above / all-below flags with component j of row i minus row r at both times."""
     x = v0[i, j] - v0[r, j]
@@ -423,8 +440,7 @@ def quick_free(kind, v0, v1, i0, i1, i2, i3, d):
     the Bernstein coefficients of the coplanarity cubic; False decides nothing."""
     limit = d * _QUICK_D
     for j in range(3):
-        above = True
-        below = True
+        above = below = np.bool_(True)  # not literals: numba would compile _separated for them too
         if kind == 0:  # p - a, p - b, p - c
             above, below = _separated(v0, v1, i0, i1, j, limit, above, below)
             above, below = _separated(v0, v1, i0, i2, j, limit, above, below)
