@@ -190,6 +190,11 @@ def _triangle_pair(p0, p1, p2, q0, q1, q2):
     return _UNCERTAIN if uncertain else 0
 
 
+#: corner counts and "no third corner" as np.int64 values, not literals: numba compiles _proven_apart
+#: and _corners once, not once for each literal they are called with
+_TRIANGLE, _SEGMENT, _NO_CORNER = np.int64(3), np.int64(2), np.int64(-1)
+
+
 @numba.njit
 def _self_face_pair(vertices, faces, a, b):
     """Faces ``a`` and ``b`` of one organ: 1 when they cross, 0 when they do not, 2 when the float
@@ -209,14 +214,14 @@ def _self_face_pair(vertices, faces, a, b):
             return 0
         result = _triangle_pair(vertices[fa[0]], vertices[fa[1]], vertices[fa[2]],
                                 vertices[fb[0]], vertices[fb[1]], vertices[fb[2]])
-        if result == _UNCERTAIN and _proven_apart(_corners(vertices, fa[0], fa[1], fa[2], np.empty((3, 3))), 3,
-                                                  _corners(vertices, fb[0], fb[1], fb[2], np.empty((3, 3))), 3):
+        if result == _UNCERTAIN and _proven_apart(_corners(vertices, fa[0], fa[1], fa[2], np.empty((3, 3))), _TRIANGLE,
+                                                  _corners(vertices, fb[0], fb[1], fb[2], np.empty((3, 3))), _TRIANGLE):
             return 0
         return result
     if shared >= 3:
         return 1  # the same triangle twice
     # the corners of a not in b (a0, a1) and of b not in a (b0, b1); sharing an edge, only a0 and b0
-    a0 = a1 = b0 = b1 = -1
+    a0 = a1 = b0 = b1 = _NO_CORNER
     for p in range(3):
         if fa[p] != fb[0] and fa[p] != fb[1] and fa[p] != fb[2]:
             if a0 < 0:
@@ -240,14 +245,14 @@ def _self_face_pair(vertices, faces, a, b):
         first = _segment_triangle(vertices[a0], vertices[a1], vertices[fb[0]], vertices[fb[1]], vertices[fb[2]])
         if first == 1:
             return 1
-        if first == _UNCERTAIN and _proven_apart(_corners(vertices, a0, a1, -1, np.empty((3, 3))), 2,
-                                                 _corners(vertices, fb[0], fb[1], fb[2], np.empty((3, 3))), 3):
+        if first == _UNCERTAIN and _proven_apart(_corners(vertices, a0, a1, _NO_CORNER, np.empty((3, 3))), _SEGMENT,
+                                                 _corners(vertices, fb[0], fb[1], fb[2], np.empty((3, 3))), _TRIANGLE):
             first = 0
         second = _segment_triangle(vertices[b0], vertices[b1], vertices[fa[0]], vertices[fa[1]], vertices[fa[2]])
         if second == 1:
             return 1
-        if second == _UNCERTAIN and _proven_apart(_corners(vertices, b0, b1, -1, np.empty((3, 3))), 2,
-                                                  _corners(vertices, fa[0], fa[1], fa[2], np.empty((3, 3))), 3):
+        if second == _UNCERTAIN and _proven_apart(_corners(vertices, b0, b1, _NO_CORNER, np.empty((3, 3))), _SEGMENT,
+                                                  _corners(vertices, fa[0], fa[1], fa[2], np.empty((3, 3))), _TRIANGLE):
             second = 0
         return _UNCERTAIN if (first == _UNCERTAIN or second == _UNCERTAIN) else 0
     # one shared edge (u, w): apart unless the four corners lie in one plane
@@ -403,8 +408,7 @@ def _self_kernel(vertices, faces, lower, upper, start, order, moved, first_only)
     keys = np.empty(m)
     hits = np.empty((64, 3), dtype=np.int64)
     uncertain = np.empty((64, 3), dtype=np.int64)
-    n_hits = 0
-    n_uncertain = 0
+    n_hits = n_uncertain = np.int64(0)  # not literals: numba would compile _with_row for them too
     for g in range(k):
         n = start[g + 1] - start[g]
         if n < 2:
@@ -470,8 +474,7 @@ def _self_kernel_moved(vertices, faces, lower, upper, start, order, moved, first
     cell_items = np.empty(m, dtype=np.int64)
     hits = np.empty((64, 3), dtype=np.int64)
     uncertain = np.empty((64, 3), dtype=np.int64)
-    n_hits = 0
-    n_uncertain = 0
+    n_hits = n_uncertain = np.int64(0)  # not literals: numba would compile _with_row for them too
     origin, span, widest = np.empty(3), np.empty(3), np.empty(3)
     cells = np.empty(3, dtype=np.int64)
     for g in range(k):
@@ -1110,7 +1113,7 @@ def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_u
     # -1 not examined (after ``enough`` hits)
     witness = np.full((pairs.shape[0], 2), -1, dtype=np.int64)
     uncertain = np.empty((64, 3), dtype=np.int64)
-    count = 0
+    count = np.int64(0)  # not a literal, nor `axis` below: numba would compile _sweep_first_hit for it too
     hint = 0
     sure = 0
     for p in range(pairs.shape[0]):
@@ -1148,7 +1151,7 @@ def _groups_kernel(vertices, faces, lower, upper, start, order, box_lower, box_u
                 how[p] = 1
                 continue
         how[p] = 2
-        axis = 0
+        axis = np.int64(0)
         best = -1.0
         for d in range(3):
             side = sides[g, d] / (start[g + 1] - start[g]) + sides[h, d] / (start[h + 1] - start[h])

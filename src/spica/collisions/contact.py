@@ -341,10 +341,14 @@ def _pair_planes(points, start, order, a, b, anvil, centroid, axis, elongated, l
             offsets[p] = lowest - gap / 2
             continue
         # the local overlap: vertices of each organ inside the other's box (all of them if none are)
-        highest_a = _extreme_near(points, order, start[i], start[i + 1], low[j] - gap, high[j] + gap, normal, True)
-        lowest_b = _extreme_near(points, order, start[j], start[j + 1], low[i] - gap, high[i] + gap, normal, False)
+        highest_a = _extreme_near(points, order, start[i], start[i + 1], low[j] - gap, high[j] + gap, normal, _HIGHEST)
+        lowest_b = _extreme_near(points, order, start[j], start[j + 1], low[i] - gap, high[i] + gap, normal, _LOWEST)
         offsets[p] = 0.5 * (highest_a + lowest_b)
     return normals, offsets
+
+
+#: the ``highest`` flags of _extreme_near as np.bool_ values, not literals: numba compiles it once, not once for each
+_HIGHEST, _LOWEST = np.bool_(True), np.bool_(False)
 
 
 @numba.njit(cache=True, nogil=True)
@@ -687,15 +691,18 @@ def _relax(points, faces, corner_start, corners, face_start, face_order, organs,
                             count += 1
         for a in range(count):
             stale[active[a]] = True
+        # `thorough` as np.bool_ values, not literals: numba compiles _slide_pass (and _slide_vertex) once,
+        # not once for each literal
+        sweep, thorough = np.bool_(False), np.bool_(True)
         for search in range(_THOROUGH + 1):
             for _ in range(sweeps):
                 if not _slide_pass(points, faces, corner_start, corners, active[:count], slide, normals, limits,
-                                   plane_start[u], plane_start[u + 1], before, enough, False, inexact, stale):
+                                   plane_start[u], plane_start[u + 1], before, enough, sweep, inexact, stale):
                     break
             # the vertices of faces still ill-shaped search the plane around them more widely
             if search == _THOROUGH or not _slide_pass(points, faces, corner_start, corners, active[:count], slide,
                                                       normals, limits, plane_start[u], plane_start[u + 1], before,
-                                                      largest_cosine, True, inexact, stale):
+                                                      largest_cosine, thorough, inexact, stale):
                 break
         for a in range(count):
             stale[active[a]] = False

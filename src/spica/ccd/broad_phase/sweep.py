@@ -203,7 +203,7 @@ def swept_pairs(lower_a, upper_a, elements_a, group_a, structure_a, lower_b, upp
     box_lower = np.empty(3)
     box_upper = np.empty(3)
     pairs = np.empty((1024, 2), dtype=np.int64)
-    count = 0
+    count = np.int64(0)  # not a literal, nor `longest` below: numba would compile the callees for it too
     for g in range(k + 1):
         if start_a[g + 1] == start_a[g]:
             continue
@@ -225,7 +225,7 @@ def swept_pairs(lower_a, upper_a, elements_a, group_a, structure_a, lower_b, upp
             if not overlap:
                 continue
             # sweep axis: the most elements side by side (extent over mean element side)
-            longest = 0
+            longest = np.int64(0)
             best = -1.0
             na_all = start_a[g + 1] - start_a[g]
             nb_all = start_b[h + 1] - start_b[h]
