@@ -33,8 +33,8 @@ import numba
 import numpy as np
 
 from spica.ccd.broad_phase import HashGrid, sweep_pairs
-from spica.ccd.broad_phase.boxes import (boxes_overlap, elements_meeting, group_boxes, group_lists, run_boxes,
-                                         sort_by_key)
+from spica.ccd.broad_phase.boxes import (boxes_overlap, elements_meeting, group_boxes, group_lists, grown_rows,
+                                         run_boxes, sort_by_key)
 from spica.ccd.exact import folded_over_edge, segment_meets_triangle, triangles_intersect
 
 __all__ = ["triangle_pairs_intersect", "intersecting_triangle_pairs", "intersecting_groups",
@@ -389,9 +389,7 @@ def _corners(vertices, i, j, k, out):
 def _with_row(rows, count, g, a, b):
     """``rows`` (grown when full) with ``(g, min(a, b), max(a, b))`` as its row ``count``."""
     if count == rows.shape[0]:
-        grown = np.empty((2 * count, 3), dtype=np.int64)
-        grown[:count] = rows[:count]
-        rows = grown
+        rows = grown_rows(rows, count)
     rows[count, 0], rows[count, 1], rows[count, 2] = g, min(a, b), max(a, b)
     return rows
 
@@ -766,9 +764,7 @@ def _group_box_pairs(lower, upper, face_groups, group_parent):
             if not boxes_overlap(g, h, box_lower, box_upper, box_lower, box_upper):
                 continue
             if count == pairs.shape[0]:
-                grown = np.empty((2 * count, 2), dtype=np.int64)
-                grown[:count] = pairs[:count]
-                pairs = grown
+                pairs = grown_rows(pairs, count)
             pairs[count, 0] = g
             pairs[count, 1] = h
             count += 1
@@ -997,12 +993,15 @@ def gjk_separated(points_a, na, points_b, nb, direction):
             for s in range(size):
                 if simplex[s, 0] == w[0] and simplex[s, 1] == w[1] and simplex[s, 2] == w[2]:
                     return False  # no progress
-        simplex[size] = w
+        for d in range(3):  # loops, not array assignments (see grown_rows)
+            simplex[size, d] = w[d]
         size += 1
         size = _closest_on_simplex(simplex, size, point, reduced)
         if size == 0 or size == 4:
             return False  # degenerate, or the origin is inside: the hulls overlap
-        simplex[:size] = reduced[:size]
+        for s in range(size):
+            for d in range(3):
+                simplex[s, d] = reduced[s, d]
         for d in range(3):
             v[d] = point[d]
         if v[0] == 0.0 and v[1] == 0.0 and v[2] == 0.0:
@@ -1032,9 +1031,7 @@ def _test_face_pair(vertices, faces, a, b, pair, uncertain, count):
         return 1, uncertain, count
     if r == _UNCERTAIN:
         if count == uncertain.shape[0]:
-            grown = np.empty((2 * count, 3), dtype=np.int64)
-            grown[:count] = uncertain[:count]
-            uncertain = grown
+            uncertain = grown_rows(uncertain, count)
         uncertain[count, 0] = pair
         uncertain[count, 1] = a
         uncertain[count, 2] = b

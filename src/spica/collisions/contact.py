@@ -333,7 +333,8 @@ def _pair_planes(points, start, order, a, b, anvil, centroid, axis, elongated, l
             normal = normal / length
         else:  # coincident centroids: any plane separates
             normal = np.array([1.0, 0.0, 0.0])
-        normals[p] = normal
+        for d in range(3):  # a loop, not an array assignment (see spica.ccd.broad_phase.boxes.grown_rows)
+            normals[p, d] = normal[d]
         if anvil[p]:
             lowest = np.inf
             for q in range(start[j], start[j + 1]):
@@ -485,7 +486,8 @@ def _flatten(points, start, order, face_start, face_order, faces, organs, plane_
                     for d in range(3):
                         points[v, d] += shift * normals[j, d]
                     if two_piece and shift != 0.0:
-                        slide[v] = normals[j]
+                        for d in range(3):  # a loop, not an array assignment (see boxes.grown_rows)
+                            slide[v, d] = normals[j, d]
             if _worst_excess(points, order, start[o], start[o + 1], normals, limits,
                              plane_start[u], plane_start[u + 1]) <= tolerance:
                 break

@@ -17,7 +17,7 @@ import numpy as np
 
 __all__ = ["element_bounds", "element_boxes", "pair_skipped", "group_lists", "group_boxes", "box_meets", "RUN",
            "run_boxes", "elements_meeting", "boxes_overlap", "sort_by_key", "skip_matrix", "default_parent",
-           "sorted_rows", "group_order"]
+           "sorted_rows", "group_order", "grown_rows"]
 
 _jit = numba.njit(cache=True, nogil=True)
 
@@ -171,6 +171,18 @@ def boxes_overlap(a, b, lower_a, upper_a, lower_b, upper_b):
         if lower_a[a, d] > upper_b[b, d] or lower_b[b, d] > upper_a[a, d]:
             return False
     return True
+
+
+@numba.njit
+def grown_rows(rows, count):
+    """A copy of the (n, k) int64 ``rows`` with room for 2 n rows, its first ``count`` rows copied. The copy
+    is a loop: an array assignment would also compile numba's shape-mismatch error, seconds from a cold
+    cache."""
+    grown = np.empty((2 * rows.shape[0], rows.shape[1]), dtype=np.int64)
+    for i in range(count):
+        for j in range(rows.shape[1]):
+            grown[i, j] = rows[i, j]
+    return grown
 
 
 @numba.njit

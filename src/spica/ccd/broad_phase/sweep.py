@@ -15,7 +15,7 @@ import numba
 import numpy as np
 
 from spica.ccd.broad_phase.boxes import (RUN, box_meets, boxes_overlap, default_parent, elements_meeting, group_boxes,
-                                         group_lists, pair_skipped, run_boxes, skip_matrix, sort_by_key,
+                                         group_lists, grown_rows, pair_skipped, run_boxes, skip_matrix, sort_by_key,
                                          sorted_rows)
 
 __all__ = ["sweep_pairs", "sweep_structure", "swept_pairs"]
@@ -29,9 +29,7 @@ def _emit(a, b, elements_a, group_a, elements_b, group_b, group_parent, same_set
     if pair_skipped(a, b, elements_a, elements_b, group_a, group_b, group_parent):
         return pairs, count
     if count == pairs.shape[0]:
-        grown = np.empty((2 * pairs.shape[0], 2), dtype=np.int64)
-        grown[:count] = pairs[:count]
-        pairs = grown
+        pairs = grown_rows(pairs, count)
     if same_set and b < a:
         a, b = b, a
     pairs[count, 0] = a
