@@ -57,6 +57,8 @@ def _f_linear(a, s, err, k, x0, y0, x1, y1, j):
             and (m1 == 0.0 or m1 >= _FILTER_SMALLEST))  # False also for NaN
 
 
+# Called with literal slot numbers, so numba compiles one specialization per call: constant indices for
+# the per-query setup (read from a table at run time, as the interval search's are, it runs slower).
 @ieee_jit
 def _f_cross(a, s, err, out, x, y, extra, extra_sign):
     """Polys out..out+2 := (x) x (y) + extra_sign * (extra), with the absolute-value shadow in s."""
@@ -76,25 +78,6 @@ def _f_cross(a, s, err, out, x, y, extra, extra_sign):
                 a[o, i] += extra_sign * a[extra + j, i]
                 s[o, i] += s[extra + j, i]
         err[o] = _f_error(s, o)
-
-
-# The cross products of each kind, rows (out, x, y, extra, extra_sign) of :func:`_f_cross`: int64
-# tables read at run time, all of one type, rather than literal arguments (numba would compile
-# _f_cross once for each literal row, and _f_crosses once for each table type).
-_VF_NORMAL = np.array([(NORMAL, 12, 9, -1, 1)])
-_VF_CONDITIONS = np.array([(CONDITIONS + 0, 0, 9, -1, 1), (CONDITIONS + 3, 3, 9, -1, 1),
-                           (CONDITIONS + 6, 0, 12, -1, 1), (CONDITIONS + 9, 6, 12, -1, 1),
-                           (CONDITIONS + 12, 3, 15, -1, 1), (CONDITIONS + 15, 0, 15, -1, 1)])
-_EE_NORMAL = np.array([(NORMAL, 12, 15, -1, 1)])
-_EE_CONDITIONS = np.array([(CONDITIONS + 0, 12, 0, -1, 1), (CONDITIONS + 3, 12, 3, -1, 1),
-                           (CONDITIONS + 6, 15, 0, -1, 1), (CONDITIONS + 9, 15, 6, -1, 1)])
-
-
-@ieee_jit
-def _f_crosses(a, s, err, rows):
-    """:func:`_f_cross` for each row of a table above."""
-    for r in range(rows.shape[0]):
-        _f_cross(a, s, err, rows[r, 0], rows[r, 1], rows[r, 2], rows[r, 3], rows[r, 4])
 
 
 @ieee_jit
@@ -121,7 +104,7 @@ def filter_setup_vertex_face(a, s, err, p0, a0, b0, c0, p1, a1, b1, c1):
         usable &= _f_linear(a, s, err, 9 + j, c0, a0, c1, a1, j)
         usable &= _f_linear(a, s, err, 12 + j, b0, a0, b1, a1, j)
         usable &= _f_linear(a, s, err, 15 + j, c0, b0, c1, b1, j)
-    _f_crosses(a, s, err, _VF_NORMAL)
+    _f_cross(a, s, err, NORMAL, 12, 9, -1, 1.0)
     _f_dot(a, s, err, CUBIC, NORMAL, 0)
     return usable
 
@@ -136,7 +119,7 @@ def filter_setup_edge_edge(a, s, err, a0_t0, a1_t0, b0_t0, b1_t0, a0_t1, a1_t1, 
         usable &= _f_linear(a, s, err, 9 + j, b1_t0, a1_t0, b1_t1, a1_t1, j)
         usable &= _f_linear(a, s, err, 12 + j, a1_t0, a0_t0, a1_t1, a0_t1, j)
         usable &= _f_linear(a, s, err, 15 + j, b1_t0, b0_t0, b1_t1, b0_t1, j)
-    _f_crosses(a, s, err, _EE_NORMAL)
+    _f_cross(a, s, err, NORMAL, 12, 15, -1, 1.0)
     _f_dot(a, s, err, CUBIC, NORMAL, 0)
     return usable
 
@@ -150,9 +133,17 @@ def _f_conditions(a, s, err, kind):
     (n = e1 x e2 = e1 x e3); edge-edge ``A x w0 + m = A x w1``, ``B x w0 + m = B x w2``.
     """
     if kind == 0:
-        _f_crosses(a, s, err, _VF_CONDITIONS)
+        _f_cross(a, s, err, CONDITIONS + 0, 0, 9, -1, 1.0)
+        _f_cross(a, s, err, CONDITIONS + 3, 3, 9, -1, 1.0)
+        _f_cross(a, s, err, CONDITIONS + 6, 0, 12, -1, 1.0)
+        _f_cross(a, s, err, CONDITIONS + 9, 6, 12, -1, 1.0)
+        _f_cross(a, s, err, CONDITIONS + 12, 3, 15, -1, 1.0)
+        _f_cross(a, s, err, CONDITIONS + 15, 0, 15, -1, 1.0)
     else:
-        _f_crosses(a, s, err, _EE_CONDITIONS)
+        _f_cross(a, s, err, CONDITIONS + 0, 12, 0, -1, 1.0)
+        _f_cross(a, s, err, CONDITIONS + 3, 12, 3, -1, 1.0)
+        _f_cross(a, s, err, CONDITIONS + 6, 15, 0, -1, 1.0)
+        _f_cross(a, s, err, CONDITIONS + 9, 15, 6, -1, 1.0)
 
 
 @ieee_jit
@@ -301,16 +292,6 @@ def _refine(coef, kind, n_box, n_conditions, d, level, index, interval_setup, in
 
 
 @ieee_jit
-def _f_enclosing(a, s, err, kind, n_box, n_conditions, d, level, ready):
-    """The enclosing interval ``[0, 2**-level]`` through the filter, every test (see :func:`filter_search`):
-    (state, ready, dead, doubtful). A call of its own: rare, and :func:`_f_evaluate` is inlined once
-    more here rather than a second time into the search (numba's inlining is costly to compile)."""
-    h = _HALF_WIDTH[level]
-    h2 = h * h
-    return _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, h, h, h2, h2 * h, 0)
-
-
-@ieee_jit
 def filter_search(a, s, err, coef, masks, kind, d, until, refine, skip_dead, p0, q0, r0, s0, p1, q1, r1, s1):
     """The search of :func:`interval_search` driven by the filter: (toi or inf, filter evaluations,
     interval evaluations).
@@ -345,46 +326,50 @@ def filter_search(a, s, err, coef, masks, kind, d, until, refine, skip_dead, p0,
     evaluations = top
     interval_evaluations = 0
     masks[top] = 0
+    # from the first contact found on: the enclosing interval [0, 2**-enclosing] under test (one loop
+    # for both, so that numba inlines _f_evaluate once: its inlining is costly to compile)
+    enclosing = -1
     while True:
-        start = index * (2.0 * _HALF_WIDTH[level])
-        if start >= until:
-            return np.inf, evaluations, interval_evaluations
-        evaluations += 1
-        h = _HALF_WIDTH[level]
-        c = (2 * index + 1) * h
+        if enclosing < 0:
+            start = index * (2.0 * _HALF_WIDTH[level])
+            if start >= until:
+                return np.inf, evaluations, interval_evaluations
+            evaluations += 1
+            node_level, node_index, node_dead = level, index, masks[level]
+        else:
+            node_level, node_index, node_dead = enclosing, np.int64(0), 0
+        h = _HALF_WIDTH[node_level]
+        c = (2 * node_index + 1) * h
         h2 = h * h
         state, ready, dead, doubtful = _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h2 * h,
-                                                   masks[level])
+                                                   node_dead)
         survives = state != 0
         if state == 2 and refine:
-            survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, level, index,
-                                                               interval_setup, interval_ready, doubtful, p0, q0,
-                                                               r0, s0, p1, q1, r1, s1)
+            survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, node_level,
+                                                               node_index, interval_setup, interval_ready, doubtful,
+                                                               p0, q0, r0, s0, p1, q1, r1, s1)
             interval_evaluations += 1
-        if survives:
-            if level >= MAX_DEPTH or evaluations >= MAX_EVALUATIONS:
-                break
-            level += 1
-            index *= 2
-            masks[level] = dead if skip_dead else 0
+        if enclosing >= 0:
+            if not survives:  # no contact before until
+                return np.inf, evaluations, interval_evaluations
+            enclosing += 1
+        elif survives:
+            if level < MAX_DEPTH and evaluations < MAX_EVALUATIONS:
+                level += 1
+                index *= 2
+                masks[level] = dead if skip_dead else 0
+                continue
+            enclosing = 0  # a contact at start: now the enclosing intervals, skipped above
+        else:
+            while index & 1:
+                index >>= 1
+                level -= 1
+            if level == top:
+                return np.inf, evaluations, interval_evaluations
+            index += 1
             continue
-        while index & 1:
-            index >>= 1
-            level -= 1
-        if level == top:
-            return np.inf, evaluations, interval_evaluations
-        index += 1
-    for j in range(top):  # the enclosing intervals, skipped above
-        state, ready, dead, doubtful = _f_enclosing(a, s, err, kind, n_box, n_conditions, d, j, ready)
-        survives = state != 0
-        if state == 2 and refine:
-            survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, j, np.int64(0),
-                                                               interval_setup, interval_ready, doubtful, p0, q0,
-                                                               r0, s0, p1, q1, r1, s1)
-            interval_evaluations += 1
-        if not survives:
-            return np.inf, evaluations, interval_evaluations
-    return start, evaluations, interval_evaluations
+        if enclosing == top:
+            return start, evaluations, interval_evaluations
 
 
 #: the quick rejection of a whole step, in registers ("Quick rejection" in docs/explanation/ccd.md)
