@@ -29,7 +29,9 @@ _TINY = 2.0**-1020
 #: the narrow phase's kernels: no fastmath (the error bounds assume every operation as written,
 #: rounded to nearest), numpy's error model (a division by zero gives inf or NaN, never an exception)
 ieee_jit = numba.njit(fastmath=False, error_model="numpy")
-#: the same, inlined where called: no call (nor reference counting of its arrays) per use
+#: the same, inlined where called: no call (nor reference counting of its arrays) per use. numba copies
+#: the callee's IR into each caller, costly to compile for a large body used in many places: small
+#: leaves (``_f_range``, ``_det``) are plain ieee_jit calls instead, which LLVM inlines
 ieee_inline = numba.njit(fastmath=False, error_model="numpy", inline="always")
 
 
