@@ -15,7 +15,7 @@ import numba
 import numpy as np
 
 from spica.ccd.broad_phase.boxes import (RUN, box_meets, boxes_overlap, default_parent, elements_meeting, group_boxes,
-                                         group_lists, pair_skipped, run_boxes, skip_matrix, sort_by_key,
+                                         group_lists, grown_rows, pair_skipped, run_boxes, skip_matrix, sort_by_key,
                                          sorted_rows)
 
 __all__ = ["sweep_pairs", "sweep_structure", "swept_pairs"]
@@ -29,9 +29,7 @@ def _emit(a, b, elements_a, group_a, elements_b, group_b, group_parent, same_set
     if pair_skipped(a, b, elements_a, elements_b, group_a, group_b, group_parent):
         return pairs, count
     if count == pairs.shape[0]:
-        grown = np.empty((2 * pairs.shape[0], 2), dtype=np.int64)
-        grown[:count] = pairs[:count]
-        pairs = grown
+        pairs = grown_rows(pairs, count)
     if same_set and b < a:
         a, b = b, a
     pairs[count, 0] = a
@@ -203,7 +201,7 @@ def swept_pairs(lower_a, upper_a, elements_a, group_a, structure_a, lower_b, upp
     box_lower = np.empty(3)
     box_upper = np.empty(3)
     pairs = np.empty((1024, 2), dtype=np.int64)
-    count = 0
+    count = np.int64(0)  # not a literal, nor `longest` below: numba would compile the callees for it too
     for g in range(k + 1):
         if start_a[g + 1] == start_a[g]:
             continue
@@ -225,7 +223,7 @@ def swept_pairs(lower_a, upper_a, elements_a, group_a, structure_a, lower_b, upp
             if not overlap:
                 continue
             # sweep axis: the most elements side by side (extent over mean element side)
-            longest = 0
+            longest = np.int64(0)
             best = -1.0
             na_all = start_a[g + 1] - start_a[g]
             nb_all = start_b[h + 1] - start_b[h]

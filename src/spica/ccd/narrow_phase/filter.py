@@ -57,6 +57,8 @@ def _f_linear(a, s, err, k, x0, y0, x1, y1, j):
             and (m1 == 0.0 or m1 >= _FILTER_SMALLEST))  # False also for NaN
 
 
+# Called with literal slot numbers, so numba compiles one specialization per call: constant indices for
+# the per-query setup (read from a table at run time, as the interval search's are, it runs slower).
 @ieee_jit
 def _f_cross(a, s, err, out, x, y, extra, extra_sign):
     """Polys out..out+2 := (x) x (y) + extra_sign * (extra), with the absolute-value shadow in s."""
@@ -144,7 +146,7 @@ def _f_conditions(a, s, err, kind):
         _f_cross(a, s, err, CONDITIONS + 9, 15, 6, -1, 1.0)
 
 
-@ieee_inline
+@ieee_jit
 def _f_range(a, k, degree, c, h, h2, h3):
     """Taylor form of poly k over [c - h, c + h] in plain float64 (error: see _f_error)."""
     q0 = a[k, 0]
@@ -289,15 +291,6 @@ def _refine(coef, kind, n_box, n_conditions, d, level, index, interval_setup, in
     return maybe, interval_setup, interval_ready
 
 
-@ieee_inline
-def _f_node(a, s, err, kind, n_box, n_conditions, d, level, index, ready, dead):
-    """Interval ``[index, index + 1] * 2**-level`` through the filter: (state, ready, dead, doubtful)."""
-    h = _HALF_WIDTH[level]
-    c = (2 * index + 1) * h
-    h2 = h * h
-    return _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h2 * h, dead)
-
-
 @ieee_jit
 def filter_search(a, s, err, coef, masks, kind, d, until, refine, skip_dead, p0, q0, r0, s0, p1, q1, r1, s1):
     """The search of :func:`interval_search` driven by the filter: (toi or inf, filter evaluations,
@@ -320,54 +313,63 @@ def filter_search(a, s, err, coef, masks, kind, d, until, refine, skip_dead, p0,
     """
     n_box = 3 if kind == 0 else 4
     n_conditions = 3 if kind == 0 else 2
-    ready = False
-    interval_setup = False
-    interval_ready = False
+    # np.bool_ and np.int64 values passed to calls, not literals: numba would compile the callee for the
+    # literal types too (its first round of typing sees only the initial value of a loop variable)
+    ready = np.bool_(False)
+    interval_setup = np.bool_(False)
+    interval_ready = np.bool_(False)
     top = 0
     while top < MAX_DEPTH and _HALF_WIDTH[top] >= until:
         top += 1
     level = top
-    index = 0
+    index = np.int64(0)
     evaluations = top
     interval_evaluations = 0
     masks[top] = 0
+    # from the first contact found on: the enclosing interval [0, 2**-enclosing] under test (one loop
+    # for both, so that numba inlines _f_evaluate once: its inlining is costly to compile)
+    enclosing = -1
     while True:
-        start = index * (2.0 * _HALF_WIDTH[level])
-        if start >= until:
-            return np.inf, evaluations, interval_evaluations
-        evaluations += 1
-        state, ready, dead, doubtful = _f_node(a, s, err, kind, n_box, n_conditions, d, level, index, ready,
-                                               masks[level])
+        if enclosing < 0:
+            start = index * (2.0 * _HALF_WIDTH[level])
+            if start >= until:
+                return np.inf, evaluations, interval_evaluations
+            evaluations += 1
+            node_level, node_index, node_dead = level, index, masks[level]
+        else:
+            node_level, node_index, node_dead = enclosing, np.int64(0), 0
+        h = _HALF_WIDTH[node_level]
+        c = (2 * node_index + 1) * h
+        h2 = h * h
+        state, ready, dead, doubtful = _f_evaluate(a, s, err, kind, n_box, n_conditions, ready, d, c, h, h2, h2 * h,
+                                                   node_dead)
         survives = state != 0
         if state == 2 and refine:
-            survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, level, index,
-                                                               interval_setup, interval_ready, doubtful, p0, q0,
-                                                               r0, s0, p1, q1, r1, s1)
+            survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, node_level,
+                                                               node_index, interval_setup, interval_ready, doubtful,
+                                                               p0, q0, r0, s0, p1, q1, r1, s1)
             interval_evaluations += 1
-        if survives:
-            if level >= MAX_DEPTH or evaluations >= MAX_EVALUATIONS:
-                break
-            level += 1
-            index *= 2
-            masks[level] = dead if skip_dead else 0
+        if enclosing >= 0:
+            if not survives:  # no contact before until
+                return np.inf, evaluations, interval_evaluations
+            enclosing += 1
+        elif survives:
+            if level < MAX_DEPTH and evaluations < MAX_EVALUATIONS:
+                level += 1
+                index *= 2
+                masks[level] = dead if skip_dead else 0
+                continue
+            enclosing = 0  # a contact at start: now the enclosing intervals, skipped above
+        else:
+            while index & 1:
+                index >>= 1
+                level -= 1
+            if level == top:
+                return np.inf, evaluations, interval_evaluations
+            index += 1
             continue
-        while index & 1:
-            index >>= 1
-            level -= 1
-        if level == top:
-            return np.inf, evaluations, interval_evaluations
-        index += 1
-    for j in range(top):  # the enclosing intervals, skipped above
-        state, ready, dead, doubtful = _f_node(a, s, err, kind, n_box, n_conditions, d, j, 0, ready, 0)
-        survives = state != 0
-        if state == 2 and refine:
-            survives, interval_setup, interval_ready = _refine(coef, kind, n_box, n_conditions, d, j, 0,
-                                                               interval_setup, interval_ready, doubtful, p0, q0,
-                                                               r0, s0, p1, q1, r1, s1)
-            interval_evaluations += 1
-        if not survives:
-            return np.inf, evaluations, interval_evaluations
-    return start, evaluations, interval_evaluations
+        if enclosing == top:
+            return start, evaluations, interval_evaluations
 
 
 #: the quick rejection of a whole step, in registers ("Quick rejection" in docs/explanation/ccd.md)
@@ -375,12 +377,12 @@ _QUICK_K = 2.0**-44
 _QUICK_D = 1.0 + 2.0**-50
 
 
-@ieee_inline
+@ieee_jit
 def _det(x0, x1, x2, y0, y1, y2, z0, z1, z2):
     return x0 * (y1 * z2 - y2 * z1) + x1 * (y2 * z0 - y0 * z2) + x2 * (y0 * z1 - y1 * z0)
 
 
-@ieee_inline
+@ieee_jit
 def _separated(v0, v1, i, r, j, limit, above, below):
     """Update the all-above / all-below flags with component j of row i minus row r at both times."""
     x = v0[i, j] - v0[r, j]
@@ -423,8 +425,7 @@ def quick_free(kind, v0, v1, i0, i1, i2, i3, d):
     the Bernstein coefficients of the coplanarity cubic; False decides nothing."""
     limit = d * _QUICK_D
     for j in range(3):
-        above = True
-        below = True
+        above = below = np.bool_(True)  # not literals: numba would compile _separated for them too
         if kind == 0:  # p - a, p - b, p - c
             above, below = _separated(v0, v1, i0, i1, j, limit, above, below)
             above, below = _separated(v0, v1, i0, i2, j, limit, above, below)
