@@ -437,7 +437,8 @@ def test_a_blade_no_turn_frees_is_kept_until_it_would_meet_another_culm_and_gone
     document = json.loads((out / "plot.json").read_text())
     glb = (out / "plot.glb").read_bytes()
     gltf_json = json.loads(glb[20:20 + int.from_bytes(glb[12:16], "little")])
-    assert _validate(out / "plot.glb")["issues"]["numErrors"] == 0
+    issues = _validate(out / "plot.glb")["issues"]
+    assert issues["numErrors"] == 0 and issues["numWarnings"] == 0, issues["messages"][:5]
     stage = Usd.Stage.Open(str(out / "plot.usdc"))
     again = read_plot_frames(out / "plot_frames.npz")
     assert np.array_equal(again.organ_shed, run.organ_shed)
