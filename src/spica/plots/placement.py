@@ -169,7 +169,6 @@ def place_culms(run: PlotRun, azimuth: np.ndarray, lean: np.ndarray, first_spin:
     candidates = turn_candidates()
     index = _PlacedIndex(run)
     turns = np.zeros((n_culms, 2))
-    tests_before = 0
     turned = blades_turned = dropped = shed = leaves_dropped = crowded_out = 0
 
     def search(culm: int, slots: np.ndarray):
@@ -242,7 +241,7 @@ def place_culms(run: PlotRun, azimuth: np.ndarray, lean: np.ndarray, first_spin:
             progress(0.5 + 0.5 * (culm + 1) / n_culms)
     return Placement(turns, index.transform.copy(), index.organ_turn.copy(), index.organ_kept.copy(),
                      index.leaf_turn.copy(), index.leaf_kept.copy(), index.culm_kept.copy(),
-                     index.tests - tests_before, turned, blades_turned, dropped, leaves_dropped, crowded_out,
+                     index.tests, turned, blades_turned, dropped, leaves_dropped, crowded_out,
                      index.organ_shed.copy(), shed)
 
 
