@@ -191,3 +191,41 @@ def one_worker_client():
     with LocalCluster(n_workers=1, threads_per_worker=1, processes=True, dashboard_address=":0",
                       silence_logs=logging.CRITICAL) as cluster, Client(cluster) as active:
         yield active
+
+
+class LatePartner:
+    """A partner in this process that knows every decision (one process's, in order) and tells each only after
+    ``delay`` polls and once every item of the caller's before it is decided: the caller decides ahead and
+    is told late."""
+
+    def __init__(self, decisions, owner, delay):
+        self.decisions, self.owner, self.delay = decisions, owner, delay
+        self.told, self.heard, self.polls = 0, set(), 0
+
+    def _next(self):
+        while self.told < len(self.decisions) and not self.owner[self.told]:
+            self.told += 1
+        return self.told
+
+    def poll(self):
+        self.polls += 1
+        item = self._next()
+        return (item < len(self.decisions) and all(i in self.heard for i in range(item) if not self.owner[i])
+                and self.polls % self.delay == 0)
+
+    def recv(self):
+        item = self._next()
+        if item >= len(self.decisions):
+            return ("report", None)
+        assert all(i in self.heard for i in range(item) if not self.owner[i]), "told before its turn"
+        self.told += 1
+        return ("decided", item, self.decisions[item])
+
+    def send(self, message):
+        self.heard.add(message[1])
+
+
+@pytest.fixture
+def late_partner():
+    """:class:`LatePartner`: a partner of :func:`spica.beside._decide_shared` in the test's process, told late."""
+    return LatePartner

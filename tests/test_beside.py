@@ -8,7 +8,8 @@ import threading
 import numpy as np
 import pytest
 
-from spica.beside import SWITCH, ChildFailed, ChildProcess, HelperThreads, ThreadCall, can_fork
+from spica.beside import (SWITCH, ChildFailed, ChildProcess, HelperThreads, ThreadCall, _decide_shared, can_fork,
+                          decide_in_order)
 from spica.errors import SpicaError
 
 
@@ -129,3 +130,135 @@ def test_abandoned_tasks_are_dropped_and_the_helpers_end():
         beside.hand_in(key, key)
     beside.abandon()
     assert all(not helper.is_alive() for helper in beside._helpers) and done in ([], [0])
+
+
+class _Line:
+    """Items are intervals of one width on a line, each at the first offset from its centre (0, 1, -1, 2, ...) where
+    it overlaps none placed before it, or left out (a monotone search: more intervals, fewer free offsets)."""
+
+    OFFSETS = [0] + [sign * k for k in range(1, 8) for sign in (1, -1)]
+
+    def __init__(self, centres, width=1.0, slow_partner=0.0):
+        self.centres, self.width, self.slow = list(centres), width, slow_partner
+        self.placed = {}  # item: (low, high, stamp, taken)
+        self.parent = os.getpid()
+        self.redecided = 0
+
+    def _interval(self, item, k):
+        low = self.centres[item] + self.OFFSETS[k] - 0.5 * self.width
+        return low, low + self.width
+
+    def _free(self, item, k, since=None):
+        low, high = self._interval(item, k)
+        return all(high <= a or b <= low for other, (a, b, stamp, taken) in self.placed.items()
+                   if other != item and (since is None or (taken and stamp >= since)))
+
+    def decide(self, item, stamp, start=0):
+        if self.slow and os.getpid() != self.parent:
+            import time
+            time.sleep(self.slow)
+        k = next((k for k in range(start, len(self.OFFSETS)) if self._free(item, k)), len(self.OFFSETS))
+        if k < len(self.OFFSETS):
+            self.placed[item] = (*self._interval(item, k), stamp, False)
+        return k
+
+    def stands(self, item, k, stamp):
+        return k == len(self.OFFSETS) or self._free(item, k, since=stamp)
+
+    def redecide(self, item, k, at, stamp, later):
+        assert not later  # no revise: the later ones were undone
+        self.undo(item)
+        self.redecided += 1
+        return self.decide(item, stamp, start=k + 1)
+
+    def undo(self, item):
+        self.placed.pop(item, None)
+
+    def take(self, item, k, stamp):
+        if k < len(self.OFFSETS):
+            self.placed[item] = (*self._interval(item, k), stamp, True)
+
+    def shares(self, owner, **options):
+        return decide_in_order(owner, self.decide, self.stands, self.redecide, self.undo, self.take,
+                               report=lambda: self.redecided, **options)
+
+
+def _crowd(seed, n=60):
+    rng = np.random.default_rng(seed)
+    return rng.uniform(0.0, 12.0, n)  # many intervals that overlap, some left out
+
+
+@pytest.mark.skipif(not can_fork(), reason="no safe fork here")
+@pytest.mark.parametrize("seed", range(4))
+def test_two_processes_decide_in_order_as_one_does(seed):
+    centres = _crowd(seed)
+    owner = [bool(i % 2) for i in range(len(centres))]
+    alone, _ = _Line(centres).shares(owner, paired=False)
+    paired, partner_redecided = _Line(centres, slow_partner=0.002 * (seed % 2)).shares(owner, lookahead=4 + seed)
+    assert partner_redecided is not None  # there was a partner, and it finished
+    assert paired == alone
+    assert len(set(alone)) > 3 and len(_Line.OFFSETS) in alone  # turned and left-out items both
+
+
+@pytest.mark.parametrize("delay", [1, 3, 50])
+def test_decisions_made_ahead_and_told_late_are_made_again_where_they_do_not_stand(delay, late_partner):
+    centres = _crowd(11)
+    owner = [bool(i % 3 == 0) for i in range(len(centres))]
+    alone, _ = _Line(centres).shares(owner, paired=False)
+    line = _Line(centres)
+    late = late_partner(alone, owner, delay)
+    decisions, _ = _decide_shared(len(owner), owner, False, late, line.decide, line.stands, line.redecide,
+                                  line.undo, line.take, lambda d: False, None, 8, None)
+    assert decisions == alone
+    assert {i: line.placed[i][:2] for i in line.placed} == {
+        i: line._interval(i, k) for i, k in enumerate(alone) if k < len(_Line.OFFSETS)}
+    if delay > 1:
+        assert line.redecided > 0  # told late, some decisions made ahead did not stand
+
+
+@pytest.mark.skipif(not can_fork(), reason="no safe fork here")
+@pytest.mark.parametrize("paired", [False, True])
+def test_a_final_decision_ends_the_work_there(paired):
+    centres = _crowd(2)
+    owner = [bool(i % 2) for i in range(len(centres))]
+    alone, _ = _Line(centres).shares(owner, paired=False)
+    last = next(i for i, k in enumerate(alone) if k == len(_Line.OFFSETS))  # the first item left out
+    line = _Line(centres)
+    decisions, _ = line.shares(owner, paired=paired, final=lambda k: k == len(_Line.OFFSETS))
+    assert decisions[:last + 1] == alone[:last + 1] and decisions[last + 1:] == [None] * (len(alone) - last - 1)
+    assert sorted(line.placed) == [i for i in range(last) if alone[i] < len(_Line.OFFSETS)]
+
+
+@pytest.mark.skipif(not can_fork(), reason="no safe fork here")
+def test_the_caller_decides_the_partners_items_once_it_dies():
+    centres = _crowd(3)
+    owner = [bool(i % 2) for i in range(len(centres))]
+    alone, _ = _Line(centres).shares(owner, paired=False)
+    line = _Line(centres)
+    real = line.decide
+
+    def dies(item, stamp, start=0):
+        if os.getpid() != line.parent and item > 30:
+            os._exit(7)
+        return real(item, stamp, start)
+
+    line.decide = dies
+    decisions, report = line.shares(owner)
+    assert decisions == alone and report is None
+
+
+@pytest.mark.skipif(not can_fork(), reason="no safe fork here")
+def test_a_failure_in_the_partner_is_raised_in_the_caller_with_its_traceback():
+    centres = _crowd(3)
+    owner = [bool(i % 2) for i in range(len(centres))]
+    line = _Line(centres)
+    real = line.decide
+
+    def fails(item, stamp, start=0):
+        if os.getpid() != line.parent and item > 20:
+            raise KeyError("a bug in the partner")
+        return real(item, stamp, start)
+
+    line.decide = fails
+    with pytest.raises(ChildFailed, match="a bug in the partner"):
+        line.shares(owner)

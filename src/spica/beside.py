@@ -14,6 +14,9 @@ the pressing, nodding and measuring of resolved frames while the next are resolv
 - :class:`ThreadCall`: a function in one thread, its value or exception handed to the caller.
 - :class:`HelperThreads`: tasks handed to helper threads as they come; the caller takes the ones
   still waiting at the end.
+- :func:`decide_in_order`: items decided one after another, each seeing the ones before it, shared
+  with a forked partner that decides every other item ahead of its turn and has it checked when its
+  turn comes (a plot's placement, :mod:`spica.plots.placement`).
 
 ``SPICA_BESIDE=0`` in the environment (:data:`SWITCH`) runs everything in line, in the calling
 thread: the same results, for debugging and profiling. A forked child is used only where
@@ -36,7 +39,7 @@ from pathlib import Path
 from typing import Any, Callable
 
 __all__ = ["SWITCH", "enabled", "can_fork", "helper_threads", "ChildProcess", "StepsInChild", "ThreadCall",
-           "HelperThreads"]
+           "HelperThreads", "decide_in_order"]
 
 #: the environment variable that turns all work beside off ("0")
 SWITCH = "SPICA_BESIDE"
@@ -315,3 +318,192 @@ class StepsInChild:
         if self._child is not None:
             self._child.cancel()
             self._child = None
+
+
+def decide_in_order(owner: list[bool], decide: Callable[[int, int], Any], stands: Callable[[int, Any, int], bool],
+                    redecide: Callable[[int, Any, int, int], Any], undo: Callable[[int], None],
+                    take: Callable[[int, Any, int], None], *, revise: Callable | None = None,
+                    final: Callable[[Any], bool] = lambda decision: False,
+                    report: Callable[[], Any] = lambda: None, progress: Callable[[int], None] | None = None,
+                    paired: bool = True, lookahead: int = 16) -> tuple[list, Any]:
+    """Decide items ``0 .. n - 1`` as one process deciding them in order would, each seeing the decisions of
+    the items before it, with a forked partner deciding the items that ``owner`` marks (n,).
+
+    The caller's state changes only through the callbacks, each of which applies one decision and is told the
+    number of decisions applied before it (its stamp, counted in this process):
+
+    - ``decide(item, stamp)`` decides ``item`` on the state as it is and applies the decision, which it returns
+      (picklable);
+    - ``take(item, decision, stamp)`` applies the other process's decision;
+    - ``stands(item, decision, stamp)``: whether the decision made at ``stamp`` still holds given the decisions
+      the other process applied since (the ones with a later stamp);
+    - ``undo(item)`` takes back this process's latest applied decision (``item``'s), the latest first;
+    - ``redecide(item, decision, at, stamp, later)`` undoes ``item``'s decision (made at ``at``), which did not
+      stand, and decides it again, once the decisions made here ahead after it are undone (``later`` empty);
+    - with ``revise``, those are not undone first: ``redecide`` must not see them (``later``: their items, still
+      applied), and each of them is then revised, in order, by ``revise(item, decision, stamp, later)`` ->
+      (decision, made again): kept if what changed before it does not change it, else undone and made again
+      (on what comes before it).
+
+    Each process decides its own items ahead of their turn (at most ``lookahead``; a quarter as many after a
+    decision that did not stand, one more after each that did), on what it has been told so far. An item's turn comes once every item before it has its final decision
+    (which the other process sends as soon as it has one); a decision made ahead then stands if the
+    decisions applied since do not change it (``stands``); else it is undone, with this process's later ones,
+    and made again (or revised). So the decisions are the ones a single process deciding in order makes, whenever either
+    learns of the other's, if ``stands`` is right: a decision that held on fewer earlier items than the whole
+    can change only through the ones added (the search each item makes must be monotone: an answer ruled out
+    on a part of the earlier items is ruled out on all of them).
+
+    A decision for which ``final`` is true ends the work of both processes there (a failure that ends the
+    run): the decisions up to it are returned, this process's later ones undone. If the partner dies, this
+    process decides its items too, from the first without a final decision (an exception in the partner is
+    raised here as :class:`ChildFailed`, with its traceback); with ``paired`` False, no second
+    CPU or no safe fork (:func:`can_fork`), it decides them all here, in order.
+
+    Returns
+    -------
+    decisions : list
+        The final decision of every item up to the last (or the first final one).
+    partner_report : object
+        ``report()`` called in the partner when it has finished (None without a partner).
+    """
+    n = len(owner)
+    connection = None
+    role = 0
+    if paired and n > 1 and any(owner) and not all(owner) and can_fork() and helper_threads(1):
+        mine, theirs = multiprocessing.Pipe(duplex=True)
+        pid = os.fork()
+        if pid == 0:  # the partner: its own items, then its report, and out without the parent's clean-up
+            code = 1
+            try:
+                mine.close()
+                _decide_shared(n, [bool(o) for o in owner], True, theirs, decide, stands, redecide, undo, take,
+                               final, None, lookahead, revise)
+                theirs.send(("report", report()))
+                code = 0
+            except (EOFError, OSError):  # the caller is gone
+                code = 0
+            except BaseException:  # noqa: BLE001 - a failure here is the caller's to raise
+                try:
+                    theirs.send(("failed", traceback.format_exc()))
+                except (OSError, ValueError):
+                    pass
+            finally:
+                os._exit(code)
+        theirs.close()
+        connection, role = mine, 0
+    try:
+        decisions, partner_report = _decide_shared(n, [bool(o) for o in owner] if connection else [False] * n, False,
+                                                   connection, decide, stands, redecide, undo, take, final, progress,
+                                                   lookahead, revise)
+    finally:
+        if connection is not None:
+            connection.close()
+            try:
+                os.kill(pid, signal.SIGKILL)
+            except OSError:  # it has ended
+                pass
+            os.waitpid(pid, 0)
+    return decisions, partner_report
+
+
+def _decide_shared(n, owner, partner, connection, decide, stands, redecide, undo, take, final, progress, lookahead,
+                   revise=None):
+    """The loop of :func:`decide_in_order` in one process (``partner``: the items ``owner`` marks are its own,
+    else the others); returns (decisions, the partner's report)."""
+    from collections import deque
+
+    decisions: list = [None] * n
+    ahead: deque = deque()  # (item, decision, stamp) decided here before their turn, in order, applied
+    turn = 0  # the first item without a final decision
+    stamp = 0
+    own = [item for item in range(n) if owner[item] == partner]
+    next_own = 0  # into own: the next to decide
+    window = lookahead  # how many to decide ahead now
+    partner_report = None
+    reported = stopped = False
+
+    def learn(message) -> None:
+        nonlocal turn, stamp, partner_report, reported, stopped
+        kind, item, decision = message if len(message) == 3 else (*message, None)
+        if kind == "report":
+            partner_report, reported = item, True
+            return
+        if kind == "failed":
+            raise ChildFailed(f"the partner process failed:\n{item}")
+        take(item, decision, stamp)
+        stamp += 1
+        decisions[item] = decision
+        turn = item + 1
+        stopped = stopped or final(decision)
+        if progress is not None:
+            progress(turn)
+
+    def take_over() -> None:  # the partner is gone: its items are decided here from the turn on
+        nonlocal connection, own, next_own
+        while ahead:
+            undo(ahead.pop()[0])
+        connection = None
+        own = list(range(turn, n))
+        next_own = 0
+
+    while turn < n and not stopped:
+        if connection is not None:
+            try:
+                while connection.poll():
+                    learn(connection.recv())
+            except (EOFError, OSError):
+                if partner:
+                    raise
+                take_over()
+            if stopped or turn >= n:
+                break
+        if ahead and ahead[0][0] == turn:  # this item's turn: its decision stands, or is made again
+            item, decision, at = ahead.popleft()
+            holds = stands(item, decision, at)
+            if not holds and revise is None:
+                while ahead:
+                    undo(ahead.pop()[0])
+                next_own = own.index(item) + 1
+                decision = redecide(item, decision, at, stamp, [])
+                stamp += 1
+            elif not holds:
+                later = [other for other, _, _ in ahead]
+                decision = redecide(item, decision, at, stamp, later)
+                stamp += 1
+                revised: deque = deque()
+                for position, (other, made, made_at) in enumerate(ahead):
+                    made, again = revise(other, made, stamp, later[position + 1:])
+                    revised.append((other, made, stamp if again else made_at))
+                    stamp += again
+                ahead = revised
+            # decide less far ahead after a decision that did not stand, further again after each that did
+            window = min(lookahead, window + 1) if holds else max(1, window // 4)
+            decisions[item] = decision
+            turn = item + 1
+            stopped = final(decision)
+            if connection is not None:
+                connection.send(("decided", item, decision))
+            if progress is not None:
+                progress(turn)
+        elif next_own < len(own) and (len(ahead) < window or own[next_own] == turn):
+            item = own[next_own]
+            next_own += 1
+            ahead.append((item, decide(item, stamp), stamp))
+            stamp += 1
+        else:  # nothing to do here before the other's next decision
+            try:
+                learn(connection.recv())
+            except (EOFError, OSError):
+                if partner:
+                    raise
+                take_over()
+    while ahead:  # decided ahead of a final decision: not decisions of the run
+        undo(ahead.pop()[0])
+    if connection is not None and not partner and turn >= n and not stopped:
+        try:
+            while not reported:
+                learn(connection.recv())
+        except (EOFError, OSError):  # it died after its last decision: no report
+            pass
+    return decisions, partner_report
