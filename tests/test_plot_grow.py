@@ -453,15 +453,23 @@ def test_a_blade_no_turn_frees_is_kept_until_it_would_meet_another_culm_and_gone
         culm_id = run.culm_ids[c]
         entry = next(e for e in document["culms"] if e["id"] == culm_id)
         assert entry["blades"][name] == {"turn": 0.0, "shed_at_frame": until}
-        # glTF: the blade's node is scaled to nothing from the first keyframe at or after its shed frame
+        # glTF: the blade's node is scaled to nothing from its shed frame's time on the keyframes' timeline
         node = next(i for i, n in enumerate(gltf_json["nodes"]) if n.get("name") == f"{culm_id}.{name}")
         channel = next(ch for a in gltf_json["animations"] for ch in a["channels"]
                        if ch["target"] == {"node": node, "path": "scale"})
         sampler = gltf_json["animations"][0]["samplers"][channel["sampler"]]
         assert sampler["interpolation"] == "STEP"
         keys = np.array(gltf_json["nodes"][0]["extras"]["frames"])
+        key_times = _accessor(glb, gltf_json, next(s["input"] for s in gltf_json["animations"][0]["samplers"]
+                                                   if gltf_json["accessors"][s["input"]]["count"] == len(keys)))
+        key_times = key_times.reshape(-1)
+        after = int(np.searchsorted(keys, until))  # the keyframe at or after the shed frame
+        expected = key_times[after - 1] + (until - keys[after - 1]) / (keys[after] - keys[after - 1]) * (
+            key_times[after] - key_times[after - 1])
+        times = _accessor(glb, gltf_json, sampler["input"]).reshape(-1)
         scale = _accessor(glb, gltf_json, sampler["output"]).reshape(-1, 3)
-        assert np.array_equal(scale[:, 0] > 0, keys < until) and np.all(scale[keys < until] == 1)
+        assert times[0] == 0.0 and times[1] == pytest.approx(expected, rel=1e-6) and len(times) == 2
+        assert np.all(scale[0] == 1.0) and np.all(scale[1] == 0.0)
         # USD: visible (inherited) before, invisible from it on
         prim = next(p for p in stage.Traverse() if p.GetAttribute("spica:name").Get() == f"{culm_id}.{name}")
         visibility = UsdGeom.Imageable(prim).GetVisibilityAttr()

@@ -15,8 +15,10 @@ from hypothesis.extra.numpy import arrays
 from spica.canopy.config import load_plot_config
 from spica.ccd import intersecting_groups
 from spica.plots.culms import rotation_y, rotation_z
-from spica.plots.placement import (TRAVEL_MARGIN, _chunk_parts, _face_box_gap, _frame_pairs, _move_slot_boxes,
-                                   _organ_boxes, _organ_travel, _PlacedIndex, _plane_parts, culm_transform)
+from spica.beside import _decide_shared, can_fork, decide_in_order
+from spica.plots.placement import (_STUCK, TRAVEL_MARGIN, _chunk_parts, _face_box_gap, _frame_pairs, _move_slot_boxes,
+                                   _organ_boxes, _organ_travel, _PlacedIndex, _Placer, _plane_parts, culm_transform,
+                                   halves_apart, place_culms, placing_order)
 from spica.run import transform_points, turned_about_vertical
 
 coordinates = st.floats(-2000.0, 2000.0, allow_nan=False, width=32)
@@ -178,9 +180,9 @@ def grown(one_worker_client):
     captured = {}
     real = grower.place_culms
 
-    def capture(run, azimuth, lean, first_spin, main_stem, progress=None):
+    def capture(run, azimuth, lean, first_spin, main_stem, progress=None, **options):
         captured["inputs"] = (run, azimuth, lean, first_spin, main_stem)
-        captured["placement"] = real(run, azimuth, lean, first_spin, main_stem, progress)
+        captured["placement"] = real(run, azimuth, lean, first_spin, main_stem, progress, **options)
         return captured["placement"]
 
     grower.place_culms = capture
@@ -332,3 +334,74 @@ def test_the_turns_found_do_not_depend_on_witnesses_or_probes(grown, monkeypatch
         for field in ("turned", "blades_turned", "blades_dropped", "flag_leaves_dropped", "tillers_crowded_out"):
             assert getattr(placement, field) == getattr(found["plain"], field), field
     assert found["plain"].turned > 0  # culms were turned: trials failed before one was free
+
+
+_PLACED = ("turn", "transform", "organ_turn", "organ_kept", "leaf_turn", "leaf_kept", "culm_kept", "organ_shed")
+_COUNTED = ("turned", "blades_turned", "blades_dropped", "blades_shed", "flag_leaves_dropped", "tillers_crowded_out")
+
+
+@pytest.mark.skipif(not can_fork(), reason="no safe fork here")
+def test_two_processes_place_the_plot_as_one_does(grown, monkeypatch):
+    import spica.plots.placement as placement_module
+
+    inputs = grown["inputs"]
+    assert not halves_apart(inputs[0], placing_order(inputs[4])[0])  # a small plot: placed by one process
+    monkeypatch.setattr(placement_module, "APART", 0.0)  # by two here
+    alone = place_culms(*inputs, paired=False)
+    paired = place_culms(*inputs, paired=True)
+    for field in _PLACED:
+        assert np.array_equal(getattr(paired, field), getattr(alone, field)), field
+    for field in _COUNTED:
+        assert getattr(paired, field) == getattr(alone, field), field
+    assert alone.turned > 0 and alone.blades_turned > 0
+
+
+def test_halves_stand_apart_when_the_culms_side_by_side_in_the_order_are_three_blade_reaches_apart(grown):
+    run, main_stem = grown["inputs"][0], grown["inputs"][4]
+    items, second = placing_order(main_stem)
+    reach = max(np.hypot(m.pose_vertices[..., 0], m.pose_vertices[..., 1]).max() for m in run.culm_meshes)
+    for shift, apart in ((2.9, False), (3.1, True)):  # every first-half base at 0, every second-half one at +y
+        moved = run.culm_transform.copy()
+        moved[:, :2, 3] = 0.0
+        moved[second, 1, 3] = shift * reach
+        assert halves_apart(replace(run, culm_transform=moved), items) == apart
+
+
+def test_placing_order_halves_the_stands_order_and_alternates_the_halves():
+    main_stem = np.random.default_rng(5).random(41) < 0.6
+    items, second = placing_order(main_stem)
+    assert np.array_equal(second, np.arange(41) >= 21)
+    stems, leaves = items[items[:, 1] == 0, 0], items[items[:, 1] == 1, 0]
+    assert sorted(stems) == sorted(leaves) == list(range(41))
+    assert np.all(main_stem[stems[:main_stem.sum()]])  # the main stems first
+    for part in (stems[:main_stem.sum()], stems[main_stem.sum():], leaves):
+        for half in (False, True):  # each half in the stand's order
+            assert np.all(np.diff(part[second[part] == half]) > 0)
+        n = min(np.sum(second[part]), np.sum(~second[part]))
+        assert np.all(second[part[:2 * n]] == np.tile([False, True], n))  # alternating
+
+
+@pytest.mark.parametrize("delay", [2, 7])
+@pytest.mark.parametrize("revised", [True, False])
+def test_placements_made_ahead_and_told_late_are_the_ones_made_in_order(grown, late_partner, delay, revised):
+    """The placement's decisions made ahead of their turn, told the other half's decisions late (a partner in
+    this process that knows them all, in order): checked, made again or revised where they do not stand, they
+    are the decisions of one process placing in order, and so is the index they leave."""
+    run, azimuth, lean, first_spin, main_stem = grown["inputs"]
+    items, second = placing_order(main_stem)
+    owner = second[items[:, 0]].tolist()
+    one = _Placer(run, azimuth, lean, first_spin, main_stem, items)
+    alone, _ = decide_in_order(owner, one.decide, one.stands, one.redecide, one.undo, one.take, paired=False,
+                               final=lambda decision: decision == _STUCK)
+    ahead = _Placer(run, azimuth, lean, first_spin, main_stem, items)
+    again = []
+    redecide = ahead.redecide
+    ahead.redecide = lambda *args: again.append(args[0]) or redecide(*args)
+    decisions, _ = _decide_shared(len(owner), owner, False, late_partner(alone, owner, delay), ahead.decide,
+                                  ahead.stands, ahead.redecide, ahead.undo, ahead.take, lambda d: d == _STUCK, None,
+                                  6, ahead.revise if revised else None)
+    assert decisions == alone
+    assert again  # some decisions made ahead did not stand
+    for name in ("transform", "organ_turn", "organ_kept", "leaf_turn", "leaf_kept", "culm_kept", "organ_shed",
+                 "slot_union", "slot_boxes"):
+        assert np.array_equal(getattr(ahead.index, name), getattr(one.index, name), equal_nan=True), name

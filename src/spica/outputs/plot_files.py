@@ -90,7 +90,9 @@ def plot_json(run: PlotRun) -> bytes:
     document["units"]["base"] = "m"
     document["frames"] = {"thermal_time": run.thermal_time.tolist(), "zadoks": run.zadoks.tolist(),
                           "stage_frames": stage_frames_of(run.zadoks)}
-    document["placement"] = run.metadata.get("placement", {})
+    # the count of exact tests depends on how far each of the placement's two processes ran ahead (timing): it is
+    # in run.json, with the timings
+    document["placement"] = {k: v for k, v in run.metadata.get("placement", {}).items() if k != "tests"}
     return (json.dumps(document, indent=1, sort_keys=True, allow_nan=False) + "\n").encode()
 
 
@@ -219,6 +221,15 @@ def _matrix(transform: np.ndarray) -> list[float] | None:
     if np.array_equal(transform, np.eye(4)):
         return None
     return [float(x) for x in transform.T.reshape(-1)]
+
+
+def _frame_time(keys, frame: int, frames_per_second: float) -> float:
+    """The time (s) of a plot frame on the animation's timeline: keyframe i (of plot frame ``keys[i]``) plays at
+    i / fps, and a frame between two keyframes at its share of the way between their times, as the morph weights
+    blend the two."""
+    keys = np.asarray(keys)
+    i = min(int(np.searchsorted(keys, frame, side="right")) - 1, len(keys) - 2)
+    return float(i + (frame - keys[i]) / (keys[i + 1] - keys[i])) / frames_per_second
 
 
 def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: float = 24.0) -> bytes:
@@ -370,8 +381,11 @@ def build_plot_glb(run: PlotRun, *, n_keyframes: int = 11, frames_per_second: fl
                 nodes.append(gltf.Node(name=name, mesh=mesh_index, translation=[float(x) for x in turn[:3, 3]],
                                        rotation=[0.0, 0.0, float(np.sin(angle / 2)), float(np.cos(angle / 2))],
                                        extras={"shed_at_frame": shed}))
-                scale = np.repeat((np.asarray(plot_keys) < shed).astype(np.float32)[:, None], 3, axis=1)
-                samplers.append(gltf.AnimationSampler(input=times, output=buffer.add(scale, "VEC3", gltf.FLOAT),
+                # whole until the shed frame's own time on the keyframes' timeline, nothing from then on
+                gone = np.array([0.0, _frame_time(plot_keys, shed, frames_per_second)], dtype=np.float32)
+                scale = np.array([[1.0] * 3, [0.0] * 3], dtype=np.float32)
+                samplers.append(gltf.AnimationSampler(input=buffer.add(gone, "SCALAR", gltf.FLOAT, bounds=True),
+                                                      output=buffer.add(scale, "VEC3", gltf.FLOAT),
                                                       interpolation="STEP"))
                 channels.append(gltf.AnimationChannel(sampler=len(samplers) - 1, target=gltf.AnimationChannelTarget(
                     node=len(nodes) - 1, path="scale")))

@@ -7,8 +7,8 @@ culm are the ear model's business (``spica grow`` resolves them) and are not loo
 How, in two passes.
 
 1. The culms without their canopy blades (ear, peduncle, internodes, sheaths; a main stem with its
-   flag leaf, a tiller without), the main stems first in the stand's order (row by row, along each
-   row: they stand nearly upright where their plant is), then the tillers (which lean far at their
+   flag leaf, a tiller without), the main stems first in the placing order (each half of the plot row
+   by row, along each row: they stand nearly upright where their plant is), then the tillers (which lean far at their
    base and can turn about it). A culm is tried in its first pose (the stand's; a main stem turned
    so that its leaves lie across the row), then turned rigidly about its base by the candidates of
    :func:`turn_candidates` (about the vertical through its base, in steps of :data:`SPIN_STEP`, and
@@ -18,7 +18,7 @@ How, in two passes.
    without it (the leaf left to the second pass); a tiller that no turn frees is crowded out (it
    dies, as more than half the shoots of a dense crop do: 833 shoots/m2 for 375 ears in a UK
    plan), and counted; a main stem that no turn frees is an error naming the organs that meet.
-2. The leaves of every culm, in the stand's order: its flag leaf (the ear run's ``leaf`` organ)
+2. The leaves of every culm, in the placing order: its flag leaf (the ear run's ``leaf`` organ)
    unless it was placed with its culm, then its canopy blades F-1, F-2, F-3, each turned about
    the vertical through its ligule (:func:`blade_candidates`) until it meets no organ of any
    other culm at any frame. A canopy blade that no turn frees keeps its own azimuth until the
@@ -54,6 +54,16 @@ and :meth:`~spica.run.PlotRun.culm_organ_points` compute each vertex from its ow
 
 Every placed culm is clear of every culm placed before it, so the whole plot is clear: each pair
 is tested when the later of the two is placed, in the pose both keep.
+
+The order (:func:`placing_order`) cuts the stand's order in halves and alternates them, culm by culm (each half
+in the stand's order), and a forked partner process places the second half
+(:func:`spica.beside.decide_in_order`): each process places its culms ahead of their turn on what it knows
+(:data:`LOOKAHEAD` at most), and when a culm's turn comes, every culm before it placed, its pose is kept if it
+meets none of the other half's culms placed since (a trial that failed met a culm that stays placed, so it
+fails still), else its search goes on from there, and this process's later culms are revised (:class:`_Placer`).
+The placement is the one a single process finds placing in that order (``paired=False``, or
+``SPICA_BESIDE=0``); only the count of exact tests (``tests``, both processes') depends on how far each ran
+ahead.
 """
 
 from __future__ import annotations
@@ -63,6 +73,7 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 
+from spica.beside import decide_in_order
 from spica.ccd import gjk_separated, intersecting_groups
 from spica.errors import SpicaError
 from spica.plots.culms import rotation_y, rotation_z
@@ -110,7 +121,7 @@ class Placement:
     leaf_turn: np.ndarray     # (C,) degrees
     leaf_kept: np.ndarray     # (C,) bool
     culm_kept: np.ndarray     # (C,) bool
-    tests: int                # exact tests made (a trial against the organs near it, at one frame)
+    tests: int                # exact tests made (a trial against the organs near it, at one frame), in both processes
     turned: int               # culms turned away from their first pose
     blades_turned: int        # blades and flag leaves
     blades_dropped: int
@@ -143,7 +154,7 @@ def blade_candidates() -> np.ndarray:
 
 
 def place_culms(run: PlotRun, azimuth: np.ndarray, lean: np.ndarray, first_spin: np.ndarray,
-                main_stem: np.ndarray, progress=None) -> Placement:
+                main_stem: np.ndarray, progress=None, *, paired: bool = True) -> Placement:
     """Turn every culm of ``run``, then every blade, until nothing meets another culm (module notes).
 
     Parameters
@@ -156,96 +167,400 @@ def place_culms(run: PlotRun, azimuth: np.ndarray, lean: np.ndarray, first_spin:
     first_spin : (C,) float64
         The spin about the vertical tried first (the smallest turns are tried about it).
     main_stem : (C,) bool
-        Which culms are main stems: they are placed first.
+        Which culms are main stems: they are placed first. The culms are in the stand's order (row by row, along
+        each row).
     progress : callable (fraction) -> None, optional
+    paired : bool
+        Whether a forked partner process places the second half (where forking is safe, there are two CPUs and
+        the halves stand apart, :func:`halves_apart`): the same placement either way.
 
     Raises
     ------
     SpicaError
         A culm (its ear, flag leaf and stem) that no turn frees.
     """
-    n_culms = run.n_culms
-    bases = run.culm_transform[:, :3, 3].copy()
-    candidates = turn_candidates()
-    index = _PlacedIndex(run)
-    turns = np.zeros((n_culms, 2))
-    turned = blades_turned = dropped = shed = leaves_dropped = crowded_out = 0
+    items, second_half = placing_order(np.asarray(main_stem, dtype=bool))
+    placer = _Placer(run, azimuth, lean, first_spin, main_stem, items)
+    paired = paired and halves_apart(run, items)
+    decisions, partner_tests = decide_in_order(
+        second_half[items[:, 0]].tolist(), placer.decide, placer.stands, placer.redecide, placer.undo, placer.take,
+        revise=placer.revise, final=lambda decision: decision == _STUCK, report=lambda: placer.index.tests,
+        paired=paired, lookahead=LOOKAHEAD,
+        progress=None if progress is None else lambda done: progress(done / len(items)))
+    if _STUCK in decisions:
+        raise placer.stuck(int(items[decisions.index(_STUCK), 0]))
+    return placer.placement(decisions, placer.index.tests + (partner_tests or 0))
 
-    def search(culm: int, slots: np.ndarray):
-        for turn_set in (candidates, _wider_candidates()):
-            for spin, extra in turn_set:
-                transform = culm_transform(bases[culm, :2], azimuth[culm] + first_spin[culm] + spin,
-                                           max(lean[culm] + extra, 0.0))
-                if not index.meets(index.piece(culm, slots, transform)):
-                    return spin, extra, transform
-        return None
 
-    # pass 1: each culm (ear, peduncle, flag leaf, stem) turned clear of the culms placed before it;
-    # the main stems first (they stand nearly upright, where their plant is), then the tillers, free to turn about
-    order = np.concatenate([np.flatnonzero(main_stem), np.flatnonzero(~main_stem)])
-    leaf_placed = np.zeros(n_culms, dtype=bool)
-    for number, culm in enumerate(order.tolist()):
-        found = None
-        if main_stem[culm] and index.leaf_slot(culm) is not None:  # a main stem with its flag leaf, if a turn frees both
-            found = search(culm, index.stem_slots(culm, with_leaf=True))
-            leaf_placed[culm] = found is not None
-        if found is None:
-            found = search(culm, index.stem_slots(culm, with_leaf=False))
-        if found is None and not main_stem[culm]:
-            index.crowd_out(culm)  # the tiller dies
-            crowded_out += 1
-        elif found is None:
-            transform = culm_transform(bases[culm, :2], azimuth[culm] + first_spin[culm], lean[culm])
-            frame, met = index.meets(index.piece(culm, index.stem_slots(culm, with_leaf=False), transform), which=True)
-            names = [f"{index.slot_name(culm, a)} meets {run.culm_ids[c]}.{index.slot_name(c, b)}"
-                     for a, c, b in met[:3]]
-            raise SpicaError(f"culm {run.culm_ids[culm]}: no turn about its base frees it from the culms placed "
-                             f"before it ({'; '.join(names)} at frame {frame}; try a larger plot.row_spacing "
-                             "or a lower plants.density)")
+def placing_order(main_stem: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
+    """The order culms are placed in, and the half of the plot each is in.
+
+    The stand's order (row by row, along each row) is cut in two halves of as many culms, and the two alternate,
+    culm by culm, each in the stand's order: culms next to each other in the placing order stand about half the
+    plot apart, and the culms either side of the cut are placed at opposite ends of it (each half is placed by
+    one process, :func:`place_culms`). Pass 0, the main stems, then the tillers; pass 1, every culm's leaves.
+
+    Parameters
+    ----------
+    main_stem : (C,) bool
+        Which culms are main stems, in the stand's order.
+
+    Returns
+    -------
+    items : (2C, 2) int64
+        (culm, pass) in order: pass 0 places a culm's stem, pass 1 its leaves.
+    second_half : (C,) bool
+        The culms of the second half of the stand's order.
+    """
+    n = len(main_stem)
+    second_half = np.arange(n) >= (n + 1) // 2
+
+    def alternate(culms: np.ndarray) -> np.ndarray:
+        first, second = culms[~second_half[culms]], culms[second_half[culms]]
+        both = min(len(first), len(second))
+        paired = np.stack([first[:both], second[:both]], axis=1).reshape(-1)
+        return np.concatenate([paired, first[both:], second[both:]])
+
+    culms = np.arange(n)
+    stems = np.concatenate([alternate(culms[main_stem]), alternate(culms[~main_stem])])
+    leaves = alternate(culms)
+    items = np.concatenate([np.stack([stems, np.zeros_like(stems)], 1), np.stack([leaves, np.ones_like(leaves)], 1)])
+    return items.astype(np.int64), second_half
+
+
+def halves_apart(run: PlotRun, items: np.ndarray) -> bool:
+    """Whether the culms placed side by side in the order (``items``, :func:`placing_order`) stand far enough apart
+    for two processes to place them each ahead of its turn: a median distance between their bases of at least
+    :data:`APART` times the reach of a blade (the farthest a culm's organs stand from its axis, unturned). Closer
+    (a small plot), so many of the culms found ahead meet the other half's found meanwhile and must be found again
+    that one process is faster."""
+    stems = items[items[:, 1] == 0, 0]
+    first, second = stems[0::2], stems[1::2]
+    n = min(len(first), len(second))
+    if n == 0:
+        return False
+    reach = max(float(np.hypot(mesh.pose_vertices[..., 0], mesh.pose_vertices[..., 1]).max())
+                for mesh in run.culm_meshes)
+    bases = run.culm_transform[:, :2, 3]
+    return float(np.median(np.hypot(*(bases[first[:n]] - bases[second[:n]]).T))) >= APART * reach
+
+
+#: how many blade reaches apart (median) the culms placed side by side must stand for two processes to place them
+#: (:func:`halves_apart`; a quarter square metre stands 1.8 reaches apart, the default square metre 3.9: the
+#: measurements are in docs/plots.md)
+APART = 3.0
+
+#: how many of its culms or leaves a process places ahead of their turn (:func:`spica.beside.decide_in_order`)
+LOOKAHEAD = 32
+
+#: the decision for a main stem that no turn frees (the placement fails there)
+_STUCK = -1
+
+
+class _Placer:
+    """The culms' and leaves' searches of :func:`place_culms`, as items decided in order (:func:`decide_in_order`).
+
+    An item's decision is the index of the first trial pose that meets nothing (pass 0: the culm's turns with its
+    flag leaf, then without; -1 when none frees a main stem, the number of trials when none frees a tiller), or
+    for pass 1 one (index, frame) per leaf search (the flag leaf unless placed with its culm, then each canopy
+    blade): the first leaf turn that meets nothing, else the number of turns and, for a blade, the first frame at
+    which it meets another culm unturned (shed there; dropped at 0). A decision is a few numbers, the same in both
+    processes, which turn it into the same poses.
+
+    A search is monotone: a trial that meets a culm placed before meets it whatever else is placed. So a decision
+    made ahead, before some culms earlier in the order were placed, stands if its pose meets none of them
+    (:meth:`stands`): the trials before it met some of the others already. Each failed trial keeps the culm it
+    met (its blame): when a decision made here is made again, a later one made ahead is kept (:meth:`revise`)
+    unless one of its failed trials met a culm whose pose changed, or its pose meets the changed culms now.
+    """
+
+    def __init__(self, run, azimuth, lean, first_spin, main_stem, items):
+        self.run, self.azimuth, self.lean, self.first_spin, self.main_stem = run, azimuth, lean, first_spin, main_stem
+        self.items = items  # (I, 2) (culm, pass) in order (placing_order)
+        self.bases = run.culm_transform[:, :3, 3].copy()
+        self.turns = np.concatenate([turn_candidates(), _wider_candidates()])
+        self.leaf_turns = blade_candidates()
+        self.index = _PlacedIndex(run)
+        n_rows = int(self.index.slot_start[-1])
+        self.row_stamp = np.full(n_rows, -1, dtype=np.int64)  # when each slot was placed (decide_in_order's stamp)
+        self.row_taken = np.zeros(n_rows, dtype=bool)  # placed by the other process
+        self.leaf_placed = np.zeros(run.n_culms, dtype=bool)
+        self._made: dict = {}  # item: (its stamp, the culm's state before it) for the items decided here, not undone
+        self._blame: dict = {}  # item: the culm each failed trial met (per leaf search, and at each shed frame)
+        self._visible = None  # (n_rows,) bool: the slots a search tests against, None: all
+        self._changed: set = set()  # culms made again in this round of revisions
+        self._undone: set = set()  # items undone in it, to be decided afresh
+
+    # the trials
+    def _with_leaf(self, culm: int) -> tuple[bool, ...]:
+        return (True, False) if self.main_stem[culm] and self.index.leaf_slot(culm) is not None else (False,)
+
+    def _n_stem_trials(self, culm: int) -> int:
+        return len(self.turns) * len(self._with_leaf(culm))
+
+    def _stem_trial(self, culm: int, k: int) -> _Piece:
+        with_leaf = self._with_leaf(culm)[k // len(self.turns)]
+        spin, extra = self.turns[k % len(self.turns)]
+        transform = culm_transform(self.bases[culm, :2], self.azimuth[culm] + self.first_spin[culm] + spin,
+                                   max(self.lean[culm] + extra, 0.0))
+        return self.index.piece(culm, self.index.stem_slots(culm, with_leaf=with_leaf), transform)
+
+    def _leaf_searches(self, culm: int) -> list[int]:
+        """The slots searched in pass 1: the flag leaf unless placed with its culm, then the canopy blades."""
+        if not self.index.culm_kept[culm]:
+            return []
+        leaf = self.index.leaf_slot(culm)
+        return ([leaf] if leaf is not None and not self.leaf_placed[culm] else []) + self.index.blade_slots(culm)
+
+    def _leaf_trial(self, culm: int, slot: int, k: int) -> _Piece:
+        turn = float(self.leaf_turns[k]) if k < len(self.leaf_turns) else 0.0
+        if slot == self.index.leaf_slot(culm):
+            return self.index.piece(culm, np.array([slot]), self.index.transform[culm], leaf_turn=turn)
+        return self.index.piece(culm, np.array([slot]), self.index.transform[culm], blade_turn=turn)
+
+    def _first_free(self, trial, n: int, start: int, blame: list) -> int:
+        """The first of trials ``start .. n - 1`` that meets nothing visible (n: none); ``blame`` gets the culm that
+        each failed one met (``blame[t]`` for trial t)."""
+        del blame[start:]
+        blame += [-1] * (start - len(blame))
+        for k in range(start, n):
+            frame, met = self.index.meets(trial(k), which=True, only=self._visible)
+            if frame < 0:
+                return k
+            blame.append(met[0][1])
+        return n
+
+    def _shed_frame(self, culm: int, slot: int, only=None) -> tuple[int, int]:
+        """(frame, culm): the first frame at which the blade, unturned, meets another culm, and that culm;
+        (-1, -1) if it meets none."""
+        frame, met = self.index.meets(self._leaf_trial(culm, slot, len(self.leaf_turns)), which=True, earliest=True,
+                                      only=only)
+        return frame, (met[0][1] if met else -1)
+
+    # decide_in_order's callbacks
+    def decide(self, item: int, stamp: int, starts=None):
+        """Decide the item on the visible slots and apply it; ``starts``: where to take up its searches (an index
+        for pass 0, (index, shed frame or -1) per leaf search), the failed trials before kept with their blame."""
+        culm, leaves = map(int, self.items[item])
+        old = self._blame.get(item) if starts is not None else None
+        if not leaves:
+            n = self._n_stem_trials(culm)
+            blame = list(old) if old is not None else []
+            k = self._first_free(lambda k: self._stem_trial(culm, k), n, 0 if starts is None else starts, blame)
+            decision = _STUCK if k == n and self.main_stem[culm] else k
         else:
-            spin, extra, transform = found
-            turns[culm] = (_wrap(first_spin[culm] + spin), extra)
-            turned += bool(spin or extra)
-            index.place(culm, index.stem_slots(culm, with_leaf=bool(leaf_placed[culm])), transform)
-        if progress is not None:
-            progress(0.5 * (number + 1) / n_culms)
+            searches = self._leaf_searches(culm)
+            blame = [list(b) for b in old[0]] if old is not None else [[] for _ in searches]
+            met_at_shed = list(old[1]) if old is not None else [-1] * len(searches)
+            decision = []
+            for s, slot in enumerate(searches):
+                start, frame = (0, -1) if starts is None else starts[s]
+                k = self._first_free(lambda k: self._leaf_trial(culm, slot, k), len(self.leaf_turns), start, blame[s])
+                if k < len(self.leaf_turns) or slot == self.index.leaf_slot(culm):
+                    frame, met_at_shed[s] = -1, -1
+                elif frame < 0:
+                    frame, met_at_shed[s] = self._shed_frame(culm, slot, only=self._visible)
+                decision.append((k, frame))
+            decision, blame = tuple(decision), (blame, met_at_shed)
+        self._blame[item] = blame
+        self._apply(item, decision, stamp, taken=False)
+        return decision
 
-    # pass 2: each culm's flag leaf (unless placed with it), then its blades from F-1 down, each turned about its
-    # collar clear of every other culm, or dropped
-    for culm in range(n_culms):
-        if index.culm_kept[culm]:
-            leaf = index.leaf_slot(culm)
-            if leaf is not None and not leaf_placed[culm]:
-                for beta in blade_candidates():
-                    if not index.meets(index.piece(culm, np.array([leaf]), index.transform[culm], leaf_turn=beta)):
-                        index.place(culm, np.array([leaf]), index.transform[culm], leaf_turn=beta)
-                        blades_turned += bool(beta)
-                        break
+    def stands(self, item: int, decision, stamp: int) -> bool:
+        late = self.row_taken & (self.row_stamp >= stamp)
+        if not late.any() or decision == _STUCK:
+            return True
+        culm, leaves = map(int, self.items[item])
+        if not leaves:
+            return decision == self._n_stem_trials(culm) or not self.index.meets(self._stem_trial(culm, decision),
+                                                                                 only=late)
+        for slot, (k, frame) in zip(self._leaf_searches(culm), decision):
+            if k < len(self.leaf_turns) and self.index.meets(self._leaf_trial(culm, slot, k), only=late):
+                return False
+            if frame > 0 and 0 <= self._shed_frame(culm, slot, only=late)[0] < frame:
+                return False
+        return True
+
+    def redecide(self, item: int, decision, at: int, stamp: int, later=()):
+        """The decision again, from where the one made at ``at`` stopped holding (the trials before it met culms
+        placed then, and meet them still), on the slots placed before it (``later``: the items decided here after
+        it, which stay placed but out of sight, and are revised next)."""
+        culm, leaves = map(int, self.items[item])
+        self._changed, self._undone = {culm}, set()
+        self._hide(later)
+        late = self.row_taken & (self.row_stamp >= at)
+        self._undo_with_later(item, later)
+        if not leaves:
+            starts = decision + 1
+        else:
+            starts = []
+            met_at_shed = self._blame[item][1]
+            for s, (slot, (k, frame)) in enumerate(zip(self._leaf_searches(culm), decision)):
+                if k < len(self.leaf_turns):
+                    starts.append((k + 1 if self.index.meets(self._leaf_trial(culm, slot, k), only=late) else k, -1))
+                elif frame >= 0:  # the earlier of the two first meetings
+                    sooner, met = self._shed_frame(culm, slot, only=late)
+                    if 0 <= sooner < frame:
+                        frame, met_at_shed[s] = sooner, met
+                    starts.append((k, frame))
                 else:
+                    starts.append((k, -1))
+        new = self.decide(item, stamp, starts=starts)
+        self._visible = None
+        return new
+
+    def revise(self, item: int, decision, stamp: int, later=()):
+        """(decision, made again) of an item decided here ahead, after the ones before it were made again (their
+        culms in ``_changed``): kept unless a failed trial met a changed culm (it may be free now) or its pose, or
+        its shed blade's first meeting, meets a changed culm now; else made again from the first trial that may
+        answer otherwise, on the slots placed before it."""
+        culm, leaves = map(int, self.items[item])
+        if item in self._undone or culm in self._changed:
+            if item not in self._undone:
+                self._undo_with_later(item, later)
+            self._hide(later)
+            new = self.decide(item, stamp)
+            self._visible = None
+            if new != decision:
+                self._changed.add(culm)
+            return new, True
+        self._hide(later)
+        moved = np.zeros(len(self.row_stamp), dtype=bool)
+        for other in self._changed:
+            moved[self.index.slot_start[other]:self.index.slot_start[other + 1]] = True
+        if self._visible is not None:
+            moved &= self._visible
+        changed = self._changed
+
+        def take_up(blame, k, n, trial, frame=-1, met_at_shed=-1):
+            """Where to take the search up (None: it holds), and the shed frame to keep (-1: find it again)."""
+            first = next((t for t, c in enumerate(blame[:k]) if c in changed), None)
+            if first is not None:
+                return first, -1
+            if k < n and self.index.meets(trial(k), only=moved):
+                return k + 1, -1
+            if frame >= 0 and (met_at_shed in changed or 0 <= self._shed_frame(culm, slot, only=moved)[0] < frame):
+                return k, -1
+            return None, frame
+
+        if not leaves:
+            n = self._n_stem_trials(culm)
+            k = n if decision == _STUCK else decision
+            start, _ = take_up(self._blame[item], k, n, lambda t: self._stem_trial(culm, t))
+            starts = start
+        else:
+            blame, met_at_shed = self._blame[item]
+            starts, any_start = [], False
+            for s, (slot, (k, frame)) in enumerate(zip(self._leaf_searches(culm), decision)):
+                start, keep = take_up(blame[s], k, len(self.leaf_turns), lambda t: self._leaf_trial(culm, slot, t),
+                                      frame, met_at_shed[s])
+                any_start = any_start or start is not None
+                starts.append((k, keep) if start is None else (start, -1))
+            start = starts if any_start else None
+        if start is None:
+            self._visible = None
+            return decision, False
+        self._undo_with_later(item, later)
+        new = self.decide(item, stamp, starts=starts)
+        self._visible = None
+        if new != decision:
+            self._changed.add(culm)
+        return new, True
+
+    def _undo_with_later(self, item: int, later) -> None:
+        """Undo the item, and first its culm's later item among ``later`` (a culm's state is undone newest first)."""
+        culm = int(self.items[item, 0])
+        for other in reversed(list(later)):
+            if int(self.items[other, 0]) == culm and other in self._made:
+                self.undo(other)
+                self._undone.add(other)
+        self.undo(item)
+
+    def _hide(self, later) -> None:
+        """Searches test against every placed slot but those of ``later`` (items decided here)."""
+        stamps = [self._made[other][0] for other in later if other in self._made]
+        self._visible = ~(np.isin(self.row_stamp, stamps) & ~self.row_taken) if stamps else None
+
+    def take(self, item: int, decision, stamp: int) -> None:
+        self._apply(item, decision, stamp, taken=True)
+
+    def undo(self, item: int) -> None:
+        culm = int(self.items[item, 0])
+        _, (state, stamps, taken) = self._made.pop(item)
+        self.index.restore(culm, state)
+        rows = slice(self.index.slot_start[culm], self.index.slot_start[culm + 1])
+        self.row_stamp[rows], self.row_taken[rows] = stamps, taken
+        if not self.items[item, 1]:
+            self.leaf_placed[culm] = False
+
+    def _apply(self, item: int, decision, stamp: int, taken: bool) -> None:
+        culm, leaves = map(int, self.items[item])
+        index = self.index
+        rows = slice(index.slot_start[culm], index.slot_start[culm + 1])
+        if not taken:
+            self._made[item] = (stamp, (index.state(culm), self.row_stamp[rows].copy(), self.row_taken[rows].copy()))
+        before = index.slot_union[rows, 0, 0].copy()
+        if not leaves:
+            if decision == _STUCK:
+                pass
+            elif decision == self._n_stem_trials(culm):
+                index.crowd_out(culm)  # the tiller dies
+            else:
+                piece = self._stem_trial(culm, decision)
+                index.place(culm, piece.slots, piece.transform)
+                self.leaf_placed[culm] = decision < len(self.turns) and self._with_leaf(culm)[0]
+        else:
+            for slot, (k, frame) in zip(self._leaf_searches(culm), decision):
+                turn = float(self.leaf_turns[k]) if k < len(self.leaf_turns) else 0.0
+                if k == len(self.leaf_turns) and frame <= 0:
+                    continue  # dropped
+                leaf = slot == index.leaf_slot(culm)
+                index.place(culm, np.array([slot]), index.transform[culm], leaf_turn=turn if leaf else None,
+                            blade_turn=None if leaf else turn, until=frame if frame > 0 else None)
+        placed = np.isnan(before) & ~np.isnan(index.slot_union[rows, 0, 0])
+        self.row_stamp[rows][placed] = stamp
+        self.row_taken[rows][placed] = taken
+
+    def stuck(self, culm: int) -> SpicaError:
+        """The error for a main stem that no turn frees, on the culms placed before it."""
+        run, index = self.run, self.index
+        transform = culm_transform(self.bases[culm, :2], self.azimuth[culm] + self.first_spin[culm], self.lean[culm])
+        frame, met = index.meets(index.piece(culm, index.stem_slots(culm, with_leaf=False), transform), which=True,
+                                 earliest=True)
+        names = [f"{index.slot_name(culm, a)} meets {run.culm_ids[c]}.{index.slot_name(c, b)}" for a, c, b in met[:3]]
+        return SpicaError(f"culm {run.culm_ids[culm]}: no turn about its base frees it from the culms placed "
+                          f"before it ({'; '.join(names)} at frame {frame}; try a larger plot.row_spacing "
+                          "or a lower plants.density)")
+
+    def placement(self, decisions: list, tests: int) -> Placement:
+        """The :class:`Placement` of the decisions (every item's), counted from them."""
+        index = self.index
+        turns = np.zeros((self.run.n_culms, 2))
+        turned = blades_turned = dropped = shed = leaves_dropped = crowded_out = 0
+        for (culm, leaves), decision in zip(self.items.tolist(), decisions):
+            if not leaves:
+                if decision >= len(self.turns) * len(self._with_leaf(culm)):
+                    crowded_out += 1
+                    continue
+                spin, extra = self.turns[decision % len(self.turns)]
+                turns[culm] = (_wrap(self.first_spin[culm] + spin), extra)
+                turned += bool(spin or extra)
+                continue
+            for slot, (k, frame) in zip(self._leaf_searches(culm), decision):
+                if k < len(self.leaf_turns):
+                    blades_turned += bool(self.leaf_turns[k])
+                elif slot == index.leaf_slot(culm):
                     leaves_dropped += 1
-            for slot in index.blade_slots(culm):
-                for beta in blade_candidates():
-                    if not index.meets(index.piece(culm, np.array([slot]), index.transform[culm], blade_turn=beta)):
-                        index.place(culm, np.array([slot]), index.transform[culm], blade_turn=beta)
-                        blades_turned += bool(beta)
-                        break
-                else:  # unturned, until the frame it first meets another culm: shed there, or dropped
-                    frame, _ = index.meets(index.piece(culm, np.array([slot]), index.transform[culm], blade_turn=0.0),
-                                           which=True, earliest=True)
-                    if frame > 0:
-                        index.place(culm, np.array([slot]), index.transform[culm], blade_turn=0.0, until=frame)
-                        shed += 1
-                    else:
-                        dropped += 1
-        if progress is not None:
-            progress(0.5 + 0.5 * (culm + 1) / n_culms)
-    return Placement(turns, index.transform.copy(), index.organ_turn.copy(), index.organ_kept.copy(),
-                     index.leaf_turn.copy(), index.leaf_kept.copy(), index.culm_kept.copy(),
-                     index.tests, turned, blades_turned, dropped, leaves_dropped, crowded_out,
-                     index.organ_shed.copy(), shed)
+                elif frame > 0:
+                    shed += 1
+                else:
+                    dropped += 1
+        return Placement(turns, index.transform.copy(), index.organ_turn.copy(), index.organ_kept.copy(),
+                         index.leaf_turn.copy(), index.leaf_kept.copy(), index.culm_kept.copy(), tests, turned,
+                         blades_turned, dropped, leaves_dropped, crowded_out, index.organ_shed.copy(), shed)
 
 
-#: placed organs' meshes kept at once (culm, organ, frame), the oldest forgotten first
+#: placed organs' meshes kept at once (by organ and frame), the oldest forgotten first
 CACHED_MESHES = 200_000
 #: what a gap must exceed beyond the organs' travel (mm) to part them at another frame: far above the rounding
 #: of vertices in float64 and of travels stored in float32 (a gap is measured on the vertices the exact test reads)
@@ -721,7 +1036,11 @@ class _PlacedIndex:
         self.slot_boxes[:, :, 0], self.slot_boxes[:, :, 1] = np.inf, -np.inf
         self.slot_travel = np.zeros((self.slot_start[-1], n_frames))
         self.union = np.full((n_culms, 2, 3), np.nan)  # each placed culm's box over all frames
-        self._meshes: dict = {}
+        # placed slots' meshes at a frame, kept in a ring of CACHED_MESHES (_placed_meshes)
+        self._mesh_at = np.full((self.slot_start[-1], n_frames), -1, dtype=np.int32)
+        self._pool: list = [None] * CACHED_MESHES
+        self._pool_key = np.full(CACHED_MESHES, -1, dtype=np.int64)
+        self._pool_next = 0
         self.tests = 0
         self.proven = 0  # (frame, pair) settled by a gap found at another frame, without their exact test
         self._local: dict = {}
@@ -883,11 +1202,29 @@ class _PlacedIndex:
     def crowd_out(self, culm: int) -> None:
         self.culm_kept[culm] = False
 
-    def meets(self, piece: _Piece, *, which: bool = False, earliest: bool = False):
+    def state(self, culm: int) -> tuple:
+        """Copies of what :meth:`place` and :meth:`crowd_out` change of the culm, for :meth:`restore`."""
+        rows = slice(self.slot_start[culm], self.slot_start[culm + 1])
+        return (self.slot_boxes[rows].copy(), self.slot_union[rows].copy(), self.slot_travel[rows].copy(),
+                self.transform[culm].copy(), float(self.leaf_turn[culm]), bool(self.leaf_kept[culm]),
+                bool(self.culm_kept[culm]), self.organ_turn[culm].copy(), self.organ_kept[culm].copy(),
+                self.organ_shed[culm].copy(), self.union[culm].copy())
+
+    def restore(self, culm: int, state: tuple) -> None:
+        """The culm as it was when ``state`` was taken; its placed organs' meshes forgotten (they were in the
+        pose it leaves)."""
+        rows = slice(self.slot_start[culm], self.slot_start[culm + 1])
+        (self.slot_boxes[rows], self.slot_union[rows], self.slot_travel[rows], self.transform[culm],
+         self.leaf_turn[culm], self.leaf_kept[culm], self.culm_kept[culm], self.organ_turn[culm],
+         self.organ_kept[culm], self.organ_shed[culm], self.union[culm]) = state
+        self._forget_meshes(culm)
+        self._local_culm = -1  # its witnesses too
+
+    def meets(self, piece: _Piece, *, which: bool = False, earliest: bool = False, only: np.ndarray | None = None):
         """Whether an organ of ``piece`` meets an organ of another placed culm at some frame. With ``which``:
         (frame, [(slot, culm, its slot), ...]) of the first frame found with a hit, (-1, []) if none; with
         ``earliest`` too, that frame is the earliest with a hit (the frames are settled in order, without
-        witnesses or probes).
+        witnesses or probes). ``only`` (n_rows,) bool: the placed slots to test against (all without it).
 
         Organ pairs whose boxes meet at a frame are tested exactly there, unless a plane proven to part
         them at another frame parts them still: it does while the gap it leaves exceeds how far the two
@@ -900,8 +1237,9 @@ class _PlacedIndex:
         """
         if self._local_culm != piece.culm:
             self._witnesses, self._local_culm, self._trial_points = [], piece.culm, {}
-        for frame in dict.fromkeys(frame for _, _, frame in self._witnesses if not earliest):  # the latest first
-            found = [(np.flatnonzero(piece.slots == slot), row) for slot, row, at in self._witnesses if at == frame]
+        witnesses = [] if earliest else [w for w in self._witnesses if only is None or only[w[1]]]
+        for frame in dict.fromkeys(frame for _, _, frame in witnesses):  # the latest first
+            found = [(np.flatnonzero(piece.slots == slot), row) for slot, row, at in witnesses if at == frame]
             found = [(int(column[0]), row) for column, row in found if len(column) and bool(_meet(
                 piece.boxes[frame, column[0], 0], piece.boxes[frame, column[0], 1], self.slot_boxes[row, frame, 0],
                 self.slot_boxes[row, frame, 1]))]
@@ -915,13 +1253,17 @@ class _PlacedIndex:
         lower, upper = own_lower.min(axis=0), own_upper.max(axis=0)
         placed = _meet(self.union[:, 0], self.union[:, 1], lower, upper)  # NaN (not placed) never meets
         placed[piece.culm] = False
+        if only is not None:
+            placed &= np.bincount(self.slot_culm[only], minlength=len(placed)) > 0
         if not placed.any():
             return (-1, []) if which else False
         near = np.flatnonzero(placed)
         counts = self.slot_start[near + 1] - self.slot_start[near]
         rows = np.repeat(self.slot_start[near] - np.cumsum(np.r_[0, counts[:-1]]), counts) + np.arange(counts.sum())
-        if self._witnesses and not earliest:  # at the frame of the latest hit, the pairs whose boxes meet deepest there, first
-            frame = self._witnesses[0][2]
+        if only is not None:
+            rows = rows[only[rows]]
+        if witnesses:  # at the frame of the latest hit, the pairs whose boxes meet deepest there, first
+            frame = witnesses[0][2]
             at = piece.boxes[frame]  # (S, 2, 3)
             their_boxes = self.slot_boxes[rows, frame]  # (M, 2, 3) float32
             columns, theirs, _ = _frame_pairs(at[:, 0], at[:, 1], at[None], their_boxes.astype(np.float64),
@@ -975,20 +1317,35 @@ class _PlacedIndex:
         found = [(slot, int(self.slot_start[culm]) + their, frame) for slot, culm, their in met[:WITNESSES]]
         self._witnesses = (found + [w for w in self._witnesses if w not in found])[:WITNESSES]
 
-    def _placed_meshes(self, pairs: np.ndarray, frame: int) -> list[tuple[np.ndarray, np.ndarray]]:
-        """Placed slots (culm, slot) (P, 2) at ``frame`` (:meth:`slot_meshes`), kept for the next trials near them."""
-        found = {(c, b): self._meshes.get((c, b, frame)) for c, b in pairs.tolist()}
-        missing = [key for key, mesh in found.items() if mesh is None]
-        for culm in sorted({c for c, _ in missing}):
-            slots = [b for c, b in missing if c == culm]
-            meshes = self.slot_meshes(culm, slots, frame, self.transform[culm], self.leaf_turn[culm],
-                                      self.organ_turn[culm, :self._mesh(culm).n_organs])
-            for slot, mesh in zip(slots, meshes):
-                found[(culm, slot)] = mesh
-                while len(self._meshes) >= CACHED_MESHES:
-                    del self._meshes[next(iter(self._meshes))]  # the oldest first
-                self._meshes[(culm, slot, frame)] = mesh
-        return [found[(c, b)] for c, b in pairs.tolist()]
+    def _placed_meshes(self, rows: np.ndarray, frame: int) -> list[tuple[np.ndarray, np.ndarray]]:
+        """Placed slots (flat rows, (P,) distinct) at ``frame`` (:meth:`slot_meshes`), kept for the next trials near
+        them: the latest :data:`CACHED_MESHES` made, in a ring (each (row, frame)'s place in it in ``_mesh_at``)."""
+        at = self._mesh_at[rows, frame]
+        found = [self._pool[p] if p >= 0 else None for p in at.tolist()]
+        missing = np.flatnonzero(at < 0)
+        if len(missing):
+            culms = self.slot_culm[rows[missing]]
+            for culm in np.unique(culms).tolist():
+                columns = missing[culms == culm]
+                meshes = self.slot_meshes(culm, rows[columns] - self.slot_start[culm], frame, self.transform[culm],
+                                          self.leaf_turn[culm], self.organ_turn[culm, :self._mesh(culm).n_organs])
+                for column, row, mesh in zip(columns.tolist(), rows[columns].tolist(), meshes):
+                    found[column] = mesh
+                    place = self._pool_next
+                    self._pool_next = (place + 1) % len(self._pool)
+                    if self._pool_key[place] >= 0:  # the oldest forgotten
+                        self._mesh_at.flat[self._pool_key[place]] = -1
+                    self._pool[place], self._pool_key[place] = mesh, row * self.n_frames + frame
+                    self._mesh_at[row, frame] = place
+        return found
+
+    def _forget_meshes(self, culm: int) -> None:
+        """Forget the kept meshes of the culm's slots (it leaves the pose they were made in)."""
+        rows = slice(self.slot_start[culm], self.slot_start[culm + 1])
+        at = self._mesh_at[rows]
+        for place in at[at >= 0].tolist():
+            self._pool[place], self._pool_key[place] = None, -1
+        self._mesh_at[rows] = -1
 
     def _slot_motion(self, culm: int, slot: int, transform: np.ndarray, leaf_turn: float, organ_turn: np.ndarray):
         """A slot's vertices over the plot frames, in a pose, as :func:`_projected_range` reads them: (Q, n, 3)
@@ -1032,12 +1389,12 @@ class _PlacedIndex:
         """
         self.tests += 1
         own, own_group = np.unique(columns, return_inverse=True)
-        theirs, their_group = np.unique(theirs, return_inverse=True)
-        theirs = np.stack([self.slot_culm[theirs], theirs - self.slot_start[self.slot_culm[theirs]]], axis=1)
+        their_rows, their_group = np.unique(theirs, return_inverse=True)
+        theirs = np.stack([self.slot_culm[their_rows], their_rows - self.slot_start[self.slot_culm[their_rows]]], axis=1)
         own_group, their_group = own_group.reshape(-1), their_group.reshape(-1) + len(own)
         meshes = self.slot_meshes(piece.culm, piece.slots[own], frame, piece.transform, piece.leaf_turn,
                                   piece.organ_turn, kept=self._trial_points)
-        meshes += self._placed_meshes(theirs, frame)
+        meshes += self._placed_meshes(their_rows, frame)
         counts = np.array([len(points) for points, _ in meshes])
         offsets = np.concatenate([[0], np.cumsum(counts)])
         points = np.concatenate([points for points, _ in meshes])
