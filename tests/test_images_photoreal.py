@@ -514,9 +514,10 @@ def test_a_plots_silhouette_is_the_union_of_its_masks(small_plot_folder):
     every pixel a plot cannot reach 0.98 at this size, whatever the renderer: a quarter of its plant
     pixels are edges of leaves, stems and awns narrower than a pixel or two, where the labels read the
     pixel's centre and the picture its area; the label mask against the raster's own coverage four times
-    finer (the area a perfect picture shows) scores 0.973 on this plot at 128 x 128, and 8 samples' noise
-    on alpha costs about another 0.02. So over every pixel IoU >= 0.95, and the alpha summed over the image
-    is the covered area to 1 % (a misplaced or mis-scaled camera would move both)."""
+    finer (the area a perfect picture shows) scores 0.973-0.976 on this plot at 128 x 128, and the noise of
+    16 samples on alpha costs about another 0.01 (8 samples cost up to 0.023: 0.950 at frame 3 once the
+    placing order changed, 0.968 there with 32). So over every pixel IoU >= 0.95, and the alpha summed over
+    the image is the covered area to 1 % (a misplaced or mis-scaled camera would move both)."""
     from spica.commands.render import photoreal_plot_frame, plot_camera
     from spica.images.plot_scene import plot_scene
     from spica.outputs.plot_frames import read_plot_folder
@@ -527,7 +528,7 @@ def test_a_plots_silhouette_is_the_union_of_its_masks(small_plot_folder):
         camera = plot_camera(run, frame, "gwhd", size=(128, 128), rng=None)
         maps = label_maps(rasterize(drawn.scene.vertices, drawn.scene.faces, camera), drawn.scene,
                           drawn.organs.hierarchy, camera)
-        _, alpha = photoreal_plot_frame(run, frame, drawn, camera, Lighting(), _quality(samples=8))
+        _, alpha = photoreal_plot_frame(run, frame, drawn, camera, Lighting(), _quality(samples=16))
         plants = maps.semantic >= 2  # not sky (0) nor soil (1)
         covered = alpha > 127
         coverage = _coverage(drawn.scene, camera)
