@@ -321,7 +321,7 @@ class StepsInChild:
 
 
 def decide_in_order(owner: list[bool], decide: Callable[[int, int], Any], stands: Callable[[int, Any, int], bool],
-                    redecide: Callable[[int, Any, int, int], Any], undo: Callable[[int], None],
+                    redecide: Callable[[int, Any, int, int, list], Any], undo: Callable[[int], None],
                     take: Callable[[int, Any, int], None], *, revise: Callable | None = None,
                     final: Callable[[Any], bool] = lambda decision: False,
                     report: Callable[[], Any] = lambda: None, progress: Callable[[int], None] | None = None,
@@ -346,13 +346,14 @@ def decide_in_order(owner: list[bool], decide: Callable[[int, int], Any], stands
       (on what comes before it).
 
     Each process decides its own items ahead of their turn (at most ``lookahead``; a quarter as many after a
-    decision that did not stand, one more after each that did), on what it has been told so far. An item's turn comes once every item before it has its final decision
-    (which the other process sends as soon as it has one); a decision made ahead then stands if the
-    decisions applied since do not change it (``stands``); else it is undone, with this process's later ones,
-    and made again (or revised). So the decisions are the ones a single process deciding in order makes, whenever either
-    learns of the other's, if ``stands`` is right: a decision that held on fewer earlier items than the whole
-    can change only through the ones added (the search each item makes must be monotone: an answer ruled out
-    on a part of the earlier items is ruled out on all of them).
+    decision that did not stand, one more after each that did), on what it has been told so far. An item's
+    turn comes once every item before it has its final decision (which the other process sends as soon as it
+    has one); a decision made ahead then stands if the decisions applied since do not change it (``stands``);
+    else it is made again, and this process's later ones undone and made again, or revised. So the decisions
+    are the ones a single process deciding in order makes, whenever either learns of the other's, if
+    ``stands`` is right: a decision that held on fewer earlier items than the whole can change only through
+    the ones added (the search each item makes must be monotone: an answer ruled out on a part of the earlier
+    items is ruled out on all of them).
 
     A decision for which ``final`` is true ends the work of both processes there (a failure that ends the
     run): the decisions up to it are returned, this process's later ones undone. If the partner dies, this

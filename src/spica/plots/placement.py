@@ -1390,7 +1390,8 @@ class _PlacedIndex:
         self.tests += 1
         own, own_group = np.unique(columns, return_inverse=True)
         their_rows, their_group = np.unique(theirs, return_inverse=True)
-        theirs = np.stack([self.slot_culm[their_rows], their_rows - self.slot_start[self.slot_culm[their_rows]]], axis=1)
+        their_culms = self.slot_culm[their_rows]
+        theirs = np.stack([their_culms, their_rows - self.slot_start[their_culms]], axis=1)
         own_group, their_group = own_group.reshape(-1), their_group.reshape(-1) + len(own)
         meshes = self.slot_meshes(piece.culm, piece.slots[own], frame, piece.transform, piece.leaf_turn,
                                   piece.organ_turn, kept=self._trial_points)
