@@ -345,7 +345,7 @@ def test_two_processes_place_the_plot_as_one_does(grown, monkeypatch):
     import spica.plots.placement as placement_module
 
     inputs = grown["inputs"]
-    assert not halves_apart(inputs[0], placing_order(inputs[4])[0])  # a small plot: placed by one process
+    assert not halves_apart(inputs[0], placing_order(inputs[4])[1])  # a small plot: placed by one process
     monkeypatch.setattr(placement_module, "APART", 0.0)  # by two here
     alone = place_culms(*inputs, paired=False)
     paired = place_culms(*inputs, paired=True)
@@ -358,13 +358,13 @@ def test_two_processes_place_the_plot_as_one_does(grown, monkeypatch):
 
 def test_halves_stand_apart_when_the_culms_side_by_side_in_the_order_are_three_blade_reaches_apart(grown):
     run, main_stem = grown["inputs"][0], grown["inputs"][4]
-    items, second = placing_order(main_stem)
+    _, second = placing_order(main_stem)
     reach = max(np.hypot(m.pose_vertices[..., 0], m.pose_vertices[..., 1]).max() for m in run.culm_meshes)
     for shift, apart in ((2.9, False), (3.1, True)):  # every first-half base at 0, every second-half one at +y
         moved = run.culm_transform.copy()
         moved[:, :2, 3] = 0.0
         moved[second, 1, 3] = shift * reach
-        assert halves_apart(replace(run, culm_transform=moved), items) == apart
+        assert halves_apart(replace(run, culm_transform=moved), second) == apart
 
 
 def test_placing_order_halves_the_stands_order_and_alternates_the_halves():

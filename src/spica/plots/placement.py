@@ -181,7 +181,7 @@ def place_culms(run: PlotRun, azimuth: np.ndarray, lean: np.ndarray, first_spin:
     """
     items, second_half = placing_order(np.asarray(main_stem, dtype=bool))
     placer = _Placer(run, azimuth, lean, first_spin, main_stem, items)
-    paired = paired and halves_apart(run, items)
+    paired = paired and halves_apart(run, second_half)
     decisions, partner_tests = decide_in_order(
         second_half[items[:, 0]].tolist(), placer.decide, placer.stands, placer.redecide, placer.undo, placer.take,
         revise=placer.revise, final=lambda decision: decision == _STUCK, report=lambda: placer.index.tests,
@@ -228,14 +228,13 @@ def placing_order(main_stem: np.ndarray) -> tuple[np.ndarray, np.ndarray]:
     return items.astype(np.int64), second_half
 
 
-def halves_apart(run: PlotRun, items: np.ndarray) -> bool:
-    """Whether the culms placed side by side in the order (``items``, :func:`placing_order`) stand far enough apart
-    for two processes to place them each ahead of its turn: a median distance between their bases of at least
-    :data:`APART` times the reach of a blade (the farthest a culm's organs stand from its axis, unturned). Closer
-    (a small plot), so many of the culms found ahead meet the other half's found meanwhile and must be found again
-    that one process is faster."""
-    stems = items[items[:, 1] == 0, 0]
-    first, second = stems[0::2], stems[1::2]
+def halves_apart(run: PlotRun, second_half: np.ndarray) -> bool:
+    """Whether the culms placed side by side in the order (:func:`placing_order`'s ``second_half`` (C,)) stand far
+    enough apart for two processes to place them each ahead of its turn: a median distance between the bases of
+    the i-th culm of each half of at least :data:`APART` times the reach of a blade (the farthest a culm's organs
+    stand from its axis, unturned). Closer (a small plot), so many of the culms found ahead meet the other half's
+    found meanwhile and must be found again that one process is faster."""
+    first, second = np.flatnonzero(~second_half), np.flatnonzero(second_half)
     n = min(len(first), len(second))
     if n == 0:
         return False
@@ -432,7 +431,7 @@ class _Placer:
             moved &= self._visible
         changed = self._changed
 
-        def take_up(blame, k, n, trial, frame=-1, met_at_shed=-1):
+        def take_up(blame, k, n, trial, frame=-1, met_at_shed=-1, slot=-1):
             """Where to take the search up (None: it holds), and the shed frame to keep (-1: find it again)."""
             first = next((t for t, c in enumerate(blame[:k]) if c in changed), None)
             if first is not None:
@@ -452,8 +451,8 @@ class _Placer:
             blame, met_at_shed = self._blame[item]
             starts, any_start = [], False
             for s, (slot, (k, frame)) in enumerate(zip(self._leaf_searches(culm), decision)):
-                start, keep = take_up(blame[s], k, len(self.leaf_turns), lambda t: self._leaf_trial(culm, slot, t),
-                                      frame, met_at_shed[s])
+                start, keep = take_up(blame[s], k, len(self.leaf_turns), lambda t, slot=slot: self._leaf_trial(
+                    culm, slot, t), frame, met_at_shed[s], slot)
                 any_start = any_start or start is not None
                 starts.append((k, keep) if start is None else (start, -1))
             start = starts if any_start else None
@@ -539,7 +538,7 @@ class _Placer:
         turned = blades_turned = dropped = shed = leaves_dropped = crowded_out = 0
         for (culm, leaves), decision in zip(self.items.tolist(), decisions):
             if not leaves:
-                if decision >= len(self.turns) * len(self._with_leaf(culm)):
+                if decision >= self._n_stem_trials(culm):
                     crowded_out += 1
                     continue
                 spin, extra = self.turns[decision % len(self.turns)]
