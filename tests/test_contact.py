@@ -106,6 +106,41 @@ def test_organs_apart_and_organs_of_other_groups_are_untouched():
     assert np.array_equal(pressed, vertices)
 
 
+def overhang_under_a_press():
+    """Organ 0, 1 mm wide at its base and 3 mm at its top, pressed from above by organ 1; organ 2 stands
+    under the overhang, clear of both, where pressing moves organ 0's rim."""
+    box = trimesh.creation.box(extents=(1.0, 1.0, 2.0))
+    v, f = box.vertices, box.faces
+    for _ in range(3):
+        v, f = trimesh.remesh.subdivide(v, f)
+    v = np.array(v)
+    v[:, :2] *= 2.0 + v[:, 2:3]  # z from -1 to 1
+    top = trimesh.creation.box(extents=(2, 2, 1), transform=trimesh.transformations.translation_matrix((0, 0, 0.8)))
+    under = trimesh.creation.box(extents=(0.1, 0.1, 0.07),
+                                 transform=trimesh.transformations.translation_matrix((1.4, 0, 0.585)))
+    return organs(trimesh.Trimesh(v, f, process=False), top, under)
+
+
+@pytest.mark.parametrize("shape", ["flatten", "plane", "squash"])
+def test_a_pressed_organ_that_reaches_an_organ_outside_its_group_presses_on_it(shape):
+    vertices, faces, owner = overhang_under_a_press()
+    assert intersecting_organ_pairs(vertices, faces, owner) == {(0, 1)}
+    # pressing only organ 0 and 1, as their group asks, moves 0 into 2
+    pressed, contacts, _ = press_contacts(vertices, faces, owner, np.array([0, 0, -1]), GAP, shape=shape)
+    assert contacts == 1 and intersecting_organ_pairs(pressed, faces, owner) == {(0, 2)}
+    # 2 of another group: 0 and 2 press on each other as well, both giving
+    pressed, contacts, unresolved = press_contacts(vertices, faces, owner, np.array([0, 0, 1]), GAP, shape=shape)
+    assert (contacts, unresolved) == (2, 0)
+    assert intersecting_organ_pairs(pressed, faces, owner) == set()
+    assert not np.array_equal(pressed[owner == 2], vertices[owner == 2])
+    # 2 of no group but fixed (an awn): 0 gives alone
+    pressed, contacts, unresolved = press_contacts(vertices, faces, owner, np.array([0, 0, -1]), GAP, shape=shape,
+                                                   fixed=np.array([False, False, True]))
+    assert (contacts, unresolved) == (2, 0)
+    assert intersecting_organ_pairs(pressed, faces, owner) == set()
+    assert np.array_equal(pressed[owner == 2], vertices[owner == 2])
+
+
 def test_absent_organs_never_press():
     vertices, faces, owner = organs(ellipsoid((0, 0, 0), (1, 1, 1)), ellipsoid((1.5, 0, 0), (1, 1, 1)))
     pressed, contacts, _ = press_contacts(vertices, faces, owner, one_group(2), GAP, present=np.array([True, False]))

@@ -16,7 +16,9 @@ slide moved: no organ crosses itself. The seeds and presets also keep every flor
 triangle's angles at maturity above half the smallest of the organ's template. The tests here grow with the default:
 a draft ear of 12 frames (every frame, and ``spica check`` on its ``ear_frames.npz``), and seeds
 0-9 (``spica check`` on every frame, ipctk on every frame of seeds 0-1 and every fourth of the
-others), the awnless preset and the lax and dense examples (every frame) (the mechanism itself, a band
+others), the awnless preset, the lax and dense examples and a fitted ear of the benchmark
+(``tests/data/fitted-WATDE0020.toml``, whose florets splay to 47 degrees; its triangles' angles are a
+known defect) (every frame) (the mechanism itself, a band
 too narrow folding organs that the next band mends, is in ``test_contact.py``). ``"squash"`` (an affine map) is tested the same way on seed 0. ``"plane"`` snaps the
 vertices past the plane onto it and folds 12-30 of the 90 florets of the default run in every
 frame: one more test documents that, ``spica check`` naming them.
@@ -42,6 +44,7 @@ from spica.outputs import write_ear_frames
 from spica.pipeline.ear import grow
 
 EXAMPLES = Path(__file__).resolve().parents[1] / "examples"
+DATA = Path(__file__).resolve().parent / "data"
 
 
 def _between_frames():
@@ -176,14 +179,11 @@ def test_no_organ_of_a_squashed_draft_ear_crosses_itself(tmp_path, capsys):
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="known defect of squash on this ear: awns pass through florets of the "
-                                       "next spikelet up (frames 4-11 of the draft ear, 23 organ pairs)")
 def test_a_squashed_draft_ear_passes_spica_check_self(tmp_path, capsys):
     """``spica check --self`` exits 0 on a squashed draft ear, and ipctk finds no two unattached organs
-    intersecting. It does not yet: squashing moves florets into awns that ``"plane"`` pressing leaves
-    clear (a floret pressed with ``"plane"`` keeps its shape away from the contact; squashed, all of
-    it moves along the normal); the squashed default run at normal quality has no such pair. Strict:
-    when that is mended this test fails until the mark goes."""
+    intersecting. Squashing moves all of a floret along its normal, and on this ear into the awns of
+    the next spikelet up (frames 4-11, 23 organ pairs, while pressing pressed only pairs of one
+    group): a pressed organ that reaches an awn now presses on it."""
     run = grow(squashing(), seed=0, frames=12, quality="draft")
     code, out = spica_check_self(run, tmp_path, capsys)
     assert code == 0, out
@@ -233,6 +233,32 @@ def test_no_organ_of_a_preset_crosses_itself_nor_meets_another_at_any_frame(conf
     assert intersecting_frames(run) == []
     assert spica_check_self(run, tmp_path, capsys)[0] == 0
     assert_pressed_triangles_keep_half_the_templates_angles(run)
+
+
+@pytest.fixture(scope="module")
+def fitted_run():
+    """A fitted ear of the benchmark (``tests/data/fitted-WATDE0020.toml``), grown at normal quality."""
+    return grow(load_config(DATA / "fitted-WATDE0020.toml"))
+
+
+@pytest.mark.slow
+def test_no_organ_of_a_fitted_ear_crosses_itself_nor_meets_another_at_any_frame(fitted_run, tmp_path, capsys):
+    """A fit that splays the florets to 47 degrees: flattening one side's florets moved them into the
+    other side's florets and awns (5 organ pairs at heading, 629 over the run, while only the pairs of
+    one group pressed), until a pressed organ that reaches an organ of another group pressed on it."""
+    assert_no_organ_crosses_itself(fitted_run)
+    assert intersecting_frames(fitted_run) == []
+    assert spica_check_self(fitted_run, tmp_path, capsys)[0] == 0
+
+
+@pytest.mark.slow
+@pytest.mark.xfail(strict=True, reason="known defect: pressed that deep, 7 florets of the fitted ear keep "
+                                       "triangles of 7.6-14.6 degrees at maturity (template 32.3)")
+def test_a_fitted_ears_pressed_triangles_keep_half_the_templates_angles(fitted_run):
+    """The fitted ear's florets are pressed far deeper than the default's, and the slides do not bring
+    all their triangles back within a factor of 2 of the template. Strict: when that is mended this
+    test fails until the mark goes."""
+    assert_pressed_triangles_keep_half_the_templates_angles(fitted_run)
 
 
 @pytest.mark.slow

@@ -49,6 +49,17 @@ exact static test of :mod:`spica.ccd`):
 The test is then repeated, because a flattened organ can reach a third one, and the new pairs
 get their planes too; pairs that do not intersect are never touched.
 
+Pressing into another group's room: a pressed organ moves into room that it did not hold (the
+flattening's cap keeps its footprint, and slides move vertices along the plane), and an organ
+outside its group can stand there, since rigid resolution parted the two as they were before
+pressing (on a fitted ear whose florets splay to 47 degrees, the florets of the other side). So
+from the second round on, the test also takes every pair of an organ pressed so far with a floret
+or glume of another group, which then press on each other as a pair of one group does (both
+give), and with an organ of no group that takes part in the collision response (``fixed``: an awn,
+the leaf, the peduncle), which gives no more than the anvil: the pressed organ alone gives, to a
+plane clear of the fixed organ's local overlap (step 2). Pairs that do not intersect are never
+touched here either: on the default ear there is no such pair.
+
 An organ pressed by several neighbours must satisfy all its half-spaces at once: the maps
 (``"plane"``: alternating projections onto convex sets, which converge to a point of their
 intersection when it is not empty; ``"flatten"`` and ``"squash"``: each plane's on the organ as the
@@ -135,10 +146,9 @@ template's 32.3) but the ear encloses about 40 % less (3,303 mm³, 46.4 mm²): s
 touch at points and their sections are separate islands.
 
 Topology is unchanged (vertices move, faces do not), so the mesh keeps its fixed connectivity.
-Pressing moves an organ's vertices into the region its neighbour occupied, and that region can
-hold an organ the rigid resolution left just past it: on dense fitted ears, an awn running past a
-glume (a known limitation: ``docs/explanation/model.md``, Contact). The exact static test over every frame (``spica check``, the
-tests) finds such pairs; the default ear and the examples have none.
+A pair that pressing's rounds leave intersecting, of one group or reached, is counted
+(``press_unresolved``); the exact static test over every frame (``spica check``, the tests)
+decides. The default ear, the examples and the benchmark's fitted WATDE0020 ear have none.
 """
 
 from __future__ import annotations
@@ -279,7 +289,7 @@ def contact_plane(points_a: NDArray[np.float64], points_b: NDArray[np.float64], 
     order = np.arange(len(points))
     centroid, axis, elongated, low, high = _shapes(points, start, order, np.array([0, 1]))
     normals, offsets = _pair_planes(points, start, order, np.array([0]), np.array([1]),
-                                    np.array([False]), centroid, axis, elongated, low, high, gap)
+                                    np.array([False]), np.array([False]), centroid, axis, elongated, low, high, gap)
     return normals[0], float(offsets[0])
 
 
@@ -289,7 +299,7 @@ def _dot(x, y):
 
 
 @numba.njit(cache=True, nogil=True)
-def _pair_planes(points, start, order, a, b, anvil, centroid, axis, elongated, low, high, gap):
+def _pair_planes(points, start, order, a, b, anvil, fixed, centroid, axis, elongated, low, high, gap):
     """Contact planes of organ pairs (steps 1 and 2 of the module notes), one pass over all pairs.
 
     Parameters
@@ -301,6 +311,9 @@ def _pair_planes(points, start, order, a, b, anvil, centroid, axis, elongated, l
         Organs of each pair (indices into the lists and the per-organ arrays).
     anvil : (P,) bool
         b is the anvil: the plane just clears all of b.
+    fixed : (P,) bool
+        b does not give either (an awn that a pressed floret reached): the plane just clears b's
+        local overlap.
     centroid, axis : (u, 3) float64
         Per organ; axis is used where ``elongated``.
     elongated : (u,) bool
@@ -313,7 +326,8 @@ def _pair_planes(points, start, order, a, b, anvil, centroid, axis, elongated, l
     normals : (P, 3) float64
         Unit directions from a towards b.
     offsets : (P,) float64
-        ``c`` of the contact plane; for an anvil pair, the plane's offset ``c - gap / 2`` below all of b.
+        ``c`` of the contact plane; for an anvil pair, the plane's offset ``c - gap / 2`` below all of b;
+        for a fixed one, below b's local overlap.
     """
     n_pairs = a.shape[0]
     normals = np.empty((n_pairs, 3))
@@ -344,7 +358,7 @@ def _pair_planes(points, start, order, a, b, anvil, centroid, axis, elongated, l
         # the local overlap: vertices of each organ inside the other's box (all of them if none are)
         highest_a = _extreme_near(points, order, start[i], start[i + 1], low[j] - gap, high[j] + gap, normal, _HIGHEST)
         lowest_b = _extreme_near(points, order, start[j], start[j + 1], low[i] - gap, high[i] + gap, normal, _LOWEST)
-        offsets[p] = 0.5 * (highest_a + lowest_b)
+        offsets[p] = lowest_b - gap / 2 if fixed[p] else 0.5 * (highest_a + lowest_b)
     return normals, offsets
 
 
@@ -710,20 +724,35 @@ def _relax(points, faces, corner_start, corners, face_start, face_order, organs,
             stale[active[a]] = False
 
 
-def _intersecting_pressing(vertices, faces, face_organ, groups, parent, hints=None, directions=None):
+def _intersecting_pressing(vertices, faces, face_organ, groups, parent, hints=None, directions=None, moved=None,
+                           fixed=None):
     """(P, 2) pressing organ pairs (a < b, not attached) whose meshes intersect (exact static test),
     and (P, 2) two intersecting faces (rows of ``faces``) of each.
 
-    Only the pairs that press (:func:`presses`) are examined: ``allowed=groups`` of
-    :func:`spica.ccd.intersecting_groups` is that rule. ``hints``: face pairs to try first;
-    ``directions``: separating directions to try first, and to keep.
+    The pairs that press (:func:`presses`) are examined: ``allowed=groups`` of
+    :func:`spica.ccd.intersecting_groups` is that rule. With ``moved`` (k,) bool, the organs pressed so
+    far, also every pair of a moved organ with another pressing or ``fixed`` (k,) organ of another
+    group (:func:`_reached`). ``hints``: face pairs to try first; ``directions``: separating directions
+    to try first, and to keep.
     """
     from spica.ccd import intersecting_groups
 
     if len(faces) == 0:
         return np.zeros((0, 2), dtype=np.int64), np.zeros((0, 2), dtype=np.int64)
-    return intersecting_groups(vertices, faces, face_organ, parent, allowed=groups, anvil=ANVIL, hints=hints,
+    allowed = groups if moved is None or not moved.any() else _reached(groups, moved, fixed)
+    return intersecting_groups(vertices, faces, face_organ, parent, allowed=allowed, anvil=ANVIL, hints=hints,
                                directions=directions, return_witnesses=True)
+
+
+def _reached(groups: NDArray[np.int64], moved: NDArray[np.bool_], fixed: NDArray[np.bool_]) -> NDArray[np.bool_]:
+    """(k, k) bool: the organ pairs that press once the organs ``moved`` (k,) have been pressed. Those of
+    :func:`presses`, and a moved organ with any other organ that gives (a floret or glume of another
+    group) or is ``fixed`` (k,): pressing moves an organ into room that it did not hold, where an organ
+    outside its group can stand (rigid resolution parted them as they were before pressing)."""
+    organs = np.arange(len(groups))
+    same = presses(groups, organs[:, None], organs[None, :])
+    reachable = (groups >= 0) | fixed
+    return same | (moved[:, None] & reachable[None, :] & (groups[:, None] != groups[None, :]))
 
 
 def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], vertex_organ: NDArray[np.int64],
@@ -731,11 +760,14 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
                    parent: NDArray[np.int64] | None = None,
                    present: NDArray[np.bool_] | None = None, max_rounds: int = 6,
                    hints: NDArray[np.int64] | None = None, directions: NDArray[np.float64] | None = None,
-                   return_witnesses: bool = False, bands: NDArray[np.float64] = FLATTEN_BANDS):
+                   return_witnesses: bool = False, bands: NDArray[np.float64] = FLATTEN_BANDS,
+                   fixed: NDArray[np.bool_] | None = None):
     """Press the organs of one frame that intersect others of their group (see the module notes).
 
     Only pairs that intersect (the exact static test of :mod:`spica.ccd`) are pressed; the test is
-    repeated after pressing, since a flattened organ can reach a third one, until none is left.
+    repeated after pressing, since a flattened organ can reach a third one, until none is left. A
+    pressed organ that reaches an organ outside its group presses on it too (module notes,
+    "Pressing into another group's room").
 
     Parameters
     ----------
@@ -775,6 +807,10 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
         ``"flatten"``: the band widths an organ is tried with in turn, positive and increasing, mm.
         An organ still crossing itself at the last is left so (with the default, the last is
         infinite: the squash, which never folds).
+    fixed : (k,) bool, optional
+        Organs of no group that a pressed organ must not press into either (the awns, when they
+        take part in the collision response): they never give, and a pressed organ that reaches
+        one gives alone, to a plane clear of its local overlap.
 
     Returns
     -------
@@ -783,8 +819,8 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
     contacts : int
         Organ pairs pressed.
     unresolved : int
-        Pairs of one group that still intersect (0 unless an organ is squeezed between
-        neighbours whose half-spaces leave it no room).
+        Pressing pairs (of one group, or reached by a pressed organ) that still intersect (0 unless
+        an organ is squeezed between neighbours whose half-spaces leave it no room).
     witnesses : (W, 2) int64
         With ``return_witnesses``.
     """
@@ -793,16 +829,20 @@ def press_contacts(vertices: NDArray[np.floating], faces: NDArray[np.int64], ver
     k = len(groups)
     parent = np.full(k, -1, dtype=np.int64) if parent is None else np.asarray(parent, dtype=np.int64)
     face_organ = vertex_organ[faces[:, 0]]
+    fixed = np.zeros(k, dtype=np.bool_) if fixed is None else np.asarray(fixed, dtype=np.bool_) & (groups == -1)
     pressing = (groups >= 0) | (groups == ANVIL)
-    pressing = pressing if present is None else pressing & present
+    if present is not None:
+        pressing, fixed = pressing & present, fixed & present
     chosen = np.flatnonzero(pressing[face_organ])  # the faces tested, as rows of the caller's faces
+    reachable = np.flatnonzero(fixed[face_organ])  # and those tested once a pressed organ is near
     if hints is not None and len(hints):
         row = np.full(len(faces), -1, dtype=np.int64)
         row[chosen] = np.arange(len(chosen))
         hints = row[np.asarray(hints, dtype=np.int64).reshape(-1, 2)]
         hints = hints[(hints >= 0).all(axis=1)]
     press = _Press(np.asarray(vertices, dtype=np.float64), np.ascontiguousarray(faces[chosen], dtype=np.int64),
-                   face_organ[chosen], groups, parent, gap, shape, max_rounds, directions,
+                   face_organ[chosen], groups, parent, gap, shape, max_rounds, directions, fixed,
+                   np.ascontiguousarray(faces[reachable], dtype=np.int64), face_organ[reachable],
                    *group_lists(np.asarray(vertex_organ, dtype=np.int64), k))
     bands = np.asarray(bands, dtype=np.float64)
     if len(bands) == 0 or np.any(bands <= 0) or np.any(np.diff(bands) <= 0):
@@ -825,19 +865,26 @@ class _Press:
     """The pressing of one frame (the rounds of :func:`press_contacts`), runnable again with other bands.
 
     ``vertices`` (n, 3) float64 as given; ``faces`` (m, 3) and ``face_organ`` (m,): the faces of the
-    pressing organs; ``start``, ``order``: CSR lists of every organ's vertices.
+    pressing organs; ``fixed`` (k,) bool, the organs of no group that a pressed organ presses on, and
+    ``fixed_faces`` (f, 3), ``fixed_face_organ`` (f,) their faces; ``start``, ``order``: CSR lists of
+    every organ's vertices.
     """
 
-    def __init__(self, vertices, faces, face_organ, groups, parent, gap, shape, max_rounds, directions, start, order):
+    def __init__(self, vertices, faces, face_organ, groups, parent, gap, shape, max_rounds, directions, fixed,
+                 fixed_faces, fixed_face_organ, start, order):
         self.vertices, self.faces, self.face_organ = vertices, faces, face_organ
         self.groups, self.parent, self.gap, self.shape, self.max_rounds = groups, parent, gap, shape, max_rounds
-        self.directions, self.start, self.order = directions, start, order
+        self.directions, self.fixed, self.start, self.order = directions, fixed, start, order
+        self.fixed_faces, self.fixed_face_organ = fixed_faces, fixed_face_organ
+        # the fixed organs' boxes: they never move while the frame is pressed
+        self.fixed_organs = np.unique(fixed_face_organ)
+        _, _, self.fixed_low, self.fixed_high = _moments(vertices, start, order, self.fixed_organs)
         self.face_start, self.face_order = group_lists(np.asarray(face_organ, dtype=np.int64), len(groups))
         # every vertex's faces: corners[corner_start[v]:corner_start[v + 1]] // 3
         self.corner_start, self.corners = group_lists(faces.ravel(), len(vertices))
 
     def rounds(self, band, hints):
-        """Test and press until no pair of a group intersects or the rounds run out: the (n, 3)
+        """Test and press until no pressing pair intersects or the rounds run out: the (n, 3)
         pressed frame, the pairs pressed, those left intersecting, the (W, 2) first test's
         witnesses (rows of ``faces``) and (m,) whether a flattening knee cut each face."""
         groups, gap, k = self.groups, self.gap, len(self.groups)
@@ -851,10 +898,13 @@ class _Press:
         plane_organ, plane_normal, plane_limit = np.zeros(0, dtype=np.int64), np.zeros((0, 3)), np.zeros(0)
         pressed = np.zeros(0, dtype=np.int64)  # a k + b of the pairs pressed
         volume = np.ones(k)  # of each organ, what its squashes kept (the product of their slopes)
+        moved = np.zeros(k, dtype=np.bool_)  # organs pressed so far
+        gives = groups >= 0
         witnesses = None
         for round_ in range(self.max_rounds):
-            pairs, found = _intersecting_pressing(out, self.faces, self.face_organ, groups, self.parent,
-                                                  hints if round_ == 0 else None, self.directions)
+            faces, face_organ = self._tested(out, moved)
+            pairs, found = _intersecting_pressing(out, faces, face_organ, groups, self.parent,
+                                                  hints if round_ == 0 else None, self.directions, moved, self.fixed)
             if round_ == 0:
                 witnesses = found
             if len(pairs) == 0:
@@ -863,21 +913,23 @@ class _Press:
             # as they stand before this round's pressing
             centroid[organs], axis[organs], elongated[organs], low[organs], high[organs] = _shapes(
                 out, start, order, organs)
-            swap = groups[pairs[:, 0]] == ANVIL  # the anvil is always b
+            swap = ~gives[pairs[:, 0]]  # the anvil, or a fixed organ, is always b
             a, b = np.where(swap, pairs[:, 1], pairs[:, 0]), np.where(swap, pairs[:, 0], pairs[:, 1])
             anvil = groups[b] == ANVIL
-            normals, offsets = _pair_planes(out, start, order, a, b, anvil, centroid, axis, elongated, low, high, gap)
+            normals, offsets = _pair_planes(out, start, order, a, b, anvil, ~gives[b] & ~anvil, centroid, axis,
+                                            elongated, low, high, gap)
             # pair p gives a its plane, then b the opposite one (an anvil never gives)
             new_organ = np.stack([a, b], axis=1).ravel()
             new_normal = np.stack([normals, -normals], axis=1).reshape(-1, 3)
             new_limit = np.stack([offsets - gap / 2, -(offsets + gap / 2)], axis=1).ravel()
-            gives = np.stack([np.ones(len(a), dtype=np.bool_), ~anvil], axis=1).ravel()
-            plane_organ = np.concatenate([plane_organ, new_organ[gives]])
-            plane_normal = np.concatenate([plane_normal, new_normal[gives]])
-            plane_limit = np.concatenate([plane_limit, new_limit[gives]])
+            giving = gives[new_organ]
+            plane_organ = np.concatenate([plane_organ, new_organ[giving]])
+            plane_normal = np.concatenate([plane_normal, new_normal[giving]])
+            plane_limit = np.concatenate([plane_limit, new_limit[giving]])
             pressed = np.union1d(pressed, a * k + b)
             # each moving organ's planes, all rounds, in the order made
-            moving = organs[groups[organs] != ANVIL]
+            moving = organs[gives[organs]]
+            moved[moving] = True
             rows = np.flatnonzero(np.isin(plane_organ, moving))
             rows = rows[np.argsort(plane_organ[rows], kind="stable")]
             counts = np.bincount(plane_organ[rows], minlength=k)[moving]
@@ -893,9 +945,25 @@ class _Press:
                 _squash(out, start, order, moving, plane_start, normals, limits, gap / 4, _ROUNDS, volume)
             else:
                 _project(out, start, order, moving, plane_start, normals, limits, gap / 4, _ROUNDS)
-        remaining = len(_intersecting_pressing(out, self.faces, self.face_organ, groups, self.parent,
-                                               directions=self.directions)[0])
+        faces, face_organ = self._tested(out, moved)
+        remaining = len(_intersecting_pressing(out, faces, face_organ, groups, self.parent,
+                                               directions=self.directions, moved=moved, fixed=self.fixed)[0])
         return out, len(pressed), remaining, witnesses, inexact
+
+    def _tested(self, vertices, moved):
+        """The (m', 3) faces and (m',) face organs a round tests on the frame ``vertices`` (n, 3), once the
+        organs ``moved`` (k,) have been pressed: the pressing organs' faces (first, so that a witness
+        is a row of ``faces``), and the faces of every fixed organ whose box meets a moved organ's."""
+        if len(self.fixed_organs) == 0 or not moved.any():
+            return self.faces, self.face_organ
+        _, _, low, high = _moments(vertices, self.start, self.order, np.flatnonzero(moved))
+        near = ((self.fixed_low[:, None, :] <= high[None, :, :]) & (low[None, :, :] <= self.fixed_high[:, None, :])
+                ).all(axis=2).any(axis=1)
+        if not near.any():
+            return self.faces, self.face_organ
+        rows = np.flatnonzero(np.isin(self.fixed_face_organ, self.fixed_organs[near]))
+        return (np.concatenate([self.faces, self.fixed_faces[rows]]),
+                np.concatenate([self.face_organ, self.fixed_face_organ[rows]]))
 
     def crossing(self, vertices, inexact):
         """(C,) organs of the pressed frame ``vertices`` (n, 3) that cross themselves: every pair of

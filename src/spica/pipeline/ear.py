@@ -95,7 +95,7 @@ def _press_frame(vertices: np.ndarray, rig: OrganRig, faces: np.ndarray, present
     pressed, contacts, unresolved, witnesses = press_contacts(
         vertices, faces, rig.vertex_organ, rig.press_group, settings.press_gap, shape=settings.press_shape,
         parent=rig.parent, present=present_row, hints=hints[0] if hints else None, directions=directions,
-        return_witnesses=True)
+        return_witnesses=True, fixed=rig.participates & (rig.press_group == -1))
     if hints is not None:
         hints[0] = witnesses
     return pressed, contacts, unresolved
