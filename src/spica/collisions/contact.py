@@ -961,7 +961,9 @@ class _Press:
                 ).all(axis=2).any(axis=1)
         if not near.any():
             return self.faces, self.face_organ
-        rows = np.flatnonzero(np.isin(self.fixed_face_organ, self.fixed_organs[near]))
+        wanted = np.zeros(len(self.groups), dtype=np.bool_)
+        wanted[self.fixed_organs[near]] = True
+        rows = np.flatnonzero(wanted[self.fixed_face_organ])
         return (np.concatenate([self.faces, self.fixed_faces[rows]]),
                 np.concatenate([self.face_organ, self.fixed_face_organ[rows]]))
 
