@@ -252,12 +252,14 @@ def test_no_organ_of_a_fitted_ear_crosses_itself_nor_meets_another_at_any_frame(
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="known defect: pressed that deep, 7 florets of the fitted ear keep "
-                                       "triangles of 7.6-14.6 degrees at maturity (template 32.3)")
+@pytest.mark.xfail(strict=True, reason="known defect: pressed that deep, 7 florets of the fitted ear fold under "
+                                       "every flattening band and are squashed, with triangles of 7.6-14.6 "
+                                       "degrees at maturity (template 32.3)")
 def test_a_fitted_ears_pressed_triangles_keep_half_the_templates_angles(fitted_run):
-    """The fitted ear's florets are pressed far deeper than the default's, and the slides do not bring
-    all their triangles back within a factor of 2 of the template. Strict: when that is mended this
-    test fails until the mark goes."""
+    """The fitted ear's florets are pressed far deeper than the default's: at maturity 7 of them fold
+    under the flattening's bands of 0.05, 0.2 and 0.8 mm and are squashed (the last band), whose
+    affine map compresses their triangles. Strict: when that is mended this test fails until the
+    mark goes."""
     assert_pressed_triangles_keep_half_the_templates_angles(fitted_run)
 
 
