@@ -17,8 +17,7 @@ triangle's angles at maturity above half the smallest of the organ's template. T
 a draft ear of 12 frames (every frame, and ``spica check`` on its ``ear_frames.npz``), and seeds
 0-9 (``spica check`` on every frame, ipctk on every frame of seeds 0-1 and every fourth of the
 others), the awnless preset, the lax and dense examples and a fitted ear of the benchmark
-(``tests/data/fitted-WATDE0020.toml``, whose florets splay to 47 degrees; its triangles' angles are a
-known defect) (every frame) (the mechanism itself, a band
+(``tests/data/fitted-WATDE0020.toml``, whose florets splay to 47 degrees) (every frame) (the mechanism itself, a band
 too narrow folding organs that the next band mends, is in ``test_contact.py``). ``"squash"`` (an affine map) is tested the same way on seed 0. ``"plane"`` snaps the
 vertices past the plane onto it and folds 12-30 of the 90 florets of the default run in every
 frame: one more test documents that, ``spica check`` naming them.
@@ -252,14 +251,10 @@ def test_no_organ_of_a_fitted_ear_crosses_itself_nor_meets_another_at_any_frame(
 
 
 @pytest.mark.slow
-@pytest.mark.xfail(strict=True, reason="known defect: pressed that deep, 7 florets of the fitted ear fold under "
-                                       "every flattening band and are squashed, with triangles of 7.6-14.6 "
-                                       "degrees at maturity (template 32.3)")
 def test_a_fitted_ears_pressed_triangles_keep_half_the_templates_angles(fitted_run):
     """The fitted ear's florets are pressed far deeper than the default's: at maturity 7 of them fold
-    under the flattening's bands of 0.05, 0.2 and 0.8 mm and are squashed (the last band), whose
-    affine map compresses their triangles. Strict: when that is mended this test fails until the
-    mark goes."""
+    under the flattening's bands of 0.05, 0.2 and 0.8 mm. Squashed (the last band), their triangles
+    fell to 7.6-14.6 degrees (template 32.3); the band of 3.2 mm before the squash keeps 18.9."""
     assert_pressed_triangles_keep_half_the_templates_angles(fitted_run)
 
 

@@ -179,8 +179,10 @@ _ROUNDS = 40
 MIN_SLOPE = 0.5
 #: widths of the band below the contact plane that a ``"flatten"`` map compresses an organ's cap
 #: into, mm, tried in turn on an organ that the narrower one folded (step 3): the first is a CT
-#: voxel (organs that close are one in a scan), the last takes in the whole organ, the affine squash
-FLATTEN_BANDS = np.array([0.05, 0.2, 0.8, np.inf])
+#: voxel (organs that close are one in a scan), the last takes in the whole organ, the affine squash.
+#: 3.2 before it: a floret pressed deep enough to fold under 0.8 keeps far better triangles there than
+#: squashed (a fitted ear's: 18.9 degrees against 7.6, the template's 32.3)
+FLATTEN_BANDS = np.array([0.05, 0.2, 0.8, 3.2, np.inf])
 #: least product of the slopes of all an organ's squashes in one frame (its volume kept): an organ
 #: squeezed between neighbours that leave it no room is moved back whole past this, not flattened to
 #: nothing (its pairs are then left unresolved and counted)
