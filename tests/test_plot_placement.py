@@ -16,7 +16,7 @@ from spica.canopy.config import load_plot_config
 from spica.ccd import intersecting_groups
 from spica.plots.culms import rotation_y, rotation_z
 from spica.beside import _decide_shared, can_fork, decide_in_order
-from spica.plots.placement import (_STUCK, TRAVEL_MARGIN, _chunk_parts, _face_box_gap, _frame_pairs, _move_slot_boxes,
+from spica.plots.placement import (TRAVEL_MARGIN, _chunk_parts, _face_box_gap, _frame_pairs, _move_slot_boxes,
                                    _organ_boxes, _organ_travel, _PlacedIndex, _Placer, _plane_parts, culm_transform,
                                    halves_apart, place_culms, placing_order)
 from spica.run import transform_points, turned_about_vertical
@@ -331,13 +331,15 @@ def test_the_turns_found_do_not_depend_on_witnesses_or_probes(grown, monkeypatch
     for placement in (found["eager"], grown["placement"]):
         for field in ("turn", "transform", "organ_turn", "organ_kept", "leaf_turn", "leaf_kept", "culm_kept"):
             assert np.array_equal(getattr(placement, field), getattr(found["plain"], field)), field
-        for field in ("turned", "blades_turned", "blades_dropped", "flag_leaves_dropped", "tillers_crowded_out"):
+        for field in ("turned", "blades_turned", "blades_dropped", "flag_leaves_dropped", "tillers_crowded_out",
+                      "main_stems_crowded_out"):
             assert getattr(placement, field) == getattr(found["plain"], field), field
     assert found["plain"].turned > 0  # culms were turned: trials failed before one was free
 
 
 _PLACED = ("turn", "transform", "organ_turn", "organ_kept", "leaf_turn", "leaf_kept", "culm_kept", "organ_shed")
-_COUNTED = ("turned", "blades_turned", "blades_dropped", "blades_shed", "flag_leaves_dropped", "tillers_crowded_out")
+_COUNTED = ("turned", "blades_turned", "blades_dropped", "blades_shed", "flag_leaves_dropped", "tillers_crowded_out",
+            "main_stems_crowded_out")
 
 
 @pytest.mark.skipif(not can_fork(), reason="no safe fork here")
@@ -391,17 +393,45 @@ def test_placements_made_ahead_and_told_late_are_the_ones_made_in_order(grown, l
     items, second = placing_order(main_stem)
     owner = second[items[:, 0]].tolist()
     one = _Placer(run, azimuth, lean, first_spin, main_stem, items)
-    alone, _ = decide_in_order(owner, one.decide, one.stands, one.redecide, one.undo, one.take, paired=False,
-                               final=lambda decision: decision == _STUCK)
+    alone, _ = decide_in_order(owner, one.decide, one.stands, one.redecide, one.undo, one.take, paired=False)
     ahead = _Placer(run, azimuth, lean, first_spin, main_stem, items)
     again = []
     redecide = ahead.redecide
     ahead.redecide = lambda *args: again.append(args[0]) or redecide(*args)
     decisions, _ = _decide_shared(len(owner), owner, False, late_partner(alone, owner, delay), ahead.decide,
-                                  ahead.stands, ahead.redecide, ahead.undo, ahead.take, lambda d: d == _STUCK, None,
+                                  ahead.stands, ahead.redecide, ahead.undo, ahead.take, lambda d: False, None,
                                   6, ahead.revise if revised else None)
     assert decisions == alone
     assert again  # some decisions made ahead did not stand
     for name in ("transform", "organ_turn", "organ_kept", "leaf_turn", "leaf_kept", "culm_kept", "organ_shed",
                  "slot_union", "slot_boxes"):
         assert np.array_equal(getattr(ahead.index, name), getattr(one.index, name), equal_nan=True), name
+
+
+def test_a_main_stem_that_no_turn_frees_is_crowded_out_and_counted(grown):
+    """Two main stems sown on one spot: every turn of the second about its base meets the first there, so it is
+    crowded out as a tiller would be and counted on its own, and the culms kept meet no other culm at any frame
+    (every kept culm's mesh, as the outputs write it, against the others', exact)."""
+    run, azimuth, lean, first_spin, main_stem = grown["inputs"]
+    first, second = np.flatnonzero(main_stem)[:2]
+    bases = run.culm_transform.copy()
+    bases[second] = bases[first]
+    azimuth, lean = azimuth.copy(), lean.copy()
+    azimuth[second], lean[second] = azimuth[first], lean[first]
+    moved = replace(run, culm_transform=bases)
+    placement = place_culms(moved, azimuth, lean, first_spin, main_stem, paired=False)
+    assert grown["placement"].main_stems_crowded_out == 0
+    assert placement.main_stems_crowded_out == 1 and not placement.culm_kept[second] and placement.culm_kept[first]
+    placed = replace(moved, culm_transform=placement.transform, organ_turn=placement.organ_turn,
+                     organ_kept=placement.organ_kept, leaf_turn=placement.leaf_turn, leaf_kept=placement.leaf_kept,
+                     culm_kept=placement.culm_kept, organ_shed=placement.organ_shed)
+    kept = np.flatnonzero(placement.culm_kept)
+    for frame in range(placed.n_frames):
+        points, faces, owner, count = [], [], [], 0
+        for culm in kept:
+            p, f = placed.culm_geometry(int(culm), frame)
+            points.append(p), faces.append(f + count), owner.append(np.full(len(f), culm))
+            count += len(p)
+        found = intersecting_groups(np.concatenate(points), np.concatenate(faces), np.concatenate(owner),
+                                    np.full(run.n_culms, -1))
+        assert len(found) == 0, (frame, found[:3])

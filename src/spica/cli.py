@@ -317,7 +317,8 @@ def _run_plot(args: argparse.Namespace) -> int:
            f"{placement.get('blades_turned', 0)} leaves turned, {placement.get('blades_shed', 0)} blades shed where "
            f"they would meet another culm, {placement.get('blades_dropped', 0)} blades and "
            f"{placement.get('flag_leaves_dropped', 0)} flag leaves dropped, "
-           f"{placement.get('tillers_crowded_out', 0)} tillers crowded out) in {time.perf_counter() - start:.1f} s")
+           f"{placement.get('tillers_crowded_out', 0)} tillers and {placement.get('main_stems_crowded_out', 0)} main "
+           f"stems crowded out) in {time.perf_counter() - start:.1f} s")
     return 0
 
 

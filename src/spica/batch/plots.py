@@ -61,7 +61,8 @@ _RUN_COLUMNS = (PLOT_CONFIG_COLUMN, "seed", "outputs.render")
 #: grower stages timed in a plot's run.json, then the writing
 _TIMED = ("stand", "ears", "culms", "timing", "placement")
 #: per-run figures of a plot in summary.csv (after the design columns, status, error, seconds, resumed)
-PLOT_COLUMNS = ("plants", "culms", "ears", "culms_sown", "tillers_crowded_out", "distinct_ears", "culm_shapes",
+PLOT_COLUMNS = ("plants", "culms", "ears", "culms_sown", "tillers_crowded_out", "main_stems_crowded_out",
+                "distinct_ears", "culm_shapes",
                 "area_m2", "plants_per_m2", "ears_per_m2", "placement_tests", "culms_turned", "blades_turned",
                 "blades_shed", "blades_dropped", "flag_leaves_dropped", *(f"seconds_{stage}" for stage in _TIMED),
                 "seconds_writing")
@@ -276,7 +277,8 @@ def plot_figures(folder: str | Path) -> dict[str, Any]:
     timings = manifest.get("timings", {})
     figures: dict[str, Any] = {name: int(counts[name]) for name in
                                ("plants", "culms", "ears", "culms_sown", "distinct_ears", "culm_shapes")}
-    figures["tillers_crowded_out"] = int(placement.get("tillers_crowded_out", 0))
+    for name in ("tillers_crowded_out", "main_stems_crowded_out"):
+        figures[name] = int(placement.get(name, 0))
     figures.update(area_m2=round(area, 9), plants_per_m2=round(counts["plants"] / area, 6),
                    ears_per_m2=round(counts["ears"] / area, 6))
     figures["placement_tests"] = int(placement.get("tests", 0))

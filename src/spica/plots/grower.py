@@ -340,7 +340,8 @@ def grow_plot(config: PlotConfig | str | PathLike | None = None, *, seed: int | 
                       "blades_turned": placement.blades_turned, "blades_shed": placement.blades_shed,
                       "blades_dropped": placement.blades_dropped,
                       "flag_leaves_dropped": placement.flag_leaves_dropped,
-                      "tillers_crowded_out": placement.tillers_crowded_out},
+                      "tillers_crowded_out": placement.tillers_crowded_out,
+                      "main_stems_crowded_out": placement.main_stems_crowded_out},
         "cluster": cluster, "timings": timings, "stage_frames": stage_frames_of(reference.zadoks),
     }
     return PlotRun(ears=run.ears, culm_meshes=run.culm_meshes, ear_mount=run.ear_mount, culm_ear=run.culm_ear,

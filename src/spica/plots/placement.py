@@ -17,7 +17,9 @@ How, in two passes.
    tried (:func:`_wider_candidates`); a main stem that none frees with its flag leaf is placed
    without it (the leaf left to the second pass); a tiller that no turn frees is crowded out (it
    dies, as more than half the shoots of a dense crop do: 833 shoots/m2 for 375 ears in a UK
-   plan), and counted; a main stem that no turn frees is an error naming the organs that meet.
+   plan), and counted; so is a main stem that no turn frees (rare: a plant among close, leaning
+   neighbours; one in about 1,000 on a 4 m2 plot of the default stand), counted on its own, and its
+   tillers are placed as any are.
 2. The leaves of every culm, in the placing order: its flag leaf (the ear run's ``leaf`` organ)
    unless it was placed with its culm, then its canopy blades F-1, F-2, F-3, each turned about
    the vertical through its ligule (:func:`blade_candidates`) until it meets no organ of any
@@ -75,7 +77,6 @@ import numpy as np
 
 from spica.beside import decide_in_order
 from spica.ccd import gjk_separated, intersecting_groups
-from spica.errors import SpicaError
 from spica.plots.culms import rotation_y, rotation_z
 from spica.run import PlotRun, transform_points
 
@@ -129,6 +130,7 @@ class Placement:
     tillers_crowded_out: int
     organ_shed: np.ndarray    # (C, K) the plot frame each organ is gone from (F: never)
     blades_shed: int          # blades kept until the frame they would meet another culm
+    main_stems_crowded_out: int
 
 
 def _wider_candidates() -> np.ndarray:
@@ -174,21 +176,14 @@ def place_culms(run: PlotRun, azimuth: np.ndarray, lean: np.ndarray, first_spin:
         Whether a forked partner process places the second half (where forking is safe, there are two CPUs and
         the halves stand apart, :func:`halves_apart`): the same placement either way.
 
-    Raises
-    ------
-    SpicaError
-        A culm (its ear, flag leaf and stem) that no turn frees.
     """
     items, second_half = placing_order(np.asarray(main_stem, dtype=bool))
     placer = _Placer(run, azimuth, lean, first_spin, main_stem, items)
     paired = paired and halves_apart(run, second_half)
     decisions, partner_tests = decide_in_order(
         second_half[items[:, 0]].tolist(), placer.decide, placer.stands, placer.redecide, placer.undo, placer.take,
-        revise=placer.revise, final=lambda decision: decision == _STUCK, report=lambda: placer.index.tests,
-        paired=paired, lookahead=LOOKAHEAD,
+        revise=placer.revise, report=lambda: placer.index.tests, paired=paired, lookahead=LOOKAHEAD,
         progress=None if progress is None else lambda done: progress(done / len(items)))
-    if _STUCK in decisions:
-        raise placer.stuck(int(items[decisions.index(_STUCK), 0]))
     return placer.placement(decisions, placer.index.tests + (partner_tests or 0))
 
 
@@ -251,10 +246,6 @@ APART = 3.0
 
 #: how many of its culms or leaves a process places ahead of their turn (:func:`spica.beside.decide_in_order`)
 LOOKAHEAD = 32
-
-#: the decision for a main stem that no turn frees (the placement fails there)
-_STUCK = -1
-
 
 class _Placer:
     """The culms' and leaves' searches of :func:`place_culms`, as items decided in order (:func:`decide_in_order`).
@@ -346,7 +337,7 @@ class _Placer:
             n = self._n_stem_trials(culm)
             blame = list(old) if old is not None else []
             k = self._first_free(lambda k: self._stem_trial(culm, k), n, 0 if starts is None else starts, blame)
-            decision = _STUCK if k == n and self.main_stem[culm] else k
+            decision = k
         else:
             searches = self._leaf_searches(culm)
             blame = [list(b) for b in old[0]] if old is not None else [[] for _ in searches]
@@ -367,7 +358,7 @@ class _Placer:
 
     def stands(self, item: int, decision, stamp: int) -> bool:
         late = self.row_taken & (self.row_stamp >= stamp)
-        if not late.any() or decision == _STUCK:
+        if not late.any():
             return True
         culm, leaves = map(int, self.items[item])
         if not leaves:
@@ -444,7 +435,7 @@ class _Placer:
 
         if not leaves:
             n = self._n_stem_trials(culm)
-            k = n if decision == _STUCK else decision
+            k = decision
             start, _ = take_up(self._blame[item], k, n, lambda t: self._stem_trial(culm, t))
             starts = start
         else:
@@ -500,10 +491,8 @@ class _Placer:
             self._made[item] = (stamp, (index.state(culm), self.row_stamp[rows].copy(), self.row_taken[rows].copy()))
         before = index.slot_union[rows, 0, 0].copy()
         if not leaves:
-            if decision == _STUCK:
-                pass
-            elif decision == self._n_stem_trials(culm):
-                index.crowd_out(culm)  # the tiller dies
+            if decision == self._n_stem_trials(culm):
+                index.crowd_out(culm)  # the culm dies
             else:
                 piece = self._stem_trial(culm, decision)
                 index.place(culm, piece.slots, piece.transform)
@@ -520,26 +509,18 @@ class _Placer:
         self.row_stamp[rows][placed] = stamp
         self.row_taken[rows][placed] = taken
 
-    def stuck(self, culm: int) -> SpicaError:
-        """The error for a main stem that no turn frees, on the culms placed before it."""
-        run, index = self.run, self.index
-        transform = culm_transform(self.bases[culm, :2], self.azimuth[culm] + self.first_spin[culm], self.lean[culm])
-        frame, met = index.meets(index.piece(culm, index.stem_slots(culm, with_leaf=False), transform), which=True,
-                                 earliest=True)
-        names = [f"{index.slot_name(culm, a)} meets {run.culm_ids[c]}.{index.slot_name(c, b)}" for a, c, b in met[:3]]
-        return SpicaError(f"culm {run.culm_ids[culm]}: no turn about its base frees it from the culms placed "
-                          f"before it ({'; '.join(names)} at frame {frame}; try a larger plot.row_spacing "
-                          "or a lower plants.density)")
-
     def placement(self, decisions: list, tests: int) -> Placement:
         """The :class:`Placement` of the decisions (every item's), counted from them."""
         index = self.index
         turns = np.zeros((self.run.n_culms, 2))
-        turned = blades_turned = dropped = shed = leaves_dropped = crowded_out = 0
+        turned = blades_turned = dropped = shed = leaves_dropped = crowded_out = main_crowded_out = 0
         for (culm, leaves), decision in zip(self.items.tolist(), decisions):
             if not leaves:
                 if decision >= self._n_stem_trials(culm):
-                    crowded_out += 1
+                    if self.main_stem[culm]:
+                        main_crowded_out += 1
+                    else:
+                        crowded_out += 1
                     continue
                 spin, extra = self.turns[decision % len(self.turns)]
                 turns[culm] = (_wrap(self.first_spin[culm] + spin), extra)
@@ -556,7 +537,8 @@ class _Placer:
                     dropped += 1
         return Placement(turns, index.transform.copy(), index.organ_turn.copy(), index.organ_kept.copy(),
                          index.leaf_turn.copy(), index.leaf_kept.copy(), index.culm_kept.copy(), tests, turned,
-                         blades_turned, dropped, leaves_dropped, crowded_out, index.organ_shed.copy(), shed)
+                         blades_turned, dropped, leaves_dropped, crowded_out, index.organ_shed.copy(), shed,
+                         main_crowded_out)
 
 
 #: placed organs' meshes kept at once (by organ and frame), the oldest forgotten first
