@@ -17,9 +17,9 @@ How, in two passes.
    tried (:func:`_wider_candidates`); a main stem that none frees with its flag leaf is placed
    without it (the leaf left to the second pass); a tiller that no turn frees is crowded out (it
    dies, as more than half the shoots of a dense crop do: 833 shoots/m2 for 375 ears in a UK
-   plan), and counted; so is a main stem that no turn frees (rare: a plant among close, leaning
-   neighbours; one in about 1,000 on a 4 m2 plot of the default stand), counted on its own, and its
-   tillers are placed as any are.
+   plan), and counted; so is a main stem that no turn frees (among close, leaning neighbours: none
+   of the default square metre's 250, 25 of the 1,000 of 4 m2 of the default stand), counted on its
+   own, and its tillers are placed as any are.
 2. The leaves of every culm, in the placing order: its flag leaf (the ear run's ``leaf`` organ)
    unless it was placed with its culm, then its canopy blades F-1, F-2, F-3, each turned about
    the vertical through its ligule (:func:`blade_candidates`) until it meets no organ of any
