@@ -435,8 +435,7 @@ class _Placer:
 
         if not leaves:
             n = self._n_stem_trials(culm)
-            k = decision
-            start, _ = take_up(self._blame[item], k, n, lambda t: self._stem_trial(culm, t))
+            start, _ = take_up(self._blame[item], decision, n, lambda t: self._stem_trial(culm, t))
             starts = start
         else:
             blame, met_at_shed = self._blame[item]
