@@ -208,25 +208,12 @@ def test_decisions_made_ahead_and_told_late_are_made_again_where_they_do_not_sta
     line = _Line(centres)
     late = late_partner(alone, owner, delay)
     decisions, _ = _decide_shared(len(owner), owner, False, late, line.decide, line.stands, line.redecide,
-                                  line.undo, line.take, lambda d: False, None, 8, None)
+                                  line.undo, line.take, None, 8, None)
     assert decisions == alone
     assert {i: line.placed[i][:2] for i in line.placed} == {
         i: line._interval(i, k) for i, k in enumerate(alone) if k < len(_Line.OFFSETS)}
     if delay > 1:
         assert line.redecided > 0  # told late, some decisions made ahead did not stand
-
-
-@pytest.mark.skipif(not can_fork(), reason="no safe fork here")
-@pytest.mark.parametrize("paired", [False, True])
-def test_a_final_decision_ends_the_work_there(paired):
-    centres = _crowd(2)
-    owner = [bool(i % 2) for i in range(len(centres))]
-    alone, _ = _Line(centres).shares(owner, paired=False)
-    last = next(i for i, k in enumerate(alone) if k == len(_Line.OFFSETS))  # the first item left out
-    line = _Line(centres)
-    decisions, _ = line.shares(owner, paired=paired, final=lambda k: k == len(_Line.OFFSETS))
-    assert decisions[:last + 1] == alone[:last + 1] and decisions[last + 1:] == [None] * (len(alone) - last - 1)
-    assert sorted(line.placed) == [i for i in range(last) if alone[i] < len(_Line.OFFSETS)]
 
 
 @pytest.mark.skipif(not can_fork(), reason="no safe fork here")

@@ -399,7 +399,7 @@ def test_placements_made_ahead_and_told_late_are_the_ones_made_in_order(grown, l
     redecide = ahead.redecide
     ahead.redecide = lambda *args: again.append(args[0]) or redecide(*args)
     decisions, _ = _decide_shared(len(owner), owner, False, late_partner(alone, owner, delay), ahead.decide,
-                                  ahead.stands, ahead.redecide, ahead.undo, ahead.take, lambda d: False, None,
+                                  ahead.stands, ahead.redecide, ahead.undo, ahead.take, None,
                                   6, ahead.revise if revised else None)
     assert decisions == alone
     assert again  # some decisions made ahead did not stand

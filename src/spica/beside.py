@@ -323,7 +323,6 @@ class StepsInChild:
 def decide_in_order(owner: list[bool], decide: Callable[[int, int], Any], stands: Callable[[int, Any, int], bool],
                     redecide: Callable[[int, Any, int, int, list], Any], undo: Callable[[int], None],
                     take: Callable[[int, Any, int], None], *, revise: Callable | None = None,
-                    final: Callable[[Any], bool] = lambda decision: False,
                     report: Callable[[], Any] = lambda: None, progress: Callable[[int], None] | None = None,
                     paired: bool = True, lookahead: int = 16) -> tuple[list, Any]:
     """Decide items ``0 .. n - 1`` as one process deciding them in order would, each seeing the decisions of
@@ -355,16 +354,14 @@ def decide_in_order(owner: list[bool], decide: Callable[[int, int], Any], stands
     the ones added (the search each item makes must be monotone: an answer ruled out on a part of the earlier
     items is ruled out on all of them).
 
-    A decision for which ``final`` is true ends the work of both processes there (a failure that ends the
-    run): the decisions up to it are returned, this process's later ones undone. If the partner dies, this
-    process decides its items too, from the first without a final decision (an exception in the partner is
-    raised here as :class:`ChildFailed`, with its traceback); with ``paired`` False, no second
-    CPU or no safe fork (:func:`can_fork`), it decides them all here, in order.
+    If the partner dies, this process decides its items too, from the first without a final decision (an
+    exception in the partner is raised here as :class:`ChildFailed`, with its traceback); with ``paired``
+    False, no second CPU or no safe fork (:func:`can_fork`), it decides them all here, in order.
 
     Returns
     -------
     decisions : list
-        The final decision of every item up to the last (or the first final one).
+        The final decision of every item.
     partner_report : object
         ``report()`` called in the partner when it has finished (None without a partner).
     """
@@ -379,7 +376,7 @@ def decide_in_order(owner: list[bool], decide: Callable[[int, int], Any], stands
             try:
                 mine.close()
                 _decide_shared(n, [bool(o) for o in owner], True, theirs, decide, stands, redecide, undo, take,
-                               final, None, lookahead, revise)
+                               None, lookahead, revise)
                 theirs.send(("report", report()))
                 code = 0
             except (EOFError, OSError):  # the caller is gone
@@ -395,7 +392,7 @@ def decide_in_order(owner: list[bool], decide: Callable[[int, int], Any], stands
         connection, role = mine, 0
     try:
         decisions, partner_report = _decide_shared(n, [bool(o) for o in owner] if connection else [False] * n, False,
-                                                   connection, decide, stands, redecide, undo, take, final, progress,
+                                                   connection, decide, stands, redecide, undo, take, progress,
                                                    lookahead, revise)
     finally:
         if connection is not None:
@@ -408,7 +405,7 @@ def decide_in_order(owner: list[bool], decide: Callable[[int, int], Any], stands
     return decisions, partner_report
 
 
-def _decide_shared(n, owner, partner, connection, decide, stands, redecide, undo, take, final, progress, lookahead,
+def _decide_shared(n, owner, partner, connection, decide, stands, redecide, undo, take, progress, lookahead,
                    revise=None):
     """The loop of :func:`decide_in_order` in one process (``partner``: the items ``owner`` marks are its own,
     else the others); returns (decisions, the partner's report)."""
@@ -422,10 +419,10 @@ def _decide_shared(n, owner, partner, connection, decide, stands, redecide, undo
     next_own = 0  # into own: the next to decide
     window = lookahead  # how many to decide ahead now
     partner_report = None
-    reported = stopped = False
+    reported = False
 
     def learn(message) -> None:
-        nonlocal turn, stamp, partner_report, reported, stopped
+        nonlocal turn, stamp, partner_report, reported
         kind, item, decision = message if len(message) == 3 else (*message, None)
         if kind == "report":
             partner_report, reported = item, True
@@ -436,7 +433,6 @@ def _decide_shared(n, owner, partner, connection, decide, stands, redecide, undo
         stamp += 1
         decisions[item] = decision
         turn = item + 1
-        stopped = stopped or final(decision)
         if progress is not None:
             progress(turn)
 
@@ -448,7 +444,7 @@ def _decide_shared(n, owner, partner, connection, decide, stands, redecide, undo
         own = list(range(turn, n))
         next_own = 0
 
-    while turn < n and not stopped:
+    while turn < n:
         if connection is not None:
             try:
                 while connection.poll():
@@ -457,7 +453,7 @@ def _decide_shared(n, owner, partner, connection, decide, stands, redecide, undo
                 if partner:
                     raise
                 take_over()
-            if stopped or turn >= n:
+            if turn >= n:
                 break
         if ahead and ahead[0][0] == turn:  # this item's turn: its decision stands, or is made again
             item, decision, at = ahead.popleft()
@@ -482,7 +478,6 @@ def _decide_shared(n, owner, partner, connection, decide, stands, redecide, undo
             window = min(lookahead, window + 1) if holds else max(1, window // 4)
             decisions[item] = decision
             turn = item + 1
-            stopped = final(decision)
             if connection is not None:
                 connection.send(("decided", item, decision))
             if progress is not None:
@@ -499,9 +494,7 @@ def _decide_shared(n, owner, partner, connection, decide, stands, redecide, undo
                 if partner:
                     raise
                 take_over()
-    while ahead:  # decided ahead of a final decision: not decisions of the run
-        undo(ahead.pop()[0])
-    if connection is not None and not partner and turn >= n and not stopped:
+    if connection is not None and not partner:
         try:
             while not reported:
                 learn(connection.recv())
