@@ -17,6 +17,7 @@ import pytest
 from spica.ccd.check import check_arrays
 from spica.config import Config, config_from_mapping, load_config
 from spica.data import reference_table_path
+from spica.measure.awns import AWN_ANGLES_AT_HEADING, awn_angles
 from spica.measure.profile import ear_profile, spike_axis
 from spica.organs import derive_ear
 from spica.pipeline.ear import grow
@@ -276,28 +277,20 @@ def test_no_section_falls_below_a_third_of_its_neighbours(name, default_run, lax
     assert checked > 0.8 * len(z)
 
 
-# the range the model file documents for the awns at heading (default_ear.lsys, AWN_ANGLE and AWN_EDGE_ANGLE:
-# 9.6 and 11.7 degrees measured, drawn at 10.6-11.9; contacts separated at heading turn a few florets more)
-AWN_EDGE_VIEW = (8.6, 12.7)
-AWN_FACE_VIEW = (0.0, 15.0)
-
-
 @pytest.mark.slow
-@pytest.mark.parametrize("name", ["default", "dense"])
-def test_awns_rise_nearly_parallel_to_the_rachis_at_heading(name, default_run, dense_run):
+@pytest.mark.parametrize("name", ["default", "lax", "dense"])
+def test_awns_rise_nearly_parallel_to_the_rachis_at_heading(name, default_run, lax_run, dense_run):
     """At heading the ear stands along +z with its plane of distichy y-z: each awned spikelet's awns (their
     median, since a floret that contact turns at heading turns its awn with it) keep the measured angle
-    in the edge view (y-z) and the face view (x-z), on the club ear too (its spikelets stand 60 degrees out)."""
-    run = {"default": default_run, "dense": dense_run}[name]
+    in the edge view (y-z) and the face view (x-z), on the lax ear and the club ear too (its spikelets stand 60
+    degrees out)."""
+    run = {"default": default_run, "lax": lax_run, "dense": dense_run}[name]
     by_spikelet = {}
-    for organ in np.flatnonzero((run.organ_type == "awn") & run.present[0]):
-        points = run.vertices[0, run.vertex_organ == organ].astype(np.float64)
-        chord = points[-1] - points[-2]  # tip centre minus base centre (spica.surfaces.gencyl's layout)
-        edge = np.degrees(np.arctan2(abs(chord[1]), chord[2]))
-        face = np.degrees(np.arctan2(abs(chord[0]), chord[2]))
+    for organ, edge, face in zip(*awn_angles(run, 0)):
         by_spikelet.setdefault(run.organ_extras[organ]["spikelet"], []).append((edge, face))
     assert len(by_spikelet) >= 10
+    (edge_low, edge_high), (face_low, face_high) = AWN_ANGLES_AT_HEADING["edge"], AWN_ANGLES_AT_HEADING["face"]
     for spikelet, angles in by_spikelet.items():
         edge, face = np.median(angles, axis=0)
-        assert AWN_EDGE_VIEW[0] <= edge <= AWN_EDGE_VIEW[1], (spikelet, angles)
-        assert AWN_FACE_VIEW[0] <= face <= AWN_FACE_VIEW[1], (spikelet, angles)
+        assert edge_low <= edge <= edge_high, (spikelet, angles)
+        assert face_low <= face <= face_high, (spikelet, angles)
