@@ -110,6 +110,8 @@ def _accessions(table: Path, budget: int, out: Path) -> None:
               f"{len(result.evaluations):5d} {minutes:5.1f}  "
               f"{'yes' if ok else 'no: ' + ', '.join(k for k, v in within.items() if not v) + ('' if check.intersection_free else ' intersections')}",
               flush=True)
+        for outside in (c for c in check.morphology if not c.within):
+            print(f"{'':10s} outside its measured range: {outside.describe()}", flush=True)
     print(f"{passed} of {len(names)} accessions within every tolerance")
     if histories:
         budgets = [b for b in BUDGETS if b <= budget]

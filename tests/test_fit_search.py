@@ -100,6 +100,18 @@ def test_fitted_run_is_checked_against_the_same_measurement(small_fit):
     assert record["correlation"] == pytest.approx(np.corrcoef(profile.bins / profile.bins.max(), target.bins)[0, 1])
     # the full run follows the evaluation path: same spike within a few percent
     assert profile.length_mm == pytest.approx(best.measurement.length_mm, rel=0.05)
+    # what the target does not pin, on the ear grown: its glume to lemma, its awns at heading
+    grown = {**model_defaults(), **config.lsystem_parameters}
+    morphology = {c["name"]: c for c in record["morphology"]}
+    assert morphology["glume_to_lemma"]["value"] == pytest.approx(grown["GLUME_LENGTH"] / grown["FLORET_LENGTH"])
+    frames = np.load(out / "fitted-run" / "ear_frames.npz")
+    awns = np.flatnonzero((frames["organ_type"] == "awn") & frames["present"][0])
+    chords = np.array([np.diff(frames["vertices"][0][frames["vertex_organ"] == a][-2:].astype(float), axis=0)[0]
+                       for a in awns])
+    assert morphology["awn_angle_edge_view_deg"]["value"] == pytest.approx(
+        np.median(np.degrees(np.arctan2(np.abs(chords[:, 1]), chords[:, 2]))))
+    for check in morphology.values():
+        assert check["within"] == (check["low"] <= check["value"] <= check["high"])
 
 
 def test_same_seed_gives_the_same_fit_on_dask_and_in_process(small_fit):

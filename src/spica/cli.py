@@ -423,6 +423,9 @@ def _run_fit(args: argparse.Namespace) -> int:
     _print(f"wrote {result.out}: loss {best.loss:.4g} (start {result.result.start.loss:.4g}) after "
            f"{len(result.result.evaluations)} evaluations; full run: loss {check.loss:.4g}, "
            f"profile correlation {check.correlation:.3f} in {time.perf_counter() - start:.1f} s")
+    for outside in (c for c in check.morphology if not c.within):
+        _print(f"note: the fitted ear's {outside.describe()}: the target does not pin it; bound the parameters "
+               f"that move it with --parameters (docs/guide/fit.md, What the fit cannot see)")
     if not check.intersection_free:
         sys.stderr.write(f"spica: failed: the fitted run has intersecting organs ({result.out}/fitted-run)\n")
         return 1

@@ -4,7 +4,8 @@
 - ``fitted.toml``: a configuration for ``spica grow --config`` (``run.seed``, ``collisions.awns``
   on, and the fitted ``[lsystem.parameters]``);
 - ``fit.json``: the target, the objective, the free parameters with their bounds, start and
-  best values, the check of the full run against the target, and every evaluation;
+  best values, the check of the full run against the target and of what the target does not pin
+  (:mod:`spica.fit.plausibility`), and every evaluation;
 - ``fit.png``: measured against fitted profile, the two ears side by side, loss over evaluations;
 - ``fitted-run/``: one full ``spica grow`` of the best parameters
   (:func:`spica.commands.grow.grow_command`), checked for intersections with
@@ -34,7 +35,8 @@ from spica._version import __version__
 from spica.atomic import swap_folder
 from spica.errors import InputError, SpicaError
 from spica.fit.objective import SCALES, EarMeasurement, loss, loss_terms, measure_mesh, profile_correlation
-from spica.fit.parameters import DECIMALS, free_parameters, parse_parameter_list
+from spica.fit.parameters import DECIMALS, free_parameters, model_defaults, parse_parameter_list
+from spica.fit.plausibility import MorphologyCheck, morphology_checks
 from spica.fit.search import DEFAULT_BUDGET, Evaluation, FitResult, fit_parameters
 from spica.fit.target import FitTarget, read_target, reference_target
 from spica.outputs.folders import is_replaceable_folder, staging_folder
@@ -56,7 +58,8 @@ FULL_RUN_SECONDS = 180.0
 
 @dataclass(frozen=True)
 class RunCheck:
-    """The full fitted run measured like the target, and whether it is intersection-free."""
+    """The full fitted run measured like the target, whether it is intersection-free, and the measured
+    relations of its organs that the target does not pin (:mod:`spica.fit.plausibility`)."""
 
     measurement: EarMeasurement
     loss: float
@@ -64,6 +67,7 @@ class RunCheck:
     correlation: float
     intersection_free: bool
     intersections: str
+    morphology: tuple[MorphologyCheck, ...] = ()
 
     def errors(self, target: FitTarget) -> dict[str, float]:
         """Relative errors of length, largest section and volume (signed)."""
@@ -168,6 +172,7 @@ def _fit_record(result: FitResult, fitted: Evaluation, check: RunCheck, attempts
                        "correlation": check.correlation, "relative_errors": check.errors(target),
                        "tolerances": TOLERANCES, "within": check.within(target),
                        "intersection_free": check.intersection_free, "intersections": check.intersections,
+                       "morphology": [c.as_dict() for c in check.morphology],
                        "measurement": check.measurement.as_dict(slices=True)},
         "evaluations": [e.as_dict() for e in result.evaluations],
         # wall times vary between runs; everything above this key is the same for the same seed
@@ -189,8 +194,10 @@ def _candidates(result: FitResult) -> list[Evaluation]:
     return ranked[:MAX_FULL_RUNS]
 
 
-def _check_run(run_folder: Path, target: FitTarget) -> RunCheck:
+def _check_run(run_folder: Path, target: FitTarget, parameters: dict[str, float]) -> RunCheck:
+    """The full run in ``run_folder``, grown with the model ``parameters`` (every one, as grown)."""
     from spica.commands.check import check_frames
+    from spica.outputs.npz import read_ear_frames
     from spica.outputs.profile import profile_of_file
 
     npz = run_folder / "ear_frames.npz"
@@ -198,7 +205,8 @@ def _check_run(run_folder: Path, target: FitTarget) -> RunCheck:
     measurement = measure_mesh(profile_of_file(npz), spikelets, grains)
     report = check_frames(npz)
     return RunCheck(measurement, loss(measurement, target), loss_terms(measurement, target),
-                    profile_correlation(measurement, target), report.ok, "" if report.ok else report.format())
+                    profile_correlation(measurement, target), report.ok, "" if report.ok else report.format(),
+                    morphology_checks(parameters, read_ear_frames(npz)))
 
 
 def _mesh_run(path: Path):
@@ -350,8 +358,7 @@ def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
     timing: dict[str, float] = {"search": result.seconds, "evaluations": len(result.evaluations),
                                 "evaluations_per_second": len(result.evaluations) / max(result.seconds, 1e-9)}
     try:
-        # the best candidate whose full run is intersection-free (awns do not take part in the
-        # collision response by default, so a splayed floret's awn may cross a glume)
+        # the best candidate whose full run is intersection-free
         attempts: list[dict] = []
         started = time.perf_counter()
         chosen: tuple[Evaluation, RunCheck] | None = None  # the last candidate that grew
@@ -368,7 +375,8 @@ def write_fit_outputs(result: FitResult, out_dir: str | PathLike, *,
                                  "intersection_free": False, "error": str(error).splitlines()[0]})
                 continue
             report("check")
-            check = _check_run(trial, result.target)
+            check = _check_run(trial, result.target,
+                               {**model_defaults(), **result.config.lsystem_parameters, **candidate.values})
             attempts.append({"evaluation": candidate.index, "search_loss": candidate.loss, "loss": check.loss,
                              "intersection_free": check.intersection_free})
             shutil.rmtree(temporary / "fitted-run", ignore_errors=True)
