@@ -7,10 +7,12 @@ to change), records the arguments of those questions on every ``SPICA_BENCH_PRES
 frame (default 4), and answers each recorded question both ways, on one thread, in one run:
 
 - ``old``: :func:`spica.ccd.intersecting_triangle_pairs` (every intersecting face pair, through
-  the group-box sweep and the exact kernel), mapped to organ pairs and filtered by
-  :func:`spica.collisions.contact.presses`: what ``contact._intersecting_pressing`` computes;
-- ``new``: :func:`spica.ccd.intersecting_groups` with ``allowed=`` the press groups (only pressing
-  organ pairs examined, a proven separating plane or the first sure hit settles a pair).
+  the group-box sweep and the exact kernel), mapped to organ pairs and kept where the question asks
+  (:func:`spica.collisions.contact.presses` of the press groups in a frame's first round; in later
+  rounds also the pairs an organ pressed so far reaches, ``contact._reached``): what
+  ``contact._intersecting_pressing`` computes;
+- ``new``: :func:`spica.ccd.intersecting_groups` with ``allowed=`` the same (only the asked organ
+  pairs examined, a proven separating plane or the first sure hit settles a pair).
 
 Both must give identical organ pairs on every question (checked). ``ratio`` is old time / new time
 over the same questions: how many times faster the new path answers the pressing stage's
@@ -31,7 +33,7 @@ import time
 import numpy as np
 
 
-def _old(vertices, faces, face_organ, groups, parent):
+def _old(vertices, faces, face_organ, allowed, parent):
     from spica.ccd import intersecting_triangle_pairs
     from spica.collisions.contact import presses
 
@@ -39,18 +41,22 @@ def _old(vertices, faces, face_organ, groups, parent):
     if len(pairs) == 0:
         return np.zeros((0, 2), dtype=np.int64)
     organs = np.sort(face_organ[pairs], axis=1)
-    organs = organs[presses(groups, organs[:, 0], organs[:, 1])]
+    asked = (allowed[organs[:, 0], organs[:, 1]] if allowed.ndim == 2 else
+             presses(allowed, organs[:, 0], organs[:, 1]))
+    organs = organs[asked]
     return np.unique(organs, axis=0) if len(organs) else np.zeros((0, 2), dtype=np.int64)
 
 
-def _new(vertices, faces, face_organ, groups, parent):
+def _new(vertices, faces, face_organ, allowed, parent):
     from spica.ccd import intersecting_groups
+    from spica.collisions.contact import ANVIL
 
-    return intersecting_groups(vertices, faces, face_organ, parent, allowed=groups)
+    return intersecting_groups(vertices, faces, face_organ, parent, allowed=allowed, anvil=ANVIL)
 
 
 def _record(frames: int, every: int):
-    """Questions (vertices, faces, face_organ, groups, parent, round) of every ``every``-th frame."""
+    """Questions (vertices, faces, face_organ, allowed, parent, round) of every ``every``-th frame, and the CCD
+    steps (detector, vertices_t0, vertices_t1, among) of the rigid resolution."""
     import spica.collisions.contact as contact
     import spica.pipeline.ear as pipeline
     from spica.collisions.contact import ANVIL
@@ -82,19 +88,22 @@ def _record(frames: int, every: int):
     group_collisions = CollisionDetector.group_collisions
     counter = [0]
 
-    def recording_step(detector, vertices_t0, vertices_t1):
+    def recording_step(detector, vertices_t0, vertices_t1, *, among=None):
         if counter[0] % every == 0:
-            steps.append((detector, np.array(vertices_t0, dtype=np.float64), np.array(vertices_t1, dtype=np.float64)))
+            steps.append((detector, np.array(vertices_t0, dtype=np.float64), np.array(vertices_t1, dtype=np.float64),
+                          None if among is None else np.array(among)))
         counter[0] += 1
-        return group_collisions(detector, vertices_t0, vertices_t1)
+        return group_collisions(detector, vertices_t0, vertices_t1, among=among)
 
     CollisionDetector.group_collisions = recording_step
 
-    def recording_question(vertices, faces, face_organ, groups, parent):
-        if state["frame"] % every == 0:
-            questions.append((vertices.copy(), faces, face_organ, groups, parent, state["round"]))
+    def recording_question(vertices, faces, face_organ, groups, parent, hints=None, directions=None, moved=None,
+                           fixed=None):
+        if state["frame"] % every == 0:  # what it asks: the press groups' labels, or the pairs pressing reached
+            allowed = groups if moved is None or not moved.any() else contact._reached(groups, moved, fixed)
+            questions.append((vertices.copy(), faces, face_organ, allowed, parent, state["round"]))
         state["round"] += 1
-        return asked(vertices, faces, face_organ, groups, parent)
+        return asked(vertices, faces, face_organ, groups, parent, hints, directions, moved, fixed)
 
     pipeline.press_contacts = recording_press
     if asked is not None:
@@ -113,9 +122,9 @@ def _record(frames: int, every: int):
 
 def _timed(function, questions):
     answers, seconds = [], []
-    for vertices, faces, face_organ, groups, parent, _ in questions:
+    for vertices, faces, face_organ, allowed, parent, _ in questions:
         start = time.perf_counter()
-        answers.append(function(vertices, faces, face_organ, groups, parent))
+        answers.append(function(vertices, faces, face_organ, allowed, parent))
         seconds.append(time.perf_counter() - start)
     return answers, np.array(seconds)
 
@@ -170,15 +179,19 @@ def _skip_steps(steps, run) -> None:
     skipping = CollisionDetector(detector.faces, detector.n_vertices, groups=detector.groups,
                                  group_parent=detector._group_parent, min_distance=detector.min_distance,
                                  group_skip=skip)
-    chosen = [(v0, v1) for d, v0, v1 in steps if d is detector]
+    chosen = [(v0, v1, among) for d, v0, v1, among in steps if d is detector]
+
+    def ask(det, method, v0, v1, among):  # the broad phase alone takes no ``among``
+        return det.candidates(v0, v1) if method == "candidates" else det.group_collisions(v0, v1, among=among)
+
     for method in ("candidates", "group_collisions"):  # load the compiled kernels
-        getattr(plain, method)(*chosen[0])
-        getattr(skipping, method)(*chosen[0])
+        ask(plain, method, *chosen[0])
+        ask(skipping, method, *chosen[0])
     times = {}
     for method in ("candidates", "group_collisions"):
         for name, det in (("plain", plain), ("skip", skipping)):
             start = time.perf_counter()
-            answers = [getattr(det, method)(v0, v1) for v0, v1 in chosen]
+            answers = [ask(det, method, *step) for step in chosen]
             times[method, name] = (1e3 * (time.perf_counter() - start) / len(chosen), answers)
     for want, got in zip(times["group_collisions", "plain"][1], times["group_collisions", "skip"][1]):
         keep = ~skip[want.pairs[:, 0], want.pairs[:, 1]]
