@@ -12,8 +12,8 @@ import pytest
 ROOT = Path(__file__).resolve().parents[1]
 
 
-def _benchmarks(*args, cwd=ROOT):
-    environment = dict(os.environ)
+def _benchmarks(*args, cwd=ROOT, variables=None):
+    environment = {**os.environ, **(variables or {})}
     environment["PYTHONPATH"] = os.pathsep.join(filter(None, [str(ROOT), str(ROOT / "src"), environment.get("PYTHONPATH")]))
     return subprocess.run([sys.executable, "-m", "benchmarks", *args], cwd=cwd, env=environment,
                           capture_output=True, text=True)
@@ -48,3 +48,17 @@ def test_bad_options_exit_2_with_one_line(tmp_path):
         assert result.returncode == 2 and result.stdout.startswith(expected), (args, result.stdout)
         assert len(result.stdout.strip().splitlines()) == 1
     assert not list(tmp_path.iterdir())
+
+
+@pytest.mark.slow
+def test_the_pressing_benchmark_replays_what_the_pipeline_asks(tmp_path):
+    """``benchmarks press`` records the pressing questions and CCD steps of a grow and answers them both ways,
+    asserting that the face-pair oracle and ``intersecting_groups`` name the same organ pairs (and the rigid
+    resolution's CCD the same pairs with and without the skip): it must keep up with what the pipeline asks
+    (its recorders fell behind two new arguments of the pipeline, unseen until the page was generated)."""
+    result = _benchmarks("press", variables={"SPICA_BENCH_PRESS_FRAMES": "8", "SPICA_BENCH_PRESS_EVERY": "2"})
+    assert result.returncode == 0, result.stdout + result.stderr
+    assert "identical answers" in result.stdout
+    rounds = re.search(r"later rounds \(pressed\)\s+(\d+)", result.stdout)
+    assert rounds and int(rounds.group(1)) > 0  # the later rounds' questions (the pairs pressing reaches) were asked
+    assert re.search(r"rigid resolution: \d+ CCD steps recorded", result.stdout)
