@@ -161,7 +161,7 @@ def _instance(stage, path: str, prototype: str, transform: np.ndarray, shift: in
 
 
 def _culms(stage, run: PlotRun) -> None:
-    from pxr import Gf, Sdf, Usd, UsdGeom, Vt
+    from pxr import Sdf, Usd, UsdGeom, Vt
 
     plants = set()
     for c in np.flatnonzero(run.culm_kept).tolist():
@@ -211,7 +211,7 @@ def _culms(stage, run: PlotRun) -> None:
             primvar = UsdGeom.PrimvarsAPI(instance.GetPrim()).CreatePrimvar(
                 "displayColor", Sdf.ValueTypeNames.Color3fArray, UsdGeom.Tokens.constant)
             for f in range(run.n_frames):
-                primvar.Set(Vt.Vec3fArray([Gf.Vec3f(*colours[f, organ].tolist())]), Usd.TimeCode(f))
+                primvar.Set(Vt.Vec3fArray.FromNumpy(colours[f, organ, None]), Usd.TimeCode(f))
 
 
 def _stage(run: PlotRun, path: Path):

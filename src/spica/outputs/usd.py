@@ -109,7 +109,7 @@ def define_sampled_mesh(stage, path: str, faces: np.ndarray, points: np.ndarray,
     names : dict of str -> str
         String attributes to add (``spica:name``, ...).
     """
-    from pxr import Gf, Sdf, Usd, UsdGeom, Vt
+    from pxr import Sdf, Usd, UsdGeom, Vt
 
     mesh = UsdGeom.Mesh.Define(stage, path)
     prim = mesh.GetPrim()
@@ -121,15 +121,17 @@ def define_sampled_mesh(stage, path: str, faces: np.ndarray, points: np.ndarray,
     points_attribute, extent = mesh.CreatePointsAttr(), mesh.CreateExtentAttr()
     colour_primvar = mesh.CreateDisplayColorPrimvar(UsdGeom.Tokens.constant) if colour is not None else None
     visibility = mesh.CreateVisibilityAttr() if visible is not None else None
-    low, high = points.min(axis=1), points.max(axis=1)
+    points32 = np.ascontiguousarray(points, dtype=np.float32)
+    boxes = np.ascontiguousarray(np.stack([points.min(axis=1), points.max(axis=1)], axis=1), dtype=np.float32)
     sampled = len(points) > 1
     previous_visible = None
     for frame in range(len(points)):
         time = Usd.TimeCode(frame) if sampled else Usd.TimeCode.Default()
-        points_attribute.Set(Vt.Vec3fArray.FromNumpy(np.ascontiguousarray(points[frame], dtype=np.float32)), time)
-        extent.Set(Vt.Vec3fArray([Gf.Vec3f(*low[frame].tolist()), Gf.Vec3f(*high[frame].tolist())]), time)
-    for frame in range(len(colour) if colour is not None else 0):
-        colour_primvar.Set(Vt.Vec3fArray([Gf.Vec3f(*colour[frame].tolist())]), Usd.TimeCode(frame))
+        points_attribute.Set(Vt.Vec3fArray.FromNumpy(points32[frame]), time)
+        extent.Set(Vt.Vec3fArray.FromNumpy(boxes[frame]), time)
+    colours = None if colour is None else np.ascontiguousarray(np.asarray(colour)[:, None], dtype=np.float32)
+    for frame in range(len(colours) if colours is not None else 0):
+        colour_primvar.Set(Vt.Vec3fArray.FromNumpy(colours[frame]), Usd.TimeCode(frame))
     for frame in range(len(visible) if visible is not None else 0):
         shown = bool(visible[frame])
         if shown != previous_visible:  # visibility is held between samples
