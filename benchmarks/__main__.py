@@ -6,7 +6,9 @@ the same run.
 ``python -m benchmarks surfaces ccd`` runs only those. The long ones in :data:`BY_NAME_ONLY`
 run only when named. ``--markdown PAGE`` also writes what they printed into a Markdown page with
 the date, the machine and the commit (``benchmarks/report.py``; the project's is
-``docs/performance.md``), and ``--note TEXT`` adds a sentence about the run to it.
+``docs/performance.md``), and ``--note TEXT`` adds a sentence about the run to it. A benchmark that raises
+prints its traceback and the others still run; the command then exits 1 and writes no page (a page is
+always one whole run).
 """
 
 import contextlib
@@ -14,6 +16,7 @@ import importlib
 import pkgutil
 import sys
 import time
+import traceback
 from pathlib import Path
 
 from benchmarks import report
@@ -56,16 +59,26 @@ def main(argv: list[str]) -> int:
     if unknown:
         print(f"unknown benchmark(s): {', '.join(unknown)}; known: {', '.join(names)}")
         return 2
-    outputs = []
+    outputs, failed = [], []
     for name in chosen:
         print(f"\n== {name} ==", flush=True)
         start = time.perf_counter()
         tee = report.captured()
-        with contextlib.redirect_stdout(tee):
-            importlib.import_module(f"benchmarks.bench_{name}").main()
+        try:
+            with contextlib.redirect_stdout(tee):
+                importlib.import_module(f"benchmarks.bench_{name}").main()
+        except Exception:  # the others still run; the traceback says where this one broke
+            traceback.print_exc()
+            failed.append(name)
+            print(f"({name}: failed after {time.perf_counter() - start:.1f} s)", flush=True)
+            continue
         seconds = time.perf_counter() - start
         outputs.append(report.BenchmarkOutput(name, tee.getvalue(), seconds))
         print(f"({name}: {seconds:.1f} s)", flush=True)
+    if failed:
+        print(f"failed: {', '.join(failed)}" + (f"; {options['markdown']} not written" if "markdown" in options
+                                                 else ""))
+        return 1
     if "markdown" in options:
         report.write_page(Path(options["markdown"]), outputs, all_names=names, argv=["--markdown", options["markdown"], *argv],
                           note=options.get("note", ""))

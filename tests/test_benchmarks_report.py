@@ -3,6 +3,7 @@
 import datetime
 import os
 import re
+import shutil
 import subprocess
 import sys
 from pathlib import Path
@@ -62,3 +63,23 @@ def test_the_pressing_benchmark_replays_what_the_pipeline_asks(tmp_path):
     rounds = re.search(r"later rounds \(pressed\)\s+(\d+)", result.stdout)
     assert rounds and int(rounds.group(1)) > 0  # the later rounds' questions (the pairs pressing reaches) were asked
     assert re.search(r"rigid resolution: \d+ CCD steps recorded", result.stdout)
+
+
+@pytest.mark.slow
+def test_a_benchmark_that_raises_leaves_the_others_to_run_and_writes_no_page(tmp_path):
+    """A copy of the runner with one benchmark that raises before a good one: the good one still runs and
+    prints, the run exits 1 naming the broken one with its traceback, and no page is written."""
+    copy = tmp_path / "benchmarks"
+    copy.mkdir()
+    for name in ("__init__.py", "__main__.py", "report.py", "bench_growth.py"):
+        shutil.copy(ROOT / "benchmarks" / name, copy / name)
+    (copy / "bench_broken.py").write_text("def main():\n    print('started')\n    raise RuntimeError('broken on purpose')\n")
+    page = tmp_path / "page.md"
+    result = _benchmarks("--markdown", str(page), "broken", "growth", cwd=tmp_path)
+    assert result.returncode == 1, result.stdout + result.stderr
+    assert "RuntimeError: broken on purpose" in result.stderr
+    assert "(broken: failed after" in result.stdout
+    growth = result.stdout.split("== growth ==\n", 1)[1]
+    assert "batched RMF interpolation" in growth and "(growth: " in growth
+    assert result.stdout.strip().splitlines()[-1] == f"failed: broken; {page} not written"
+    assert not page.exists()
