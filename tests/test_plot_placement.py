@@ -435,3 +435,55 @@ def test_a_main_stem_that_no_turn_frees_is_crowded_out_and_counted(grown):
         found = intersecting_groups(np.concatenate(points), np.concatenate(faces), np.concatenate(owner),
                                     np.full(run.n_culms, -1))
         assert len(found) == 0, (frame, found[:3])
+
+
+def test_a_candidate_repeating_an_earlier_ones_pose_is_not_tested_again_and_the_placement_is_the_same(
+        grown, monkeypatch):
+    """The stem candidates repeat poses (leans clamped at upright, the wider set holding the first): each repeat is
+    the same piece as its first, so it fails as that one did. On a main stem that no turn frees (two sown on one
+    spot) every candidate is reached: skipping the repeats leaves the placement and its counts as testing every
+    candidate finds them, with as many fewer trials as the stem has repeats."""
+    import spica.plots.placement as placement_module
+
+    run, azimuth, lean, first_spin, main_stem = grown["inputs"]
+    first, second = np.flatnonzero(main_stem)[:2]
+    bases = run.culm_transform.copy()
+    bases[second] = bases[first]
+    azimuth, lean = azimuth.copy(), lean.copy()
+    azimuth[second], lean[second] = azimuth[first], lean[first]
+    moved = replace(run, culm_transform=bases)
+
+    placer = placement_module._Placer(moved, azimuth, lean, first_spin, main_stem,
+                                      placement_module.placing_order(main_stem)[0])
+    repeats = placer._stem_repeats(int(second))
+    assert len(repeats) == placer._n_stem_trials(int(second)) and np.all(repeats <= np.arange(len(repeats)))
+    repeated = np.flatnonzero(repeats < np.arange(len(repeats)))
+    assert len(repeated) > 0
+    for k in repeated[:: max(1, len(repeated) // 25)].tolist():
+        a, b = placer._stem_trial(int(second), k), placer._stem_trial(int(second), int(repeats[k]))
+        assert np.array_equal(a.transform, b.transform) and np.array_equal(a.slots, b.slots)
+        assert np.array_equal(a.boxes, b.boxes)
+    distinct = [placer._stem_pose(int(second), int(k)) for k in np.flatnonzero(repeats == np.arange(len(repeats)))]
+    assert len(set(distinct)) == len(distinct)  # the firsts are all different poses
+
+    trials = {}
+    real_meets = placement_module._PlacedIndex.meets
+
+    def counted(self, piece, **options):
+        trials[mode] = trials.get(mode, 0) + (piece.culm == second)
+        return real_meets(self, piece, **options)
+
+    monkeypatch.setattr(placement_module._PlacedIndex, "meets", counted)
+    found = {}
+    for mode in ("skipped", "every"):
+        if mode == "every":
+            monkeypatch.setattr(placement_module._Placer, "_stem_repeats",
+                                lambda self, culm: np.arange(self._n_stem_trials(culm)))
+        found[mode] = place_culms(moved, azimuth, lean, first_spin, main_stem, paired=False)
+    assert found["every"].main_stems_crowded_out == 1
+    for field in _PLACED:
+        assert np.array_equal(getattr(found["skipped"], field), getattr(found["every"], field)), field
+    for field in _COUNTED:
+        assert getattr(found["skipped"], field) == getattr(found["every"], field), field
+    assert trials["every"] - trials["skipped"] == len(repeated)
+    assert found["skipped"].tests < found["every"].tests

@@ -13,7 +13,8 @@ How, in two passes.
    so that its leaves lie across the row), then turned rigidly about its base by the candidates of
    :func:`turn_candidates` (about the vertical through its base, in steps of :data:`SPIN_STEP`, and
    in lean by :data:`LEAN_STEPS`), the smallest turns first; the first pose in which it meets none
-   of the culms placed before it at any plot frame is kept. Where none frees it, a wider set is
+   of the culms placed before it at any plot frame is kept (a candidate that repeats an earlier one's pose, as
+   leans clamped at upright do, fails as that one did and is not tested again). Where none frees it, a wider set is
    tried (:func:`_wider_candidates`); a main stem that none frees with its flag leaf is placed
    without it (the leaf left to the second pass); a tiller that no turn frees is crowded out (it
    dies, as more than half the shoots of a dense crop do: 833 shoots/m2 for 375 ears in a UK
@@ -280,6 +281,7 @@ class _Placer:
         self._visible = None  # (n_rows,) bool: the slots a search tests against, None: all
         self._changed: set = set()  # culms made again in this round of revisions
         self._undone: set = set()  # items undone in it, to be decided afresh
+        self._repeats: dict = {}  # culm: its stem trials' first trials of their poses (_stem_repeats)
 
     # the trials
     def _with_leaf(self, culm: int) -> tuple[bool, ...]:
@@ -288,12 +290,26 @@ class _Placer:
     def _n_stem_trials(self, culm: int) -> int:
         return len(self.turns) * len(self._with_leaf(culm))
 
-    def _stem_trial(self, culm: int, k: int) -> _Piece:
-        with_leaf = self._with_leaf(culm)[k // len(self.turns)]
+    def _stem_pose(self, culm: int, k: int) -> tuple[bool, float, float]:
+        """Stem trial ``k`` of the culm: with its flag leaf or not, and its azimuth and lean (:func:`culm_transform`)."""
         spin, extra = self.turns[k % len(self.turns)]
-        transform = culm_transform(self.bases[culm, :2], self.azimuth[culm] + self.first_spin[culm] + spin,
-                                   max(self.lean[culm] + extra, 0.0))
+        return (self._with_leaf(culm)[k // len(self.turns)], float(self.azimuth[culm] + self.first_spin[culm] + spin),
+                max(float(self.lean[culm] + extra), 0.0))
+
+    def _stem_trial(self, culm: int, k: int) -> _Piece:
+        with_leaf, azimuth, lean = self._stem_pose(culm, k)
+        transform = culm_transform(self.bases[culm, :2], azimuth, lean)
         return self.index.piece(culm, self.index.stem_slots(culm, with_leaf=with_leaf), transform)
+
+    def _stem_repeats(self, culm: int) -> np.ndarray:
+        """(n,) int64 for each stem trial the first trial of the same pose (itself where it is the first): the
+        candidates repeat poses, as leans clamped at upright coincide and the wider candidates hold the first
+        ones. A repeat is the same piece, so it fails as its first did and is not tested again."""
+        if culm not in self._repeats:
+            first: dict = {}
+            self._repeats[culm] = np.array([first.setdefault(self._stem_pose(culm, k), k)
+                                            for k in range(self._n_stem_trials(culm))], dtype=np.int64)
+        return self._repeats[culm]
 
     def _leaf_searches(self, culm: int) -> list[int]:
         """The slots searched in pass 1: the flag leaf unless placed with its culm, then the canopy blades."""
@@ -308,12 +324,17 @@ class _Placer:
             return self.index.piece(culm, np.array([slot]), self.index.transform[culm], leaf_turn=turn)
         return self.index.piece(culm, np.array([slot]), self.index.transform[culm], blade_turn=turn)
 
-    def _first_free(self, trial, n: int, start: int, blame: list) -> int:
+    def _first_free(self, trial, n: int, start: int, blame: list, repeats: np.ndarray | None = None) -> int:
         """The first of trials ``start .. n - 1`` that meets nothing visible (n: none); ``blame`` gets the culm that
-        each failed one met (``blame[t]`` for trial t)."""
+        each failed one met (``blame[t]`` for trial t). ``repeats`` (n,): the first trial of each one's pose; a
+        later one fails as that one did (it came first and failed, in this search or before ``start``), with its
+        blame, untested."""
         del blame[start:]
         blame += [-1] * (start - len(blame))
         for k in range(start, n):
+            if repeats is not None and repeats[k] < k:
+                blame.append(blame[repeats[k]])
+                continue
             frame, met = self.index.meets(trial(k), which=True, only=self._visible)
             if frame < 0:
                 return k
@@ -336,7 +357,8 @@ class _Placer:
         if not leaves:
             n = self._n_stem_trials(culm)
             blame = list(old) if old is not None else []
-            k = self._first_free(lambda k: self._stem_trial(culm, k), n, 0 if starts is None else starts, blame)
+            k = self._first_free(lambda k: self._stem_trial(culm, k), n, 0 if starts is None else starts, blame,
+                                 self._stem_repeats(culm))
             decision = k
         else:
             searches = self._leaf_searches(culm)
