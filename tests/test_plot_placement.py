@@ -408,17 +408,23 @@ def test_placements_made_ahead_and_told_late_are_the_ones_made_in_order(grown, l
         assert np.array_equal(getattr(ahead.index, name), getattr(one.index, name), equal_nan=True), name
 
 
-def test_a_main_stem_that_no_turn_frees_is_crowded_out_and_counted(grown):
-    """Two main stems sown on one spot: every turn of the second about its base meets the first there, so it is
-    crowded out as a tiller would be and counted on its own, and the culms kept meet no other culm at any frame
-    (every kept culm's mesh, as the outputs write it, against the others', exact)."""
+def _two_on_one_spot(grown):
+    """The small plot's inputs with its second main stem sown on its first's spot, in its pose: (first, second,
+    run, azimuth, lean, first_spin, main_stem)."""
     run, azimuth, lean, first_spin, main_stem = grown["inputs"]
     first, second = np.flatnonzero(main_stem)[:2]
     bases = run.culm_transform.copy()
     bases[second] = bases[first]
     azimuth, lean = azimuth.copy(), lean.copy()
     azimuth[second], lean[second] = azimuth[first], lean[first]
-    moved = replace(run, culm_transform=bases)
+    return first, second, replace(run, culm_transform=bases), azimuth, lean, first_spin, main_stem
+
+
+def test_a_main_stem_that_no_turn_frees_is_crowded_out_and_counted(grown):
+    """Two main stems sown on one spot: every turn of the second about its base meets the first there, so it is
+    crowded out as a tiller would be and counted on its own, and the culms kept meet no other culm at any frame
+    (every kept culm's mesh, as the outputs write it, against the others', exact)."""
+    first, second, moved, azimuth, lean, first_spin, main_stem = _two_on_one_spot(grown)
     placement = place_culms(moved, azimuth, lean, first_spin, main_stem, paired=False)
     assert grown["placement"].main_stems_crowded_out == 0
     assert placement.main_stems_crowded_out == 1 and not placement.culm_kept[second] and placement.culm_kept[first]
@@ -433,7 +439,7 @@ def test_a_main_stem_that_no_turn_frees_is_crowded_out_and_counted(grown):
             points.append(p), faces.append(f + count), owner.append(np.full(len(f), culm))
             count += len(p)
         found = intersecting_groups(np.concatenate(points), np.concatenate(faces), np.concatenate(owner),
-                                    np.full(run.n_culms, -1))
+                                    np.full(moved.n_culms, -1))
         assert len(found) == 0, (frame, found[:3])
 
 
@@ -445,13 +451,7 @@ def test_a_candidate_repeating_an_earlier_ones_pose_is_not_tested_again_and_the_
     candidate finds them, with as many fewer trials as the stem has repeats."""
     import spica.plots.placement as placement_module
 
-    run, azimuth, lean, first_spin, main_stem = grown["inputs"]
-    first, second = np.flatnonzero(main_stem)[:2]
-    bases = run.culm_transform.copy()
-    bases[second] = bases[first]
-    azimuth, lean = azimuth.copy(), lean.copy()
-    azimuth[second], lean[second] = azimuth[first], lean[first]
-    moved = replace(run, culm_transform=bases)
+    first, second, moved, azimuth, lean, first_spin, main_stem = _two_on_one_spot(grown)
 
     placer = placement_module._Placer(moved, azimuth, lean, first_spin, main_stem,
                                       placement_module.placing_order(main_stem)[0])
