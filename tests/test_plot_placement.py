@@ -307,8 +307,9 @@ def test_the_organ_test_with_travel_proofs_answers_as_a_brute_force_test_of_whol
 
 
 def test_the_turns_found_do_not_depend_on_witnesses_or_probes(grown, monkeypatch):
-    """Witnesses and probes only choose which pairs are tested first: without them (every pair at every frame, the
-    frame with the most pairs first) and with them at their most eager, the placement is the same."""
+    """Witnesses, probes and the first frame's runs of deepest pairs only choose which pairs are tested first:
+    without them (every pair at every frame, the frame with the most pairs first) and with them at their most eager
+    (runs of 1, 2, 4, ... pairs), the placement is the same."""
     import spica.plots.placement as placement_module
 
     run, azimuth, lean, first_spin, main_stem = grown["inputs"]
@@ -321,9 +322,10 @@ def test_the_turns_found_do_not_depend_on_witnesses_or_probes(grown, monkeypatch
         return real_deepest(self, *args)
 
     monkeypatch.setattr(placement_module._PlacedIndex, "_deepest", deepest)
-    for name, witnesses, probes in (("plain", 0, 10**9), ("eager", 64, 1)):
+    for name, witnesses, probes, deeper in (("plain", 0, 10**9, 4), ("eager", 64, 1, 2)):
         monkeypatch.setattr(placement_module, "WITNESSES", witnesses)
         monkeypatch.setattr(placement_module, "PROBES", probes)
+        monkeypatch.setattr(placement_module, "DEEPER", deeper)
         probed.clear()
         found[name] = placement_module.place_culms(run, azimuth, lean, first_spin, main_stem)
         found[name + " probed"] = len(probed)

@@ -48,8 +48,10 @@ filter with a rational fallback), organ against organ, and asked only where it c
   faces, with that travel;
 - the pairs that met in a culm's latest trials are tested first in its next one (its witnesses), then, at the
   frame of its latest hit, the pairs whose boxes meet deepest there (:data:`PROBES`), and at each frame its
-  deepest pairs before the others: a turn that fails (nearly every trial in a dense stand) most often fails
-  a small test. These choose only what is tested first, never the answer.
+  deepest pairs before the others (at the first frame of the whole test, all its pairs in runs deepest first,
+  each :data:`DEEPER` times the last, and the proofs carried to other frames only once the frame has no hit):
+  a turn that fails (nearly every trial in a dense stand) most often fails a small test. These choose only
+  what is tested first, never the answer.
 
 The vertices tested are those the outputs write, bit for bit: :meth:`spica.run.PlotRun.ear_points`
 and :meth:`~spica.run.PlotRun.culm_organ_points` compute each vertex from its own coordinates alone
@@ -576,6 +578,9 @@ WITNESSES = 4
 
 #: pairs whose boxes meet deepest at a frame, tested alone before that frame's other pairs
 PROBES = 16
+
+#: at the first frame of a trial's whole test, each run of its pairs (deepest first) is this many times the last
+DEEPER = 4
 
 #: side of the cells (mm) placed organs' boxes are binned in when a trial's organs are paired with them, and the
 #: most cells along an axis (a culm's box is about 300 x 300 x 1,000 mm)
@@ -1282,28 +1287,41 @@ class _PlacedIndex:
             return (-1, []) if which else False
         own_travel = piece.travel[:, columns]  # (F, P)
         their_travel = self.slot_travel[theirs].T
+        first = True
         while pending.any():
             # the frame with the most pairs to settle first (the earliest first, for the earliest hit)
             frame = int(np.argmax(pending.any(axis=1) if earliest else pending.sum(axis=1)))
             rows = np.flatnonzero(pending[frame])
-            if len(rows) > 2 * PROBES:  # the pairs whose boxes meet deepest, alone first: a hit among them settles it
+            runs = [rows]
+            if len(rows) > 2 * PROBES and first:  # the first frame's pairs in runs, deepest first
+                order = rows[self._deepest(piece, frame, columns[rows], theirs[rows], len(rows))]
+                ends = [PROBES]
+                while DEEPER * ends[-1] < len(rows):
+                    ends.append(DEEPER * ends[-1])
+                runs = [order[a:b] for a, b in zip([0] + ends, ends + [len(rows)])]
+            elif len(rows) > 2 * PROBES:  # the pairs whose boxes meet deepest, alone first: a hit among them settles it
                 deepest = rows[self._deepest(piece, frame, columns[rows], theirs[rows], PROBES)]
                 met, _ = self._exact_hits(piece, frame, columns[deepest], theirs[deepest])
                 if met:
                     self._remember(frame, met)
                     return (frame, met) if which else True
-            met, tested = self._exact_hits(piece, frame, columns[rows], theirs[rows])
-            if met:
-                self._remember(frame, met)
-                return (frame, met) if which else True
-            moved = (np.abs(own_travel[:, rows] - own_travel[frame, rows]) +
-                     np.abs(their_travel[:, rows] - their_travel[frame, rows]))
-            wanted = pending[:, rows].copy()
-            wanted[frame] = False
-            parted = self._parted(piece, tested, moved, wanted)
-            pending[frame, rows] = False
-            self.proven += int(np.count_nonzero(pending[:, rows] & parted))
-            pending[:, rows] &= ~parted
+            first = False
+            tested = []
+            for rows in runs:
+                met, found = self._exact_hits(piece, frame, columns[rows], theirs[rows])
+                if met:
+                    self._remember(frame, met)
+                    return (frame, met) if which else True
+                tested.append((rows, found))
+            for rows, found in tested:  # the frame has no hit: what parted its pairs here, carried to other frames
+                moved = (np.abs(own_travel[:, rows] - own_travel[frame, rows]) +
+                         np.abs(their_travel[:, rows] - their_travel[frame, rows]))
+                wanted = pending[:, rows].copy()
+                wanted[frame] = False
+                parted = self._parted(piece, found, moved, wanted)
+                pending[frame, rows] = False
+                self.proven += int(np.count_nonzero(pending[:, rows] & parted))
+                pending[:, rows] &= ~parted
         return (-1, []) if which else False
 
     def _deepest(self, piece: _Piece, frame: int, columns: np.ndarray, theirs: np.ndarray, n: int) -> np.ndarray:
