@@ -1293,18 +1293,12 @@ class _PlacedIndex:
             frame = int(np.argmax(pending.any(axis=1) if earliest else pending.sum(axis=1)))
             rows = np.flatnonzero(pending[frame])
             runs = [rows]
-            if len(rows) > 2 * PROBES and first:  # the first frame's pairs in runs, deepest first
+            if len(rows) > 2 * PROBES:  # the deepest alone, then the rest (the first frame: runs DEEPER times longer)
                 order = rows[self._deepest(piece, frame, columns[rows], theirs[rows], len(rows))]
                 ends = [PROBES]
-                while DEEPER * ends[-1] < len(rows):
+                while first and DEEPER * ends[-1] < len(rows):
                     ends.append(DEEPER * ends[-1])
                 runs = [order[a:b] for a, b in zip([0] + ends, ends + [len(rows)])]
-            elif len(rows) > 2 * PROBES:  # the pairs whose boxes meet deepest, alone first: a hit among them settles it
-                deepest = rows[self._deepest(piece, frame, columns[rows], theirs[rows], PROBES)]
-                met, _ = self._exact_hits(piece, frame, columns[deepest], theirs[deepest])
-                if met:
-                    self._remember(frame, met)
-                    return (frame, met) if which else True
             first = False
             tested = []
             for rows in runs:
